@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.25)
+project(loci VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(LOCI_WERROR "Treat warnings as errors" OFF)
+option(LOCI_BUILD_TESTS "Build the tests" ON)
+option(LOCI_BUILD_BENCH "Build the benchmarks" ON)
+option(LOCI_BUILD_PYTHON "Build the Python module" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 reports std::string operator+ as overlapping memcpy (GCC bug 105329).
+  add_compile_options(-Wno-restrict)
+endif()
+if(LOCI_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Qhull REQUIRED)
+find_package(NLopt REQUIRED)
+# Debian 12's SuiteSparse 5.12 ships no CMake package: find AMD and CAMD directly.
+find_path(SUITESPARSE_INCLUDE_DIR amd.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(SUITESPARSE_AMD_LIB amd REQUIRED)
+find_library(SUITESPARSE_CAMD_LIB camd REQUIRED)
+find_library(SUITESPARSE_CONFIG_LIB suitesparseconfig REQUIRED)
+add_library(loci_suitesparse INTERFACE)
+target_include_directories(loci_suitesparse SYSTEM INTERFACE ${SUITESPARSE_INCLUDE_DIR})
+target_link_libraries(loci_suitesparse INTERFACE ${SUITESPARSE_AMD_LIB} ${SUITESPARSE_CAMD_LIB} ${SUITESPARSE_CONFIG_LIB})
+
+# Every library target includes from the project root: #include "engine/factor.h".
+set(LOCI_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
+set(LOCI_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "Shared benchmarks and reference (optional)")
+
+# Sources of each library are the .cpp files of its folder (CONFIGURE_DEPENDS keeps
+# the list fresh), so adding a class pair needs no CMake edit.
+function(loci_library name dir)
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  add_library(${name} STATIC ${srcs})
+  target_include_directories(${name} PUBLIC ${LOCI_ROOT})
+  target_link_libraries(${name} ${ARGN})
+endfunction()
+
+add_subdirectory(engine)
+add_subdirectory(dsl)
+add_subdirectory(kb)
+add_subdirectory(models)
+add_subdirectory(cli)
+if(LOCI_BUILD_PYTHON)
+  add_subdirectory(bindings)
+endif()
+if(LOCI_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(LOCI_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,23 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test executable per area folder (tests/engine, tests/dsl, ...); its sources are
+# the folder's .cpp files. Tests that read ../shared skip when it is absent.
+file(GLOB areas LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(area ${areas})
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${area} AND NOT area STREQUAL "support" AND NOT area STREQUAL "golden" AND NOT area STREQUAL "data")
+    file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
+    if(srcs)
+      set(exe loci_tests_${area})
+      add_executable(${exe} ${srcs})
+      target_include_directories(${exe} PRIVATE ${LOCI_ROOT})
+      target_link_libraries(${exe} PRIVATE loci_models loci_dsl loci_kb loci_engine GTest::gtest_main GTest::gmock)
+      target_compile_definitions(${exe} PRIVATE
+        LOCI_SOURCE_DIR="${LOCI_ROOT}"
+        LOCI_SHARED_DIR="${LOCI_SHARED_DIR}"
+        LOCI_CLI="$<TARGET_FILE:loci>")
+      add_dependencies(${exe} loci)
+      gtest_discover_tests(${exe} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${area})
+    endif()
+  endif()
+endforeach()

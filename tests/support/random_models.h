@@ -1,0 +1,95 @@
+// Seeded random factor graphs for cross-checking inference: chains, trees, grids and
+// small dense graphs, with mixed cardinalities and optional hard zeros.
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "engine/factor_graph.h"
+
+namespace loci::testing {
+
+struct RandomModelOptions {
+  std::size_t minCard = 2;
+  std::size_t maxCard = 3;
+  double zeroProbability = 0.0;  // chance that an entry is a hard zero
+  double logScale = 1.0;         // entries are exp(N(0, logScale))
+  bool unaries = true;
+};
+
+class RandomModels {
+ public:
+  explicit RandomModels(std::uint64_t seed, RandomModelOptions o = {}) : rng_(seed), opt_(o) {}
+
+  FactorGraph chain(std::size_t n) {
+    FactorGraph g = variables(n);
+    for (VarId i = 0; i + 1 < n; ++i) addFactor(g, {i, i + 1});
+    addUnaries(g);
+    return g;
+  }
+  FactorGraph tree(std::size_t n) {
+    FactorGraph g = variables(n);
+    for (VarId i = 1; i < n; ++i) addFactor(g, {static_cast<VarId>(uniform(0, i - 1)), i});
+    addUnaries(g);
+    return g;
+  }
+  FactorGraph grid(std::size_t rows, std::size_t cols) {
+    FactorGraph g = variables(rows * cols);
+    for (std::size_t r = 0; r < rows; ++r)
+      for (std::size_t c = 0; c < cols; ++c) {
+        const auto v = static_cast<VarId>(r * cols + c);
+        if (c + 1 < cols) addFactor(g, {v, v + 1});
+        if (r + 1 < rows) addFactor(g, {v, static_cast<VarId>(v + cols)});
+      }
+    addUnaries(g);
+    return g;
+  }
+  // n variables, `factors` factors of arity 1..maxArity over random distinct variables.
+  FactorGraph dense(std::size_t n, std::size_t factors, std::size_t maxArity) {
+    FactorGraph g = variables(n);
+    for (std::size_t k = 0; k < factors; ++k) {
+      const std::size_t arity = uniform(1, std::min(maxArity, n));
+      std::vector<VarId> all(n);
+      for (VarId i = 0; i < n; ++i) all[i] = i;
+      std::shuffle(all.begin(), all.end(), rng_);
+      all.resize(arity);
+      addFactor(g, all);
+    }
+    addUnaries(g);
+    return g;
+  }
+  std::size_t uniform(std::size_t lo, std::size_t hi) {
+    return std::uniform_int_distribution<std::size_t>(lo, hi)(rng_);
+  }
+  std::mt19937_64& rng() { return rng_; }
+
+ private:
+  FactorGraph variables(std::size_t n) {
+    FactorGraph g;
+    for (std::size_t i = 0; i < n; ++i) g.addVariable(Variable("v" + std::to_string(i), uniform(opt_.minCard, opt_.maxCard)));
+    return g;
+  }
+  void addUnaries(FactorGraph& g) {
+    if (!opt_.unaries) return;
+    for (VarId v = 0; v < g.numVariables(); ++v) addFactor(g, {v}, /*allowZeros=*/false);
+  }
+  void addFactor(FactorGraph& g, std::vector<VarId> vars, bool allowZeros = true) {
+    std::vector<std::size_t> cards;
+    for (VarId v : vars) cards.push_back(g.variable(v).card());
+    std::size_t n = 1;
+    for (auto c : cards) n *= c;
+    std::normal_distribution<double> normal(0.0, opt_.logScale);
+    std::bernoulli_distribution zero(allowZeros ? opt_.zeroProbability : 0.0);
+    std::vector<double> values(n);
+    for (double& x : values) x = zero(rng_) ? 0.0 : std::exp(normal(rng_));
+    if (std::all_of(values.begin(), values.end(), [](double x) { return x == 0.0; })) values[0] = 1.0;
+    g.addFactor(Factor(std::move(vars), std::move(cards), std::move(values)));
+  }
+
+  std::mt19937_64 rng_;
+  RandomModelOptions opt_;
+};
+
+}  // namespace loci::testing
