@@ -1,1 +1,17 @@
-# C API and Python module come with the bindings issue work; nothing yet.
+# C API (static library loci_c) and the Python module `loci` (pybind11).
+add_library(loci_c STATIC c/loci_c_api.cpp)
+target_include_directories(loci_c PUBLIC ${LOCI_ROOT})
+target_link_libraries(loci_c PUBLIC loci_engine)
+
+# Debian's interpreter, which matches Debian's python3-dev headers.
+if(EXISTS /usr/bin/python3 AND NOT Python_EXECUTABLE)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
+find_package(pybind11 CONFIG REQUIRED)
+pybind11_add_module(loci_python NO_EXTRAS python/loci_module.cpp)
+set_target_properties(loci_python PROPERTIES OUTPUT_NAME loci)
+target_link_libraries(loci_python PRIVATE loci_engine)
+set(LOCI_PYTHON_DIR $<TARGET_FILE_DIR:loci_python> PARENT_SCOPE)
+set(LOCI_PYTHON_EXECUTABLE ${Python_EXECUTABLE} CACHE INTERNAL "")

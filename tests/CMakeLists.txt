@@ -11,7 +11,7 @@ foreach(area ${areas})
       set(exe loci_tests_${area})
       add_executable(${exe} ${srcs})
       target_include_directories(${exe} PRIVATE ${LOCI_ROOT})
-      target_link_libraries(${exe} PRIVATE loci_models loci_dsl loci_kb loci_engine GTest::gtest_main GTest::gmock)
+      target_link_libraries(${exe} PRIVATE $<$<STREQUAL:${area},bindings>:loci_c> loci_models loci_dsl loci_kb loci_engine GTest::gtest_main GTest::gmock)
       target_compile_definitions(${exe} PRIVATE
         LOCI_SOURCE_DIR="${LOCI_ROOT}"
         LOCI_SHARED_DIR="${LOCI_SHARED_DIR}"
@@ -21,3 +21,9 @@ foreach(area ${areas})
     endif()
   endif()
 endforeach()
+
+# The Python module, tested with plain Python against its own enumeration.
+if(TARGET loci_python)
+  add_test(NAME python.bindings COMMAND ${LOCI_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bindings/test_python.py)
+  set_tests_properties(python.bindings PROPERTIES ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:loci_python>" LABELS bindings)
+endif()
