@@ -1,0 +1,223 @@
+#include "engine/io/fg_format.h"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <istream>
+#include <limits>
+#include <ostream>
+#include <unordered_map>
+#include <vector>
+
+#include "engine/error.h"
+
+namespace loci {
+
+namespace {
+
+// Whitespace-separated tokens with the line each one is on. Comment lines are only
+// allowed before the first token.
+class TokenReader {
+ public:
+  TokenReader(std::istream& in, std::string source) : in_(in), source_(std::move(source)) {}
+
+  // Next token; throws at end of input, naming `what` was expected.
+  std::string next(const std::string& what) {
+    if (!fill()) throw FormatError(source_, line_, "unexpected end of file, expected " + what);
+    std::string t = line_str_.substr(pos_, tokenEnd() - pos_);
+    pos_ += t.size();
+    tokenLine_ = line_;
+    return t;
+  }
+  bool atEnd() { return !fill(); }
+  std::size_t line() const { return tokenLine_; }
+  const std::string& source() const { return source_; }
+
+  [[noreturn]] void fail(const std::string& what) const { throw FormatError(source_, tokenLine_, what); }
+
+  std::size_t nextSize(const std::string& what) {
+    const std::string t = next(what);
+    std::size_t v = 0;
+    const auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+    if (ec != std::errc() || p != t.data() + t.size())
+      fail("expected " + what + " (a non-negative integer), got '" + t + "'");
+    return v;
+  }
+  double nextDouble(const std::string& what) {
+    const std::string t = next(what);
+    double v = 0;
+    const auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+    if (ec != std::errc() || p != t.data() + t.size()) fail("expected " + what + " (a number), got '" + t + "'");
+    return v;
+  }
+
+ private:
+  std::size_t tokenEnd() const {
+    std::size_t e = pos_;
+    while (e < line_str_.size() && !std::isspace(static_cast<unsigned char>(line_str_[e]))) ++e;
+    return e;
+  }
+  // Advances to the next token; false at end of input.
+  bool fill() {
+    for (;;) {
+      while (pos_ < line_str_.size() && std::isspace(static_cast<unsigned char>(line_str_[pos_]))) ++pos_;
+      if (pos_ < line_str_.size()) {
+        if (line_str_[pos_] == '#') {
+          if (seenToken_) throw FormatError(source_, line_, "comment after the header ('#' lines must come first)");
+          pos_ = line_str_.size();
+          continue;
+        }
+        seenToken_ = true;
+        return true;
+      }
+      if (!std::getline(in_, line_str_)) return false;
+      ++line_;
+      pos_ = 0;
+    }
+  }
+
+  std::istream& in_;
+  std::string source_;
+  std::string line_str_;
+  std::size_t pos_ = 0;
+  std::size_t line_ = 0;
+  std::size_t tokenLine_ = 0;
+  bool seenToken_ = false;
+};
+
+struct RawFactor {
+  std::vector<std::size_t> labels;
+  std::vector<std::size_t> cards;
+  std::vector<double> values;
+};
+
+bool canonicalLabel(const std::string& s) {
+  if (s.empty() || s.size() > 18) return false;
+  if (!std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; })) return false;
+  return s == "0" || s[0] != '0';
+}
+
+}  // namespace
+
+FactorGraph readFg(std::istream& in, const std::string& source) {
+  TokenReader tr(in, source);
+  const std::size_t nf = tr.nextSize("the number of factors");
+  std::vector<RawFactor> raw(nf);
+  std::unordered_map<std::size_t, std::pair<std::size_t, std::size_t>> cardOf;  // label -> (card, line)
+  for (std::size_t f = 0; f < nf; ++f) {
+    RawFactor& r = raw[f];
+    const std::string fn = "factor " + std::to_string(f);
+    const std::size_t k = tr.nextSize("the number of variables of " + fn);
+    r.labels.resize(k);
+    r.cards.resize(k);
+    for (std::size_t i = 0; i < k; ++i) {
+      r.labels[i] = tr.nextSize("a variable label of " + fn);
+      for (std::size_t j = 0; j < i; ++j)
+        if (r.labels[j] == r.labels[i]) tr.fail(fn + " lists variable " + std::to_string(r.labels[i]) + " twice");
+    }
+    std::size_t size = 1;
+    for (std::size_t i = 0; i < k; ++i) {
+      const std::size_t c = tr.nextSize("a cardinality of " + fn);
+      if (c == 0) tr.fail(fn + ": variable " + std::to_string(r.labels[i]) + " has cardinality 0");
+      auto [it, fresh] = cardOf.emplace(r.labels[i], std::make_pair(c, tr.line()));
+      if (!fresh && it->second.first != c)
+        tr.fail(fn + ": variable " + std::to_string(r.labels[i]) + " has cardinality " + std::to_string(c) +
+                ", but " + std::to_string(it->second.first) + " on line " + std::to_string(it->second.second));
+      if (size > (std::size_t{1} << 40) / c) tr.fail(fn + ": table too large");
+      size *= c;
+      r.cards[i] = c;
+    }
+    const std::size_t m = tr.nextSize("the number of entries of " + fn);
+    if (m > size)
+      tr.fail(fn + " lists " + std::to_string(m) + " entries but its table has " + std::to_string(size));
+    r.values.assign(size, 0.0);
+    std::vector<bool> seen(size, false);
+    for (std::size_t e = 0; e < m; ++e) {
+      const std::size_t idx = tr.nextSize("an entry index of " + fn);
+      if (idx >= size)
+        tr.fail(fn + ": entry index " + std::to_string(idx) + " out of range (table has " + std::to_string(size) +
+                " entries)");
+      if (seen[idx]) tr.fail(fn + ": entry index " + std::to_string(idx) + " listed twice");
+      seen[idx] = true;
+      const double v = tr.nextDouble("the value of entry " + std::to_string(idx) + " of " + fn);
+      if (!std::isfinite(v) || v < 0.0) tr.fail(fn + ": entry value must be finite and >= 0");
+      r.values[idx] = v;
+    }
+  }
+  if (!tr.atEnd()) {
+    tr.next("");
+    tr.fail("unexpected text after the last factor");
+  }
+
+  std::vector<std::size_t> labels;
+  labels.reserve(cardOf.size());
+  for (const auto& [l, c] : cardOf) labels.push_back(l);
+  std::sort(labels.begin(), labels.end());
+  FactorGraph g;
+  std::unordered_map<std::size_t, VarId> idOf;
+  for (std::size_t l : labels) idOf.emplace(l, g.addVariable(Variable(std::to_string(l), cardOf.at(l).first)));
+  for (RawFactor& r : raw) {
+    std::vector<VarId> vars(r.labels.size());
+    for (std::size_t i = 0; i < vars.size(); ++i) vars[i] = idOf.at(r.labels[i]);
+    g.addFactor(Factor(std::move(vars), std::move(r.cards), std::move(r.values)));
+  }
+  return g;
+}
+
+FactorGraph readFgFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw FormatError(path, 0, "cannot open file");
+  return readFg(in, path);
+}
+
+void writeFg(std::ostream& out, const FactorGraph& g) {
+  const std::size_t n = g.numVariables();
+  std::vector<std::size_t> used(n, 0);
+  for (const Factor& f : g.factors())
+    for (VarId v : f.vars()) ++used[v];
+  for (VarId v = 0; v < n; ++v)
+    LOCI_REQUIRE(used[v] > 0, "fg: variable '" + g.variable(v).name() + "' is in no factor; .fg cannot represent it");
+  bool byName = true;
+  std::vector<std::size_t> label(n);
+  for (VarId v = 0; v < n && byName; ++v) {
+    const std::string& name = g.variable(v).name();
+    if (!canonicalLabel(name)) {
+      byName = false;
+      break;
+    }
+    label[v] = std::stoull(name);
+    if (v > 0 && label[v] <= label[v - 1]) byName = false;
+  }
+  if (!byName)
+    for (VarId v = 0; v < n; ++v) label[v] = v;
+
+  const auto prec = out.precision();
+  out.precision(17);
+  out << g.numFactors() << "\n\n";
+  for (const Factor& f0 : g.factors()) {
+    const Factor f = f0.toLinear();
+    out << f.arity() << "\n";
+    for (std::size_t i = 0; i < f.arity(); ++i) out << (i ? " " : "") << label[f.vars()[i]];
+    out << "\n";
+    for (std::size_t i = 0; i < f.arity(); ++i) out << (i ? " " : "") << f.cards()[i];
+    out << "\n";
+    std::size_t nz = 0;
+    for (double v : f.values()) nz += v != 0.0;
+    out << nz << "\n";
+    for (std::size_t i = 0; i < f.size(); ++i)
+      if (f[i] != 0.0) out << i << " " << f[i] << "\n";
+    out << "\n";
+  }
+  out.precision(prec);
+}
+
+void writeFgFile(const std::string& path, const FactorGraph& g) {
+  std::ofstream out(path);
+  if (!out) throw InvalidArgument("fg: cannot write '" + path + "'");
+  writeFg(out, g);
+  if (!out) throw InvalidArgument("fg: writing '" + path + "' failed");
+}
+
+}  // namespace loci

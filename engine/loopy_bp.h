@@ -1,0 +1,159 @@
+// Loopy belief propagation on a factor graph, sum-product and max-product.
+//
+// Update equations (factor a, variable i, psi_i = product of i's unary factors and
+// evidence, N(i) = message factors of i):
+//   cavity    q_{i\a}(x_i) = psi_i(x_i) * prod_{b in N(i), b != a} m_{b->i}(x_i)
+//   message   m_{a->i}(x_i) ∝ SUM_{x_a \ x_i} f_a(x_a) * prod_{j in a, j != i} q_{j\a}(x_j)
+//             (SUM is a sum for sum-product, a max for max-product)
+//   belief    b_i(x_i) ∝ psi_i(x_i) * prod_{a in N(i)} m_{a->i}(x_i)
+//             b_a(x_a) ∝ f_a(x_a) * prod_{i in a} q_{i\a}(x_i)
+// Only factor->variable messages are stored; variable->factor messages are the
+// cavities, recomputed from the stored messages. Messages are always normalised to
+// sum 1 (log domain: log-sum-exp 0). Unary factors fold into psi (their message is
+// the factor itself), which leaves the fixed points and the Bethe energy unchanged.
+//
+// Damping with weight d is geometric (a mixture in the log domain) in both modes,
+//   m <- normalise(m_old^d * m_new^(1-d)),
+// so linear and log-domain runs follow the same iterates, and a zero stays sound.
+// The change of a message is the largest absolute difference of its (linear,
+// normalised) entries; a run has converged when no message changed by more than the
+// tolerance during a pass.
+//
+// Schedules. A pass updates every message once:
+//   Parallel    all messages from the previous pass's messages (flooding);
+//   Sequential  in place, variable by variable in VarId order, each variable's incoming
+//               messages in factor order (Gauss-Seidel);
+//   Random      like Sequential, with the variable order reshuffled each pass from an
+//               RNG seeded by Params::seed;
+//   Residual    always the message whose recomputation changes most (a priority queue
+//               of residuals); a pass is as many updates as there are edges.
+//
+// log Z is the Bethe approximation -F_Bethe (exact on trees):
+//   log Z ≈ sum_a sum_x b_a log(f_a / b_a) + sum_i [ sum_x b_i log psi_i
+//                                                   + (d_i - 1) sum_x b_i log b_i ]
+// with d_i = |N(i)|, 0 log 0 = 0; given for sum-product only.
+//
+// MAP (max-product): variables are decoded one at a time in breadth-first order of
+// the graph (components in VarId order). Each takes the state maximising
+//   psi_i(x_i) * prod_{a in N(i)} max_{x_a \ x_i, decoded ones fixed} f_a(x_a) prod q_{j\a}(x_j)
+// (its max-marginal given the variables decoded so far); ties (within a relative 1e-12)
+// go to the lowest state index. On trees this is an exact MAP assignment. The result's
+// logScore is FactorGraph::logScore plus the evidence, and feasible says whether it is
+// > -inf; an impossible assignment is reported with feasible = false, never silently.
+//
+// Zeros: an all-zero message, cavity or belief means the evidence (or the model)
+// has probability zero (BP only removes states that are in no solution), and throws
+// InconsistentEvidence naming the evidence. In linear mode a cavity product that runs
+// towards underflow is rescaled, so no NaN and no spurious zero arises.
+//
+// Incremental use: the object keeps its messages. After setFactor (same scope),
+// setEvidence or setParams, run() starts from the previous messages (warm start);
+// messages holding a zero are reset to uniform first, since a zero derived from the
+// old model need not hold in the new one. reset() forces a cold start.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <iosfwd>
+#include <limits>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "engine/bp_layout.h"
+#include "engine/evidence.h"
+#include "engine/factor_graph.h"
+#include "engine/inference_result.h"
+
+namespace loci {
+
+enum class BPSchedule { Parallel, Sequential, Random, Residual };
+enum class BPSemiring { SumProduct, MaxProduct };
+
+std::string toString(BPSchedule s);
+// "parallel", "sequential", "random", "residual"; nullopt otherwise.
+std::optional<BPSchedule> parseBPSchedule(const std::string& name);
+
+struct BPParams {
+  BPSemiring semiring = BPSemiring::SumProduct;
+  BPSchedule schedule = BPSchedule::Sequential;
+  bool logDomain = false;    // messages and tables as logarithms (slower, no underflow)
+  double damping = 0.0;      // weight of the old message, in [0, 1)
+  double tolerance = 1e-9;   // on the largest message change in a pass
+  std::size_t maxIterations = 10000;                            // passes
+  double maxSeconds = std::numeric_limits<double>::infinity();  // wall-time limit of run()
+  std::uint64_t seed = 1;     // for the Random schedule
+  bool factorBeliefs = true;  // fill InferenceResult::factorMarginals
+};
+
+class LoopyBP {
+ public:
+  using Params = BPParams;
+
+  explicit LoopyBP(const FactorGraph& g, Params p = {});
+  LoopyBP(const FactorGraph& g, const Evidence& e, Params p = {});
+
+  // Runs to convergence or a limit, from the current messages. Throws
+  // InconsistentEvidence when the evidence has probability zero.
+  InferenceResult run();
+
+  // Replaces factor i (same scope); the next run() warm-starts.
+  void setFactor(std::size_t i, Factor f);
+  // Replaces the evidence; the next run() warm-starts.
+  void setEvidence(const Evidence& e);
+  void setParams(const Params& p);
+  // Uniform messages: the next run() starts cold.
+  void reset();
+
+  const FactorGraph& graph() const { return g_; }
+  const Evidence& evidence() const { return e_; }
+  const Params& params() const { return p_; }
+  const BPLayout& layout() const { return L_; }
+  // Normalised linear copy of the message from factor a to variable v (a must be a
+  // factor of arity >= 2 holding v): for tests and diagnostics.
+  std::vector<double> message(std::size_t a, VarId v) const;
+
+  void print(std::ostream& os) const;
+
+ private:
+  struct PairEdge {  // binary pairwise fast path: edge into i from the other variable j
+    double t[4];     // f(x_i, x_j) at t[2 * x_i + x_j], working domain
+    std::uint32_t jBegin, jEnd, rev, psiJ;  // j's message range, the reverse message, psi_j
+  };
+
+  void loadAll();
+  void loadFactor(std::size_t a);
+  void loadPsi(VarId v);
+  void initMessages();
+  void resetZeroMessages();
+  [[noreturn]] void inconsistent(const std::string& where) const;
+
+  template <bool Log, bool Max> InferenceResult runImpl();
+  template <bool Log> bool cavity(std::uint32_t j, std::uint32_t exclude, const double* M, double* out) const;
+  template <bool Log, bool Max> bool computeGeneric(std::uint32_t e, const double* M, double* out);
+  template <bool Log, bool Max> bool compute(std::uint32_t e, const double* M, double* out);
+  template <bool Log> double finish(std::uint32_t e, double* out, const double* old);
+  template <bool Log, bool Max> double update(std::uint32_t e, const double* M, double* dst, const double* old);
+  template <bool Log, bool Max> void beliefs(InferenceResult& r);
+  template <bool Log> void decodeMap(InferenceResult& r);
+
+  FactorGraph g_;
+  Evidence e_;
+  Params p_;
+  BPLayout L_;
+  // Working tables, scaled to a largest entry of 1 (log: 0); the scales go to log Z.
+  std::vector<double> table_, logScale_;
+  std::vector<double> psi_, psiLogScale_;
+  std::vector<PairEdge> pair_;
+  std::vector<std::uint8_t> fast_;  // edge uses pair_
+  std::vector<double> msg_, next_;
+  std::vector<double> scratch_;            // cavities: maxArity * maxCard
+  std::vector<double> out_, acc_;          // one message
+  std::vector<std::uint32_t> states_;      // odometer
+  std::vector<std::uint32_t> order_;       // Random schedule
+  std::mt19937_64 rng_;
+  bool warm_ = false;
+};
+
+}  // namespace loci
