@@ -2,6 +2,7 @@
 // small dense graphs, with mixed cardinalities and optional hard zeros.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <random>
 #include <string>
