@@ -25,7 +25,7 @@ class TokenReader {
 
   // Next token; throws at end of input, naming `what` was expected.
   std::string next(const std::string& what) {
-    if (!fill()) throw FormatError(source_, line_, "unexpected end of file, expected " + what);
+    if (!fill()) throw FormatError(source_, std::max<std::size_t>(line_, 1), "unexpected end of file, expected " + what);
     std::string t = line_str_.substr(pos_, tokenEnd() - pos_);
     pos_ += t.size();
     tokenLine_ = line_;
