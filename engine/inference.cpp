@@ -5,13 +5,43 @@
 
 namespace loci {
 
+namespace {
+
+InferenceResult runLoopyBP(const FactorGraph& g, const Evidence& e, const InferOptions& o) {
+  BPParams sum = o.bp;
+  sum.semiring = BPSemiring::SumProduct;
+  InferenceResult r = LoopyBP(g, e, sum).run();
+  if (!o.map) return r;
+  BPParams max = o.bp;
+  max.semiring = BPSemiring::MaxProduct;
+  max.factorBeliefs = false;
+  const InferenceResult m = LoopyBP(g, e, max).run();
+  MapResult map = *m.map;
+  if (!map.feasible && o.repairMap) {
+    const FactorGraph conditioned = e.empty() ? g : condition(g, e);
+    MapResult repaired = LocalSearchMap(o.search).run(conditioned, map.assignment);
+    if (repaired.feasible) map = repaired;
+  }
+  if (map.feasible && r.logZ) map.logProbability = map.logScore - *r.logZ;  // Bethe log Z: approximate
+  r.map = map;
+  return r;
+}
+
+}  // namespace
+
 InferenceResult infer(const FactorGraph& g, const Evidence& e, const InferOptions& options) {
   switch (options.method) {
-    case Method::BruteForce: return BruteForce().run(g, e);
-    case Method::JunctionTree:
-    case Method::LoopyBP:
-      // Wired to JunctionTree / LoopyBP when those land; until then exact by enumeration.
-      return BruteForce().run(g, e);
+    case Method::BruteForce: {
+      InferenceResult r = BruteForce().run(g, e);
+      if (!options.map) r.map.reset();
+      return r;
+    }
+    case Method::JunctionTree: {
+      JunctionTree::Params p = options.jt;
+      p.map = options.map;
+      return JunctionTree(p).run(g, e);
+    }
+    case Method::LoopyBP: return runLoopyBP(g, e, options);
   }
   throw InvalidArgument("infer: unknown method");
 }

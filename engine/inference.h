@@ -1,5 +1,6 @@
 // One entry point for callers that pick an algorithm at run time (CLI, model queries,
-// bindings). Each algorithm also has its own class with its own parameter struct.
+// bindings). Each algorithm also has its own class with its own parameter struct;
+// InferOptions carries those structs, so every knob stays typed.
 #pragma once
 
 #include <cstddef>
@@ -7,6 +8,9 @@
 #include "engine/evidence.h"
 #include "engine/factor_graph.h"
 #include "engine/inference_result.h"
+#include "engine/junction_tree.h"
+#include "engine/local_search_map.h"
+#include "engine/loopy_bp.h"
 
 namespace loci {
 
@@ -18,10 +22,17 @@ enum class Method {
 
 struct InferOptions {
   Method method = Method::JunctionTree;
-  bool map = false;  // also compute a MAP assignment (max-product)
+  bool map = false;              // also compute a MAP assignment
+  JunctionTree::Params jt;       // for Method::JunctionTree (its `map` field is set from `map`)
+  BPParams bp;                   // for Method::LoopyBP (sum-product marginals)
+  bool repairMap = true;         // LoopyBP: repair an infeasible decoded MAP by local search
+  LocalSearchMap::Params search;  // for that repair
 };
 
-// Marginals and log Z (and MAP with options.map) of g given e.
+// Marginals and log Z (and MAP with options.map) of g given e. With LoopyBP and map,
+// the MAP comes from a max-product run decoded as LoopyBP documents; when that
+// assignment is infeasible and repairMap is set, LocalSearchMap starts from it, and
+// the result keeps whichever is better (MapResult.feasible says which case holds).
 InferenceResult infer(const FactorGraph& g, const Evidence& e, const InferOptions& options);
 
 }  // namespace loci

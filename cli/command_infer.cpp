@@ -1,0 +1,115 @@
+// `loci infer FILE`: marginals, log Z and MAP of a .uai or .fg model.
+#include <fstream>
+#include <iostream>
+#include <map>
+
+#include "cli/command_registry.h"
+#include "engine/error.h"
+#include "engine/inference.h"
+#include "engine/io/model_file.h"
+#include "engine/io/result_json.h"
+#include "engine/io/uai_answers.h"
+
+namespace loci::cli {
+namespace {
+
+struct InferArgs {
+  std::string model, evidence, answers;
+  Method method = Method::JunctionTree;
+  BPSchedule schedule = BPSchedule::Sequential;
+  Ordering ordering = Ordering::Best;
+  double damping = 0.0, tol = 1e-9, maxSeconds = 0.0, maxClique = double(std::size_t{1} << 27);
+  std::size_t maxIter = 10000;
+  bool map = false, json = false, logDomain = false;
+};
+
+void runInfer(const InferArgs& a) {
+  const FactorGraph g = readModelFile(a.model);
+  const Evidence e = a.evidence.empty() ? Evidence{} : readEvidenceFile(a.evidence, g);
+  InferOptions o;
+  o.method = a.method;
+  o.map = a.map;
+  o.jt.ordering.method = a.ordering;
+  o.jt.maxCliqueEntries = a.maxClique;
+  o.bp.schedule = a.schedule;
+  o.bp.damping = a.damping;
+  o.bp.tolerance = a.tol;
+  o.bp.maxIterations = a.maxIter;
+  o.bp.logDomain = a.logDomain;
+  if (a.maxSeconds > 0) o.bp.maxSeconds = a.maxSeconds;
+  if (a.method == Method::LoopyBP && !a.json)
+    std::cerr << "loci: running loopy BP on " << g.numVariables() << " variables, " << g.numFactors()
+              << " factors...\n";
+  const InferenceResult r = infer(g, e, o);
+  if (!a.answers.empty()) {
+    std::ofstream mar(a.answers + ".MAR");
+    UaiAnswers::writeMar(mar, r.marginals);
+    if (r.logZ) {
+      std::ofstream pr(a.answers + ".PR");
+      UaiAnswers::writePr(pr, *r.logZ);
+    }
+    if (r.map) {
+      std::ofstream mp(a.answers + ".MAP");
+      UaiAnswers::writeMap(mp, r.map->assignment);
+    }
+    if (!mar) throw Error("cannot write " + a.answers + ".MAR");
+  }
+  if (a.json) {
+    std::cout << resultToJson(r, g).dump(2) << "\n";
+  } else {
+    std::cout << a.model << ": " << g.numVariables() << " variables, " << g.numFactors() << " factors";
+    if (!e.empty()) std::cout << ", evidence " << e.describe(g);
+    std::cout << "\n";
+    r.print(std::cout, &g);
+  }
+  if (r.map && !r.map->feasible)
+    std::cerr << "loci: warning: the MAP assignment found has probability zero (infeasible)\n";
+}
+
+const CommandRegistrar registrar([](CLI::App& app) {
+  auto args = std::make_shared<InferArgs>();
+  CLI::App* cmd = app.add_subcommand("infer", "Marginals, log Z and MAP of a .uai or .fg model");
+  cmd->add_option("FILE", args->model, "Model file (.uai or .fg)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--evidence", args->evidence, "Evidence: UAI .evid, or JSON {\"variable\": state}")
+      ->check(CLI::ExistingFile);
+  const std::map<std::string, Method> methods{{"jt", Method::JunctionTree}, {"bp", Method::LoopyBP},
+                                              {"brute", Method::BruteForce}};
+  cmd->add_option("--method", args->method, "jt (exact junction tree), bp (loopy BP) or brute (enumeration)")
+      ->transform(CLI::CheckedTransformer(methods, CLI::ignore_case).description(""))
+      ->type_name("jt|bp|brute")
+      ->default_str("jt");
+  const std::map<std::string, BPSchedule> schedules{{"parallel", BPSchedule::Parallel},
+                                                    {"sequential", BPSchedule::Sequential},
+                                                    {"random", BPSchedule::Random},
+                                                    {"residual", BPSchedule::Residual}};
+  cmd->add_option("--schedule", args->schedule, "BP schedule: parallel, sequential, random or residual")
+      ->transform(CLI::CheckedTransformer(schedules, CLI::ignore_case).description(""))
+      ->type_name("parallel|sequential|random|residual")
+      ->default_str("sequential");
+  cmd->add_option("--damping", args->damping, "BP damping: weight of the old message, in [0, 1)")
+      ->check(CLI::Range(0.0, 0.999999))
+      ->capture_default_str();
+  cmd->add_option("--tol", args->tol, "BP tolerance on the largest message change")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--max-iter", args->maxIter, "BP iteration (pass) limit")->capture_default_str();
+  cmd->add_option("--max-time", args->maxSeconds, "BP time limit in seconds (0: none)")->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--log-domain", args->logDomain, "BP messages in the log domain");
+  const std::map<std::string, Ordering> orderings{{"best", Ordering::Best},         {"amd", Ordering::Amd},
+                                                  {"camd", Ordering::Camd},         {"minfill", Ordering::MinFill},
+                                                  {"mindegree", Ordering::MinDegree}, {"minweight", Ordering::MinWeight}};
+  cmd->add_option("--ordering", args->ordering, "JT elimination order: best, amd, camd, minfill, mindegree, minweight")
+      ->transform(CLI::CheckedTransformer(orderings, CLI::ignore_case).description(""))
+      ->type_name("NAME")
+      ->default_str("best");
+  cmd->add_option("--max-clique", args->maxClique, "JT: refuse when a clique table would exceed this many entries")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_flag("--map", args->map, "Also compute a MAP assignment");
+  cmd->add_flag("--json", args->json, "Print one JSON object");
+  cmd->add_option("--uai-answers", args->answers, "Also write PREFIX.MAR, PREFIX.PR (log10 Z) and PREFIX.MAP");
+  cmd->callback([args] { runInfer(*args); });
+});
+
+}  // namespace
+}  // namespace loci::cli

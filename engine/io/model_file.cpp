@@ -1,0 +1,72 @@
+#include "engine/io/model_file.h"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "engine/error.h"
+#include "engine/io/fg_format.h"
+#include "engine/io/uai_format.h"
+
+namespace loci {
+
+namespace {
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+Evidence readJsonEvidence(const std::string& path, const FactorGraph& g) {
+  std::ifstream in(path);
+  if (!in) throw FormatError(path, 0, "cannot open evidence file");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw DataError(path, std::string("not valid JSON: ") + e.what());
+  }
+  if (!j.is_object()) throw DataError(path + ": /", "evidence must be an object {\"variable\": state}");
+  Evidence e;
+  for (const auto& [name, state] : j.items()) {
+    const std::string where = path + ": /" + name;
+    const auto v = g.find(name);
+    if (!v) throw DataError(where, "no variable named '" + name + "'");
+    const Variable& var = g.variable(*v);
+    if (state.is_number_unsigned() && state.get<std::size_t>() < var.card()) {
+      e.clamp(*v, state.get<std::size_t>());
+    } else if (state.is_string() && var.stateIndex(state.get<std::string>())) {
+      e.clamp(*v, *var.stateIndex(state.get<std::string>()));
+    } else {
+      throw DataError(where, "state " + state.dump() + " is neither a state name nor an index below " +
+                                 std::to_string(var.card()));
+    }
+  }
+  return e;
+}
+}  // namespace
+
+ModelFormat modelFormatOf(const std::string& path) {
+  if (endsWith(path, ".uai")) return ModelFormat::Uai;
+  if (endsWith(path, ".fg")) return ModelFormat::Fg;
+  throw FormatError(path, 0, "unknown model format (expected a .uai or .fg file)");
+}
+
+FactorGraph readModelFile(const std::string& path) {
+  switch (modelFormatOf(path)) {
+    case ModelFormat::Uai: return UaiFormat::read(path).graph;
+    case ModelFormat::Fg: return readFgFile(path);
+  }
+  throw FormatError(path, 0, "unknown model format");
+}
+
+void writeModelFile(const std::string& path, const FactorGraph& g) {
+  switch (modelFormatOf(path)) {
+    case ModelFormat::Uai: UaiFormat::writeFile(path, g); return;
+    case ModelFormat::Fg: writeFgFile(path, g); return;
+  }
+}
+
+Evidence readEvidenceFile(const std::string& path, const FactorGraph& g) {
+  if (endsWith(path, ".json")) return readJsonEvidence(path, g);
+  return UaiFormat::readEvidence(path, g);
+}
+
+}  // namespace loci

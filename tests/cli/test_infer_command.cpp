@@ -1,0 +1,118 @@
+// `loci infer` end to end: its JSON agrees with the library, and bad input gives a
+// readable error and exit code 1.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "engine/brute_force.h"
+#include "engine/io/fg_format.h"
+#include "engine/io/uai_format.h"
+#include "tests/support/random_models.h"
+#include "tests/support/run_command.h"
+
+namespace loci {
+namespace {
+
+namespace fs = std::filesystem;
+
+class InferCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("loci-infer-" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  fs::path dir_;
+};
+
+TEST_F(InferCommand, HelpListsTheOptions) {
+  const auto r = testing::runCommand(testing::cli() + " infer --help");
+  EXPECT_EQ(r.exitCode, 0);
+  for (const char* opt : {"--evidence", "--method", "--schedule", "--damping", "--tol", "--max-iter", "--map", "--json"})
+    EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
+}
+
+TEST_F(InferCommand, JsonMatchesBruteForceForEveryMethod) {
+  testing::RandomModels rm(5);
+  const FactorGraph g = rm.grid(3, 3);
+  const std::string uai = (dir_ / "grid.uai").string();
+  UaiFormat::writeFile(uai, g);
+  const std::string evid = write("grid.uai.evid", "1 4 1\n");
+  const FactorGraph back = UaiFormat::read(uai).graph;
+  Evidence e;
+  e.clamp(4, 1);
+  const InferenceResult exact = BruteForce().run(back, e);
+  for (const std::string method : {"jt", "bp", "brute"}) {
+    const auto r = testing::runCommand(testing::cli() + " infer " + uai + " --evidence " + evid + " --method " + method +
+                                       " --map --json");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["method"], method == "brute" ? "brute-force" : method);
+    // BP on a loopy 3x3 grid is approximate: a loose bound there, exact elsewhere.
+    const double tol = method == "bp" ? 0.05 : 1e-9;
+    for (VarId v = 0; v < back.numVariables(); ++v) {
+      const auto& m = j["marginals"][std::to_string(v)];
+      ASSERT_EQ(m.size(), back.variable(v).card());
+      for (std::size_t s = 0; s < m.size(); ++s) EXPECT_NEAR(m[s].get<double>(), exact.marginals[v][s], tol);
+    }
+    if (method != "bp") {
+      EXPECT_NEAR(j["log_z"].get<double>(), *exact.logZ, 1e-9);
+    }
+    ASSERT_TRUE(j.contains("map"));
+    EXPECT_EQ(j["map"]["4"], 1);
+    EXPECT_TRUE(j["converged"].get<bool>());
+    EXPECT_TRUE(j.contains("iterations"));
+  }
+}
+
+TEST_F(InferCommand, ReadsFgFilesByLabel) {
+  testing::RandomModels rm(8);
+  const FactorGraph g = rm.tree(5);
+  const std::string fg = (dir_ / "tree.fg").string();
+  writeFgFile(fg, g);
+  const auto r = testing::runCommand(testing::cli() + " infer " + fg + " --method bp --json");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const FactorGraph back = readFgFile(fg);
+  const InferenceResult exact = BruteForce().run(back);
+  for (VarId v = 0; v < back.numVariables(); ++v) {
+    const auto& m = j["marginals"][back.variable(v).name()];
+    for (std::size_t s = 0; s < m.size(); ++s) EXPECT_NEAR(m[s].get<double>(), exact.marginals[v][s], 1e-9);
+  }
+}
+
+TEST_F(InferCommand, MalformedFileNamesFileAndLine) {
+  const std::string bad = write("bad.uai", "MARKOV\n2\n2 2\n1\n2 0 7\n");
+  const auto r = testing::runCommand(testing::cli() + " infer " + bad);
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("loci: error: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(bad + ":5"), std::string::npos) << r.err;
+}
+
+TEST_F(InferCommand, InconsistentEvidenceIsReported) {
+  const std::string uai = write("hard.uai", "MARKOV\n1\n2\n1\n1 0\n2\n1 0\n");
+  const std::string evid = write("hard.uai.evid", "1 0 1\n");
+  for (const std::string method : {"jt", "bp"}) {
+    const auto r = testing::runCommand(testing::cli() + " infer " + uai + " --evidence " + evid + " --method " + method);
+    EXPECT_EQ(r.exitCode, 1) << method;
+    EXPECT_NE(r.err.find("0=1"), std::string::npos) << method << ": " << r.err;
+  }
+}
+
+TEST_F(InferCommand, RejectsUnknownOptionValues) {
+  const std::string uai = write("one.uai", "MARKOV\n1\n2\n1\n1 0\n2\n1 1\n");
+  EXPECT_NE(testing::runCommand(testing::cli() + " infer " + uai + " --method gibbs").exitCode, 0);
+  EXPECT_NE(testing::runCommand(testing::cli() + " infer " + uai + " --schedule sideways").exitCode, 0);
+  EXPECT_NE(testing::runCommand(testing::cli() + " infer " + uai + " --damping 1.5").exitCode, 0);
+  EXPECT_NE(testing::runCommand(testing::cli() + " infer /nonexistent.uai").exitCode, 0);
+}
+
+}  // namespace
+}  // namespace loci
