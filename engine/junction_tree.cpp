@@ -5,11 +5,13 @@
 #include <cmath>
 #include <iomanip>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <sstream>
 
 #include "engine/clique_tree.h"
 #include "engine/error.h"
+#include "engine/huge_buffer.h"
 #include "engine/interaction_graph.h"
 #include "engine/table_walk.h"
 
@@ -18,8 +20,8 @@ namespace loci {
 namespace {
 
 constexpr double kNegInf = -std::numeric_limits<double>::infinity();
-// A clique whose factors together span more than this many nats may underflow when
-// multiplied in linear space, so it is initialised in log space instead.
+// Products of pieces spanning at most this many nats stay within the range of doubles
+// (exp(-600) ~ 1e-261); wider cliques are initialised in log space.
 constexpr double kLinearRange = 600.0;
 // Tables are rescaled when their largest entry drops below this.
 constexpr double kRescaleBelow = 1e-100;
@@ -79,35 +81,244 @@ void gather(const TableWalk& w, const double* big, double* small, Combine combin
   }
 }
 
-// A factor's table scaled to a largest entry of 1, in linear and log form.
-struct Prepared {
+// A table over some of a clique's variables (in the clique's order), scaled to a largest
+// entry of 1, in linear and log form, with the walk that multiplies it into the clique.
+struct Piece {
+  std::vector<VarId> vars;
+  std::vector<std::size_t> cards;
   std::vector<double> linear;
   std::vector<double> log;
-  double logMax = 0.0;  // log of the scale removed
-  double logRange = 0.0;  // log(max / smallest nonzero entry)
+  double logMax = 0.0;    // log of the scale removed
   bool allZero = false;
+  double logRange = 0.0;  // log(max / smallest nonzero entry)
+  TableWalk walk;
 };
 
-Prepared prepare(const Factor& f) {
-  Prepared p;
-  const Factor lg = f.toLog();
-  const double mx = lg.maxValue();
+// The factors are multiplied together (log space) and laid out in the clique's order.
+Piece makePiece(const std::vector<const Factor*>& factors, const std::vector<VarId>& cliqueVars,
+                const std::vector<std::size_t>& cliqueCards) {
+  Factor prod = Factor::scalar(0.0, Space::Log);
+  for (const Factor* f : factors) prod = prod * f->toLog();
+  Piece p;
+  for (std::size_t i = 0; i < cliqueVars.size(); ++i)
+    if (prod.contains(cliqueVars[i])) {
+      p.vars.push_back(cliqueVars[i]);
+      p.cards.push_back(cliqueCards[i]);
+    }
+  p.log.assign(prod.size(), 0.0);
+  scatter(TableWalk(p.cards, stridesIn(p.vars, prod.vars(), prod.cards())), p.log.data(), prod.values().data(),
+          [](double& x, double v) { x = v; });
+  const double mx = prod.maxValue();
   if (mx == kNegInf) {
     p.allZero = true;
     return p;
   }
   p.logMax = mx;
-  p.log.resize(f.size());
-  p.linear.resize(f.size());
+  p.linear.resize(p.log.size());
   double mn = 0.0;
-  for (std::size_t i = 0; i < f.size(); ++i) {
-    const double v = lg[i] == kNegInf ? kNegInf : lg[i] - mx;
+  for (std::size_t i = 0; i < p.log.size(); ++i) {
+    const double v = p.log[i] == kNegInf ? kNegInf : p.log[i] - mx;
     p.log[i] = v;
     p.linear[i] = v == kNegInf ? 0.0 : std::exp(v);
     if (v != kNegInf) mn = std::min(mn, v);
   }
   p.logRange = -mn;
+  p.walk = TableWalk(cliqueCards, stridesIn(cliqueVars, p.vars, p.cards));
   return p;
+}
+
+// Groups a clique's factors into few pieces of moderate size, so the clique table is
+// touched once per piece instead of once per factor (pairwise models put dozens of
+// factors in one clique). Factors are taken by their last variable in the clique order
+// so that pieces cover runs of neighbouring dimensions.
+std::vector<Piece> makePieces(const FactorGraph& g, const CliqueTree::Node& node) {
+  const std::size_t cap = std::clamp<std::size_t>(node.size / 16, 256, std::size_t{1} << 15);
+  auto posOf = [&](VarId v) {
+    return static_cast<std::size_t>(std::find(node.vars.begin(), node.vars.end(), v) - node.vars.begin());
+  };
+  std::vector<std::pair<std::size_t, std::size_t>> byLast;  // (last position, factor)
+  for (std::size_t a : node.factors) {
+    std::size_t last = 0;
+    for (VarId v : g.factor(a).vars()) last = std::max(last, posOf(v));
+    byLast.emplace_back(last, a);
+  }
+  std::sort(byLast.begin(), byLast.end());
+  std::vector<Piece> pieces;
+  std::vector<const Factor*> group;
+  std::vector<char> in(node.vars.size(), 0);
+  std::size_t groupSize = 1;
+  auto flush = [&]() {
+    if (group.empty()) return;
+    pieces.push_back(makePiece(group, node.vars, node.cards));
+    group.clear();
+    std::fill(in.begin(), in.end(), 0);
+    groupSize = 1;
+  };
+  for (auto [last, a] : byLast) {
+    const Factor& f = g.factor(a);
+    std::size_t grown = groupSize;
+    for (VarId v : f.vars())
+      if (!in[posOf(v)]) grown *= node.cards[posOf(v)];
+    if (!group.empty() && grown > std::max(cap, f.size())) {
+      flush();
+      grown = f.size();
+    }
+    group.push_back(&f);
+    for (VarId v : f.vars()) in[posOf(v)] = 1;
+    groupSize = grown;
+  }
+  flush();
+  return pieces;
+}
+
+// A marginal wanted from a clique: over `scope` (any order), delivered as a Factor.
+struct Target {
+  std::vector<VarId> scope;
+  Factor* out;
+};
+
+bool holds(const std::vector<VarId>& vars, VarId v) { return std::find(vars.begin(), vars.end(), v) != vars.end(); }
+
+// Stack-like scratch memory for the marginal tables: reused across cliques so their
+// pages are faulted in once. A block larger than what is left gets its own buffer.
+class Scratch {
+ public:
+  explicit Scratch(std::size_t capacity) : buf_(capacity) {}
+
+  class Block {
+   public:
+    Block(Scratch& s, std::size_t n) : s_(s), n_(n) {
+      if (s.top_ + n <= s.buf_.size()) {
+        data_ = s.buf_.data() + s.top_;
+        s.top_ += n;
+      } else {
+        own_ = HugeBuffer(n);
+        data_ = own_.data();
+      }
+    }
+    ~Block() {
+      if (!own_.data()) s_.top_ -= n_;
+    }
+    Block(const Block&) = delete;
+    Block& operator=(const Block&) = delete;
+    double* data() const { return data_; }
+
+   private:
+    Scratch& s_;
+    std::size_t n_;
+    HugeBuffer own_;
+    double* data_ = nullptr;
+  };
+
+ private:
+  HugeBuffer buf_;
+  std::size_t top_ = 0;
+};
+
+// Sums a table (vars/cards, first fastest) onto `keep` (a subset, in the table's order).
+void sumOnto(const double* values, const std::vector<VarId>& vars, const std::vector<std::size_t>& cards,
+             const std::vector<VarId>& keep, std::vector<std::size_t>& keepCards, double* out) {
+  keepCards.clear();
+  for (VarId v : keep) keepCards.push_back(cards[static_cast<std::size_t>(std::find(vars.begin(), vars.end(), v) - vars.begin())]);
+  std::size_t n = 1;
+  for (std::size_t c : keepCards) n *= c;
+  std::fill(out, out + n, 0.0);
+  gather(TableWalk(cards, stridesIn(vars, keep, keepCards)), values, out,
+         [](double acc, double x) { return acc + x; });
+}
+
+std::size_t entriesOf(const std::vector<VarId>& keep, const std::vector<VarId>& vars,
+                      const std::vector<std::size_t>& cards) {
+  std::size_t n = 1;
+  for (VarId v : keep) n *= cards[static_cast<std::size_t>(std::find(vars.begin(), vars.end(), v) - vars.begin())];
+  return n;
+}
+
+// Serves many marginals from one table with few passes: first sum out what no target
+// needs; then split the targets on a variable v that few of them hold, serving those
+// without v from the table with v summed out (half the size or less) and the rest
+// recursively. Pairwise marginals of a k-variable clique cost O(table) instead of
+// O(k * table).
+void serve(const double* values, const std::vector<VarId>& vars, const std::vector<std::size_t>& cards,
+           std::vector<Target*> targets, Scratch& scratch) {
+  if (targets.empty()) return;
+  std::vector<VarId> used;
+  for (VarId v : vars)
+    if (std::any_of(targets.begin(), targets.end(), [&](const Target* t) { return holds(t->scope, v); }))
+      used.push_back(v);
+  if (used.size() < vars.size()) {
+    std::vector<std::size_t> uc;
+    const Scratch::Block m(scratch, entriesOf(used, vars, cards));
+    sumOnto(values, vars, cards, used, uc, m.data());
+    serve(m.data(), used, uc, std::move(targets), scratch);
+    return;
+  }
+  // Many targets: split them in two by their last variable; when both halves need only
+  // part of the table, two passes serve them all.
+  if (targets.size() >= 4) {
+    auto posOf = [&](VarId v) { return std::find(vars.begin(), vars.end(), v) - vars.begin(); };
+    auto last = [&](const Target* t) {
+      std::ptrdiff_t m = 0;
+      for (VarId v : t->scope) m = std::max(m, posOf(v));
+      return m;
+    };
+    std::stable_sort(targets.begin(), targets.end(), [&](const Target* a, const Target* b) { return last(a) < last(b); });
+    const auto mid = targets.begin() + static_cast<std::ptrdiff_t>(targets.size() / 2);
+    std::vector<Target*> lo(targets.begin(), mid), hi(mid, targets.end());
+    auto unionOf = [&](const std::vector<Target*>& ts) {
+      std::vector<VarId> u;
+      for (VarId v : vars)
+        if (std::any_of(ts.begin(), ts.end(), [&](const Target* t) { return holds(t->scope, v); })) u.push_back(v);
+      return u;
+    };
+    const std::vector<VarId> ulo = unionOf(lo), uhi = unionOf(hi);
+    if (ulo.size() < vars.size() && uhi.size() < vars.size()) {
+      std::vector<std::size_t> c1, c2;
+      {
+        const Scratch::Block m1(scratch, entriesOf(ulo, vars, cards));
+        sumOnto(values, vars, cards, ulo, c1, m1.data());
+        serve(m1.data(), ulo, c1, std::move(lo), scratch);
+      }
+      const Scratch::Block m2(scratch, entriesOf(uhi, vars, cards));
+      sumOnto(values, vars, cards, uhi, c2, m2.data());
+      serve(m2.data(), uhi, c2, std::move(hi), scratch);
+      return;
+    }
+  }
+  // Pick the variable held by the fewest targets (but not all of them).
+  std::size_t pick = vars.size(), fewest = targets.size();
+  for (std::size_t i = 0; i < vars.size(); ++i) {
+    const auto count = static_cast<std::size_t>(
+        std::count_if(targets.begin(), targets.end(), [&](const Target* t) { return holds(t->scope, vars[i]); }));
+    if (count < fewest || (count == fewest && pick < vars.size() && cards[i] > cards[pick] && count < targets.size())) {
+      fewest = count;
+      pick = i;
+    }
+  }
+  if (pick == vars.size()) {  // every target is over exactly these variables
+    std::size_t n = 1;
+    for (std::size_t c : cards) n *= c;
+    std::vector<double> v(values, values + n);
+    double t = 0.0;
+    for (double x : v) t += x;
+    if (t > 0.0)
+      for (double& x : v) x /= t;
+    const Factor f(vars, cards, std::move(v));
+    for (Target* tg : targets) *tg->out = f;
+    return;
+  }
+  std::vector<Target*> with, without;
+  for (Target* t : targets) (holds(t->scope, vars[pick]) ? with : without).push_back(t);
+  std::vector<VarId> rest;
+  for (std::size_t i = 0; i < vars.size(); ++i)
+    if (i != pick) rest.push_back(vars[i]);
+  std::vector<std::size_t> rc;
+  {
+    const Scratch::Block m(scratch, entriesOf(rest, vars, cards));
+    sumOnto(values, vars, cards, rest, rc, m.data());
+    serve(m.data(), rest, rc, std::move(without), scratch);
+  }
+  serve(values, vars, cards, std::move(with), scratch);
 }
 
 class Engine {
@@ -115,10 +326,16 @@ class Engine {
   Engine(const FactorGraph& g, const CliqueTree& tree) : g_(g), tree_(tree), nodes_(tree.nodes()) {
     offset_.resize(nodes_.size() + 1, 0);
     for (std::size_t c = 0; c < nodes_.size(); ++c) offset_[c + 1] = offset_[c] + nodes_[c].size;
-    pool_.assign(offset_.back(), 0.0);
+    pool_ = HugeBuffer(offset_.back());  // every entry is written before it is read
+    sepOffset_.resize(nodes_.size() + 1, 0);
+    for (std::size_t c = 0; c < nodes_.size(); ++c)
+      sepOffset_[c + 1] = sepOffset_[c] + (nodes_[c].parent == CliqueTree::kNone ? 0 : nodes_[c].separatorSize());
+    seps_ = HugeBuffer(sepOffset_.back());
     up_.resize(nodes_.size());
+    pieces_.resize(nodes_.size());
     for (std::size_t c = 0; c < nodes_.size(); ++c) {
       const auto& node = nodes_[c];
+      pieces_[c] = makePieces(g, node);
       if (node.parent == CliqueTree::kNone) continue;
       const auto& par = nodes_[node.parent];
       const std::vector<VarId> sepVars(node.vars.begin() + static_cast<std::ptrdiff_t>(node.numOwn), node.vars.end());
@@ -126,21 +343,21 @@ class Engine {
                                               node.cards.end());
       up_[c] = TableWalk(par.cards, stridesIn(par.vars, sepVars, sepCards));
     }
-    prepared_.reserve(g.numFactors());
-    for (const Factor& f : g.factors()) prepared_.push_back(prepare(f));
+    for (std::size_t a : tree.constantFactors()) {
+      const double v = g.factor(a).toLog()[0];
+      constantsZero_ = constantsZero_ || v == kNegInf;
+      constantsLog_ += v == kNegInf ? 0.0 : v;
+    }
   }
 
   double* table(std::size_t c) { return pool_.data() + offset_[c]; }
+  double* separator(std::size_t c) { return seps_.data() + sepOffset_[c]; }
 
   // Sum-product. Returns false when Z = 0.
   bool sumProduct(double& logZ) {
-    logZ = 0.0;
-    for (std::size_t a : tree_.constantFactors()) {
-      if (prepared_[a].allZero) return false;
-      logZ += prepared_[a].logMax;
-    }
+    logZ = constantsLog_;
+    if (constantsZero_) return false;
     scale_.assign(nodes_.size(), 0.0);
-    sepOld_.assign(nodes_.size(), {});
     sepMax_.assign(nodes_.size(), 1.0);
     std::vector<double> rootTotal(nodes_.size(), 0.0);
     for (std::size_t c = 0; c < nodes_.size(); ++c)
@@ -158,8 +375,7 @@ class Engine {
         continue;
       }
       const std::size_t len = node.ownSize, ns = node.separatorSize();
-      auto& msg = sepOld_[c];
-      msg.assign(ns, 0.0);
+      double* msg = separator(c);
       double mx = 0.0;
       for (std::size_t j = 0; j < ns; ++j) {
         const double* blk = b + j * len;
@@ -170,11 +386,11 @@ class Engine {
       }
       if (!(mx > 0.0)) return false;
       const double inv = 1.0 / mx;
-      for (double& m : msg) m *= inv;
+      for (std::size_t j = 0; j < ns; ++j) msg[j] *= inv;
       sepMax_[c] = mx;
       const std::size_t p = node.parent;
       double pmax = 0.0;
-      scatter(up_[c], table(p), msg.data(), [&pmax](double& x, double s) {
+      scatter(up_[c], table(p), msg, [&pmax](double& x, double s) {
         x *= s;
         pmax = x > pmax ? x : pmax;
       });
@@ -185,7 +401,10 @@ class Engine {
       }
     }
     // Distribute.
-    std::vector<double> fresh;
+    std::size_t maxSep = 0;
+    for (std::size_t c = 0; c < nodes_.size(); ++c) maxSep = std::max(maxSep, sepOffset_[c + 1] - sepOffset_[c]);
+    HugeBuffer freshBuf(maxSep);
+    double* fresh = freshBuf.data();
     for (std::size_t c = nodes_.size(); c-- > 0;) {
       const auto& node = nodes_[c];
       double* b = table(c);
@@ -195,13 +414,13 @@ class Engine {
         continue;
       }
       const std::size_t len = node.ownSize, ns = node.separatorSize();
-      fresh.assign(ns, 0.0);
-      gather(up_[c], table(node.parent), fresh.data(), [](double acc, double x) { return acc + x; });
+      std::fill(fresh, fresh + ns, 0.0);
+      gather(up_[c], table(node.parent), fresh, [](double acc, double x) { return acc + x; });
       double total = 0.0;
-      for (double x : fresh) total += x;
+      for (std::size_t j = 0; j < ns; ++j) total += fresh[j];
       // The child's table sums to sepMax * sum(old) over each block; after the update it
       // is the clique marginal, normalised to 1 without another pass.
-      const auto& old = sepOld_[c];
+      const double* old = separator(c);
       for (std::size_t j = 0; j < ns; ++j) {
         const double r = old[j] > 0.0 ? fresh[j] / (old[j] * sepMax_[c] * total) : 0.0;
         double* blk = b + j * len;
@@ -213,17 +432,14 @@ class Engine {
 
   // Max-product collect and traceback. Returns false when every assignment is impossible.
   bool maxProduct(std::vector<std::size_t>& assignment) {
-    for (std::size_t a : tree_.constantFactors())
-      if (prepared_[a].allZero) return false;
+    if (constantsZero_) return false;
     for (std::size_t c = 0; c < nodes_.size(); ++c) {
       const auto& node = nodes_[c];
       double* b = table(c);
       std::fill(b, b + node.size, 0.0);
-      for (std::size_t a : node.factors) {
-        if (prepared_[a].allZero) return false;
-        const Factor& f = g_.factor(a);
-        scatter(TableWalk(node.cards, stridesIn(node.vars, f.vars(), f.cards())), b, prepared_[a].log.data(),
-                [](double& x, double s) { x += s; });
+      for (const Piece& p : pieces_[c]) {
+        if (p.allZero) return false;
+        scatter(p.walk, b, p.log.data(), [](double& x, double s) { x += s; });
       }
     }
     std::vector<double> msg;
@@ -272,43 +488,12 @@ class Engine {
     return true;
   }
 
-  // Marginal of v from the smallest clique holding it (after sumProduct).
-  std::vector<double> variableMarginal(VarId v, std::size_t c) {
-    const auto& node = nodes_[c];
-    std::size_t q = 0, stride = 1;
-    while (node.vars[q] != v) stride *= node.cards[q++];
-    const std::size_t card = node.cards[q], outer = node.size / (stride * card);
-    std::vector<double> m(card, 0.0);
-    const double* b = table(c);
-    for (std::size_t o = 0; o < outer; ++o)
-      for (std::size_t s = 0; s < card; ++s) {
-        const double* blk = b + (o * card + s) * stride;
-        double acc = 0.0;
-        for (std::size_t i = 0; i < stride; ++i) acc += blk[i];
-        m[s] += acc;
-      }
-    normalise(m);
-    return m;
-  }
-
-  // Marginal over f's scope from clique c (after sumProduct).
-  Factor factorMarginal(const Factor& f, std::size_t c) {
-    const auto& node = nodes_[c];
-    Factor out = Factor::constant(f.vars(), f.cards(), 0.0);
-    gather(TableWalk(node.cards, stridesIn(node.vars, f.vars(), f.cards())), table(c), out.values().data(),
-           [](double acc, double x) { return acc + x; });
-    normalise(out.values());
-    return out;
+  // Marginals over each target's scope from clique c (after sumProduct).
+  void marginals(std::size_t c, std::vector<Target*> targets, Scratch& scratch) {
+    serve(table(c), nodes_[c].vars, nodes_[c].cards, std::move(targets), scratch);
   }
 
  private:
-  static void normalise(std::vector<double>& v) {
-    double t = 0.0;
-    for (double x : v) t += x;
-    if (t > 0.0)
-      for (double& x : v) x /= t;
-  }
-
   void rescale(std::size_t c, double mx) {
     double* b = table(c);
     const double inv = 1.0 / mx;
@@ -320,31 +505,26 @@ class Engine {
     const auto& node = nodes_[c];
     double* b = table(c);
     double range = 0.0;
-    for (std::size_t a : node.factors) {
-      if (prepared_[a].allZero) return false;
-      range += prepared_[a].logRange;
-      scale_[c] += prepared_[a].logMax;
+    for (const Piece& p : pieces_[c]) {
+      if (p.allZero) return false;
+      range += p.logRange;
+      scale_[c] += p.logMax;
     }
     if (range <= kLinearRange) {
+      // Every nonzero product lies in [exp(-range), 1]: linear space is exact enough.
       std::fill(b, b + node.size, 1.0);
-      for (std::size_t a : node.factors) {
-        const Factor& f = g_.factor(a);
-        scatter(TableWalk(node.cards, stridesIn(node.vars, f.vars(), f.cards())), b, prepared_[a].linear.data(),
-                [](double& x, double s) { x *= s; });
+      for (const Piece& p : pieces_[c]) scatter(p.walk, b, p.linear.data(), [](double& x, double s) { x *= s; });
+      if (pieces_[c].size() > 1) {
+        double mx = 0.0;
+        for (std::size_t i = 0; i < node.size; ++i) mx = std::max(mx, b[i]);
+        if (!(mx > 0.0)) return false;
+        if (mx < kRescaleBelow) rescale(c, mx);
       }
-      double mx = 0.0;
-      for (std::size_t i = 0; i < node.size; ++i) mx = std::max(mx, b[i]);
-      if (!(mx > 0.0)) return false;
-      if (mx < kRescaleBelow) rescale(c, mx);
       return true;
     }
     // Wide dynamic range: sum logs, then exponentiate relative to the largest entry.
     std::fill(b, b + node.size, 0.0);
-    for (std::size_t a : node.factors) {
-      const Factor& f = g_.factor(a);
-      scatter(TableWalk(node.cards, stridesIn(node.vars, f.vars(), f.cards())), b, prepared_[a].log.data(),
-              [](double& x, double s) { x += s; });
-    }
+    for (const Piece& p : pieces_[c]) scatter(p.walk, b, p.log.data(), [](double& x, double s) { x += s; });
     double mx = kNegInf;
     for (std::size_t i = 0; i < node.size; ++i) mx = std::max(mx, b[i]);
     if (mx == kNegInf) return false;
@@ -357,12 +537,15 @@ class Engine {
   const CliqueTree& tree_;
   const std::vector<CliqueTree::Node>& nodes_;
   std::vector<std::size_t> offset_;
-  std::vector<double> pool_;
-  std::vector<TableWalk> up_;  // parent table -> this node's separator
-  std::vector<Prepared> prepared_;
-  std::vector<double> scale_;                 // log of each table's removed scale
-  std::vector<std::vector<double>> sepOld_;   // collect messages (normalised)
-  std::vector<double> sepMax_;                // their removed scale
+  HugeBuffer pool_;                         // all clique tables
+  std::vector<std::size_t> sepOffset_;
+  HugeBuffer seps_;                         // collect messages (normalised)
+  std::vector<TableWalk> up_;               // parent table -> this node's separator
+  std::vector<std::vector<Piece>> pieces_;  // each node's factors, grouped
+  double constantsLog_ = 0.0;               // empty-scope factors
+  bool constantsZero_ = false;
+  std::vector<double> scale_;                // log of each table's removed scale
+  std::vector<double> sepMax_;               // their removed scale
 };
 
 std::string sci(double x) {
@@ -411,42 +594,51 @@ InferenceResult JunctionTree::run(const FactorGraph& g, const Evidence& e) const
     double logZ = 0.0;
     if (!engine.sumProduct(logZ)) inconsistent(g, e);
     r.logZ = logZ;
-    // Each variable from the smallest clique holding it.
-    std::vector<std::size_t> smallest(gc.numVariables(), CliqueTree::kNone);
+    // Every marginal comes from the smallest clique holding its scope; each clique
+    // serves all of its targets together.
     std::vector<std::vector<std::size_t>> nodesOf(gc.numVariables());
     for (std::size_t c = 0; c < tree.nodes().size(); ++c)
-      for (VarId v : tree.nodes()[c].vars) {
-        nodesOf[v].push_back(c);
-        if (smallest[v] == CliqueTree::kNone || tree.nodes()[c].size < tree.nodes()[smallest[v]].size) smallest[v] = c;
+      for (VarId v : tree.nodes()[c].vars) nodesOf[v].push_back(c);
+    auto smallestHolding = [&](const std::vector<VarId>& scope) {
+      std::size_t best = CliqueTree::kNone;
+      for (std::size_t c : nodesOf[scope.front()]) {
+        const auto& nv = tree.nodes()[c].vars;
+        const bool all = std::all_of(scope.begin(), scope.end(),
+                                     [&](VarId v) { return std::find(nv.begin(), nv.end(), v) != nv.end(); });
+        if (all && (best == CliqueTree::kNone || tree.nodes()[c].size < tree.nodes()[best].size)) best = c;
       }
+      return best;
+    };
+    const std::size_t nf = params_.factorMarginals ? g.numFactors() : 0;
+    std::vector<Factor> varMarg(gc.numVariables()), facMarg(nf, Factor::scalar(1.0));
+    std::vector<Target> targets;
+    targets.reserve(gc.numVariables() + nf);
+    std::vector<std::vector<Target*>> perNode(tree.nodes().size());
+    for (VarId v = 0; v < gc.numVariables(); ++v) targets.push_back({{v}, &varMarg[v]});
+    for (std::size_t a = 0; a < nf; ++a)
+      if (gc.factor(a).arity() > 0) targets.push_back({gc.factor(a).vars(), &facMarg[a]});  // condition() keeps indices
+    for (Target& t : targets) perNode[smallestHolding(t.scope)].push_back(&t);
+    // Nested marginal tables at most halve at each level, so one largest clique of
+    // scratch holds them all (pages are only touched as needed).
+    std::size_t largest = 0;
+    for (std::size_t c = 0; c < perNode.size(); ++c)
+      if (perNode[c].size() > 1) largest = std::max(largest, tree.nodes()[c].size);
+    Scratch scratch(largest);
+    for (std::size_t c = 0; c < perNode.size(); ++c) engine.marginals(c, std::move(perNode[c]), scratch);
     r.marginals.resize(gc.numVariables());
-    for (VarId v = 0; v < gc.numVariables(); ++v) r.marginals[v] = engine.variableMarginal(v, smallest[v]);
-    if (params_.factorMarginals) {
-      r.factorMarginals.reserve(g.numFactors());
-      for (std::size_t a = 0; a < g.numFactors(); ++a) {
-        const Factor& f = gc.factor(a);  // condition() keeps factor indices
-        Factor m = Factor::scalar(1.0);
-        if (f.arity() > 0) {
-          std::size_t best = CliqueTree::kNone;
-          for (std::size_t c : nodesOf[f.vars().front()]) {
-            const auto& nv = tree.nodes()[c].vars;
-            const bool holds = std::all_of(f.vars().begin(), f.vars().end(),
-                                           [&](VarId v) { return std::find(nv.begin(), nv.end(), v) != nv.end(); });
-            if (holds && (best == CliqueTree::kNone || tree.nodes()[c].size < tree.nodes()[best].size)) best = c;
-          }
-          m = engine.factorMarginal(f, best);
-        }
-        // Clamped variables left the conditioned scope: their marginal is the clamp.
-        for (VarId v : g.factor(a).vars()) {
-          auto it = e.hard().find(v);
-          if (it == e.hard().end()) continue;
-          const std::size_t card = g.variable(v).card();
-          std::vector<double> delta(card, 0.0);
-          delta[it->second] = 1.0;
-          m *= Factor({v}, {card}, std::move(delta));
-        }
-        r.factorMarginals.push_back(std::move(m));
+    for (VarId v = 0; v < gc.numVariables(); ++v) r.marginals[v] = varMarg[v].values();
+    for (std::size_t a = 0; a < nf; ++a) {
+      Factor m = std::move(facMarg[a]);
+      // Clamped variables left the conditioned scope: their marginal is the clamp.
+      for (VarId v : g.factor(a).vars()) {
+        auto it = e.hard().find(v);
+        if (it == e.hard().end()) continue;
+        const std::size_t card = g.variable(v).card();
+        std::vector<double> delta(card, 0.0);
+        delta[it->second] = 1.0;
+        m *= Factor({v}, {card}, std::move(delta));
       }
+      r.factorMarginals.push_back(std::move(m));
     }
   }
   if (params_.map) {

@@ -7,8 +7,9 @@
 //   psi_C <- psi_C * (sum_{x_P \ s} psi_P) / m_{C->P}   (0/0 = 0),
 // after which every table is the joint marginal of its clique. Tables and messages are
 // rescaled to a largest entry of 1 and the log scale factors accumulated, so log Z does
-// not underflow or overflow (a clique whose factors span more than ~600 nats is
-// initialised in log space).
+// not underflow or overflow (a clique whose factors span more than 600 nats, so that
+// a linear product could underflow, is initialised in log space instead). A clique's factors are first grouped
+// into a few small product tables, so its table is touched once per group.
 //
 // Max-product: the same collect pass in log space with max for sum,
 //   m_{C->P}(s) = max_{x_C \ s} log psi_C(x_C),   log psi_P <- log psi_P + m_{C->P},
