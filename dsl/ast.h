@@ -17,7 +17,7 @@ namespace x3 = boost::spirit::x3;
 // member filled by x3::attr.
 struct ParamRef : x3::position_tagged {
   std::string path;
-  std::string spare;
+  boost::optional<double> fallback;
 };
 
 struct Value : x3::variant<double, ParamRef, std::string>, x3::position_tagged {

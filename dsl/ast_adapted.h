@@ -5,7 +5,7 @@
 
 #include "dsl/ast.h"
 
-BOOST_FUSION_ADAPT_STRUCT(loci::dsl::ast::ParamRef, path, spare)
+BOOST_FUSION_ADAPT_STRUCT(loci::dsl::ast::ParamRef, path, fallback)
 BOOST_FUSION_ADAPT_STRUCT(loci::dsl::ast::Binder, var, type)
 BOOST_FUSION_ADAPT_STRUCT(loci::dsl::ast::Atom, name, args)
 BOOST_FUSION_ADAPT_STRUCT(loci::dsl::ast::Comparison, lhs, op, rhs)

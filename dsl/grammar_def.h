@@ -130,7 +130,7 @@ const program_type program = "model";
 const auto identifier_def = lexeme[(alpha | char_('_')) >> *(alnum | char_('_'))] - lexeme[reserved >> !(alnum | '_')];
 const auto state_def = lexeme[+(alnum | char_('_'))];
 const auto quoted_def = lexeme['"' > *(char_ - '"' - x3::eol) > '"'];
-const auto param_ref_def = kw("param") > '(' > quoted > x3::attr(std::string()) > ')';
+const auto param_ref_def = kw("param") > '(' > quoted > -(',' > number) > ')';
 // A name in a value may be a reserved word: function tables map to `true`/`false`.
 const auto name_def = lexeme[(alpha | char_('_')) >> *(alnum | char_('_'))];
 const auto value_def = number | param_ref | name;

@@ -244,13 +244,23 @@ class Run {
     return out;
   }
 
-  std::string interpolate(const Value& v, const Env& env) const {
+  std::string interpolate(const Value& v, const Env& env, const std::vector<std::string>* states) const {
     std::string out;
     for (std::size_t i = 0; i < v.text.size(); ++i) {
       if (v.text[i] == '{') {
         auto close = v.text.find('}', i);
         if (close == std::string::npos) fail(v.pos, "unclosed '{' in parameter path '" + v.text + "'");
         const std::string var = v.text.substr(i + 1, close - i - 1);
+        if (!var.empty() && var[0] == '$') {
+          const std::string digits = var.substr(1);
+          const bool ok = !digits.empty() && digits.size() < 4 && digits.find_first_not_of("0123456789") == std::string::npos;
+          const std::size_t k = ok ? std::stoul(digits) : 0;
+          if (!states || k == 0 || k > states->size() || (*states)[k - 1].empty())
+            fail(v.pos, "'{" + var + "}' in parameter path '" + v.text + "' names no table variable here");
+          out += (*states)[k - 1];
+          i = close;
+          continue;
+        }
         const std::string* x = lookupEnv(env, var);
         if (!x) fail(v.pos, "unknown name '" + var + "' in parameter path '" + v.text + "'");
         out += *x;
@@ -262,14 +272,15 @@ class Run {
     return out;
   }
 
-  double value(const Value& v, const Env& env) const {
+  double value(const Value& v, const Env& env, const std::vector<std::string>* states = nullptr) const {
     switch (v.kind) {
       case Value::Kind::Number: return v.number;
       case Value::Kind::Name: return value(m_.constants.at(v.text).value, env);
       case Value::Kind::Param: {
-        const std::string path = interpolate(v, env);
+        const std::string path = interpolate(v, env, states);
+        auto x = ps_ ? ps_->lookup(path) : std::nullopt;
+        if (!x && v.hasFallback) return v.number;
         if (!ps_ || ps_->empty()) fail(v.pos, "parameter '" + path + "' needs a parameter file (--kb FILE)");
-        auto x = ps_->lookup(path);
         if (!x) fail(v.pos, "unknown parameter '" + path + "': " + ps_->explainMissing(path));
         if (!std::isfinite(*x)) fail(v.pos, "parameter '" + path + "' is not finite");
         return *x;
@@ -350,12 +361,15 @@ class Run {
           for (std::size_t pi = 0; pi < configs.size(); ++pi) {
             const Entry* e = entryFor(f, configs[pi]);
             if (!e) fail(f.pos, "no entry for " + joinKey(configs[pi]));
+            std::vector<std::string> states{""};
+            states.insert(states.end(), configs[pi].begin(), configs[pi].end());
             for (std::size_t s = 0; s < childCard; ++s) {
               double x = 0.0;
               if (f.kind == FactorDecl::Kind::Cpt) {
-                x = value(e->values[s], env);
+                states[0] = g_.graph.variable(children[0]).states()[s];
+                x = value(e->values[s], env, &states);
               } else if (f.kind == FactorDecl::Kind::Poisson) {
-                const double lambda = value(e->values[0], env);
+                const double lambda = value(e->values[0], env, &states);
                 if (!(lambda >= 0.0)) fail(e->values[0].pos, "poisson rate must be >= 0 (it is " + std::to_string(lambda) + ")");
                 x = poisson(lambda, s, childCard - 1);
               } else {
@@ -389,7 +403,7 @@ class Run {
             for (std::size_t i = 0; i < configs.size(); ++i) {
               const Entry* e = entryFor(f, configs[i]);
               if (!e) fail(f.pos, "no entry for " + joinKey(configs[i]));
-              values[i] = value(e->values[0], env);
+              values[i] = value(e->values[0], env, &configs[i]);
             }
           }
           for (double x : values)

@@ -68,6 +68,10 @@ class Converter {
     } else if (const auto* p = boost::get<ast::ParamRef>(&v.get())) {
       out.kind = Value::Kind::Param;
       out.text = p->path;
+      if (p->fallback) {
+        out.hasFallback = true;
+        out.number = *p->fallback;
+      }
     } else {
       out.kind = Value::Kind::Name;
       out.text = boost::get<std::string>(v.get());

@@ -13,11 +13,15 @@
 
 namespace loci::dsl {
 
-// A number, a named constant, or a reference into a parameter YAML document.
+// A number, a named constant, or a reference into a parameter YAML document,
+// `param("path")` or `param("path", fallback)`. In a path, `{x}` is the instance bound
+// to x and `{$k}` the state of the k-th variable of the table (children, then parents)
+// at the entry being filled.
 struct Value {
   enum class Kind { Number, Name, Param };
   Kind kind = Kind::Number;
-  double number = 0.0;
+  double number = 0.0;  // Number; Param: the fallback when hasFallback
+  bool hasFallback = false;
   std::string text;  // the name, or the parameter path
   SourcePos pos;
 };

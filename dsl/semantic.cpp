@@ -153,6 +153,7 @@ class Checker {
         if (!params_) return std::nullopt;
         if (v.text.find('{') != std::string::npos) return std::nullopt;  // depends on a binding
         auto x = params_->lookup(v.text);
+        if (!x && v.hasFallback) return v.number;
         if (!x) fail(v.pos, "unknown parameter '" + v.text + "': " + params_->explainMissing(v.text));
         return x;
       }
