@@ -1,0 +1,47 @@
+// Perceptual model of IN (containment), the reference's eqs. (1)-(2):
+//
+//   IN     = IN_con * IN_pen
+//   IN_con = vol(T ∩ hull(C)) / vol(T)     summed over the convex parts of T; hull(C) is
+//            the convex hull of all parts of the container (its "interior")
+//   IN_pen = 1 for d >= 0, exp(d / penetrationFalloff) for d < 0, with d the signed
+//            distance between T and the container's actual parts (not its hull), so an
+//            object resting inside a bowl is not penalised but one sunk into its wall is.
+#pragma once
+
+#include "kb/geometry/halfspace_intersection.h"
+#include "kb/geometry/signed_distance.h"
+#include "kb/geometry/world_shape.h"
+
+namespace loci {
+
+struct InParams {
+  double penetrationFalloff = 0.005;  // metres
+  IntersectionParams intersection;
+};
+
+struct InTerms {
+  double containment = 0.0;  // IN_con
+  double penetration = 0.0;  // IN_pen
+  double value = 0.0;
+  double signedDistance = 0.0;
+};
+
+class InModel {
+ public:
+  explicit InModel(InParams params = {}) : params_(std::move(params)) {}
+
+  InTerms evaluate(const WorldShape& trajector, const WorldShape& container) const;
+  InTerms evaluate(const WorldShape& trajector, const WorldShape& container, const SignedDistance& sd) const;
+  double value(const WorldShape& trajector, const WorldShape& container) const {
+    return evaluate(trajector, container).value;
+  }
+  // IN_con alone.
+  double containment(const WorldShape& trajector, const WorldShape& container) const;
+
+  const InParams& params() const { return params_; }
+
+ private:
+  InParams params_;
+};
+
+}  // namespace loci

@@ -1,0 +1,38 @@
+#include "kb/scene/on_model.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace loci {
+
+double OnModel::distanceTerm(double d) const {
+  return d >= 0.0 ? std::exp(-d / params_.separationFalloff) : std::exp(d / params_.penetrationFalloff);
+}
+
+double OnModel::verticalityTerm(const Eigen::Vector3d& n) const {
+  const double cosTilt = std::clamp(n.dot(params_.up.normalized()), -1.0, 1.0);
+  return std::exp(-(1.0 - cosTilt) / params_.verticalityFalloff);
+}
+
+OnTerms OnModel::evaluate(const WorldShape& trajector, const WorldShape& landmark) const {
+  return evaluate(trajector, landmark, shapeDistance(trajector, landmark));
+}
+
+OnTerms OnModel::evaluate(const WorldShape& trajector, const WorldShape& landmark, const SignedDistance& sd) const {
+  OnTerms t;
+  t.signedDistance = sd.distance;
+  t.contactNormal = sd.normal;
+  t.distance = distanceTerm(sd.distance);
+  t.verticality = verticalityTerm(sd.normal);
+  const Eigen::Vector3d up = params_.up.normalized();
+  if (!(t.distance * t.verticality >= params_.negligible)) return t;  // value stays 0
+
+  const ContactRegion region = contactRegion(trajector, landmark, sd.distance, up, params_.contact);
+  if (region.polygon.empty()) return t;
+  t.comOffset = region.polygon.signedDistance(region.project(trajector.centreOfMass()));
+  t.stability = t.comOffset <= 0.0 ? 1.0 : std::exp(-t.comOffset / params_.stabilityFalloff);
+  t.value = std::clamp(t.distance * t.stability * t.verticality, 0.0, 1.0);
+  return t;
+}
+
+}  // namespace loci

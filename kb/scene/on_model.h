@@ -1,0 +1,70 @@
+// Perceptual model of ON (support), after Sjöö et al. (reference report, Sec. II-A):
+// three criteria, each in [0, 1], multiplied:
+//
+//   ON = D * S * V
+//   D (distance)    = exp(-d / separationFalloff)   for d >= 0  (apparent separation)
+//                     exp( d / penetrationFalloff)  for d <  0  (apparent interpenetration)
+//       d = signed distance of trajector to landmark (kb/geometry/signed_distance.h)
+//   S (stability)   = 1                             if s <= 0
+//                     exp(-s / stabilityFalloff)    otherwise
+//       s = horizontal distance of the trajector's centre of mass outside the support
+//           polygon (kb/geometry/contact_region.h); S = 0 when no contact zone exists
+//   V (verticality) = exp(-(1 - n . up) / verticalityFalloff)
+//       n = contact normal, the unit direction from landmark to trajector of the
+//           minimum-distance (or minimum-translation) vector; 1 for a horizontal
+//           contact surface with the trajector on top, falling as it turns vertical
+//
+// A product rather than a weighted sum because each criterion is necessary: a floating
+// or toppling object is not supported however well the others score. Falloffs are in
+// metres except verticalityFalloff (dimensionless, 1 - cos of the tilt).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "kb/geometry/contact_region.h"
+#include "kb/geometry/signed_distance.h"
+#include "kb/geometry/world_shape.h"
+
+namespace loci {
+
+struct OnParams {
+  double separationFalloff = 0.01;
+  double penetrationFalloff = 0.005;
+  double stabilityFalloff = 0.02;
+  double verticalityFalloff = 0.2;
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();  // against gravity
+  // When D * V is below this, S (the costly part) is not computed and ON is reported 0.
+  double negligible = 1e-12;
+  ContactParams contact;
+};
+
+struct OnTerms {
+  double distance = 0.0;     // D
+  double stability = 0.0;    // S
+  double verticality = 0.0;  // V
+  double value = 0.0;        // D * S * V
+  double signedDistance = 0.0;
+  double comOffset = 0.0;  // s: > 0 outside the support polygon
+  Eigen::Vector3d contactNormal = Eigen::Vector3d::UnitZ();
+};
+
+class OnModel {
+ public:
+  explicit OnModel(OnParams params = {}) : params_(std::move(params)) {}
+
+  OnTerms evaluate(const WorldShape& trajector, const WorldShape& landmark) const;
+  // With the signed distance already known (e.g. from a cached Minkowski difference).
+  OnTerms evaluate(const WorldShape& trajector, const WorldShape& landmark, const SignedDistance& sd) const;
+  double value(const WorldShape& trajector, const WorldShape& landmark) const { return evaluate(trajector, landmark).value; }
+
+  // D and V alone (cheap: no contact computation).
+  double distanceTerm(double signedDistance) const;
+  double verticalityTerm(const Eigen::Vector3d& contactNormal) const;
+
+  const OnParams& params() const { return params_; }
+
+ private:
+  OnParams params_;
+};
+
+}  // namespace loci
