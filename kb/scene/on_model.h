@@ -28,7 +28,7 @@
 namespace loci {
 
 struct OnParams {
-  double separationFalloff = 0.01;
+  double separationFalloff = 0.005;
   double penetrationFalloff = 0.005;
   double stabilityFalloff = 0.02;
   double verticalityFalloff = 0.2;
