@@ -1,0 +1,105 @@
+// perceiveRelations on the shipped example scenes: which pairs get a value, from which
+// source, and that the geometric values pick out the intended relations.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+
+#include "kb/scene/perceive_relations.h"
+#include "kb/scene/perception_json.h"
+
+namespace loci {
+namespace {
+
+Scene example(const std::string& name) {
+  return loadPerceptionFile((std::filesystem::path(LOCI_SOURCE_DIR) / "examples" / "scenes" / name).string());
+}
+
+// "On(book,box)" -> perceived relation
+std::map<std::string, PerceivedRelation> byName(const Scene& s, const std::vector<PerceivedRelation>& rs) {
+  std::map<std::string, PerceivedRelation> m;
+  for (const auto& r : rs)
+    m[relationName(r.relation) + "(" + s.objects[r.trajector].id + "," + s.objects[r.landmark].id + ")"] = r;
+  return m;
+}
+
+TEST(PerceiveRelations, EveryOrderedPairWithNonBaseTrajector) {
+  const Scene s = example("book_in_box_on_table.json");
+  const auto rs = perceiveRelations(s);
+  // 2 non-base objects x 2 landmarks x {On, In}
+  ASSERT_EQ(rs.size(), 8u);
+  for (const auto& r : rs) {
+    EXPECT_NE(r.trajector, r.landmark);
+    EXPECT_FALSE(s.objects[r.trajector].base);
+    EXPECT_EQ(r.source, PerceptionSource::Geometry);
+    ASSERT_TRUE(r.p.has_value());
+    EXPECT_GE(*r.p, 0.0);
+    EXPECT_LE(*r.p, 1.0);
+  }
+}
+
+TEST(PerceiveRelations, BookInBoxOnTable) {
+  const Scene s = example("book_in_box_on_table.json");
+  const auto m = byName(s, perceiveRelations(s));
+  EXPECT_GT(*m.at("In(book,box)").p, 0.95);
+  EXPECT_GT(*m.at("On(book,box)").p, 0.95);  // resting on the floor plate
+  EXPECT_GT(*m.at("On(box,table)").p, 0.95);
+  EXPECT_LT(*m.at("In(box,table)").p, 0.05);
+  EXPECT_LT(*m.at("In(book,table)").p, 0.05);
+  EXPECT_LT(*m.at("On(book,table)").p, 0.2);  // 1 cm above it: the box floor is between
+  EXPECT_LT(*m.at("On(box,book)").p, 0.05);
+  EXPECT_LT(*m.at("In(box,book)").p, 0.05);
+}
+
+TEST(PerceiveRelations, BallInBowlAndMugAndStack) {
+  {
+    const Scene s = example("ball_in_bowl.json");
+    const auto m = byName(s, perceiveRelations(s));
+    EXPECT_GT(*m.at("In(ball,bowl)").p, 0.95);
+    EXPECT_GT(*m.at("On(bowl,table)").p, 0.95);
+    EXPECT_LT(*m.at("In(bowl,ball)").p, 0.05);
+  }
+  {
+    const Scene s = example("mug_on_table.json");
+    const auto m = byName(s, perceiveRelations(s));
+    EXPECT_GT(*m.at("On(mug,table)").p, 0.95);
+    EXPECT_LT(*m.at("In(mug,table)").p, 0.05);
+  }
+  {
+    const Scene s = example("stack_on_table.json");
+    const auto m = byName(s, perceiveRelations(s));
+    EXPECT_GT(*m.at("On(cup,book)").p, 0.95);
+    EXPECT_GT(*m.at("On(book,table)").p, 0.95);
+    EXPECT_LT(*m.at("On(cup,table)").p, 0.05);
+  }
+  {
+    const Scene s = example("beside_box.json");
+    const auto m = byName(s, perceiveRelations(s));
+    EXPECT_LT(*m.at("In(cube,box)").p, 0.05);
+    EXPECT_GT(*m.at("On(cube,table)").p, 0.95);
+  }
+}
+
+TEST(PerceiveRelations, ObservationsOverrideAndMissingGeometryGivesNone) {
+  const Scene s = example("mixed.json");
+  const auto rs = perceiveRelations(s);
+  ASSERT_EQ(rs.size(), 8u);  // book and keys, each against 2 landmarks, On and In
+  const auto m = byName(s, rs);
+  EXPECT_EQ(m.at("On(keys,table)").source, PerceptionSource::Observation);
+  EXPECT_DOUBLE_EQ(*m.at("On(keys,table)").p, 0.8);
+  EXPECT_EQ(m.at("In(keys,table)").source, PerceptionSource::None);
+  EXPECT_FALSE(m.at("In(keys,table)").p.has_value());
+  EXPECT_EQ(m.at("On(book,keys)").source, PerceptionSource::None);
+  EXPECT_EQ(m.at("On(book,table)").source, PerceptionSource::Geometry);
+}
+
+TEST(PerceiveRelations, ObservationBeatsGeometry) {
+  Scene s = example("stack_on_table.json");
+  s.observations.push_back(Observation{SpatialRelation::On, 0, 1, 0.25});  // On(cup, book)
+  const auto m = byName(s, perceiveRelations(s));
+  EXPECT_EQ(m.at("On(cup,book)").source, PerceptionSource::Observation);
+  EXPECT_DOUBLE_EQ(*m.at("On(cup,book)").p, 0.25);
+}
+
+}  // namespace
+}  // namespace loci
