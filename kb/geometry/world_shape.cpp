@@ -56,6 +56,12 @@ bool WorldShape::equals(const WorldShape& other, double tol) const {
   return true;
 }
 
+double boundingBoxGap(const WorldShape& a, const WorldShape& b) {
+  const Eigen::Vector3d gap =
+      (a.lower() - b.upper()).cwiseMax(b.lower() - a.upper()).cwiseMax(Eigen::Vector3d::Zero());
+  return gap.norm();
+}
+
 SignedDistance shapeDistance(const WorldShape& a, const WorldShape& b) {
   SignedDistance best{std::numeric_limits<double>::infinity(), Eigen::Vector3d::UnitZ()};
   for (const auto& pa : a.parts())

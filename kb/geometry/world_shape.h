@@ -45,4 +45,8 @@ class WorldShape {
 // compounds it is the deepest pairwise penetration.
 SignedDistance shapeDistance(const WorldShape& a, const WorldShape& b);
 
+// Distance between the axis-aligned bounding boxes (0 when they meet): a cheap lower
+// bound of the separation, used to skip pairs that are far apart.
+double boundingBoxGap(const WorldShape& a, const WorldShape& b);
+
 }  // namespace loci

@@ -38,12 +38,22 @@ std::vector<PerceivedRelation> perceiveRelations(const Scene& scene, const Perce
     for (std::size_t y = 0; y < scene.objects.size(); ++y) {
       if (x == y) continue;
       const bool geometric = shapes[x].has_value() && shapes[y].has_value();
+      // Far apart (bounding boxes further than the ON falloff can bridge): ON would be
+      // reported 0 (D < negligible) and IN is 0 (no overlap with the hull), so skip the
+      // exact geometry; the values are the same.
+      const bool far = geometric && [&] {
+        const double gap = boundingBoxGap(*shapes[x], *shapes[y]);
+        return gap > 0.0 && on.distanceTerm(gap) < params.on.negligible;
+      }();
       std::optional<SignedDistance> sd;  // shared by ON and IN of the pair
       for (SpatialRelation r : {SpatialRelation::On, SpatialRelation::In}) {
         PerceivedRelation pr{r, x, y, std::nullopt, PerceptionSource::None};
         if (const Observation* ob = scene.observation(r, x, y)) {
           pr.p = ob->p;
           pr.source = PerceptionSource::Observation;
+        } else if (far) {
+          pr.p = 0.0;
+          pr.source = PerceptionSource::Geometry;
         } else if (geometric) {
           if (!sd) sd = shapeDistance(*shapes[x], *shapes[y]);
           const double v = r == SpatialRelation::On ? on.evaluate(*shapes[x], *shapes[y], *sd).value

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 
+#include "kb/geometry/world_shape.h"
 #include "kb/scene/perceive_relations.h"
 #include "kb/scene/perception_json.h"
 
@@ -99,6 +100,25 @@ TEST(PerceiveRelations, ObservationBeatsGeometry) {
   const auto m = byName(s, perceiveRelations(s));
   EXPECT_EQ(m.at("On(cup,book)").source, PerceptionSource::Observation);
   EXPECT_DOUBLE_EQ(*m.at("On(cup,book)").p, 0.25);
+}
+
+TEST(PerceiveRelations, EqualsTheModelsEvaluatedDirectlyIncludingFarPairs) {
+  Scene s = example("stack_on_table.json");
+  SceneObject far = s.objects[1];  // a second book, 2 m away on the floor
+  far.id = "far_book";
+  far.pose->position = {2.0, 0.0, 0.015};
+  s.objects.push_back(far);
+  const OnModel on;
+  const InModel in;
+  std::size_t checked = 0;
+  for (const auto& r : perceiveRelations(s)) {
+    const WorldShape a = WorldShape::place(*s.objects[r.trajector].geometry, *s.objects[r.trajector].pose);
+    const WorldShape b = WorldShape::place(*s.objects[r.landmark].geometry, *s.objects[r.landmark].pose);
+    const double direct = r.relation == SpatialRelation::On ? on.value(a, b) : in.value(a, b);
+    EXPECT_NEAR(*r.p, direct, 1e-12);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 3u * 3u * 2u);
 }
 
 }  // namespace
