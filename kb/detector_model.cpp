@@ -1,5 +1,6 @@
 #include "kb/detector_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <ostream>
 
@@ -35,7 +36,9 @@ double DetectorModel::countProbability(std::size_t reported, std::size_t present
 
 std::vector<double> DetectorModel::countLikelihood(std::size_t reported, std::size_t maxCount) const {
   std::vector<double> l(maxCount + 1);
-  for (std::size_t n = 0; n <= maxCount; ++n) l[n] = countProbability(reported, n);
+  for (std::size_t n = 0; n < maxCount; ++n) l[n] = countProbability(reported, n);
+  // "maxCount or more" includes enough objects to explain the report.
+  l[maxCount] = countProbability(reported, std::max(maxCount, reported));
   return l;
 }
 

@@ -8,7 +8,8 @@
 //      P(k | n) = tn Bin(k; n, tp) + (1 - tn) Bin(k - 1; n, tp).
 //    For n = 0 this agrees with the yes/no form: P(k = 0 | n = 0) = tn.
 // Likelihood vectors are over count states n = 0..maxCount, the last state standing for
-// "maxCount or more" (evaluated at n = maxCount).
+// "maxCount or more" (evaluated at n = maxCount, or for a count report k > maxCount at
+// n = k, so that no report is impossible under every state).
 #pragma once
 
 #include <iosfwd>

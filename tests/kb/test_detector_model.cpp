@@ -27,6 +27,10 @@ TEST(DetectorModel, CountModelIsADistributionAndMatchesSampling) {
   }
   for (std::size_t k = 0; k < freq.size(); ++k) EXPECT_NEAR(freq[k], d.countProbability(k, n), 0.005) << k;
   EXPECT_DOUBLE_EQ(d.countProbability(0, 0), 0.8);  // true negative
+  // A report above the last state is explained by it ("maxCount or more").
+  const auto l = d.countLikelihood(6, 3);
+  EXPECT_DOUBLE_EQ(l[2], 0.0);
+  EXPECT_GT(l[3], 0.0);
 }
 
 TEST(DetectorModel, PresenceLikelihood) {

@@ -1,0 +1,50 @@
+// The conceptual map's instance side, kept segmented: applies instance updates one at a
+// time, re-segments after topological ones (place, edge, door), and reports what changed
+// (MapChange) so that an incremental inference layer can add, drop or rebuild the
+// variables and factors of the affected areas only. Gives each area's accumulated
+// property and object evidence (kb/area_evidence.h).
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "kb/area_evidence.h"
+#include "kb/default_knowledge.h"
+#include "kb/instance_knowledge.h"
+#include "kb/instance_update.h"
+#include "kb/map_change.h"
+#include "kb/map_segmentation.h"
+
+namespace loci {
+
+class MapState {
+ public:
+  // With `knowledge`, observations and detections are checked against it on apply
+  // (property, values, object class); the pointer must outlive the MapState.
+  explicit MapState(const DefaultKnowledge* knowledge = nullptr) : knowledge_(knowledge) {}
+
+  // Throws InvalidArgument on an update the store refuses; the state is then unchanged.
+  MapChange apply(const InstanceUpdate& u);
+  MapChange applyAll(const std::vector<InstanceUpdate>& us);  // the changes, combined
+
+  const InstanceKnowledge& instance() const { return instance_; }
+  const MapSegmentation& segmentation() const { return segmentation_; }
+
+  AreaPropertyEvidence propertyEvidence(AreaId area, const PropertyModel& property) const;
+  AreaObjectEvidence objectEvidence(AreaId area, const std::string& objectClass) const;
+  // Object classes with any report in the area, sorted.
+  std::vector<std::string> detectedClasses(AreaId area) const;
+
+ private:
+  void check(const InstanceUpdate& u) const;
+
+  const DefaultKnowledge* knowledge_;
+  InstanceKnowledge instance_;
+  MapSegmentation segmentation_;
+  AreaId nextId_ = 0;
+  std::map<PlaceId, std::vector<PropertyObservation>> observationsAt_;
+  std::map<PlaceId, std::vector<ObjectDetection>> detectionsAt_;
+};
+
+}  // namespace loci
