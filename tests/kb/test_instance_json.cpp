@@ -1,0 +1,91 @@
+#include "kb/instance_json.h"
+
+#include <gtest/gtest.h>
+
+#include "engine/error.h"
+#include "kb/knowledge_base.h"
+#include "kb/map_state.h"
+
+namespace loci {
+namespace {
+
+using Json = nlohmann::json;
+
+const char* kGood = R"({
+  "places": [ {"id": 1, "x": 0, "y": 0}, {"id": 2, "x": 1, "y": 0, "door": true}, {"id": 3, "x": 2, "y": 0} ],
+  "edges": [ [1, 2], [2, 3] ],
+  "observations": [
+    {"place": 1, "property": "shape", "distribution": {"elongated": 0.7, "rectangular": 0.2, "square": 0.1}},
+    {"place": 3, "property": "appearance", "label": "office", "confidence": 0.8}
+  ],
+  "detections": [ {"place": 3, "class": "computer", "count": 2}, {"place": 1, "class": "robot", "present": false} ]
+})";
+
+const DefaultKnowledge& knowledge() {
+  static const KnowledgeBase kb = KnowledgeBase::load({KnowledgeBase::defaultFile(LOCI_SOURCE_DIR)});
+  return kb.knowledge();
+}
+
+// The DataError path of reading `text` after replacing `from` by `to`.
+std::string errorPath(const std::string& from, const std::string& to, const DefaultKnowledge* k = &knowledge()) {
+  std::string s = kGood;
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  s.replace(at, from.size(), to);
+  try {
+    readInstanceUpdates(Json::parse(s), k);
+  } catch (const DataError& e) {
+    return e.path();
+  }
+  return "(no error)";
+}
+
+TEST(InstanceJson, ReadsAndSegments) {
+  const auto us = readInstanceUpdates(Json::parse(kGood), &knowledge());
+  ASSERT_EQ(us.size(), 9u);
+  MapState m(&knowledge());
+  m.applyAll(us);
+  ASSERT_EQ(m.segmentation().areas().size(), 2u);
+  EXPECT_EQ(m.segmentation().links().size(), 1u);
+  const AreaId right = *m.segmentation().areaOf(3);
+  EXPECT_EQ(m.objectEvidence(right, "computer").totalCount, 2u);
+  const auto e = m.propertyEvidence(right, knowledge().property("appearance"));
+  ASSERT_EQ(e.factors.size(), 1u);
+  EXPECT_NEAR(e.factors[0].likelihood[knowledge().property("appearance").valueIndexOrThrow("office")], 0.8, 1e-12);
+  EXPECT_NEAR(e.factors[0].likelihood[0], 0.2 / 6, 1e-12);
+}
+
+TEST(InstanceJson, RoundTrips) {
+  const InstanceKnowledge k = instanceFromUpdates(readInstanceUpdates(Json::parse(kGood), &knowledge()));
+  const Json again = Json::parse(instanceToJson(k).dump());
+  const InstanceKnowledge k2 = instanceFromUpdates(readInstanceUpdates(again, &knowledge()));
+  EXPECT_TRUE(k.equals(k2));
+}
+
+TEST(InstanceJson, ErrorsNameTheJsonPath) {
+  EXPECT_EQ(errorPath(R"({"id": 2, "x": 1)", R"({"id": 1, "x": 1)"), "/places/1/id");
+  EXPECT_EQ(errorPath(R"("x": 2,)", R"("x": "two",)"), "/places/2/x");
+  EXPECT_EQ(errorPath(R"({"id": 1, "x": 0, "y": 0})", R"({"id": -1, "x": 0, "y": 0})"), "/places/0/id");
+  EXPECT_EQ(errorPath("[2, 3]", "[2, 7]"), "/edges/1/1");
+  EXPECT_EQ(errorPath("[2, 3]", "[2]"), "/edges/1");
+  EXPECT_EQ(errorPath(R"("square": 0.1)", R"("round": 0.1)"), "/observations/0/distribution/round");
+  EXPECT_EQ(errorPath(R"("square": 0.1)", R"("square": 0.3)"), "/observations/0/distribution");
+  EXPECT_EQ(errorPath(R"("square": 0.1)", R"("square": 1.5)"), "/observations/0/distribution/square");
+  EXPECT_EQ(errorPath(R"("label": "office")", R"("label": "garage")"), "/observations/1/label");
+  EXPECT_EQ(errorPath(R"("confidence": 0.8)", R"("confidence": 1.8)"), "/observations/1/confidence");
+  EXPECT_EQ(errorPath(R"("property": "appearance")", R"("property": "colour")"), "/observations/1/property");
+  EXPECT_EQ(errorPath(R"("label": "office", "confidence": 0.8)", R"("confidence": 0.8)"), "/observations/1");
+  EXPECT_EQ(errorPath(R"("count": 2)", R"("count": -2)"), "/detections/0/count");
+  EXPECT_EQ(errorPath(R"("count": 2)", R"("count": 1.5)"), "/detections/0/count");
+  EXPECT_EQ(errorPath(R"("class": "robot")", R"("class": "unicorn")"), "/detections/1/class");
+  EXPECT_EQ(errorPath(R"({"place": 3, "class": "computer")", R"({"place": 9, "class": "computer")"), "/detections/0/place");
+  EXPECT_EQ(errorPath(R"("present": false)", R"("present": "no")"), "/detections/1/present");
+  EXPECT_EQ(errorPath(R"("edges")", R"("edgez")"), "/edgez");
+  // Without knowledge, names are not checked but numbers still are.
+  EXPECT_EQ(errorPath(R"("class": "robot")", R"("class": "unicorn")", nullptr), "(no error)");
+  EXPECT_EQ(errorPath(R"("square": 0.1)", R"("square": 0.3)", nullptr), "/observations/0/distribution");
+  EXPECT_THROW(readInstanceFile("/nonexistent.json"), FormatError);
+}
+
+}  // namespace
+}  // namespace loci
