@@ -1,0 +1,33 @@
+// The simulated robot's property classifiers: one confusion matrix per property, read
+// from JSON (docs/map-instances-json.md, "Sensor file"):
+//   { "confusion": { "shape": { "values": [...], "rows": { "<true value>": [P(observed)...] } } } }
+// Errors are DataError with the JSON path.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+#include "kb/confusion_matrix.h"
+#include "kb/default_knowledge.h"
+
+namespace loci {
+
+class SensorModel {
+ public:
+  SensorModel() = default;
+  explicit SensorModel(std::vector<ConfusionMatrix> matrices);
+
+  // With `knowledge`, each property must exist there with the same values in the same order.
+  static SensorModel fromJson(const nlohmann::json& j, const DefaultKnowledge* knowledge = nullptr);
+  static SensorModel fromFile(const std::string& path, const DefaultKnowledge* knowledge = nullptr);
+
+  const std::vector<ConfusionMatrix>& matrices() const { return matrices_; }
+  const ConfusionMatrix* find(const std::string& property) const;
+
+ private:
+  std::vector<ConfusionMatrix> matrices_;
+};
+
+}  // namespace loci
