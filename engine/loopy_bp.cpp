@@ -90,6 +90,12 @@ LoopyBP::LoopyBP(const FactorGraph& g, const Evidence& e, Params p) : g_(g), e_(
   order_.resize(n);
   for (std::uint32_t v = 0; v < n; ++v) order_[v] = v;
   loadAll();
+  fastVar_.assign(n, 0);
+  for (std::uint32_t v = 0; v < n; ++v) {
+    bool fast = L_.card[v] == 2;
+    for (std::uint32_t k = L_.varEdgeBegin[v]; k < L_.varEdgeBegin[v + 1]; ++k) fast = fast && fast_[k];
+    fastVar_[v] = fast;
+  }
 }
 
 void LoopyBP::setParams(const Params& p) {
@@ -153,10 +159,8 @@ void LoopyBP::loadFactor(std::size_t a) {
       } else {
         pe.t[0] = t[0], pe.t[1] = t[1], pe.t[2] = t[2], pe.t[3] = t[3];
       }
-      pe.jBegin = L_.msgOff[L_.varEdgeBegin[j]];
-      pe.jEnd = L_.msgOff[L_.varEdgeBegin[j + 1]];
       pe.rev = L_.msgOff[rev];
-      pe.psiJ = L_.psiOff[j];
+      pe.prodJ = L_.psiOff[j];
       fast_[e] = 1;
     };
     fill(e0, e1, L_.edgeVar[e1], true);
@@ -363,38 +367,19 @@ bool LoopyBP::computeGeneric(std::uint32_t e, const double* M, double* out) {
 
 template <bool Log, bool Max>
 inline bool LoopyBP::compute(std::uint32_t e, const double* M, double* out) {
-  if (!fast_[e]) return computeGeneric<Log, Max>(e, M, out);
-  const PairEdge& pe = pair_[e];
-  double c0 = psi_[pe.psiJ], c1 = psi_[pe.psiJ + 1];
-  for (std::uint32_t o = pe.jBegin; o < pe.jEnd; o += 2) {
-    if (o == pe.rev) continue;
-    if constexpr (Log) {
-      c0 += M[o];
-      c1 += M[o + 1];
-    } else {
-      c0 *= M[o];
-      c1 *= M[o + 1];
-    }
+  return computeGeneric<Log, Max>(e, M, out);
+}
+
+template <bool Log>
+inline void LoopyBP::refreshProd(std::uint32_t v, const double* M, double* P) const {
+  const std::uint32_t c = L_.card[v], off = L_.psiOff[v];
+  double* p = P + off;
+  const double* psi = &psi_[off];
+  std::copy(psi, psi + c, p);
+  for (std::uint32_t e = L_.varEdgeBegin[v]; e < L_.varEdgeBegin[v + 1]; ++e) {
+    const double* m = M + L_.msgOff[e];
+    for (std::uint32_t s = 0; s < c; ++s) p[s] = Log ? p[s] + m[s] : p[s] * m[s];
   }
-  if constexpr (Log) {
-    if constexpr (Max) {
-      out[0] = std::max(pe.t[0] + c0, pe.t[1] + c1);
-      out[1] = std::max(pe.t[2] + c0, pe.t[3] + c1);
-    } else {
-      out[0] = logAdd(pe.t[0] + c0, pe.t[1] + c1);
-      out[1] = logAdd(pe.t[2] + c0, pe.t[3] + c1);
-    }
-  } else {
-    if (!(c0 + c1 > kTiny)) return computeGeneric<Log, Max>(e, M, out);  // rescaling path
-    if constexpr (Max) {
-      out[0] = std::max(pe.t[0] * c0, pe.t[1] * c1);
-      out[1] = std::max(pe.t[2] * c0, pe.t[3] * c1);
-    } else {
-      out[0] = pe.t[0] * c0 + pe.t[1] * c1;
-      out[1] = pe.t[2] * c0 + pe.t[3] * c1;
-    }
-  }
-  return true;
 }
 
 // Normalises and damps out (working domain) against old; returns the change.
@@ -416,8 +401,111 @@ inline double LoopyBP::finish(std::uint32_t e, double* out, const double* old) {
   return diff;
 }
 
+// Binary pairwise message into i from j, undamped, in registers. False when the
+// careful path is needed (a tiny or zero product).
 template <bool Log, bool Max>
-inline double LoopyBP::update(std::uint32_t e, const double* M, double* dst, const double* old) {
+[[gnu::always_inline]] inline bool LoopyBP::pairMessage(const PairEdge& pe, const double* M, const double* P,
+                                                        double& o0, double& o1) const {
+  // Cavity of j: its belief product without this factor's message m = (m0, m1). In
+  // linear space P / m ∝ (P0 * m1, P1 * m0), with no division; a zero in m needs the
+  // careful path.
+  const double p0 = P[pe.prodJ], p1 = P[pe.prodJ + 1], m0 = M[pe.rev], m1 = M[pe.rev + 1];
+  double c0, c1;
+  if constexpr (Log) {
+    if (m0 == kNegInf || m1 == kNegInf) return false;
+    c0 = p0 - m0;
+    c1 = p1 - m1;
+  } else {
+    if (!(m0 > 0.0 && m1 > 0.0)) return false;
+    c0 = p0 * m1;
+    c1 = p1 * m0;
+  }
+  if constexpr (Log) {
+    if constexpr (Max) {
+      o0 = std::max(pe.t[0] + c0, pe.t[1] + c1);
+      o1 = std::max(pe.t[2] + c0, pe.t[3] + c1);
+    } else {
+      o0 = logAdd(pe.t[0] + c0, pe.t[1] + c1);
+      o1 = logAdd(pe.t[2] + c0, pe.t[3] + c1);
+    }
+    const double lse = logAdd(o0, o1);
+    if (lse == kNegInf) return false;
+    o0 -= lse;
+    o1 -= lse;
+  } else {
+    if (!(c0 + c1 > kTiny)) return false;
+    if constexpr (Max) {
+      o0 = std::max(pe.t[0] * c0, pe.t[1] * c1);
+      o1 = std::max(pe.t[2] * c0, pe.t[3] * c1);
+    } else {
+      o0 = pe.t[0] * c0 + pe.t[1] * c1;
+      o1 = pe.t[2] * c0 + pe.t[3] * c1;
+    }
+    const double sum = o0 + o1;
+    if (!(sum > 0.0)) return false;
+    const double inv = 1.0 / sum;
+    o0 *= inv;
+    o1 *= inv;
+  }
+  return true;
+}
+
+template <bool Log, bool Max>
+inline double LoopyBP::update(std::uint32_t e, const double* M, const double* P, double* dst, const double* old) {
+  double o0, o1;
+  if (fast_[e] && p_.damping == 0.0 && pairMessage<Log, Max>(pair_[e], M, P, o0, o1)) {
+    const double diff = std::max(std::abs(toLinValue<Log>(o0) - toLinValue<Log>(old[0])),
+                                 std::abs(toLinValue<Log>(o1) - toLinValue<Log>(old[1])));
+    dst[0] = o0;
+    dst[1] = o1;
+    return diff;
+  }
+  return updateGeneric<Log, Max>(e, M, dst, old);
+}
+
+// Updates every message into v from (Min, Pin), writing (Mout, Pout); in place for the
+// sequential schedules. Returns the largest change.
+template <bool Log, bool Max>
+inline double LoopyBP::sweepVariable(std::uint32_t v, const double* Min, const double* Pin, double* Mout, double* Pout) {
+  const std::uint32_t eb = L_.varEdgeBegin[v], ee = L_.varEdgeBegin[v + 1], po = L_.psiOff[v];
+  double md = 0.0;
+  if (fastVar_[v] && p_.damping == 0.0) {
+    // Binary variable with binary pairwise factors only: its new belief product is
+    // accumulated on the way.
+    double q0 = psi_[po], q1 = psi_[po + 1];
+    for (std::uint32_t e = eb; e < ee; ++e) {
+      const std::uint32_t off = L_.msgOff[e];
+      double o0, o1;
+      if (pairMessage<Log, Max>(pair_[e], Min, Pin, o0, o1)) {
+        md = std::max(md, std::max(std::abs(toLinValue<Log>(o0) - toLinValue<Log>(Min[off])),
+                                   std::abs(toLinValue<Log>(o1) - toLinValue<Log>(Min[off + 1]))));
+        Mout[off] = o0;
+        Mout[off + 1] = o1;
+      } else {
+        md = std::max(md, updateGeneric<Log, Max>(e, Min, Mout + off, Min + off));
+        o0 = Mout[off];
+        o1 = Mout[off + 1];
+      }
+      if constexpr (Log) {
+        q0 += o0;
+        q1 += o1;
+      } else {
+        q0 *= o0;
+        q1 *= o1;
+      }
+    }
+    Pout[po] = q0;
+    Pout[po + 1] = q1;
+    return md;
+  }
+  for (std::uint32_t e = eb; e < ee; ++e)
+    md = std::max(md, update<Log, Max>(e, Min, Pin, Mout + L_.msgOff[e], Min + L_.msgOff[e]));
+  refreshProd<Log>(v, Mout, Pout);
+  return md;
+}
+
+template <bool Log, bool Max>
+[[gnu::noinline]] double LoopyBP::updateGeneric(std::uint32_t e, const double* M, double* dst, const double* old) {
   double* out = out_.data();
   if (!compute<Log, Max>(e, M, out))
     inconsistent("the message to '" + g_.variable(L_.edgeVar[e]).name() + "' is zero");
@@ -451,9 +539,13 @@ InferenceResult LoopyBP::runImpl() {
   double maxDiff = 0.0;
   StopReason stop = StopReason::IterationLimit;
   double* M = msg_.data();
-  auto sweepVariable = [&](std::uint32_t v, double& md) {
-    for (std::uint32_t e = L_.varEdgeBegin[v]; e < L_.varEdgeBegin[v + 1]; ++e)
-      md = std::max(md, update<Log, Max>(e, M, M + L_.msgOff[e], M + L_.msgOff[e]));
+  // prod_ must hold psi times every message into each variable (for pairMessage); in
+  // the sequential schedules the messages into v change only while v is swept.
+  prod_.resize(psi_.size());
+  const std::uint32_t n = static_cast<std::uint32_t>(L_.numVariables());
+  for (std::uint32_t v = 0; v < n; ++v) refreshProd<Log>(v, M, prod_.data());
+  auto sweep = [&](std::uint32_t v, double& md) {
+    md = std::max(md, sweepVariable<Log, Max>(v, M, prod_.data(), M, prod_.data()));
   };
 
   if (ne == 0) {
@@ -461,7 +553,8 @@ InferenceResult LoopyBP::runImpl() {
   } else if (p_.schedule == BPSchedule::Residual) {
     next_.resize(msg_.size());
     std::vector<double> res(ne);
-    for (std::uint32_t e = 0; e < ne; ++e) res[e] = update<Log, Max>(e, M, &next_[L_.msgOff[e]], M + L_.msgOff[e]);
+    const double* P = prod_.data();
+    for (std::uint32_t e = 0; e < ne; ++e) res[e] = update<Log, Max>(e, M, P, &next_[L_.msgOff[e]], M + L_.msgOff[e]);
     IndexedMaxHeap heap(std::move(res));
     const std::size_t limit = p_.maxIterations * static_cast<std::size_t>(ne);
     std::size_t updates = 0;
@@ -480,20 +573,24 @@ InferenceResult LoopyBP::runImpl() {
       heap.update(e, 0.0);
       ++updates;
       const std::uint32_t i = L_.edgeVar[e], a = L_.edgeFactor[e];
+      refreshProd<Log>(i, M, prod_.data());
       for (std::uint32_t e2 = L_.varEdgeBegin[i]; e2 < L_.varEdgeBegin[i + 1]; ++e2) {
         const std::uint32_t b = L_.edgeFactor[e2];
         if (b == a) continue;
         for (std::uint32_t q = L_.factorEdgeBegin[b]; q < L_.factorEdgeBegin[b + 1]; ++q) {
           const std::uint32_t e3 = L_.factorEdges[q];
           if (e3 == e2) continue;
-          heap.update(e3, update<Log, Max>(e3, M, &next_[L_.msgOff[e3]], M + L_.msgOff[e3]));
+          heap.update(e3, update<Log, Max>(e3, M, P, &next_[L_.msgOff[e3]], M + L_.msgOff[e3]));
         }
       }
     }
     passes = (updates + ne - 1) / ne;
     maxDiff = heap.topKey();
   } else {
-    if (p_.schedule == BPSchedule::Parallel) next_.resize(msg_.size());
+    if (p_.schedule == BPSchedule::Parallel) {
+      next_.resize(msg_.size());
+      prodNext_.resize(prod_.size());
+    }
     while (passes < p_.maxIterations) {
       if (since(t0) > p_.maxSeconds) {
         stop = StopReason::TimeLimit;
@@ -502,19 +599,19 @@ InferenceResult LoopyBP::runImpl() {
       double md = 0.0;
       switch (p_.schedule) {
         case BPSchedule::Parallel: {
-          double* N = next_.data();
-          for (std::uint32_t e = 0; e < ne; ++e)
-            md = std::max(md, update<Log, Max>(e, M, N + L_.msgOff[e], M + L_.msgOff[e]));
+          for (std::uint32_t v = 0; v < n; ++v)
+            md = std::max(md, sweepVariable<Log, Max>(v, M, prod_.data(), next_.data(), prodNext_.data()));
           msg_.swap(next_);
+          prod_.swap(prodNext_);
           M = msg_.data();
           break;
         }
         case BPSchedule::Sequential:
-          for (std::uint32_t v = 0; v < L_.numVariables(); ++v) sweepVariable(v, md);
+          for (std::uint32_t v = 0; v < n; ++v) sweep(v, md);
           break;
         case BPSchedule::Random:
           std::shuffle(order_.begin(), order_.end(), rng_);
-          for (std::uint32_t v : order_) sweepVariable(v, md);
+          for (std::uint32_t v : order_) sweep(v, md);
           break;
         case BPSchedule::Residual: break;
       }
@@ -574,7 +671,11 @@ void LoopyBP::beliefs(InferenceResult& r) {
       continue;
     }
     if (L_.role[a] == FactorRole::Unary) {
-      if (p_.factorBeliefs) r.factorMarginals[a] = Factor(f.vars(), f.cards(), r.marginals[f.vars()[0]]);
+      if (p_.factorBeliefs) {
+        Factor& fm = r.factorMarginals[a];
+        fm = f.space() == Space::Linear ? f : f.toLinear();  // same scope; the values are replaced
+        fm.values() = r.marginals[f.vars()[0]];
+      }
       continue;
     }
     const std::uint32_t fb = L_.factorEdgeBegin[a], ar = L_.arity(a);
@@ -612,8 +713,11 @@ void LoopyBP::beliefs(InferenceResult& r) {
         if (q > 0.0) term += q * (toLogValue<Log>(T[idx]) - std::log(q));
     }
     logZ += term + logScale_[a];
-    if (p_.factorBeliefs)
-      r.factorMarginals[a] = Factor(f.vars(), f.cards(), std::vector<double>(B.begin(), B.begin() + size));
+    if (p_.factorBeliefs) {
+      Factor& fm = r.factorMarginals[a];
+      fm = f.space() == Space::Linear ? f : f.toLinear();  // same scope; the values are replaced
+      std::copy(B.begin(), B.begin() + size, fm.values().begin());
+    }
   }
   if constexpr (!Max) r.logZ = logZ;
 }

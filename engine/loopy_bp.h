@@ -119,7 +119,7 @@ class LoopyBP {
  private:
   struct PairEdge {  // binary pairwise fast path: edge into i from the other variable j
     double t[4];     // f(x_i, x_j) at t[2 * x_i + x_j], working domain
-    std::uint32_t jBegin, jEnd, rev, psiJ;  // j's message range, the reverse message, psi_j
+    std::uint32_t rev, prodJ;  // offsets of the message m_{a->j} and of j's belief product
   };
 
   void loadAll();
@@ -133,8 +133,16 @@ class LoopyBP {
   template <bool Log> bool cavity(std::uint32_t j, std::uint32_t exclude, const double* M, double* out) const;
   template <bool Log, bool Max> bool computeGeneric(std::uint32_t e, const double* M, double* out);
   template <bool Log, bool Max> bool compute(std::uint32_t e, const double* M, double* out);
+  template <bool Log> void refreshProd(std::uint32_t v, const double* M, double* P) const;
+  template <bool Log, bool Max>
+  double sweepVariable(std::uint32_t v, const double* Min, const double* Pin, double* Mout, double* Pout);
   template <bool Log> double finish(std::uint32_t e, double* out, const double* old);
-  template <bool Log, bool Max> double update(std::uint32_t e, const double* M, double* dst, const double* old);
+  template <bool Log, bool Max>
+  double update(std::uint32_t e, const double* M, const double* P, double* dst, const double* old);
+  template <bool Log, bool Max>
+  double updateGeneric(std::uint32_t e, const double* M, double* dst, const double* old);
+  template <bool Log, bool Max>
+  bool pairMessage(const PairEdge& pe, const double* M, const double* P, double& o0, double& o1) const;
   template <bool Log, bool Max> void beliefs(InferenceResult& r);
   template <bool Log> void decodeMap(InferenceResult& r);
 
@@ -145,8 +153,10 @@ class LoopyBP {
   // Working tables, scaled to a largest entry of 1 (log: 0); the scales go to log Z.
   std::vector<double> table_, logScale_;
   std::vector<double> psi_, psiLogScale_;
+  std::vector<double> prod_, prodNext_;  // psi_v * prod of the messages into v (unnormalised belief)
   std::vector<PairEdge> pair_;
-  std::vector<std::uint8_t> fast_;  // edge uses pair_
+  std::vector<std::uint8_t> fast_;     // edge uses pair_
+  std::vector<std::uint8_t> fastVar_;  // binary variable whose edges are all fast
   std::vector<double> msg_, next_;
   std::vector<double> scratch_;            // cavities: maxArity * maxCard
   std::vector<double> out_, acc_;          // one message
