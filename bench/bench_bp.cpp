@@ -11,6 +11,7 @@
 //  - against libDAI's times listed in ../shared/benchmarks/README.md (from another run
 //    on this machine class, so only indicative).
 #include <sys/resource.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -32,6 +33,13 @@ using namespace loci;
 using Clock = std::chrono::steady_clock;
 
 double seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// CPU time of this thread: less disturbed than wall time when the machine is shared.
+double cpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 double peakMB() {
   rusage ru{};
@@ -81,7 +89,7 @@ std::pair<std::size_t, double> baselineBP(const FactorGraph& g, double tol, std:
 
 struct Row {
   std::string grid, schedule;
-  double secs, libdai;
+  double secs, cpu, libdai;
   std::size_t passes;
   std::string stop;
   double maxDiff, mb;
@@ -114,7 +122,7 @@ int main(int argc, char** argv) {
                                   BPSchedule::Residual};
 
   std::vector<Row> rows;
-  double seq100 = 0.0, best300 = -1.0;
+  double seq100 = 0.0, best300 = -1.0, best300Cpu = 0.0;
   std::string best300Schedule;
   for (const Grid& gr : grids) {
     const std::string path = dir + gr.name + ".fg";
@@ -130,41 +138,47 @@ int main(int argc, char** argv) {
       BPParams p;
       p.schedule = schedules[s];
       p.tolerance = 1e-9;
-      double best = 1e300;
+      double best = 1e300, bestCpu = 1e300;
       InferenceResult r;
       for (int k = 0; k < gr.runs; ++k) {
         LoopyBP bp(g, p);  // construction (flattening) is not timed: it is done once per model
         const auto t1 = Clock::now();
+        const double c1 = cpuSeconds();
         r = bp.run();
         best = std::min(best, seconds(t1));
+        bestCpu = std::min(bestCpu, cpuSeconds() - c1);
       }
-      rows.push_back({gr.name, toString(p.schedule), best, gr.libdai[s], r.iterations, toString(r.stop), r.maxDiff,
-                      peakMB()});
+      rows.push_back({gr.name, toString(p.schedule), best, bestCpu, gr.libdai[s], r.iterations, toString(r.stop),
+                      r.maxDiff, peakMB()});
       if (gr.name == "grid100_w05" && p.schedule == BPSchedule::Sequential) seq100 = best;
       if (gr.name == "grid300_w05" && r.converged() && (best300 < 0 || best < best300)) {
         best300 = best;
+        best300Cpu = bestCpu;
         best300Schedule = toString(p.schedule);
       }
     }
   }
 
-  std::printf("\n%-12s %-11s %10s %7s %-10s %10s %9s %14s\n", "grid", "schedule", "time [s]", "passes", "stop",
-              "max diff", "peak MB", "libDAI/loci");
+  std::printf("\n%-12s %-11s %9s %9s %7s %-10s %10s %9s %12s\n", "grid", "schedule", "wall [s]", "cpu [s]",
+              "passes", "stop", "max diff", "peak MB", "libDAI/loci");
   for (const Row& r : rows)
-    std::printf("%-12s %-11s %10.4f %7zu %-10s %10.2e %9.1f %13.1fx\n", r.grid.c_str(), r.schedule.c_str(), r.secs,
-                r.passes, r.stop.c_str(), r.maxDiff, r.mb, r.libdai / r.secs);
+    std::printf("%-12s %-11s %9.4f %9.4f %7zu %-10s %10.2e %9.1f %11.1fx\n", r.grid.c_str(), r.schedule.c_str(),
+                r.secs, r.cpu, r.passes, r.stop.c_str(), r.maxDiff, r.mb, r.libdai / r.secs);
   std::printf("(libDAI times are from ../shared/benchmarks/README.md, another run on this machine class; the\n"
               " lower end of its ranges is used. Peak MB is the process's peak so far.)\n");
 
   if (baseline && seq100 > 0.0) {
     const FactorGraph g = readFgFile(dir + "grid100_w05.fg");
+    const double c0 = cpuSeconds();
     const auto [passes, secs] = baselineBP(g, 1e-9, 10000);
-    std::printf("\nbaseline (generic Factor ops, sequential) on grid100_w05: %.3f s, %zu passes; "
-                "loci sequential is %.1fx faster\n",
-                secs, passes, secs / seq100);
+    const double cpu = cpuSeconds() - c0;
+    std::printf("\nbaseline (generic Factor ops, sequential) on grid100_w05: %.3f s wall, %.3f s cpu, %zu passes; "
+                "loci sequential is %.1fx faster (wall)\n",
+                secs, cpu, passes, secs / seq100);
   }
   if (best300 >= 0.0)
-    std::printf("\ngrid300_w05 target (< 1 s to convergence, single thread): %s, best %.3f s (%s schedule)\n",
-                best300 < 1.0 ? "MET" : "NOT met", best300, best300Schedule.c_str());
+    std::printf("\ngrid300_w05 target (< 1 s to convergence, single thread): %s, best %.3f s wall, %.3f s cpu (%s "
+                "schedule)\n",
+                best300 < 1.0 ? "MET" : "NOT met", best300, best300Cpu, best300Schedule.c_str());
   return 0;
 }

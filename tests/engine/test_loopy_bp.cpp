@@ -120,6 +120,31 @@ TEST(LoopyBP, EvidenceOnTreesMatchesConditionedBruteForce) {
   }
 }
 
+TEST(LoopyBP, EvidenceEqualsBPOnTheConditionedGraph) {
+  // LoopyBP folds evidence into local potentials; on a loopy graph that must give the
+  // fixed point of BP on condition(g, e), where clamped variables leave the factors.
+  testing::RandomModelOptions o;
+  o.logScale = 0.5;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    testing::RandomModels rm(250 + seed, o);
+    const FactorGraph g = rm.grid(4, 4);
+    Evidence e;
+    e.clamp(5, 1);
+    e.clamp(10, 0);
+    std::vector<double> w(g.variable(3).card(), 0.5);
+    w[0] = 3.0;
+    e.likelihood(3, w);
+    BPParams p;
+    p.tolerance = 1e-13;
+    const InferenceResult a = LoopyBP(g, e, p).run();
+    const InferenceResult b = LoopyBP(condition(g, e), p).run();
+    ASSERT_EQ(a.stop, StopReason::Converged);
+    ASSERT_EQ(b.stop, StopReason::Converged);
+    EXPECT_LE(maxMarginalDiff(a.marginals, b.marginals), 1e-10) << seed;
+    EXPECT_NEAR(*a.logZ, *b.logZ, 1e-9) << seed;
+  }
+}
+
 TEST(LoopyBP, MaxProductOnTreesFindsAnExactMap) {
   testing::RandomModelOptions o;
   o.zeroProbability = 0.2;
