@@ -407,8 +407,8 @@ template <bool Log, bool Max>
 [[gnu::always_inline]] inline bool LoopyBP::pairMessage(const PairEdge& pe, const double* M, const double* P,
                                                         double& o0, double& o1) const {
   // Cavity of j: its belief product without this factor's message m = (m0, m1). In
-  // linear space P / m ∝ (P0 * m1, P1 * m0), with no division; a zero in m needs the
-  // careful path.
+  // linear space P / m ∝ (P0 * m1, P1 * m0), with no division. A zero m0 makes P0 = 0
+  // too, so both entries vanish and the sum test below sends it to the careful path.
   const double p0 = P[pe.prodJ], p1 = P[pe.prodJ + 1], m0 = M[pe.rev], m1 = M[pe.rev + 1];
   double c0, c1;
   if constexpr (Log) {
@@ -416,7 +416,6 @@ template <bool Log, bool Max>
     c0 = p0 - m0;
     c1 = p1 - m1;
   } else {
-    if (!(m0 > 0.0 && m1 > 0.0)) return false;
     c0 = p0 * m1;
     c1 = p1 * m0;
   }
@@ -433,7 +432,6 @@ template <bool Log, bool Max>
     o0 -= lse;
     o1 -= lse;
   } else {
-    if (!(c0 + c1 > kTiny)) return false;
     if constexpr (Max) {
       o0 = std::max(pe.t[0] * c0, pe.t[1] * c1);
       o1 = std::max(pe.t[2] * c0, pe.t[3] * c1);
@@ -442,7 +440,7 @@ template <bool Log, bool Max>
       o1 = pe.t[2] * c0 + pe.t[3] * c1;
     }
     const double sum = o0 + o1;
-    if (!(sum > 0.0)) return false;
+    if (!(sum > kTiny)) return false;  // zero, or small enough to need rescaling
     const double inv = 1.0 / sum;
     o0 *= inv;
     o1 *= inv;
@@ -477,8 +475,8 @@ inline double LoopyBP::sweepVariable(std::uint32_t v, const double* Min, const d
       const std::uint32_t off = L_.msgOff[e];
       double o0, o1;
       if (pairMessage<Log, Max>(pair_[e], Min, Pin, o0, o1)) {
-        md = std::max(md, std::max(std::abs(toLinValue<Log>(o0) - toLinValue<Log>(Min[off])),
-                                   std::abs(toLinValue<Log>(o1) - toLinValue<Log>(Min[off + 1]))));
+        // Both messages sum to 1, so their two entries change by the same amount.
+        md = std::max(md, std::abs(toLinValue<Log>(o0) - toLinValue<Log>(Min[off])));
         Mout[off] = o0;
         Mout[off + 1] = o1;
       } else {
@@ -688,22 +686,31 @@ void LoopyBP::beliefs(InferenceResult& r) {
     }
     const double* T = &table_[L_.tableOff[a]];
     const std::size_t size = f.size();
-    for (std::size_t idx = 0; idx < size; ++idx) {
-      double v = T[idx];
-      for (std::uint32_t p = 0; p < ar; ++p) v = Log ? v + cav[p * mc + states_[p]] : v * cav[p * mc + states_[p]];
-      B[idx] = v;
-      for (std::uint32_t p = 0; p < ar; ++p) {
-        if (++states_[p] < f.cards()[p]) break;
-        states_[p] = 0;
+    // B = f * prod of cavities, in the working domain or (logArith) with logarithms.
+    auto fill = [&](bool logArith) {
+      for (std::size_t idx = 0; idx < size; ++idx) {
+        double v = logArith ? toLogValue<Log>(T[idx]) : T[idx];
+        for (std::uint32_t p = 0; p < ar; ++p) {
+          const double c = cav[p * mc + states_[p]];
+          v = logArith ? v + toLogValue<Log>(c) : v * c;
+        }
+        B[idx] = v;
+        for (std::uint32_t p = 0; p < ar; ++p) {
+          if (++states_[p] < f.cards()[p]) break;
+          states_[p] = 0;
+        }
       }
-    }
-    if constexpr (Log) {
-      const double mx = *std::max_element(B.begin(), B.begin() + size);
-      if (mx == kNegInf) inconsistent("the belief of factor " + std::to_string(a) + " is zero");
-      for (std::size_t idx = 0; idx < size; ++idx) B[idx] = std::exp(B[idx] - mx);
-    }
-    double total = 0.0;
-    for (std::size_t idx = 0; idx < size; ++idx) total += B[idx];
+      if (logArith) {
+        const double mx = *std::max_element(B.begin(), B.begin() + size);
+        if (mx == kNegInf) inconsistent("the belief of factor " + std::to_string(a) + " is zero");
+        for (std::size_t idx = 0; idx < size; ++idx) B[idx] = std::exp(B[idx] - mx);
+      }
+      double t = 0.0;
+      for (std::size_t idx = 0; idx < size; ++idx) t += B[idx];
+      return t;
+    };
+    double total = fill(Log);
+    if (!Log && !(total > kTiny)) total = fill(true);  // the linear product may have underflowed
     if (!(total > 0.0)) inconsistent("the belief of factor " + std::to_string(a) + " is zero");
     const double inv = 1.0 / total;
     double term = 0.0;
