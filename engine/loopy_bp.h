@@ -7,10 +7,17 @@
 //             (SUM is a sum for sum-product, a max for max-product)
 //   belief    b_i(x_i) ∝ psi_i(x_i) * prod_{a in N(i)} m_{a->i}(x_i)
 //             b_a(x_a) ∝ f_a(x_a) * prod_{i in a} q_{i\a}(x_i)
-// Only factor->variable messages are stored; variable->factor messages are the
-// cavities, recomputed from the stored messages. Messages are always normalised to
-// sum 1 (log domain: log-sum-exp 0). Unary factors fold into psi (their message is
-// the factor itself), which leaves the fixed points and the Bethe energy unchanged.
+// Only factor->variable messages are stored (one contiguous array, see BPLayout);
+// variable->factor messages are the cavities, recomputed from the stored messages.
+// Messages are always normalised to sum 1 (log domain: log-sum-exp 0). Unary factors
+// fold into psi (their message is the factor itself), which leaves the fixed points
+// and the Bethe energy unchanged.
+//
+// Speed: each variable also keeps its belief product P_i = psi_i prod_a m_{a->i}. For a
+// binary pairwise factor the cavity is then q_{j\a} ∝ (P_j(0) m_{a->j}(1), P_j(1) m_{a->j}(0))
+// (P_j / m_{a->j} without a division), so a message costs O(1) instead of O(degree);
+// a zero or a product near underflow takes the general path (explicit cavities with
+// rescaling, then log arithmetic), so results do not depend on the shortcut.
 //
 // Damping with weight d is geometric (a mixture in the log domain) in both modes,
 //   m <- normalise(m_old^d * m_new^(1-d)),
@@ -25,13 +32,18 @@
 //               messages in factor order (Gauss-Seidel);
 //   Random      like Sequential, with the variable order reshuffled each pass from an
 //               RNG seeded by Params::seed;
-//   Residual    always the message whose recomputation changes most (a priority queue
-//               of residuals); a pass is as many updates as there are edges.
+//   Residual    always the message whose recomputation changes most (an indexed
+//               max-heap of residuals); a pass is as many updates as there are edges
+//               (edges: variable-factor pairs of factors of arity >= 2).
+// The time limit is checked between passes (Residual: every 1024 updates).
 //
 // log Z is the Bethe approximation -F_Bethe (exact on trees):
 //   log Z ≈ sum_a sum_x b_a log(f_a / b_a) + sum_i [ sum_x b_i log psi_i
 //                                                   + (d_i - 1) sum_x b_i log b_i ]
-// with d_i = |N(i)|, 0 log 0 = 0; given for sum-product only.
+// with d_i = |N(i)|, 0 log 0 = 0; given for sum-product only. Factor tables are kept
+// scaled to a largest entry of 1 and the scales added back, so large potentials
+// neither overflow nor lose log Z. For max-product the beliefs are normalised
+// max-marginals.
 //
 // MAP (max-product): variables are decoded one at a time in breadth-first order of
 // the graph (components in VarId order). Each takes the state maximising
@@ -43,8 +55,11 @@
 //
 // Zeros: an all-zero message, cavity or belief means the evidence (or the model)
 // has probability zero (BP only removes states that are in no solution), and throws
-// InconsistentEvidence naming the evidence. In linear mode a cavity product that runs
-// towards underflow is rescaled, so no NaN and no spurious zero arises.
+// InconsistentEvidence naming the evidence. (By induction: a solution's states keep
+// positive support in every message, damped or not; warm starts reset zeros.) In
+// linear mode a product that runs towards underflow is rescaled or redone with log
+// arithmetic, so no NaN arises; only an entry below ~1e-308 of its own normalised
+// message can still round to zero there, and logDomain avoids even that.
 //
 // Incremental use: the object keeps its messages. After setFactor (same scope),
 // setEvidence or setParams, run() starts from the previous messages (warm start);
