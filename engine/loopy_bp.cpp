@@ -282,8 +282,9 @@ bool LoopyBP::cavity(std::uint32_t j, std::uint32_t exclude, const double* M, do
   else return true;
 }
 
-// Generic message for any arity. LogArith evaluates a linear-domain message with log
-// arithmetic (the fallback when linear products underflow).
+// Generic message for any arity and cardinality, with explicit (rescaled) cavities. In
+// linear mode a result near underflow is recomputed with log arithmetic. False when
+// the message is zero.
 template <bool Log, bool Max>
 bool LoopyBP::computeGeneric(std::uint32_t e, const double* M, double* out) {
   const std::uint32_t a = L_.edgeFactor[e], k = L_.edgePos[e], fb = L_.factorEdgeBegin[a], ar = L_.arity(a);
@@ -363,11 +364,6 @@ bool LoopyBP::computeGeneric(std::uint32_t e, const double* M, double* out) {
     for (std::uint32_t s = 0; s < ci; ++s) out[s] = std::exp(out[s] - mx);
     return true;
   }
-}
-
-template <bool Log, bool Max>
-inline bool LoopyBP::compute(std::uint32_t e, const double* M, double* out) {
-  return computeGeneric<Log, Max>(e, M, out);
 }
 
 template <bool Log>
@@ -505,7 +501,7 @@ inline double LoopyBP::sweepVariable(std::uint32_t v, const double* Min, const d
 template <bool Log, bool Max>
 [[gnu::noinline]] double LoopyBP::updateGeneric(std::uint32_t e, const double* M, double* dst, const double* old) {
   double* out = out_.data();
-  if (!compute<Log, Max>(e, M, out))
+  if (!computeGeneric<Log, Max>(e, M, out))
     inconsistent("the message to '" + g_.variable(L_.edgeVar[e]).name() + "' is zero");
   const double diff = finish<Log>(e, out, old);
   std::copy(out, out + L_.card[L_.edgeVar[e]], dst);

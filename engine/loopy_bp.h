@@ -147,7 +147,6 @@ class LoopyBP {
   template <bool Log, bool Max> InferenceResult runImpl();
   template <bool Log> bool cavity(std::uint32_t j, std::uint32_t exclude, const double* M, double* out) const;
   template <bool Log, bool Max> bool computeGeneric(std::uint32_t e, const double* M, double* out);
-  template <bool Log, bool Max> bool compute(std::uint32_t e, const double* M, double* out);
   template <bool Log> void refreshProd(std::uint32_t v, const double* M, double* P) const;
   template <bool Log, bool Max>
   double sweepVariable(std::uint32_t v, const double* Min, const double* Pin, double* Mout, double* Pout);
