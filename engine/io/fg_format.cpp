@@ -8,6 +8,7 @@
 #include <istream>
 #include <limits>
 #include <ostream>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -23,10 +24,12 @@ class TokenReader {
  public:
   TokenReader(std::istream& in, std::string source) : in_(in), source_(std::move(source)) {}
 
-  // Next token; throws at end of input, naming `what` was expected.
-  std::string next(const std::string& what) {
-    if (!fill()) throw FormatError(source_, std::max<std::size_t>(line_, 1), "unexpected end of file, expected " + what);
-    std::string t = line_str_.substr(pos_, tokenEnd() - pos_);
+  // Next token (valid until the next call); throws at end of input, naming what was
+  // expected. `what` is built lazily: only an error needs it.
+  template <class What> std::string_view next(const What& what) {
+    if (!fill())
+      throw FormatError(source_, std::max<std::size_t>(line_, 1), "unexpected end of file, expected " + what());
+    const std::string_view t(line_str_.data() + pos_, tokenEnd() - pos_);
     pos_ += t.size();
     tokenLine_ = line_;
     return t;
@@ -37,19 +40,20 @@ class TokenReader {
 
   [[noreturn]] void fail(const std::string& what) const { throw FormatError(source_, tokenLine_, what); }
 
-  std::size_t nextSize(const std::string& what) {
-    const std::string t = next(what);
+  template <class What> std::size_t nextSize(const What& what) {
+    const std::string_view t = next(what);
     std::size_t v = 0;
     const auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
     if (ec != std::errc() || p != t.data() + t.size())
-      fail("expected " + what + " (a non-negative integer), got '" + t + "'");
+      fail("expected " + what() + " (a non-negative integer), got '" + std::string(t) + "'");
     return v;
   }
-  double nextDouble(const std::string& what) {
-    const std::string t = next(what);
+  template <class What> double nextDouble(const What& what) {
+    const std::string_view t = next(what);
     double v = 0;
     const auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-    if (ec != std::errc() || p != t.data() + t.size()) fail("expected " + what + " (a number), got '" + t + "'");
+    if (ec != std::errc() || p != t.data() + t.size())
+      fail("expected " + what() + " (a number), got '" + std::string(t) + "'");
     return v;
   }
 
@@ -103,51 +107,54 @@ bool canonicalLabel(const std::string& s) {
 
 FactorGraph readFg(std::istream& in, const std::string& source) {
   TokenReader tr(in, source);
-  const std::size_t nf = tr.nextSize("the number of factors");
+  auto text = [](const char* s) { return [s] { return std::string(s); }; };
+  const std::size_t nf = tr.nextSize(text("the number of factors"));
   std::vector<RawFactor> raw(nf);
   std::unordered_map<std::size_t, std::pair<std::size_t, std::size_t>> cardOf;  // label -> (card, line)
   for (std::size_t f = 0; f < nf; ++f) {
     RawFactor& r = raw[f];
-    const std::string fn = "factor " + std::to_string(f);
-    const std::size_t k = tr.nextSize("the number of variables of " + fn);
+    auto fnName = [f] { return "factor " + std::to_string(f); };
+    auto of = [&](const char* what) { return [what, &fnName] { return what + fnName(); }; };
+    const std::size_t k = tr.nextSize(of("the number of variables of "));
     r.labels.resize(k);
     r.cards.resize(k);
     for (std::size_t i = 0; i < k; ++i) {
-      r.labels[i] = tr.nextSize("a variable label of " + fn);
+      r.labels[i] = tr.nextSize(of("a variable label of "));
       for (std::size_t j = 0; j < i; ++j)
-        if (r.labels[j] == r.labels[i]) tr.fail(fn + " lists variable " + std::to_string(r.labels[i]) + " twice");
+        if (r.labels[j] == r.labels[i])
+          tr.fail(fnName() + " lists variable " + std::to_string(r.labels[i]) + " twice");
     }
     std::size_t size = 1;
     for (std::size_t i = 0; i < k; ++i) {
-      const std::size_t c = tr.nextSize("a cardinality of " + fn);
-      if (c == 0) tr.fail(fn + ": variable " + std::to_string(r.labels[i]) + " has cardinality 0");
+      const std::size_t c = tr.nextSize(of("a cardinality of "));
+      if (c == 0) tr.fail(fnName() + ": variable " + std::to_string(r.labels[i]) + " has cardinality 0");
       auto [it, fresh] = cardOf.emplace(r.labels[i], std::make_pair(c, tr.line()));
       if (!fresh && it->second.first != c)
-        tr.fail(fn + ": variable " + std::to_string(r.labels[i]) + " has cardinality " + std::to_string(c) +
+        tr.fail(fnName() + ": variable " + std::to_string(r.labels[i]) + " has cardinality " + std::to_string(c) +
                 ", but " + std::to_string(it->second.first) + " on line " + std::to_string(it->second.second));
-      if (size > (std::size_t{1} << 40) / c) tr.fail(fn + ": table too large");
+      if (size > (std::size_t{1} << 40) / c) tr.fail(fnName() + ": table too large");
       size *= c;
       r.cards[i] = c;
     }
-    const std::size_t m = tr.nextSize("the number of entries of " + fn);
+    const std::size_t m = tr.nextSize(of("the number of entries of "));
     if (m > size)
-      tr.fail(fn + " lists " + std::to_string(m) + " entries but its table has " + std::to_string(size));
+      tr.fail(fnName() + " lists " + std::to_string(m) + " entries but its table has " + std::to_string(size));
     r.values.assign(size, 0.0);
     std::vector<bool> seen(size, false);
     for (std::size_t e = 0; e < m; ++e) {
-      const std::size_t idx = tr.nextSize("an entry index of " + fn);
+      const std::size_t idx = tr.nextSize(of("an entry index of "));
       if (idx >= size)
-        tr.fail(fn + ": entry index " + std::to_string(idx) + " out of range (table has " + std::to_string(size) +
+        tr.fail(fnName() + ": entry index " + std::to_string(idx) + " out of range (table has " + std::to_string(size) +
                 " entries)");
-      if (seen[idx]) tr.fail(fn + ": entry index " + std::to_string(idx) + " listed twice");
+      if (seen[idx]) tr.fail(fnName() + ": entry index " + std::to_string(idx) + " listed twice");
       seen[idx] = true;
-      const double v = tr.nextDouble("the value of entry " + std::to_string(idx) + " of " + fn);
-      if (!std::isfinite(v) || v < 0.0) tr.fail(fn + ": entry value must be finite and >= 0");
+      const double v = tr.nextDouble([&] { return "the value of entry " + std::to_string(idx) + " of " + fnName(); });
+      if (!std::isfinite(v) || v < 0.0) tr.fail(fnName() + ": entry value must be finite and >= 0");
       r.values[idx] = v;
     }
   }
   if (!tr.atEnd()) {
-    tr.next("");
+    tr.next(text(""));
     tr.fail("unexpected text after the last factor");
   }
 
