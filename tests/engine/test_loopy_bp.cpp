@@ -100,6 +100,37 @@ TEST(LoopyBP, FactorTreesWithHigherArityAreExact) {
   }
 }
 
+TEST(LoopyBP, LogSpaceFactorsConstantsAndLoneVariablesAreExact) {
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    testing::RandomModels rm(150 + seed);
+    FactorGraph t = rm.tree(7);
+    FactorGraph g;
+    for (const Variable& v : t.variables()) g.addVariable(v);
+    for (std::size_t a = 0; a < t.numFactors(); ++a) {
+      // Every other factor in log space, with large log-potentials (exp would overflow).
+      Factor f = a % 2 ? t.factor(a).toLog() : t.factor(a);
+      if (a % 4 == 1)
+        for (double& x : f.values()) x += 800.0;
+      g.addFactor(f);
+    }
+    g.addFactor(Factor::scalar(2.5));
+    g.addVariable(Variable("alone", 3));  // in no factor: uniform, log Z gains log 3
+    const InferenceResult ex = BruteForce().run(g);
+    for (BPSchedule s : kSchedules)
+      for (bool log : {false, true})
+        expectExact(g, LoopyBP(g, params(s, log)).run(), ex, 1e-12, describe(s, log));
+  }
+  // No factor of arity >= 2: nothing to pass, beliefs are the normalised unaries.
+  FactorGraph u;
+  u.addVariable(Variable("a", 2));
+  u.addFactor(Factor({0}, {2}, {1.0, 3.0}));
+  const InferenceResult r = LoopyBP(u).run();
+  EXPECT_EQ(r.stop, StopReason::Converged);
+  EXPECT_EQ(r.iterations, 0u);
+  EXPECT_DOUBLE_EQ(r.marginals[0][1], 0.75);
+  EXPECT_NEAR(*r.logZ, std::log(4.0), 1e-15);
+}
+
 TEST(LoopyBP, EvidenceOnTreesMatchesConditionedBruteForce) {
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     testing::RandomModels rm(200 + seed);
