@@ -1,5 +1,6 @@
 #include "engine/indexed_max_heap.h"
 
+#include <algorithm>
 #include <limits>
 #include <ostream>
 
@@ -7,49 +8,49 @@
 
 namespace loci {
 
-IndexedMaxHeap::IndexedMaxHeap(std::vector<double> keys) : key_(std::move(keys)) {
-  LOCI_REQUIRE(key_.size() < std::numeric_limits<std::uint32_t>::max(), "heap: too many items");
-  heap_.resize(key_.size());
-  pos_.resize(key_.size());
-  for (std::size_t i = 0; i < key_.size(); ++i) place(i, static_cast<std::uint32_t>(i));
-  for (std::size_t i = heap_.size() / 2; i-- > 0;) siftDown(i);
+IndexedMaxHeap::IndexedMaxHeap(const std::vector<double>& keys) {
+  LOCI_REQUIRE(keys.size() < std::numeric_limits<std::uint32_t>::max(), "heap: too many items");
+  heap_.resize(keys.size());
+  pos_.resize(keys.size());
+  for (std::size_t i = 0; i < keys.size(); ++i) place(i, {keys[i], static_cast<std::uint32_t>(i)});
+  if (heap_.size() > 1)
+    for (std::size_t i = (heap_.size() - 2) / kArity + 1; i-- > 0;) siftDown(i, heap_[i]);
 }
 
 void IndexedMaxHeap::update(std::uint32_t item, double key) {
-  LOCI_REQUIRE(item < key_.size(), "heap: no item " + std::to_string(item));
-  const double old = key_[item];
-  key_[item] = key;
+  LOCI_REQUIRE(item < pos_.size(), "heap: no item " + std::to_string(item));
+  const std::size_t p = pos_[item];
+  const double old = heap_[p].key;
   if (key > old)
-    siftUp(pos_[item]);
+    siftUp(p, {key, item});
   else if (key < old)
-    siftDown(pos_[item]);
+    siftDown(p, {key, item});
 }
 
-void IndexedMaxHeap::siftUp(std::size_t pos) {
-  const std::uint32_t item = heap_[pos];
-  const double k = key_[item];
+void IndexedMaxHeap::siftUp(std::size_t pos, Node n) {
   while (pos > 0) {
-    const std::size_t parent = (pos - 1) / 2;
-    if (!(key_[heap_[parent]] < k)) break;
+    const std::size_t parent = (pos - 1) / kArity;
+    if (!(heap_[parent].key < n.key)) break;
     place(pos, heap_[parent]);
     pos = parent;
   }
-  place(pos, item);
+  place(pos, n);
 }
 
-void IndexedMaxHeap::siftDown(std::size_t pos) {
-  const std::size_t n = heap_.size();
-  const std::uint32_t item = heap_[pos];
-  const double k = key_[item];
+void IndexedMaxHeap::siftDown(std::size_t pos, Node n) {
+  const std::size_t size = heap_.size();
   for (;;) {
-    std::size_t child = 2 * pos + 1;
-    if (child >= n) break;
-    if (child + 1 < n && key_[heap_[child + 1]] > key_[heap_[child]]) ++child;
-    if (!(key_[heap_[child]] > k)) break;
-    place(pos, heap_[child]);
-    pos = child;
+    const std::size_t first = kArity * pos + 1;
+    if (first >= size) break;
+    const std::size_t last = std::min(first + kArity, size);
+    std::size_t best = first;
+    for (std::size_t c = first + 1; c < last; ++c)
+      if (heap_[c].key > heap_[best].key) best = c;
+    if (!(heap_[best].key > n.key)) break;
+    place(pos, heap_[best]);
+    pos = best;
   }
-  place(pos, item);
+  place(pos, n);
 }
 
 void IndexedMaxHeap::print(std::ostream& os) const {
@@ -60,8 +61,8 @@ void IndexedMaxHeap::print(std::ostream& os) const {
 
 bool IndexedMaxHeap::valid() const {
   for (std::size_t p = 0; p < heap_.size(); ++p) {
-    if (pos_[heap_[p]] != p) return false;
-    if (p > 0 && key_[heap_[(p - 1) / 2]] < key_[heap_[p]]) return false;
+    if (pos_[heap_[p].item] != p) return false;
+    if (p > 0 && heap_[(p - 1) / kArity].key < heap_[p].key) return false;
   }
   return true;
 }

@@ -549,7 +549,7 @@ InferenceResult LoopyBP::runImpl() {
     std::vector<double> res(ne);
     const double* P = prod_.data();
     for (std::uint32_t e = 0; e < ne; ++e) res[e] = update<Log, Max>(e, M, P, &next_[L_.msgOff[e]], M + L_.msgOff[e]);
-    IndexedMaxHeap heap(std::move(res));
+    IndexedMaxHeap heap(res);
     const std::size_t limit = p_.maxIterations * static_cast<std::size_t>(ne);
     std::size_t updates = 0;
     for (;;) {
