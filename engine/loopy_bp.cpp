@@ -108,7 +108,7 @@ void LoopyBP::setParams(const Params& p) {
   const bool reload = p.logDomain != p_.logDomain;
   p_ = p;
   rng_.seed(p.seed);
-  if (reload && !table_.empty()) loadAll();
+  if (reload && !(logScale_.empty() && psiLogScale_.empty())) loadAll();  // not during construction
 }
 
 void LoopyBP::setFactor(std::size_t i, Factor f) {
