@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <ostream>
+#include <utility>
 
 #include "engine/error.h"
 #include "engine/indexed_max_heap.h"
@@ -71,9 +72,10 @@ std::optional<BPSchedule> parseBPSchedule(const std::string& name) {
   return std::nullopt;
 }
 
-LoopyBP::LoopyBP(const FactorGraph& g, Params p) : LoopyBP(g, Evidence{}, p) {}
+LoopyBP::LoopyBP(FactorGraph g, Params p) : LoopyBP(std::move(g), Evidence{}, p) {}
 
-LoopyBP::LoopyBP(const FactorGraph& g, const Evidence& e, Params p) : g_(g), e_(e), p_(p), L_(g_), rng_(p.seed) {
+LoopyBP::LoopyBP(FactorGraph g, const Evidence& e, Params p)
+    : g_(std::move(g)), e_(e), p_(p), L_(g_), rng_(p.seed) {
   e_.validate(g_);
   setParams(p);
   const std::size_t n = L_.numVariables(), nf = L_.numFactors(), ne = L_.numEdges();

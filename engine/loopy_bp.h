@@ -106,8 +106,10 @@ class LoopyBP {
  public:
   using Params = BPParams;
 
-  explicit LoopyBP(const FactorGraph& g, Params p = {});
-  LoopyBP(const FactorGraph& g, const Evidence& e, Params p = {});
+  // The object keeps its own copy of the graph (setFactor changes it); pass an rvalue
+  // to move a large graph in instead of copying it.
+  explicit LoopyBP(FactorGraph g, Params p = {});
+  LoopyBP(FactorGraph g, const Evidence& e, Params p = {});
 
   // Runs to convergence or a limit, from the current messages. Throws
   // InconsistentEvidence when the evidence has probability zero.
