@@ -361,6 +361,7 @@ TEST(LoopyBP, HardZerosNeverGiveNaNAndZeroDetectionIsSound) {
     }
   }
   EXPECT_GT(ran, 0);
+  EXPECT_GT(thrown, 0);  // both outcomes are exercised by these seeds
 }
 
 TEST(LoopyBP, InconsistentEvidenceNamesTheEvidence) {
