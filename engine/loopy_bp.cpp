@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <ostream>
+#include <utility>
 
 #include "engine/error.h"
 #include "engine/indexed_max_heap.h"
@@ -71,9 +72,10 @@ std::optional<BPSchedule> parseBPSchedule(const std::string& name) {
   return std::nullopt;
 }
 
-LoopyBP::LoopyBP(const FactorGraph& g, Params p) : LoopyBP(g, Evidence{}, p) {}
+LoopyBP::LoopyBP(FactorGraph g, Params p) : LoopyBP(std::move(g), Evidence{}, p) {}
 
-LoopyBP::LoopyBP(const FactorGraph& g, const Evidence& e, Params p) : g_(g), e_(e), p_(p), L_(g_), rng_(p.seed) {
+LoopyBP::LoopyBP(FactorGraph g, const Evidence& e, Params p)
+    : g_(std::move(g)), e_(e), p_(p), L_(g_), rng_(p.seed) {
   e_.validate(g_);
   setParams(p);
   const std::size_t n = L_.numVariables(), nf = L_.numFactors(), ne = L_.numEdges();
@@ -90,6 +92,12 @@ LoopyBP::LoopyBP(const FactorGraph& g, const Evidence& e, Params p) : g_(g), e_(
   order_.resize(n);
   for (std::uint32_t v = 0; v < n; ++v) order_[v] = v;
   loadAll();
+  fastVar_.assign(n, 0);
+  for (std::uint32_t v = 0; v < n; ++v) {
+    bool fast = L_.card[v] == 2;
+    for (std::uint32_t k = L_.varEdgeBegin[v]; k < L_.varEdgeBegin[v + 1]; ++k) fast = fast && fast_[k];
+    fastVar_[v] = fast;
+  }
 }
 
 void LoopyBP::setParams(const Params& p) {
@@ -102,7 +110,7 @@ void LoopyBP::setParams(const Params& p) {
   const bool reload = p.logDomain != p_.logDomain;
   p_ = p;
   rng_.seed(p.seed);
-  if (reload && !table_.empty()) loadAll();
+  if (reload && !(logScale_.empty() && psiLogScale_.empty())) loadAll();  // not during construction
 }
 
 void LoopyBP::setFactor(std::size_t i, Factor f) {
@@ -153,10 +161,8 @@ void LoopyBP::loadFactor(std::size_t a) {
       } else {
         pe.t[0] = t[0], pe.t[1] = t[1], pe.t[2] = t[2], pe.t[3] = t[3];
       }
-      pe.jBegin = L_.msgOff[L_.varEdgeBegin[j]];
-      pe.jEnd = L_.msgOff[L_.varEdgeBegin[j + 1]];
       pe.rev = L_.msgOff[rev];
-      pe.psiJ = L_.psiOff[j];
+      pe.prodJ = L_.psiOff[j];
       fast_[e] = 1;
     };
     fill(e0, e1, L_.edgeVar[e1], true);
@@ -278,8 +284,9 @@ bool LoopyBP::cavity(std::uint32_t j, std::uint32_t exclude, const double* M, do
   else return true;
 }
 
-// Generic message for any arity. LogArith evaluates a linear-domain message with log
-// arithmetic (the fallback when linear products underflow).
+// Generic message for any arity and cardinality, with explicit (rescaled) cavities. In
+// linear mode a result near underflow is recomputed with log arithmetic. False when
+// the message is zero.
 template <bool Log, bool Max>
 bool LoopyBP::computeGeneric(std::uint32_t e, const double* M, double* out) {
   const std::uint32_t a = L_.edgeFactor[e], k = L_.edgePos[e], fb = L_.factorEdgeBegin[a], ar = L_.arity(a);
@@ -361,40 +368,16 @@ bool LoopyBP::computeGeneric(std::uint32_t e, const double* M, double* out) {
   }
 }
 
-template <bool Log, bool Max>
-inline bool LoopyBP::compute(std::uint32_t e, const double* M, double* out) {
-  if (!fast_[e]) return computeGeneric<Log, Max>(e, M, out);
-  const PairEdge& pe = pair_[e];
-  double c0 = psi_[pe.psiJ], c1 = psi_[pe.psiJ + 1];
-  for (std::uint32_t o = pe.jBegin; o < pe.jEnd; o += 2) {
-    if (o == pe.rev) continue;
-    if constexpr (Log) {
-      c0 += M[o];
-      c1 += M[o + 1];
-    } else {
-      c0 *= M[o];
-      c1 *= M[o + 1];
-    }
+template <bool Log>
+inline void LoopyBP::refreshProd(std::uint32_t v, const double* M, double* P) const {
+  const std::uint32_t c = L_.card[v], off = L_.psiOff[v];
+  double* p = P + off;
+  const double* psi = &psi_[off];
+  std::copy(psi, psi + c, p);
+  for (std::uint32_t e = L_.varEdgeBegin[v]; e < L_.varEdgeBegin[v + 1]; ++e) {
+    const double* m = M + L_.msgOff[e];
+    for (std::uint32_t s = 0; s < c; ++s) p[s] = Log ? p[s] + m[s] : p[s] * m[s];
   }
-  if constexpr (Log) {
-    if constexpr (Max) {
-      out[0] = std::max(pe.t[0] + c0, pe.t[1] + c1);
-      out[1] = std::max(pe.t[2] + c0, pe.t[3] + c1);
-    } else {
-      out[0] = logAdd(pe.t[0] + c0, pe.t[1] + c1);
-      out[1] = logAdd(pe.t[2] + c0, pe.t[3] + c1);
-    }
-  } else {
-    if (!(c0 + c1 > kTiny)) return computeGeneric<Log, Max>(e, M, out);  // rescaling path
-    if constexpr (Max) {
-      out[0] = std::max(pe.t[0] * c0, pe.t[1] * c1);
-      out[1] = std::max(pe.t[2] * c0, pe.t[3] * c1);
-    } else {
-      out[0] = pe.t[0] * c0 + pe.t[1] * c1;
-      out[1] = pe.t[2] * c0 + pe.t[3] * c1;
-    }
-  }
-  return true;
 }
 
 // Normalises and damps out (working domain) against old; returns the change.
@@ -416,10 +399,111 @@ inline double LoopyBP::finish(std::uint32_t e, double* out, const double* old) {
   return diff;
 }
 
+// Binary pairwise message into i from j, undamped, in registers. False when the
+// careful path is needed (a tiny or zero product).
 template <bool Log, bool Max>
-inline double LoopyBP::update(std::uint32_t e, const double* M, double* dst, const double* old) {
+[[gnu::always_inline]] inline bool LoopyBP::pairMessage(const PairEdge& pe, const double* M, const double* P,
+                                                        double& o0, double& o1) const {
+  // Cavity of j: its belief product without this factor's message m = (m0, m1). In
+  // linear space P / m ∝ (P0 * m1, P1 * m0), with no division. A zero m0 makes P0 = 0
+  // too, so both entries vanish and the sum test below sends it to the careful path.
+  const double p0 = P[pe.prodJ], p1 = P[pe.prodJ + 1], m0 = M[pe.rev], m1 = M[pe.rev + 1];
+  double c0, c1;
+  if constexpr (Log) {
+    if (m0 == kNegInf || m1 == kNegInf) return false;
+    c0 = p0 - m0;
+    c1 = p1 - m1;
+  } else {
+    c0 = p0 * m1;
+    c1 = p1 * m0;
+  }
+  if constexpr (Log) {
+    if constexpr (Max) {
+      o0 = std::max(pe.t[0] + c0, pe.t[1] + c1);
+      o1 = std::max(pe.t[2] + c0, pe.t[3] + c1);
+    } else {
+      o0 = logAdd(pe.t[0] + c0, pe.t[1] + c1);
+      o1 = logAdd(pe.t[2] + c0, pe.t[3] + c1);
+    }
+    const double lse = logAdd(o0, o1);
+    if (lse == kNegInf) return false;
+    o0 -= lse;
+    o1 -= lse;
+  } else {
+    if constexpr (Max) {
+      o0 = std::max(pe.t[0] * c0, pe.t[1] * c1);
+      o1 = std::max(pe.t[2] * c0, pe.t[3] * c1);
+    } else {
+      o0 = pe.t[0] * c0 + pe.t[1] * c1;
+      o1 = pe.t[2] * c0 + pe.t[3] * c1;
+    }
+    const double sum = o0 + o1;
+    if (!(sum > kTiny)) return false;  // zero, or small enough to need rescaling
+    const double inv = 1.0 / sum;
+    o0 *= inv;
+    o1 *= inv;
+  }
+  return true;
+}
+
+template <bool Log, bool Max>
+inline double LoopyBP::update(std::uint32_t e, const double* M, const double* P, double* dst, const double* old) {
+  double o0, o1;
+  if (fast_[e] && p_.damping == 0.0 && pairMessage<Log, Max>(pair_[e], M, P, o0, o1)) {
+    const double diff = std::max(std::abs(toLinValue<Log>(o0) - toLinValue<Log>(old[0])),
+                                 std::abs(toLinValue<Log>(o1) - toLinValue<Log>(old[1])));
+    dst[0] = o0;
+    dst[1] = o1;
+    return diff;
+  }
+  return updateGeneric<Log, Max>(e, M, dst, old);
+}
+
+// Updates every message into v from (Min, Pin), writing (Mout, Pout); in place for the
+// sequential schedules. Returns the largest change.
+template <bool Log, bool Max>
+inline double LoopyBP::sweepVariable(std::uint32_t v, const double* Min, const double* Pin, double* Mout, double* Pout) {
+  const std::uint32_t eb = L_.varEdgeBegin[v], ee = L_.varEdgeBegin[v + 1], po = L_.psiOff[v];
+  double md = 0.0;
+  if (fastVar_[v] && p_.damping == 0.0) {
+    // Binary variable with binary pairwise factors only: its new belief product is
+    // accumulated on the way.
+    double q0 = psi_[po], q1 = psi_[po + 1];
+    for (std::uint32_t e = eb; e < ee; ++e) {
+      const std::uint32_t off = L_.msgOff[e];
+      double o0, o1;
+      if (pairMessage<Log, Max>(pair_[e], Min, Pin, o0, o1)) {
+        // Both messages sum to 1, so their two entries change by the same amount.
+        md = std::max(md, std::abs(toLinValue<Log>(o0) - toLinValue<Log>(Min[off])));
+        Mout[off] = o0;
+        Mout[off + 1] = o1;
+      } else {
+        md = std::max(md, updateGeneric<Log, Max>(e, Min, Mout + off, Min + off));
+        o0 = Mout[off];
+        o1 = Mout[off + 1];
+      }
+      if constexpr (Log) {
+        q0 += o0;
+        q1 += o1;
+      } else {
+        q0 *= o0;
+        q1 *= o1;
+      }
+    }
+    Pout[po] = q0;
+    Pout[po + 1] = q1;
+    return md;
+  }
+  for (std::uint32_t e = eb; e < ee; ++e)
+    md = std::max(md, update<Log, Max>(e, Min, Pin, Mout + L_.msgOff[e], Min + L_.msgOff[e]));
+  refreshProd<Log>(v, Mout, Pout);
+  return md;
+}
+
+template <bool Log, bool Max>
+[[gnu::noinline]] double LoopyBP::updateGeneric(std::uint32_t e, const double* M, double* dst, const double* old) {
   double* out = out_.data();
-  if (!compute<Log, Max>(e, M, out))
+  if (!computeGeneric<Log, Max>(e, M, out))
     inconsistent("the message to '" + g_.variable(L_.edgeVar[e]).name() + "' is zero");
   const double diff = finish<Log>(e, out, old);
   std::copy(out, out + L_.card[L_.edgeVar[e]], dst);
@@ -451,9 +535,13 @@ InferenceResult LoopyBP::runImpl() {
   double maxDiff = 0.0;
   StopReason stop = StopReason::IterationLimit;
   double* M = msg_.data();
-  auto sweepVariable = [&](std::uint32_t v, double& md) {
-    for (std::uint32_t e = L_.varEdgeBegin[v]; e < L_.varEdgeBegin[v + 1]; ++e)
-      md = std::max(md, update<Log, Max>(e, M, M + L_.msgOff[e], M + L_.msgOff[e]));
+  // prod_ must hold psi times every message into each variable (for pairMessage); in
+  // the sequential schedules the messages into v change only while v is swept.
+  prod_.resize(psi_.size());
+  const std::uint32_t n = static_cast<std::uint32_t>(L_.numVariables());
+  for (std::uint32_t v = 0; v < n; ++v) refreshProd<Log>(v, M, prod_.data());
+  auto sweep = [&](std::uint32_t v, double& md) {
+    md = std::max(md, sweepVariable<Log, Max>(v, M, prod_.data(), M, prod_.data()));
   };
 
   if (ne == 0) {
@@ -461,8 +549,9 @@ InferenceResult LoopyBP::runImpl() {
   } else if (p_.schedule == BPSchedule::Residual) {
     next_.resize(msg_.size());
     std::vector<double> res(ne);
-    for (std::uint32_t e = 0; e < ne; ++e) res[e] = update<Log, Max>(e, M, &next_[L_.msgOff[e]], M + L_.msgOff[e]);
-    IndexedMaxHeap heap(std::move(res));
+    const double* P = prod_.data();
+    for (std::uint32_t e = 0; e < ne; ++e) res[e] = update<Log, Max>(e, M, P, &next_[L_.msgOff[e]], M + L_.msgOff[e]);
+    IndexedMaxHeap heap(res);
     const std::size_t limit = p_.maxIterations * static_cast<std::size_t>(ne);
     std::size_t updates = 0;
     for (;;) {
@@ -480,20 +569,24 @@ InferenceResult LoopyBP::runImpl() {
       heap.update(e, 0.0);
       ++updates;
       const std::uint32_t i = L_.edgeVar[e], a = L_.edgeFactor[e];
+      refreshProd<Log>(i, M, prod_.data());
       for (std::uint32_t e2 = L_.varEdgeBegin[i]; e2 < L_.varEdgeBegin[i + 1]; ++e2) {
         const std::uint32_t b = L_.edgeFactor[e2];
         if (b == a) continue;
         for (std::uint32_t q = L_.factorEdgeBegin[b]; q < L_.factorEdgeBegin[b + 1]; ++q) {
           const std::uint32_t e3 = L_.factorEdges[q];
           if (e3 == e2) continue;
-          heap.update(e3, update<Log, Max>(e3, M, &next_[L_.msgOff[e3]], M + L_.msgOff[e3]));
+          heap.update(e3, update<Log, Max>(e3, M, P, &next_[L_.msgOff[e3]], M + L_.msgOff[e3]));
         }
       }
     }
     passes = (updates + ne - 1) / ne;
     maxDiff = heap.topKey();
   } else {
-    if (p_.schedule == BPSchedule::Parallel) next_.resize(msg_.size());
+    if (p_.schedule == BPSchedule::Parallel) {
+      next_.resize(msg_.size());
+      prodNext_.resize(prod_.size());
+    }
     while (passes < p_.maxIterations) {
       if (since(t0) > p_.maxSeconds) {
         stop = StopReason::TimeLimit;
@@ -502,19 +595,19 @@ InferenceResult LoopyBP::runImpl() {
       double md = 0.0;
       switch (p_.schedule) {
         case BPSchedule::Parallel: {
-          double* N = next_.data();
-          for (std::uint32_t e = 0; e < ne; ++e)
-            md = std::max(md, update<Log, Max>(e, M, N + L_.msgOff[e], M + L_.msgOff[e]));
+          for (std::uint32_t v = 0; v < n; ++v)
+            md = std::max(md, sweepVariable<Log, Max>(v, M, prod_.data(), next_.data(), prodNext_.data()));
           msg_.swap(next_);
+          prod_.swap(prodNext_);
           M = msg_.data();
           break;
         }
         case BPSchedule::Sequential:
-          for (std::uint32_t v = 0; v < L_.numVariables(); ++v) sweepVariable(v, md);
+          for (std::uint32_t v = 0; v < n; ++v) sweep(v, md);
           break;
         case BPSchedule::Random:
           std::shuffle(order_.begin(), order_.end(), rng_);
-          for (std::uint32_t v : order_) sweepVariable(v, md);
+          for (std::uint32_t v : order_) sweep(v, md);
           break;
         case BPSchedule::Residual: break;
       }
@@ -574,7 +667,11 @@ void LoopyBP::beliefs(InferenceResult& r) {
       continue;
     }
     if (L_.role[a] == FactorRole::Unary) {
-      if (p_.factorBeliefs) r.factorMarginals[a] = Factor(f.vars(), f.cards(), r.marginals[f.vars()[0]]);
+      if (p_.factorBeliefs) {
+        Factor& fm = r.factorMarginals[a];
+        fm = f.space() == Space::Linear ? f : f.toLinear();  // same scope; the values are replaced
+        fm.values() = r.marginals[f.vars()[0]];
+      }
       continue;
     }
     const std::uint32_t fb = L_.factorEdgeBegin[a], ar = L_.arity(a);
@@ -587,22 +684,31 @@ void LoopyBP::beliefs(InferenceResult& r) {
     }
     const double* T = &table_[L_.tableOff[a]];
     const std::size_t size = f.size();
-    for (std::size_t idx = 0; idx < size; ++idx) {
-      double v = T[idx];
-      for (std::uint32_t p = 0; p < ar; ++p) v = Log ? v + cav[p * mc + states_[p]] : v * cav[p * mc + states_[p]];
-      B[idx] = v;
-      for (std::uint32_t p = 0; p < ar; ++p) {
-        if (++states_[p] < f.cards()[p]) break;
-        states_[p] = 0;
+    // B = f * prod of cavities, in the working domain or (logArith) with logarithms.
+    auto fill = [&](bool logArith) {
+      for (std::size_t idx = 0; idx < size; ++idx) {
+        double v = logArith ? toLogValue<Log>(T[idx]) : T[idx];
+        for (std::uint32_t p = 0; p < ar; ++p) {
+          const double c = cav[p * mc + states_[p]];
+          v = logArith ? v + toLogValue<Log>(c) : v * c;
+        }
+        B[idx] = v;
+        for (std::uint32_t p = 0; p < ar; ++p) {
+          if (++states_[p] < f.cards()[p]) break;
+          states_[p] = 0;
+        }
       }
-    }
-    if constexpr (Log) {
-      const double mx = *std::max_element(B.begin(), B.begin() + size);
-      if (mx == kNegInf) inconsistent("the belief of factor " + std::to_string(a) + " is zero");
-      for (std::size_t idx = 0; idx < size; ++idx) B[idx] = std::exp(B[idx] - mx);
-    }
-    double total = 0.0;
-    for (std::size_t idx = 0; idx < size; ++idx) total += B[idx];
+      if (logArith) {
+        const double mx = *std::max_element(B.begin(), B.begin() + size);
+        if (mx == kNegInf) inconsistent("the belief of factor " + std::to_string(a) + " is zero");
+        for (std::size_t idx = 0; idx < size; ++idx) B[idx] = std::exp(B[idx] - mx);
+      }
+      double t = 0.0;
+      for (std::size_t idx = 0; idx < size; ++idx) t += B[idx];
+      return t;
+    };
+    double total = fill(Log);
+    if (!Log && !(total > kTiny)) total = fill(true);  // the linear product may have underflowed
     if (!(total > 0.0)) inconsistent("the belief of factor " + std::to_string(a) + " is zero");
     const double inv = 1.0 / total;
     double term = 0.0;
@@ -612,8 +718,11 @@ void LoopyBP::beliefs(InferenceResult& r) {
         if (q > 0.0) term += q * (toLogValue<Log>(T[idx]) - std::log(q));
     }
     logZ += term + logScale_[a];
-    if (p_.factorBeliefs)
-      r.factorMarginals[a] = Factor(f.vars(), f.cards(), std::vector<double>(B.begin(), B.begin() + size));
+    if (p_.factorBeliefs) {
+      Factor& fm = r.factorMarginals[a];
+      fm = f.space() == Space::Linear ? f : f.toLinear();  // same scope; the values are replaced
+      std::copy(B.begin(), B.begin() + size, fm.values().begin());
+    }
   }
   if constexpr (!Max) r.logZ = logZ;
 }

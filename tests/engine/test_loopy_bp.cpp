@@ -100,6 +100,37 @@ TEST(LoopyBP, FactorTreesWithHigherArityAreExact) {
   }
 }
 
+TEST(LoopyBP, LogSpaceFactorsConstantsAndLoneVariablesAreExact) {
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    testing::RandomModels rm(150 + seed);
+    FactorGraph t = rm.tree(7);
+    FactorGraph g;
+    for (const Variable& v : t.variables()) g.addVariable(v);
+    for (std::size_t a = 0; a < t.numFactors(); ++a) {
+      // Every other factor in log space, with large log-potentials (exp would overflow).
+      Factor f = a % 2 ? t.factor(a).toLog() : t.factor(a);
+      if (a % 4 == 1)
+        for (double& x : f.values()) x += 800.0;
+      g.addFactor(f);
+    }
+    g.addFactor(Factor::scalar(2.5));
+    g.addVariable(Variable("alone", 3));  // in no factor: uniform, log Z gains log 3
+    const InferenceResult ex = BruteForce().run(g);
+    for (BPSchedule s : kSchedules)
+      for (bool log : {false, true})
+        expectExact(g, LoopyBP(g, params(s, log)).run(), ex, 1e-12, describe(s, log));
+  }
+  // No factor of arity >= 2: nothing to pass, beliefs are the normalised unaries.
+  FactorGraph u;
+  u.addVariable(Variable("a", 2));
+  u.addFactor(Factor({0}, {2}, {1.0, 3.0}));
+  const InferenceResult r = LoopyBP(u).run();
+  EXPECT_EQ(r.stop, StopReason::Converged);
+  EXPECT_EQ(r.iterations, 0u);
+  EXPECT_DOUBLE_EQ(r.marginals[0][1], 0.75);
+  EXPECT_NEAR(*r.logZ, std::log(4.0), 1e-15);
+}
+
 TEST(LoopyBP, EvidenceOnTreesMatchesConditionedBruteForce) {
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     testing::RandomModels rm(200 + seed);
@@ -117,6 +148,31 @@ TEST(LoopyBP, EvidenceOnTreesMatchesConditionedBruteForce) {
         EXPECT_LE(maxMarginalDiff(r.marginals, ex.marginals), 1e-12) << describe(s, log);
         EXPECT_NEAR(*r.logZ, *ex.logZ, 1e-12 * std::max(1.0, std::abs(*ex.logZ))) << describe(s, log);
       }
+  }
+}
+
+TEST(LoopyBP, EvidenceEqualsBPOnTheConditionedGraph) {
+  // LoopyBP folds evidence into local potentials; on a loopy graph that must give the
+  // fixed point of BP on condition(g, e), where clamped variables leave the factors.
+  testing::RandomModelOptions o;
+  o.logScale = 0.5;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    testing::RandomModels rm(250 + seed, o);
+    const FactorGraph g = rm.grid(4, 4);
+    Evidence e;
+    e.clamp(5, 1);
+    e.clamp(10, 0);
+    std::vector<double> w(g.variable(3).card(), 0.5);
+    w[0] = 3.0;
+    e.likelihood(3, w);
+    BPParams p;
+    p.tolerance = 1e-13;
+    const InferenceResult a = LoopyBP(g, e, p).run();
+    const InferenceResult b = LoopyBP(condition(g, e), p).run();
+    ASSERT_EQ(a.stop, StopReason::Converged);
+    ASSERT_EQ(b.stop, StopReason::Converged);
+    EXPECT_LE(maxMarginalDiff(a.marginals, b.marginals), 1e-10) << seed;
+    EXPECT_NEAR(*a.logZ, *b.logZ, 1e-9) << seed;
   }
 }
 
@@ -305,6 +361,7 @@ TEST(LoopyBP, HardZerosNeverGiveNaNAndZeroDetectionIsSound) {
     }
   }
   EXPECT_GT(ran, 0);
+  EXPECT_GT(thrown, 0);  // both outcomes are exercised by these seeds
 }
 
 TEST(LoopyBP, InconsistentEvidenceNamesTheEvidence) {
