@@ -69,13 +69,14 @@ std::vector<SimulationStep> ExplorationSimulator::run() const {
     s.place = p;
     s.room = pl.room;
     const bool first = visited.insert(p).second;
-    if (first) {
-      const bool doorNow = pl.door && params_.doorReport == ExplorationSimulatorParams::DoorReport::OnAddPlace;
-      s.updates.emplace_back(AddPlace{Place{p, pl.x, pl.y, doorNow}});
-    }
     if (previous) {
       const auto e = std::make_pair(std::min(*previous, p), std::max(*previous, p));
-      if (travelled.insert(e).second) s.updates.emplace_back(AddEdge{*previous, p});
+      const bool newEdge = travelled.insert(e).second;
+      if (newEdge && !first) s.updates.emplace_back(AddEdge{*previous, p});
+    }
+    if (first) {
+      const bool doorNow = pl.door && params_.doorReport == ExplorationSimulatorParams::DoorReport::OnAddPlace;
+      s.updates.emplace_back(AddPlace{Place{p, pl.x, pl.y, doorNow}, previous});
     }
     if (first && pl.door && params_.doorReport == ExplorationSimulatorParams::DoorReport::MarkDoor)
       s.updates.emplace_back(MarkDoor{p, true});

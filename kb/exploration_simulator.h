@@ -8,9 +8,9 @@
 //    at most one spurious detection, with probability 1 - tn of the class's detector, at
 //    a uniformly drawn place of the room.
 // The walk (run()), one step per entry of the scripted exploration:
-//  - first visit of a place: AddPlace (door places carry door = true, or are added as
-//    plain places followed by MarkDoor, see DoorReport), AddEdge from the previous place
-//    when that edge is new;
+//  - first visit of a place: AddPlace from the previous place (the edge comes with it;
+//    door places carry door = true, or are added plain and then marked, see DoorReport);
+//    a later visit along a new edge: AddEdge;
 //  - first visit of a non-door place: one observation per property of the sensor model,
 //    the observed value drawn from the confusion row of the room's true value; and, per
 //    object class, a count report: each object at the place is detected with probability

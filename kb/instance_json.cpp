@@ -96,7 +96,7 @@ std::vector<InstanceUpdate> readInstanceUpdates(const Json& j, const DefaultKnow
     pl.x = number(member(ps[i], p, "x"), at(p, "x"));
     pl.y = number(member(ps[i], p, "y"), at(p, "y"));
     if (const Json* d = optionalMember(ps[i], "door")) pl.door = boolean(*d, at(p, "door"));
-    out.emplace_back(AddPlace{pl});
+    out.emplace_back(AddPlace{pl, std::nullopt});
   }
   if (const Json* es = optionalMember(j, "edges")) {
     requireArray(*es, "/edges");

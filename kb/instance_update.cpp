@@ -1,6 +1,9 @@
 #include "kb/instance_update.h"
 
 #include <ostream>
+#include <string>
+
+#include "engine/error.h"
 
 namespace loci {
 
@@ -18,7 +21,13 @@ bool InstanceUpdate::isTopological() const {
 }
 
 void InstanceUpdate::applyTo(InstanceKnowledge& k) const {
-  std::visit(Overloaded{[&](const AddPlace& u) { k.addPlace(u.place); },
+  std::visit(Overloaded{[&](const AddPlace& u) {
+                          if (u.from) LOCI_REQUIRE(k.hasPlace(*u.from) && *u.from != u.place.id,
+                                                   "place " + std::to_string(u.place.id) + " reached from unknown place " +
+                                                       std::to_string(*u.from));
+                          k.addPlace(u.place);
+                          if (u.from) k.addEdge(*u.from, u.place.id);
+                        },
                         [&](const RemovePlace& u) { k.removePlace(u.place); },
                         [&](const AddEdge& u) { k.addEdge(u.a, u.b); },
                         [&](const RemoveEdge& u) { k.removeEdge(u.a, u.b); },
@@ -32,6 +41,7 @@ void InstanceUpdate::print(std::ostream& os) const {
   std::visit(Overloaded{[&](const AddPlace& u) {
                           os << "add ";
                           u.place.print(os);
+                          if (u.from) os << " from " << *u.from;
                         },
                         [&](const RemovePlace& u) { os << "remove place " << u.place; },
                         [&](const AddEdge& u) { os << "add edge " << u.a << " - " << u.b; },

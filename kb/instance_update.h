@@ -3,6 +3,7 @@
 #pragma once
 
 #include <iosfwd>
+#include <optional>
 #include <type_traits>
 #include <variant>
 
@@ -10,7 +11,13 @@
 
 namespace loci {
 
-struct AddPlace { Place place; };
+// A new place; with `from`, the robot reached it from that (existing) place, and the
+// edge is added in the same update, so the place joins the area at once instead of
+// appearing as an area of its own first.
+struct AddPlace {
+  Place place;
+  std::optional<PlaceId> from;
+};
 struct RemovePlace { PlaceId place = 0; };
 struct AddEdge { PlaceId a = 0, b = 0; };
 struct RemoveEdge { PlaceId a = 0, b = 0; };

@@ -11,12 +11,6 @@ namespace loci {
 
 namespace {
 
-template <class T>
-void appendUnique(std::vector<T>& into, const std::vector<T>& from) {
-  for (const T& x : from)
-    if (std::find(into.begin(), into.end(), x) == into.end()) into.push_back(x);
-}
-
 }  // namespace
 
 void MapState::check(const InstanceUpdate& u) const {
@@ -54,48 +48,34 @@ MapChange MapState::apply(const InstanceUpdate& u) {
 }
 
 MapChange MapState::applyAll(const std::vector<InstanceUpdate>& us) {
-  // Combined by comparing the segmentation before and after; evidence changes collected.
-  const MapSegmentation before = segmentation_;
-  std::vector<AreaId> evidence;
+  // One segmentation at the end: a batch (e.g. an instance file) gets its ids in one go.
+  std::vector<PlaceId> evidencePlaces;
   bool topological = false;
   for (const auto& u : us) {
-    const MapChange c = apply(u);
-    appendUnique(evidence, c.evidenceChanged);
+    check(u);
+    u.applyTo(instance_);
+    if (const auto* o = std::get_if<ObserveProperty>(&u.get())) {
+      observationsAt_[o->observation.place].push_back(o->observation);
+      evidencePlaces.push_back(o->observation.place);
+    } else if (const auto* d = std::get_if<DetectObject>(&u.get())) {
+      detectionsAt_[d->detection.place].push_back(d->detection);
+      evidencePlaces.push_back(d->detection.place);
+    } else if (const auto* r = std::get_if<RemovePlace>(&u.get())) {
+      observationsAt_.erase(r->place);
+      detectionsAt_.erase(r->place);
+    }
     topological = topological || u.isTopological();
   }
   MapChange total;
   if (topological) {
-    const MapSegmentation after = segmentation_;
-    // The ids are fixed by the single steps; the report diffs `before` and `after`.
-    std::set<AreaId> beforeIds, afterIds;
-    for (const auto& a : before.areas()) beforeIds.insert(a.id);
-    for (const auto& a : after.areas()) afterIds.insert(a.id);
-    for (AreaId a : afterIds)
-      if (!beforeIds.count(a)) total.created.push_back(a);
-    for (AreaId a : beforeIds)
-      if (!afterIds.count(a)) total.removed.push_back(a);
-    for (const auto& a : after.areas())
-      if (const MapArea* b = before.findArea(a.id); b && b->places != a.places) total.placesChanged.push_back(a.id);
-    std::map<AreaId, std::set<AreaId>> intoOf, fromOf;  // old -> new, new -> old
-    for (const auto& a : before.areas())
-      for (PlaceId p : a.places)
-        if (const auto n = after.areaOf(p)) {
-          intoOf[a.id].insert(*n);
-          fromOf[*n].insert(a.id);
-        }
-    for (const auto& [n, olds] : fromOf)
-      if (olds.size() > 1) total.merged.push_back(AreaMerge{n, {olds.begin(), olds.end()}});
-    for (const auto& [o, news] : intoOf)
-      if (news.size() > 1) total.split.push_back(AreaSplit{o, {news.begin(), news.end()}});
-    std::set<std::pair<AreaId, AreaId>> ol, nl;
-    for (const auto& l : before.links()) ol.insert({l.a, l.b});
-    for (const auto& l : after.links()) nl.insert({l.a, l.b});
-    std::set_difference(nl.begin(), nl.end(), ol.begin(), ol.end(), std::back_inserter(total.linksAdded));
-    std::set_difference(ol.begin(), ol.end(), nl.begin(), nl.end(), std::back_inserter(total.linksRemoved));
+    auto r = MapSegmenter::segment(instance_, segmentation_, nextId_);
+    segmentation_ = std::move(r.segmentation);
+    total = std::move(r.change);
   }
-  for (AreaId a : evidence)
-    if (segmentation_.findArea(a)) total.evidenceChanged.push_back(a);
-  std::sort(total.evidenceChanged.begin(), total.evidenceChanged.end());
+  std::set<AreaId> evidence;
+  for (PlaceId p : evidencePlaces)
+    if (const auto a = segmentation_.areaOf(p)) evidence.insert(*a);
+  total.evidenceChanged.assign(evidence.begin(), evidence.end());
   return total;
 }
 

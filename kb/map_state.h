@@ -26,7 +26,11 @@ class MapState {
 
   // Throws InvalidArgument on an update the store refuses; the state is then unchanged.
   MapChange apply(const InstanceUpdate& u);
-  MapChange applyAll(const std::vector<InstanceUpdate>& us);  // the changes, combined
+  // Applies a batch and segments once at the end, so ids are handed out once for the
+  // batch (an instance file) and the change is reported against the state before it.
+  // An update the store refuses throws, leaving the earlier updates of the batch applied
+  // and the segmentation stale until the next topological update.
+  MapChange applyAll(const std::vector<InstanceUpdate>& us);
 
   const InstanceKnowledge& instance() const { return instance_; }
   const MapSegmentation& segmentation() const { return segmentation_; }

@@ -87,8 +87,19 @@ TEST(ExplorationSimulator, StreamSegmentsIntoThePlansRooms) {
     ExplorationSimulatorParams p;
     p.doorReport = doors;
     MapState m(&d.kb.knowledge());
+    std::size_t created = 0, removed = 0, merged = 0;
     for (const auto& s : ExplorationSimulator(d.plan, d.kb.knowledge(), d.sensors, p).run())
-      for (const auto& u : s.updates) m.apply(u);
+      for (const auto& u : s.updates) {
+        const MapChange c = m.apply(u);
+        created += c.created.size();
+        removed += c.removed.size();
+        merged += c.merged.size();
+      }
+    // Places arrive with the edge they were reached by: each room appears once, as one
+    // new area, and nothing is merged or dropped on the way.
+    EXPECT_EQ(created, d.plan.rooms().size());
+    EXPECT_EQ(removed, 0u);
+    EXPECT_EQ(merged, 0u);
     const MapSegmentation& seg = m.segmentation();
     ASSERT_EQ(seg.areas().size(), d.plan.rooms().size());
     for (std::size_t r = 0; r < d.plan.rooms().size(); ++r) {

@@ -17,7 +17,7 @@
 namespace loci {
 namespace {
 
-InstanceUpdate place(PlaceId id, bool door = false) { return AddPlace{Place{id, double(id), 0.0, door}}; }
+InstanceUpdate place(PlaceId id, bool door = false) { return AddPlace{Place{id, double(id), 0.0, door}, std::nullopt}; }
 InstanceUpdate edge(PlaceId a, PlaceId b) { return AddEdge{a, b}; }
 
 std::vector<PlaceId> ids(std::initializer_list<PlaceId> l) { return l; }
@@ -141,7 +141,7 @@ TEST(MapSegmentation, RandomUpdatesAgreeWithUnionFindAndKeepUntouchedIds) {
       std::set<PlaceId> touched;
       if (placesNow.size() < 3 || kind < 3) {
         const PlaceId id = next++;
-        m.apply(AddPlace{Place{id, 0, 0, rng() % 5 == 0}});
+        m.apply(AddPlace{Place{id, 0, 0, rng() % 5 == 0}, std::nullopt});
         if (!placesNow.empty()) {
           const PlaceId other = placesNow[rng() % placesNow.size()].id;
           m.apply(edge(id, other));
