@@ -122,6 +122,31 @@ TEST(KnowledgeBase, ShippedDefaultMatchesTheOriginal) {
   EXPECT_DOUBLE_EQ(k.detector("computer").truePositive, oom["default"]["true_positive"].as<double>());
 }
 
+TEST(KnowledgeBase, ShippedSiteExampleLayersOverTheDefault) {
+  const std::string site = std::string(LOCI_SOURCE_DIR) + "/examples/map/site-example.yaml";
+  const KnowledgeBase generic = KnowledgeBase::load({kDefault});
+  const KnowledgeBase kb = KnowledgeBase::load({kDefault, site});
+  const DefaultKnowledge& k = kb.knowledge();
+  const std::size_t dbl = k.categoryIndexOrThrow("doubleoffice"), kit = k.categoryIndexOrThrow("kitchen"),
+                    meet = k.categoryIndexOrThrow("meetingroom"), prof = k.categoryIndexOrThrow("professorsoffice");
+  EXPECT_DOUBLE_EQ(k.objectClass("computer").lambda(dbl), 2.0);
+  EXPECT_EQ(kb.provenance("objects/classes/computer/given/doubleoffice").file, site);
+  EXPECT_EQ(kb.provenance("objects/classes/computer/given/professorsoffice").file, kDefault);
+  EXPECT_DOUBLE_EQ(k.objectClass("computer").lambda(prof), generic.knowledge().objectClass("computer").lambda(prof));
+  EXPECT_DOUBLE_EQ(k.connectivity(meet, kit), 0.4);
+  EXPECT_EQ(kb.provenance("connectivity/meetingroom/kitchen").file, site);
+  EXPECT_DOUBLE_EQ(k.detector("computer").truePositive, 0.9);
+  EXPECT_DOUBLE_EQ(k.detector("computer").trueNegative, 0.8);
+  // Everything the site does not mention is the generic knowledge.
+  for (std::size_t a = 0; a < k.numCategories(); ++a)
+    for (std::size_t b = 0; b < k.numCategories(); ++b)
+      if (!((a == meet && b == kit) || (a == kit && b == meet))) {
+        EXPECT_DOUBLE_EQ(k.connectivity(a, b), generic.knowledge().connectivity(a, b));
+      }
+  for (std::size_t i = 0; i < k.properties().size(); ++i)
+    EXPECT_TRUE(k.properties()[i].equals(generic.knowledge().properties()[i]));
+}
+
 TEST(KnowledgeBase, LambdaFromPresenceAndExplicitCount) {
   const KnowledgeBase kb = KnowledgeBase::fromTexts(
       {{"generic.yaml", kGeneric},
