@@ -1,6 +1,7 @@
 #include "kb/floor_plan.h"
 
 #include <fstream>
+#include <ostream>
 #include <set>
 
 #include "engine/error.h"
@@ -110,6 +111,28 @@ const PlanPlace& FloorPlan::place(PlaceId id) const {
   const auto it = index_.find(id);
   if (it == index_.end()) throw InvalidArgument("no place " + std::to_string(id) + " in the floor plan");
   return places_[it->second];
+}
+
+std::optional<std::size_t> FloorPlan::majorityRoom(const std::vector<PlaceId>& places) const {
+  std::map<std::size_t, std::size_t> votes;
+  for (PlaceId p : places) {
+    const auto it = index_.find(p);
+    if (it != index_.end() && places_[it->second].room) ++votes[*places_[it->second].room];
+  }
+  std::optional<std::size_t> best;
+  for (const auto& [room, n] : votes)
+    if (!best || n > votes[*best]) best = room;
+  return best;
+}
+
+void FloorPlan::print(std::ostream& os) const {
+  os << "floor plan: " << rooms_.size() << " rooms, " << places_.size() << " places, " << edges_.size()
+     << " edges, exploration of " << exploration_.size() << " steps\n";
+  for (std::size_t r = 0; r < rooms_.size(); ++r) {
+    os << "  " << rooms_[r].id << ": " << rooms_[r].category << ", " << placesOf(r).size() << " places";
+    for (const auto& [prop, v] : rooms_[r].properties) os << ", " << prop << " " << v;
+    os << "\n";
+  }
 }
 
 std::vector<PlaceId> FloorPlan::placesOf(std::size_t room) const {

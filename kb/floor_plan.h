@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <iosfwd>
 #include <map>
 #include <optional>
 #include <string>
@@ -43,6 +44,11 @@ class FloorPlan {
   const PlanPlace& place(PlaceId id) const;  // throws InvalidArgument
   // Non-door places of a room, by id.
   std::vector<PlaceId> placesOf(std::size_t room) const;
+  // The room holding most of `places` (ties: the smaller room index); none when no place
+  // is a room place. Gives an area its ground truth.
+  std::optional<std::size_t> majorityRoom(const std::vector<PlaceId>& places) const;
+
+  void print(std::ostream& os) const;
 
  private:
   std::vector<PlanRoom> rooms_;

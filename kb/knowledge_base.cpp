@@ -1,5 +1,7 @@
 #include "kb/knowledge_base.h"
 
+#include <ostream>
+
 #include "engine/error.h"
 #include "kb/default_knowledge_reader.h"
 
@@ -35,6 +37,11 @@ KnowledgeBase KnowledgeBase::fromTexts(const std::vector<std::pair<std::string, 
   for (const auto& [name, text] : namedTexts) layers.addText(text, name);
   DefaultKnowledge k = DefaultKnowledgeReader::read(layers);
   return KnowledgeBase(std::move(layers), std::move(k));
+}
+
+void KnowledgeBase::print(std::ostream& os) const {
+  for (std::size_t i = 0; i < files().size(); ++i) os << "layer " << i << ": " << files()[i] << "\n";
+  knowledge_.print(os);
 }
 
 std::string KnowledgeBase::defaultFile(const std::string& root) { return root + "/kb/default/conceptual-map.yaml"; }

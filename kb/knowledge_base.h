@@ -14,6 +14,7 @@
 //   detectors/CONTEXT/K/true_positive|true_negative        -> detectors/default/...
 #pragma once
 
+#include <iosfwd>
 #include <string>
 #include <utility>
 #include <vector>
@@ -38,6 +39,9 @@ class KnowledgeBase {
   // Throws InvalidArgument when the key names no value of the loaded knowledge.
   ValueOrigin provenance(const std::string& key) const;
   const LayeredYaml& layers() const { return layers_; }
+
+  // The files (in layer order), then the knowledge.
+  void print(std::ostream& os) const;
 
  private:
   KnowledgeBase(LayeredYaml layers, DefaultKnowledge k) : layers_(std::move(layers)), knowledge_(std::move(k)) {}

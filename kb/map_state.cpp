@@ -1,6 +1,7 @@
 #include "kb/map_state.h"
 
 #include <algorithm>
+#include <ostream>
 #include <set>
 
 #include "engine/error.h"
@@ -77,6 +78,18 @@ MapChange MapState::applyAll(const std::vector<InstanceUpdate>& us) {
     if (const auto a = segmentation_.areaOf(p)) evidence.insert(*a);
   total.evidenceChanged.assign(evidence.begin(), evidence.end());
   return total;
+}
+
+void MapState::print(std::ostream& os) const {
+  segmentation_.print(os);
+  for (const auto& a : segmentation_.areas()) {
+    std::size_t obs = 0, det = 0;
+    for (PlaceId p : a.places) {
+      if (const auto it = observationsAt_.find(p); it != observationsAt_.end()) obs += it->second.size();
+      if (const auto it = detectionsAt_.find(p); it != detectionsAt_.end()) det += it->second.size();
+    }
+    os << "area " << a.id << ": " << obs << " observations, " << det << " detections\n";
+  }
 }
 
 AreaPropertyEvidence MapState::propertyEvidence(AreaId area, const PropertyModel& property) const {

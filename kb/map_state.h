@@ -40,6 +40,9 @@ class MapState {
   // Object classes with any report in the area, sorted.
   std::vector<std::string> detectedClasses(AreaId area) const;
 
+  // The segmentation, then each area's observation and detection counts.
+  void print(std::ostream& os) const;
+
  private:
   void check(const InstanceUpdate& u) const;
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <ostream>
 
 #include "engine/error.h"
 #include "kb/json_access.h"
@@ -21,6 +22,17 @@ const ConfusionMatrix* SensorModel::find(const std::string& property) const {
   for (const auto& m : matrices_)
     if (m.property() == property) return &m;
   return nullptr;
+}
+
+void SensorModel::print(std::ostream& os) const {
+  for (const auto& m : matrices_) m.print(os);
+}
+
+bool SensorModel::equals(const SensorModel& other, double tol) const {
+  if (matrices_.size() != other.matrices_.size()) return false;
+  for (std::size_t i = 0; i < matrices_.size(); ++i)
+    if (!matrices_[i].equals(other.matrices_[i], tol)) return false;
+  return true;
 }
 
 SensorModel SensorModel::fromJson(const nlohmann::json& j, const DefaultKnowledge* k) {

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,9 @@ class SensorModel {
 
   const std::vector<ConfusionMatrix>& matrices() const { return matrices_; }
   const ConfusionMatrix* find(const std::string& property) const;
+
+  void print(std::ostream& os) const;
+  bool equals(const SensorModel& other, double tol = 1e-9) const;
 
  private:
   std::vector<ConfusionMatrix> matrices_;

@@ -70,6 +70,37 @@ TEST(FloorPlan, ErrorsNameTheJsonPath) {
             "/rooms/0/properties/shape");
 }
 
+TEST(ExplorationSimulator, DrawsMissingPropertiesFromTheKnowledge) {
+  const Demo& d = demo();
+  const DefaultKnowledge& k = d.kb.knowledge();
+  // One kitchen without properties, given values for the hallway.
+  const FloorPlan plan = FloorPlan::fromJson(nlohmann::json::parse(R"({
+    "rooms": [{"id": "K", "category": "kitchen"},
+              {"id": "H", "category": "hallway", "properties": {"shape": "square"}}],
+    "places": [{"id": 1, "x": 0, "y": 0, "room": "K"}, {"id": 2, "x": 1, "y": 0, "room": "H"}],
+    "edges": [[1, 2]], "exploration": [1, 2]})"), &k);
+  const PropertyModel& size = k.property("size");
+  const std::size_t kitchen = k.categoryIndexOrThrow("kitchen");
+  std::vector<double> freq(size.numValues(), 0.0);
+  const std::size_t n = 4000;
+  for (std::uint64_t seed = 1; seed <= n; ++seed) {
+    ExplorationSimulatorParams p;
+    p.seed = seed;
+    const ExplorationSimulator sim(plan, k, d.sensors, p);
+    freq[sim.truth()[0].values.at("size")] += 1.0 / n;
+    ASSERT_EQ(sim.truth()[1].values.at("shape"), k.property("shape").valueIndexOrThrow("square"));
+  }
+  for (std::size_t v = 0; v < size.numValues(); ++v) {
+    const double q = size.p(v, kitchen);
+    EXPECT_NEAR(freq[v], q, 4 * std::sqrt(q * (1 - q) / n)) << size.values()[v];
+  }
+  EXPECT_EQ(plan.majorityRoom({1, 2, 1}), std::optional<std::size_t>(0));
+  EXPECT_EQ(plan.majorityRoom({}), std::nullopt);
+  std::ostringstream os;
+  plan.print(os);
+  EXPECT_NE(os.str().find("K: kitchen, 1 places"), std::string::npos);
+}
+
 TEST(ExplorationSimulator, DeterministicPerSeed) {
   const Demo& d = demo();
   ExplorationSimulatorParams p;
