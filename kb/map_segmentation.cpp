@@ -67,6 +67,25 @@ std::vector<AreaId> MapSegmentation::neighbours(AreaId id) const {
   return out;
 }
 
+void MapSegmentation::addPlace(AreaId area, PlaceId p) {
+  const auto it = std::lower_bound(areas_.begin(), areas_.end(), area,
+                                   [](const MapArea& a, AreaId v) { return a.id < v; });
+  LOCI_REQUIRE(it != areas_.end() && it->id == area, "no area " + std::to_string(area));
+  LOCI_REQUIRE(areaOfPlace_.emplace(p, area).second, "place " + std::to_string(p) + " is already in an area");
+  it->places.insert(std::upper_bound(it->places.begin(), it->places.end(), p), p);
+}
+
+void MapSegmentation::addArea(MapArea a) {
+  LOCI_REQUIRE(!findArea(a.id), "area " + std::to_string(a.id) + " exists");
+  std::sort(a.places.begin(), a.places.end());
+  for (PlaceId p : a.places)
+    LOCI_REQUIRE(!areaOfPlace_.count(p), "place " + std::to_string(p) + " is already in an area");
+  for (PlaceId p : a.places) areaOfPlace_.emplace(p, a.id);
+  const auto it = std::lower_bound(areas_.begin(), areas_.end(), a.id,
+                                   [](const MapArea& x, AreaId v) { return x.id < v; });
+  areas_.insert(it, std::move(a));
+}
+
 void MapSegmentation::print(std::ostream& os) const {
   for (const auto& a : areas_) {
     a.print(os);

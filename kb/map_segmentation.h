@@ -44,6 +44,11 @@ class MapSegmentation {
   // Areas joined to `id` by a doorway.
   std::vector<AreaId> neighbours(AreaId id) const;
 
+  // Local edits for updates whose effect is known without re-segmenting (MapState's
+  // fast path): a place joins an existing area; a new area appears.
+  void addPlace(AreaId area, PlaceId p);
+  void addArea(MapArea a);
+
   void print(std::ostream& os) const;
   bool equals(const MapSegmentation& other) const;
 

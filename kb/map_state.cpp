@@ -41,11 +41,45 @@ MapChange MapState::apply(const InstanceUpdate& u) {
       },
       u.get());
   if (u.isTopological()) {
-    auto r = MapSegmenter::segment(instance_, segmentation_, nextId_);
-    segmentation_ = std::move(r.segmentation);
-    ch = std::move(r.change);
+    std::optional<MapChange> local;
+    if (params_.resegmentation == MapStateParams::Resegmentation::Incremental) local = localChange(u);
+    if (local) {
+      ch = std::move(*local);
+    } else {
+      auto r = MapSegmenter::segment(instance_, segmentation_, nextId_);
+      segmentation_ = std::move(r.segmentation);
+      ch = std::move(r.change);
+    }
   }
   return ch;
+}
+
+std::optional<MapChange> MapState::localChange(const InstanceUpdate& u) {
+  // Called after the update reached the store.
+  MapChange ch;
+  if (const auto* add = std::get_if<AddPlace>(&u.get())) {
+    const Place& p = add->place;
+    if (p.door) {
+      // One neighbour at most. From a door, p joins that doorway (its door list changes).
+      if (add->from && instance_.place(*add->from).door) return std::nullopt;
+      return ch;  // a doorway of one place next to at most one area links nothing
+    }
+    if (!add->from) {
+      segmentation_.addArea(MapArea{nextId_, {p.id}});
+      ch.created.push_back(nextId_++);
+      return ch;
+    }
+    const auto area = segmentation_.areaOf(*add->from);
+    if (!area) return std::nullopt;  // reached from a door: new links to work out
+    segmentation_.addPlace(*area, p.id);
+    ch.placesChanged.push_back(*area);
+    return ch;
+  }
+  if (const auto* e = std::get_if<AddEdge>(&u.get())) {
+    const auto a = segmentation_.areaOf(e->a), b = segmentation_.areaOf(e->b);
+    if (a && b && *a == *b) return ch;  // inside one area
+  }
+  return std::nullopt;
 }
 
 MapChange MapState::applyAll(const std::vector<InstanceUpdate>& us) {

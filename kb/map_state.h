@@ -6,6 +6,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,11 +19,22 @@
 
 namespace loci {
 
+struct MapStateParams {
+  // Incremental: updates whose effect is local skip the re-segmentation (a place added
+  // from a non-door place joins its area; a new place with no neighbour is a new area;
+  // a door place reached from a non-door place changes nothing; an edge inside one area
+  // changes nothing); the
+  // result is the same as Full, which re-segments after every topological update.
+  enum class Resegmentation { Incremental, Full };
+  Resegmentation resegmentation = Resegmentation::Incremental;
+};
+
 class MapState {
  public:
   // With `knowledge`, observations and detections are checked against it on apply
   // (property, values, object class); the pointer must outlive the MapState.
-  explicit MapState(const DefaultKnowledge* knowledge = nullptr) : knowledge_(knowledge) {}
+  explicit MapState(const DefaultKnowledge* knowledge = nullptr, MapStateParams params = {})
+      : knowledge_(knowledge), params_(params) {}
 
   // Throws InvalidArgument on an update the store refuses; the state is then unchanged.
   MapChange apply(const InstanceUpdate& u);
@@ -45,8 +57,11 @@ class MapState {
 
  private:
   void check(const InstanceUpdate& u) const;
+  // The change of a local topological update, or nullopt when it needs re-segmenting.
+  std::optional<MapChange> localChange(const InstanceUpdate& u);
 
   const DefaultKnowledge* knowledge_;
+  MapStateParams params_;
   InstanceKnowledge instance_;
   MapSegmentation segmentation_;
   AreaId nextId_ = 0;

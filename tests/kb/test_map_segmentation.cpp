@@ -177,6 +177,36 @@ TEST(MapSegmentation, RandomUpdatesAgreeWithUnionFindAndKeepUntouchedIds) {
   }
 }
 
+// The incremental fast path gives exactly what re-segmenting every time gives.
+TEST(MapState, IncrementalEqualsFullResegmentation) {
+  MapStateParams full;
+  full.resegmentation = MapStateParams::Resegmentation::Full;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    std::mt19937_64 rng(seed);
+    MapState fast, slow(nullptr, full);
+    PlaceId next = 1;
+    std::vector<PlaceId> known;
+    for (int step = 0; step < 200; ++step) {
+      const int kind = static_cast<int>(rng() % 10);
+      std::optional<InstanceUpdate> u;
+      if (known.empty() || kind < 5) {
+        std::optional<PlaceId> from;
+        if (!known.empty() && rng() % 6 != 0) from = known[rng() % known.size()];
+        u = AddPlace{Place{next, 0, 0, rng() % 5 == 0}, from};
+        known.push_back(next++);
+      } else {
+        const PlaceId a = known[rng() % known.size()], b = known[rng() % known.size()];
+        if (a == b) continue;
+        if (kind < 8) u = AddEdge{a, b};
+        else u = MarkDoor{a, !fast.instance().place(a).door};
+      }
+      const MapChange cf = fast.apply(*u), cs = slow.apply(*u);
+      ASSERT_TRUE(fast.segmentation().equals(slow.segmentation())) << "seed " << seed << " step " << step << ": " << *u;
+      ASSERT_TRUE(cf.equals(cs)) << "seed " << seed << " step " << step << ": " << *u << "\n" << cf << "vs\n" << cs;
+    }
+  }
+}
+
 TEST(MapState, PropertyEvidenceAccumulatesOverTheAreasPlaces) {
   const PropertyModel shape("shape", {"elongated", "square"}, {{0.8, 0.2}, {0.3, 0.7}});
   MapState m = chain(5, {3});
