@@ -23,20 +23,34 @@ std::vector<std::string> segments(const std::string& key) {
 
 }  // namespace
 
+namespace {
+
+// yaml-cpp reports odd input with its own exceptions; callers get a loci::FormatError.
+template <class AddLayers>
+KnowledgeBase build(AddLayers add, const std::string& lastName,
+                    KnowledgeBase (*make)(LayeredYaml, DefaultKnowledge)) {
+  LayeredYaml layers(DefaultKnowledgeReader::rules());
+  try {
+    add(layers);
+    DefaultKnowledge k = DefaultKnowledgeReader::read(layers);
+    return make(std::move(layers), std::move(k));
+  } catch (const YAML::Exception& e) {
+    const std::string file = layers.files().empty() ? lastName : layers.files().back();
+    throw FormatError(file, e.mark.line >= 0 ? static_cast<std::size_t>(e.mark.line) + 1 : 0, e.msg);
+  }
+}
+
+}  // namespace
+
 KnowledgeBase KnowledgeBase::load(const std::vector<std::string>& files) {
   LOCI_REQUIRE(!files.empty(), "no knowledge files given");
-  LayeredYaml layers(DefaultKnowledgeReader::rules());
-  for (const auto& f : files) layers.addFile(f);
-  DefaultKnowledge k = DefaultKnowledgeReader::read(layers);
-  return KnowledgeBase(std::move(layers), std::move(k));
+  return build([&](LayeredYaml& l) { for (const auto& f : files) l.addFile(f); }, files.back(), &KnowledgeBase::make);
 }
 
 KnowledgeBase KnowledgeBase::fromTexts(const std::vector<std::pair<std::string, std::string>>& namedTexts) {
   LOCI_REQUIRE(!namedTexts.empty(), "no knowledge texts given");
-  LayeredYaml layers(DefaultKnowledgeReader::rules());
-  for (const auto& [name, text] : namedTexts) layers.addText(text, name);
-  DefaultKnowledge k = DefaultKnowledgeReader::read(layers);
-  return KnowledgeBase(std::move(layers), std::move(k));
+  return build([&](LayeredYaml& l) { for (const auto& [name, text] : namedTexts) l.addText(text, name); },
+               namedTexts.back().first, &KnowledgeBase::make);
 }
 
 void KnowledgeBase::print(std::ostream& os) const {

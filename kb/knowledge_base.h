@@ -45,6 +45,7 @@ class KnowledgeBase {
 
  private:
   KnowledgeBase(LayeredYaml layers, DefaultKnowledge k) : layers_(std::move(layers)), knowledge_(std::move(k)) {}
+  static KnowledgeBase make(LayeredYaml layers, DefaultKnowledge k) { return KnowledgeBase(std::move(layers), std::move(k)); }
 
   LayeredYaml layers_;
   DefaultKnowledge knowledge_;

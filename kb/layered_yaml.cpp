@@ -101,7 +101,9 @@ void LayeredYaml::addDocument(const YAML::Node& doc, const std::string& name) {
   root_.origin = base;
   root_.origin.line = Node::lineOf(doc);
   for (const auto& kv : doc) {
-    const std::string key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar() || kv.first.Scalar().empty())
+      throw KnowledgeError(name, Node::lineOf(kv.first), "", "top-level keys must be names");
+    const std::string key = kv.first.Scalar();
     Node* c = root_.child(key);
     if (!c) {
       root_.children.push_back(Node{});

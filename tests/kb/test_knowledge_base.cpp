@@ -276,6 +276,12 @@ TEST(KnowledgeBase, ValidationErrorsNameFileAndPath) {
   EXPECT_TRUE(has(e, "site.yaml:3: connectivity/office/attic: unknown room category 'attic'")) << e;
   e = errorOf({{"g.yaml", kGeneric}, {"site.yaml", "connectivity:\n  office: {kitchen: 0.3}\n  kitchen: {office: 0.4}\n"}});
   EXPECT_TRUE(has(e, "site.yaml:3: connectivity/kitchen/office: pair listed twice")) << e;
+  e = errorOf({{"g.yaml", "- a\n- b\n"}});
+  EXPECT_TRUE(has(e, "g.yaml:1: (top): the top level must be a mapping")) << e;
+  e = errorOf({{"g.yaml", "? [a, b]\n: 1\n"}});
+  EXPECT_TRUE(has(e, "g.yaml:1: (top): top-level keys must be names")) << e;
+  e = errorOf({{"g.yaml", "categories: [a, b\n"}});
+  EXPECT_TRUE(has(e, "FormatError:g.yaml:")) << e;
   EXPECT_THROW(KnowledgeBase::load({"/nonexistent/k.yaml"}), FormatError);
   EXPECT_THROW(KnowledgeBase::load({}), InvalidArgument);
 }
