@@ -6,7 +6,7 @@
 #pragma once
 
 #include <iosfwd>
-#include <map>
+#include <unordered_map>
 #include <optional>
 #include <vector>
 
@@ -55,7 +55,7 @@ class MapSegmentation {
  private:
   std::vector<MapArea> areas_;
   std::vector<AreaLink> links_;
-  std::map<PlaceId, AreaId> areaOfPlace_;
+  std::unordered_map<PlaceId, AreaId> areaOfPlace_;
 };
 
 std::ostream& operator<<(std::ostream& os, const MapSegmentation& s);

@@ -4,44 +4,72 @@
 #include <map>
 #include <set>
 #include <tuple>
+#include <unordered_map>
 
 namespace loci {
 
 namespace {
 
-// Connected components of the places with door == wantDoor, over edges among them.
-std::vector<std::vector<PlaceId>> components(const InstanceKnowledge& k, bool wantDoor) {
-  std::vector<std::vector<PlaceId>> out;
-  std::set<PlaceId> seen;
-  for (const Place& p : k.places()) {
-    if (p.door != wantDoor || seen.count(p.id)) continue;
-    std::vector<PlaceId> comp;
-    std::vector<PlaceId> stack{p.id};
-    seen.insert(p.id);
-    while (!stack.empty()) {
-      const PlaceId cur = stack.back();
-      stack.pop_back();
-      comp.push_back(cur);
-      for (PlaceId n : k.neighbours(cur))
-        if (k.place(n).door == wantDoor && seen.insert(n).second) stack.push_back(n);
-    }
-    std::sort(comp.begin(), comp.end());
-    out.push_back(std::move(comp));
+// The place graph indexed once per segmentation: places by id order, adjacency by index.
+struct IndexedPlaces {
+  std::vector<Place> places;
+  std::vector<std::vector<std::size_t>> adjacency;
+
+  explicit IndexedPlaces(const InstanceKnowledge& k) : places(k.places()), adjacency(places.size()) {
+    std::unordered_map<PlaceId, std::size_t> index;
+    index.reserve(places.size());
+    for (std::size_t i = 0; i < places.size(); ++i) index.emplace(places[i].id, i);
+    for (std::size_t i = 0; i < places.size(); ++i)
+      for (PlaceId n : k.neighbours(places[i].id)) adjacency[i].push_back(index.at(n));
   }
-  // places() is by id, so components come out ordered by their smallest place.
-  return out;
-}
+
+  // Connected components of the places with door == wantDoor, over edges among them,
+  // each sorted; they come out ordered by their smallest place (places are by id).
+  std::vector<std::vector<PlaceId>> components(bool wantDoor) const {
+    std::vector<std::vector<PlaceId>> out;
+    std::vector<char> seen(places.size(), 0);
+    std::vector<std::size_t> stack;
+    for (std::size_t s = 0; s < places.size(); ++s) {
+      if (places[s].door != wantDoor || seen[s]) continue;
+      std::vector<PlaceId> comp;
+      stack.assign(1, s);
+      seen[s] = 1;
+      while (!stack.empty()) {
+        const std::size_t cur = stack.back();
+        stack.pop_back();
+        comp.push_back(places[cur].id);
+        for (std::size_t n : adjacency[cur])
+          if (places[n].door == wantDoor && !seen[n]) {
+            seen[n] = 1;
+            stack.push_back(n);
+          }
+      }
+      std::sort(comp.begin(), comp.end());
+      out.push_back(std::move(comp));
+    }
+    return out;
+  }
+};
 
 }  // namespace
 
 MapSegmenter::Result MapSegmenter::segment(const InstanceKnowledge& k, const MapSegmentation& previous,
                                            AreaId& nextId) {
-  const auto comps = components(k, false);
-  // overlap[(old id, component index)]
+  const IndexedPlaces graph(k);
+  const auto comps = graph.components(false);
+  // overlap[(old id, component index)]: counted per component (few old areas each),
+  // then gathered in a sorted map for the deterministic order below.
   std::map<std::pair<AreaId, std::size_t>, std::size_t> overlap;
-  for (std::size_t c = 0; c < comps.size(); ++c)
+  for (std::size_t c = 0; c < comps.size(); ++c) {
+    std::vector<std::pair<AreaId, std::size_t>> counts;  // (old, n), short
     for (PlaceId p : comps[c])
-      if (const auto old = previous.areaOf(p)) ++overlap[{*old, c}];
+      if (const auto old = previous.areaOf(p)) {
+        auto it = std::find_if(counts.begin(), counts.end(), [&](const auto& x) { return x.first == *old; });
+        if (it == counts.end()) counts.emplace_back(*old, 1);
+        else ++it->second;
+      }
+    for (const auto& [old, n] : counts) overlap[{old, c}] = n;
+  }
   std::vector<std::tuple<std::size_t, AreaId, std::size_t>> cand;  // (overlap, old, comp)
   for (const auto& [key, n] : overlap) cand.emplace_back(n, key.first, key.second);
   std::sort(cand.begin(), cand.end(), [&](const auto& x, const auto& y) {
@@ -64,7 +92,8 @@ MapSegmenter::Result MapSegmenter::segment(const InstanceKnowledge& k, const Map
     }
 
   std::vector<MapArea> areas;
-  std::map<PlaceId, AreaId> areaOf;
+  std::unordered_map<PlaceId, AreaId> areaOf;
+  areaOf.reserve(k.numPlaces());
   for (std::size_t c = 0; c < comps.size(); ++c) {
     areas.push_back(MapArea{*idOf[c], comps[c]});
     for (PlaceId p : comps[c]) areaOf[p] = *idOf[c];
@@ -72,7 +101,7 @@ MapSegmenter::Result MapSegmenter::segment(const InstanceKnowledge& k, const Map
 
   // Doorways: clusters of door places and the areas around them.
   std::map<std::pair<AreaId, AreaId>, std::set<PlaceId>> linkDoors;
-  for (const auto& cluster : components(k, true)) {
+  for (const auto& cluster : graph.components(true)) {
     std::set<AreaId> around;
     for (PlaceId d : cluster)
       for (PlaceId n : k.neighbours(d)) {
