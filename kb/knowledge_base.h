@@ -14,6 +14,7 @@
 //   detectors/CONTEXT/K/true_positive|true_negative        -> detectors/default/...
 #pragma once
 
+#include <iosfwd>
 #include <string>
 #include <utility>
 #include <vector>
@@ -39,8 +40,12 @@ class KnowledgeBase {
   ValueOrigin provenance(const std::string& key) const;
   const LayeredYaml& layers() const { return layers_; }
 
+  // The files (in layer order), then the knowledge.
+  void print(std::ostream& os) const;
+
  private:
   KnowledgeBase(LayeredYaml layers, DefaultKnowledge k) : layers_(std::move(layers)), knowledge_(std::move(k)) {}
+  static KnowledgeBase make(LayeredYaml layers, DefaultKnowledge k) { return KnowledgeBase(std::move(layers), std::move(k)); }
 
   LayeredYaml layers_;
   DefaultKnowledge knowledge_;

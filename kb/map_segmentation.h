@@ -6,7 +6,7 @@
 #pragma once
 
 #include <iosfwd>
-#include <map>
+#include <unordered_map>
 #include <optional>
 #include <vector>
 
@@ -44,13 +44,18 @@ class MapSegmentation {
   // Areas joined to `id` by a doorway.
   std::vector<AreaId> neighbours(AreaId id) const;
 
+  // Local edits for updates whose effect is known without re-segmenting (MapState's
+  // fast path): a place joins an existing area; a new area appears.
+  void addPlace(AreaId area, PlaceId p);
+  void addArea(MapArea a);
+
   void print(std::ostream& os) const;
   bool equals(const MapSegmentation& other) const;
 
  private:
   std::vector<MapArea> areas_;
   std::vector<AreaLink> links_;
-  std::map<PlaceId, AreaId> areaOfPlace_;
+  std::unordered_map<PlaceId, AreaId> areaOfPlace_;
 };
 
 std::ostream& operator<<(std::ostream& os, const MapSegmentation& s);

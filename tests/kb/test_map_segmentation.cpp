@@ -17,7 +17,7 @@
 namespace loci {
 namespace {
 
-InstanceUpdate place(PlaceId id, bool door = false) { return AddPlace{Place{id, double(id), 0.0, door}}; }
+InstanceUpdate place(PlaceId id, bool door = false) { return AddPlace{Place{id, double(id), 0.0, door}, std::nullopt}; }
 InstanceUpdate edge(PlaceId a, PlaceId b) { return AddEdge{a, b}; }
 
 std::vector<PlaceId> ids(std::initializer_list<PlaceId> l) { return l; }
@@ -141,7 +141,7 @@ TEST(MapSegmentation, RandomUpdatesAgreeWithUnionFindAndKeepUntouchedIds) {
       std::set<PlaceId> touched;
       if (placesNow.size() < 3 || kind < 3) {
         const PlaceId id = next++;
-        m.apply(AddPlace{Place{id, 0, 0, rng() % 5 == 0}});
+        m.apply(AddPlace{Place{id, 0, 0, rng() % 5 == 0}, std::nullopt});
         if (!placesNow.empty()) {
           const PlaceId other = placesNow[rng() % placesNow.size()].id;
           m.apply(edge(id, other));
@@ -173,6 +173,36 @@ TEST(MapSegmentation, RandomUpdatesAgreeWithUnionFindAndKeepUntouchedIds) {
           for (PlaceId n : m.instance().neighbours(d)) ok = ok || s.areaOf(n) == l.a || s.areaOf(n) == l.b;
         EXPECT_TRUE(ok);
       }
+    }
+  }
+}
+
+// The incremental fast path gives exactly what re-segmenting every time gives.
+TEST(MapState, IncrementalEqualsFullResegmentation) {
+  MapStateParams full;
+  full.resegmentation = MapStateParams::Resegmentation::Full;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    std::mt19937_64 rng(seed);
+    MapState fast, slow(nullptr, full);
+    PlaceId next = 1;
+    std::vector<PlaceId> known;
+    for (int step = 0; step < 200; ++step) {
+      const int kind = static_cast<int>(rng() % 10);
+      std::optional<InstanceUpdate> u;
+      if (known.empty() || kind < 5) {
+        std::optional<PlaceId> from;
+        if (!known.empty() && rng() % 6 != 0) from = known[rng() % known.size()];
+        u = AddPlace{Place{next, 0, 0, rng() % 5 == 0}, from};
+        known.push_back(next++);
+      } else {
+        const PlaceId a = known[rng() % known.size()], b = known[rng() % known.size()];
+        if (a == b) continue;
+        if (kind < 8) u = AddEdge{a, b};
+        else u = MarkDoor{a, !fast.instance().place(a).door};
+      }
+      const MapChange cf = fast.apply(*u), cs = slow.apply(*u);
+      ASSERT_TRUE(fast.segmentation().equals(slow.segmentation())) << "seed " << seed << " step " << step << ": " << *u;
+      ASSERT_TRUE(cf.equals(cs)) << "seed " << seed << " step " << step << ": " << *u << "\n" << cf << "vs\n" << cs;
     }
   }
 }
