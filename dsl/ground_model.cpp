@@ -1,5 +1,6 @@
 #include "dsl/ground_model.h"
 
+#include <algorithm>
 #include <iomanip>
 #include <ostream>
 
@@ -22,11 +23,13 @@ const GroundingReport::Row* GroundingReport::find(const std::string& templateNam
 }
 
 void GroundingReport::print(std::ostream& os) const {
-  os << std::left << std::setw(28) << "template" << std::setw(11) << "kind" << std::right << std::setw(10)
+  int w = 10;
+  for (const auto& r : rows) w = std::max(w, static_cast<int>(r.templateName.size()) + 2);
+  os << std::left << std::setw(w) << "template" << std::setw(11) << "kind" << std::right << std::setw(10)
      << "variables" << std::setw(10) << "factors" << std::setw(10) << "aux vars" << std::setw(12) << "aux factors"
      << "\n";
   for (const auto& r : rows) {
-    os << std::left << std::setw(28) << r.templateName << std::setw(11) << r.kind << std::right << std::setw(10)
+    os << std::left << std::setw(w) << r.templateName << std::setw(11) << r.kind << std::right << std::setw(10)
        << r.variables << std::setw(10) << r.factors << std::setw(10) << r.auxVariables << std::setw(12)
        << r.auxFactors << "\n";
   }

@@ -1,0 +1,55 @@
+// `loci ground MODEL... --instances FILE.json [--kb FILE] [--out FILE.fg|FILE.uai]
+// [--report] [--json]`: ground a model and report its size.
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "cli/command_registry.h"
+#include "cli/model_inputs.h"
+#include "engine/error.h"
+
+namespace loci::cli {
+namespace {
+
+struct GroundCommand {
+  ModelInputs inputs;
+  std::string out;
+  bool report = false;
+  bool json = false;
+
+  void run() const {
+    runReportingModelErrors([&] {
+      const dsl::GroundModel g = inputs.ground();
+      if (!out.empty()) {
+        // The .fg (libDAI) and .uai writers are written in parallel by other areas;
+        // this command writes them once they are merged.
+        const auto ext = std::filesystem::path(out).extension().string();
+        if (ext != ".fg" && ext != ".uai") throw InvalidArgument("--out: expected a .fg or .uai file name, got '" + out + "'");
+        throw Error("--out " + ext + ": writing " + ext + " files is not available yet in this build");
+      }
+      if (json) {
+        auto j = g.report.toJson();
+        std::cout << j.dump(2) << "\n";
+        return;
+      }
+      if (report) {
+        g.report.print(std::cout);
+      } else {
+        std::cout << g.graph.numVariables() << " variables, " << g.graph.numFactors() << " factors\n";
+      }
+    });
+  }
+};
+
+const CommandRegistrar registrar([](CLI::App& app) {
+  auto state = std::make_shared<GroundCommand>();
+  auto* cmd = app.add_subcommand("ground", "Ground model files against an instances file");
+  state->inputs.addOptions(*cmd, true);
+  cmd->add_option("--out", state->out, "Write the factor graph (.fg or .uai)");
+  cmd->add_flag("--report", state->report, "Print variables and factors per template");
+  cmd->add_flag("--json", state->json, "Print the grounding report as JSON");
+  cmd->callback([state] { state->run(); });
+});
+
+}  // namespace
+}  // namespace loci::cli

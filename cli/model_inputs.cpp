@@ -1,0 +1,45 @@
+#include "cli/model_inputs.h"
+
+#include <iostream>
+
+#include "dsl/grounder.h"
+#include "dsl/instances.h"
+#include "dsl/parse.h"
+#include "dsl/semantic.h"
+
+namespace loci::cli {
+
+void ModelInputs::addOptions(CLI::App& cmd, bool withInstances) {
+  cmd.add_option("models", models, "Model files (.loci); includes are followed")->required()->check(CLI::ExistingFile);
+  cmd.add_option("--kb", kb, "Parameter or knowledge-base YAML file for param(\"...\"); repeatable, later files override")
+      ->check(CLI::ExistingFile);
+  if (withInstances)
+    cmd.add_option("--instances", instances, "Instances JSON (docs/instances-json.md)")->required()->check(CLI::ExistingFile);
+}
+
+std::unique_ptr<dsl::ParameterSet> ModelInputs::parameters() const {
+  if (kb.empty()) return nullptr;
+  return std::make_unique<dsl::ParameterSet>(dsl::ParameterSet::fromFiles(kb));
+}
+
+dsl::Model ModelInputs::check() const {
+  auto ps = parameters();
+  return dsl::checkModel(dsl::loadModels(models), ps.get());
+}
+
+dsl::GroundModel ModelInputs::ground() const {
+  auto ps = parameters();
+  const dsl::Model model = dsl::checkModel(dsl::loadModels(models), ps.get());
+  return dsl::Grounder().ground(model, dsl::Instances::fromFile(instances), ps.get());
+}
+
+void runReportingModelErrors(const std::function<void()>& body) {
+  try {
+    body();
+  } catch (const dsl::ModelError& e) {
+    std::cerr << e.what() << "\n";  // already "file:line:column: error: ..."
+    throw CLI::RuntimeError(1);
+  }
+}
+
+}  // namespace loci::cli

@@ -1,0 +1,36 @@
+// What the model commands (check, ground, query) share: the model files, the
+// parameter/knowledge-base YAML files and the instances file, and how to load them.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dsl/ground_model.h"
+#include "dsl/model.h"
+#include "dsl/parameter_set.h"
+
+namespace loci::cli {
+
+struct ModelInputs {
+  std::vector<std::string> models;
+  std::vector<std::string> kb;  // parameter / knowledge-base YAML files, later ones override
+  std::string instances;
+
+  // Registers MODEL... and --kb on `cmd` (and --instances when `withInstances`).
+  void addOptions(CLI::App& cmd, bool withInstances);
+  // Parses, follows includes and runs the semantic pass (checking parameter paths
+  // when --kb is given).
+  dsl::Model check() const;
+  // check() and grounding against the instances file.
+  dsl::GroundModel ground() const;
+  std::unique_ptr<dsl::ParameterSet> parameters() const;
+};
+
+// Runs `body`; a model error (syntax, semantic, grounding) is printed as its
+// compiler-style diagnostic (file:line:column: error: ...) and exits with status 1.
+void runReportingModelErrors(const std::function<void()>& body);
+
+}  // namespace loci::cli

@@ -1,0 +1,63 @@
+// The model commands of the loci binary: check, ground --report/--json, query --json,
+// and model errors printed as diagnostics with exit status 1.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+struct CliRun {
+  int status = 0;
+  std::string out;
+};
+
+CliRun runCli(const std::string& args) {
+  const std::string cmd = std::string(LOCI_CLI) + " " + args + " 2>&1";
+  CliRun r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf;
+  std::size_t n = 0;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+const std::string kSrc = LOCI_SOURCE_DIR;
+const std::string kAxioms = kSrc + "/models/spatial_axioms.loci";
+const std::string kScene = kSrc + "/tests/dsl/data/scene3.json";
+
+TEST(Cli, CheckAcceptsShippedModelsAndReportsErrors) {
+  EXPECT_EQ(runCli("check " + kAxioms).status, 0);
+  EXPECT_EQ(runCli("check " + kSrc + "/models/object_properties.loci --kb " + kSrc + "/models/params/default.yaml").status, 0);
+  CliRun bad = runCli("check " + kSrc + "/tests/dsl/golden/unknown_state.loci");
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.out.find("unknown_state.loci:4:39: error: unknown state 'kitchen'"), std::string::npos) << bad.out;
+  EXPECT_EQ(runCli("check --help").status, 0);
+}
+
+TEST(Cli, GroundReportsCountsAsJson) {
+  CliRun r = runCli("ground " + kAxioms + " --instances " + kScene + " --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  // n = 3 objects, one base: 3 * m(n-1) = 12 variables.
+  EXPECT_EQ(j["variables"], 12);
+  EXPECT_EQ(runCli("ground " + kAxioms + " --instances " + kScene + " --out /tmp/x.uai").status, 1);
+}
+
+TEST(Cli, QueryGivesMarginalsOfQueriedVariables) {
+  CliRun r = runCli("query " + kAxioms + " --instances " + kScene + " --query 'On(A,B)' --query 'In(A,C)' --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["marginals"].size(), 2u);
+  const double p = j["marginals"]["On(A,B)"][1];
+  EXPECT_GT(p, 0.5);  // perceived 0.925 and consistent with B on C
+  EXPECT_NEAR(double(j["marginals"]["On(A,B)"][0]) + p, 1.0, 1e-9);
+  EXPECT_EQ(runCli("query " + kAxioms + " --instances " + kScene + " --query 'On(C,A)'").status, 1);
+}
+
+}  // namespace
