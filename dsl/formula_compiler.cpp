@@ -1,5 +1,6 @@
 #include "dsl/formula_compiler.h"
 
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <set>
@@ -8,19 +9,31 @@
 
 namespace loci::dsl {
 
+namespace {
+
+// A copy of f whose literals index positions in `local` instead of VarIds, so a table
+// is evaluated on an assignment of its own few variables.
+Prop localised(const Prop& f, const std::vector<VarId>& local) {
+  Prop p = f;
+  if (p.kind == Prop::Kind::Lit)
+    p.var = static_cast<VarId>(std::lower_bound(local.begin(), local.end(), p.var) - local.begin());
+  for (auto& k : p.kids) k = localised(k, local);
+  return p;
+}
+
+}  // namespace
+
 Factor FormulaCompiler::table(const Prop& f, double whenTrue, double whenFalse) const {
   const auto varSet = f.vars();
-  std::vector<VarId> vars(varSet.begin(), varSet.end());
+  std::vector<VarId> vars(varSet.begin(), varSet.end());  // sorted
   std::vector<std::size_t> cards;
   for (VarId v : vars) cards.push_back(card_(v));
   const std::size_t n = tableSize(cards);
+  const Prop g = localised(f, vars);
   std::vector<double> values(n);
-  VarId top = vars.empty() ? 0 : vars.back();
-  std::vector<std::size_t> assignment(vars.empty() ? 0 : top + 1, 0);
   std::vector<std::size_t> idx(vars.size(), 0);
   for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t k = 0; k < vars.size(); ++k) assignment[vars[k]] = idx[k];
-    values[i] = f.eval(assignment) ? whenTrue : whenFalse;
+    values[i] = g.eval(idx) ? whenTrue : whenFalse;
     for (std::size_t k = 0; k < vars.size(); ++k) {  // first variable fastest
       if (++idx[k] < cards[k]) break;
       idx[k] = 0;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <iosfwd>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -21,11 +22,19 @@ enum class FactorRole {
 };
 std::string toString(FactorRole r);
 
+// The declaration a factor comes from, shared by all its ground factors.
+struct Declaration {
+  std::string name;
+  SourcePos pos;
+};
+
 struct Provenance {
-  std::string templateName;  // the declaration's name
-  std::string bindings;      // "x=A, y=B"
-  SourcePos pos;             // the declaration's position
+  std::shared_ptr<const Declaration> declaration;
+  std::string bindings;  // "x=A, y=B"
   FactorRole role = FactorRole::Model;
+
+  const std::string& templateName() const { return declaration->name; }
+  const SourcePos& pos() const { return declaration->pos; }
 };
 
 struct GroundingReport {

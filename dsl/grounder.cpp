@@ -6,6 +6,7 @@
 #include <map>
 #include <numeric>
 #include <set>
+#include <unordered_map>
 
 #include "engine/error.h"
 
@@ -56,7 +57,7 @@ class Run {
     normaliseComponents();
     for (const auto& e : pendingEvidence) {
       addFactor(Factor({e.var}, {2}, {1.0 - e.p, e.p}),
-                Provenance{e.decl->name, e.bindings, e.decl->pos, FactorRole::Evidence}, {}, {}, false);
+                Provenance{declaration(e.decl->name, e.decl->pos), e.bindings, FactorRole::Evidence}, {}, {}, false);
       row(e.decl->name, "evidence").factors++;
     }
     g_.report.totalVariables = g_.graph.numVariables();
@@ -78,6 +79,12 @@ class Run {
 
   [[noreturn]] void fail(const SourcePos& pos, const std::string& msg) const {
     throw GroundingError(pos, msg, m_.source(pos.file));
+  }
+
+  std::shared_ptr<const Declaration> declaration(const std::string& name, const SourcePos& pos) {
+    auto& d = declarations_[name];
+    if (!d) d = std::make_shared<Declaration>(Declaration{name, pos});
+    return d;
   }
 
   GroundingReport::Row& row(const std::string& name, const std::string& kind) {
@@ -142,6 +149,24 @@ class Run {
     rec(0);
   }
 
+  // The instances bound to an atom's arguments, joined into one lookup key.
+  static std::string key(const std::vector<std::string>& a) {
+    std::string k;
+    for (const auto& x : a) {
+      k += x;
+      k += '\x1f';
+    }
+    return k;
+  }
+  std::string atomKey(const Atom& a, const Env& env) const {
+    std::string k;
+    for (const auto& x : a.args) {
+      k += *lookupEnv(env, x);
+      k += '\x1f';
+    }
+    return k;
+  }
+
   std::vector<std::string> args(const Atom& a, const Env& env) const {
     std::vector<std::string> out;
     for (const auto& x : a.args) out.push_back(*lookupEnv(env, x));
@@ -193,15 +218,18 @@ class Run {
       const VarId id = g_.graph.addVariable(Variable(groundName(v.name, a), domain.states));
       g_.auxiliary.push_back(false);
       g_.variableTemplate.push_back(v.name);
-      vars_[v.name][a] = id;
+      vars_[v.name][key(a)] = id;
       rowRef.variables++;
     });
   }
 
   std::optional<VarId> groundVar(const std::string& tmpl, const std::vector<std::string>& a) const {
+    return groundVarByKey(tmpl, key(a));
+  }
+  std::optional<VarId> groundVarByKey(const std::string& tmpl, const std::string& k) const {
     auto t = vars_.find(tmpl);
     if (t == vars_.end()) return std::nullopt;
-    auto it = t->second.find(a);
+    auto it = t->second.find(k);
     if (it == t->second.end()) return std::nullopt;
     return it->second;
   }
@@ -412,7 +440,7 @@ class Run {
         }
       }
       const bool self = f.kind != FactorDecl::Kind::Potential;
-      addFactor(Factor(scope, cards, values), Provenance{f.name, describe(env), f.pos, FactorRole::Model}, children,
+      addFactor(Factor(scope, cards, values), Provenance{declaration(f.name, f.pos), describe(env), FactorRole::Model}, children,
                 parents, self);
       rowRef.factors++;
     });
@@ -425,7 +453,7 @@ class Run {
       case K::False: return Prop::constant(false);
       case K::Atom: {
         if (m_.relations.count(f.atom.name)) return Prop::constant(condition(f, env));
-        auto v = groundVar(f.atom.name, args(f.atom, env));
+        auto v = groundVarByKey(f.atom.name, atomKey(f.atom, env));
         return v ? Prop::literal(*v, 1) : Prop::constant(false);
       }
       case K::Equal:
@@ -485,6 +513,25 @@ class Run {
       whenFalse = 1.0 - whenTrue;
     }
     Env env;
+    const auto decl = declaration(f.name, f.pos);
+    std::string bindings;
+    std::size_t auxCount = 0;
+    FormulaCompiler compiler(
+        params_.formulas,
+        [&]() -> VarId {
+          const std::string name = "_aux_" + f.name + "[" + bindings + "]#" + std::to_string(auxCount++);
+          const VarId id = g_.graph.addVariable(Variable(name, std::vector<std::string>{"false", "true"}));
+          g_.auxiliary.push_back(true);
+          g_.variableTemplate.push_back(f.name);
+          rowRef.auxVariables++;
+          return id;
+        },
+        [&](Factor aux) {
+          std::vector<VarId> scope = aux.vars();
+          addFactor(std::move(aux), Provenance{decl, bindings, FactorRole::Auxiliary}, scope, {}, false);
+          rowRef.auxFactors++;
+        },
+        [&](VarId v) { return g_.graph.variable(v).card(); });
     std::function<void(std::size_t)> rec = [&](std::size_t level) {
       if (level < levels.size()) {
         const Formula* q = levels[level];
@@ -492,37 +539,21 @@ class Run {
         return;
       }
       Prop p = prop(*body, env);
-      const std::string bindings = describe(env);
+      if (p.isConst() && p.value) return;  // satisfied whatever the variables: no factor
+      bindings = describe(env);
+      auxCount = 0;
       if (p.isConst()) {
-        if (p.value) return;  // satisfied whatever the variables: no factor
         if (f.mode == FormulaDecl::Mode::Hard)
           fail(f.pos, "hard formula '" + f.name + "' is false for " + (bindings.empty() ? "the instances" : bindings) +
                           " whatever the variables: the model has no consistent state");
-        addFactor(Factor::scalar(whenFalse), Provenance{f.name, bindings, f.pos, FactorRole::Model}, {}, {}, false);
+        addFactor(Factor::scalar(whenFalse), Provenance{decl, bindings, FactorRole::Model}, {}, {}, false);
         rowRef.factors++;
         return;
       }
-      std::size_t auxCount = 0;
-      FormulaCompiler compiler(
-          params_.formulas,
-          [&]() -> VarId {
-            const std::string name = "_aux_" + f.name + "[" + bindings + "]#" + std::to_string(auxCount++);
-            const VarId id = g_.graph.addVariable(Variable(name, std::vector<std::string>{"false", "true"}));
-            g_.auxiliary.push_back(true);
-            g_.variableTemplate.push_back(f.name);
-            rowRef.auxVariables++;
-            return id;
-          },
-          [&](Factor aux) {
-            std::vector<VarId> scope = aux.vars();
-            addFactor(std::move(aux), Provenance{f.name, bindings, f.pos, FactorRole::Auxiliary}, scope, {}, false);
-            rowRef.auxFactors++;
-          },
-          [&](VarId v) { return g_.graph.variable(v).card(); });
       Prop reduced = compiler.reduce(std::move(p));
       Factor t = compiler.table(reduced, whenTrue, whenFalse);
       std::vector<VarId> scope = t.vars();
-      addFactor(std::move(t), Provenance{f.name, bindings, f.pos, FactorRole::Model}, scope, {}, false);
+      addFactor(std::move(t), Provenance{decl, bindings, FactorRole::Model}, scope, {}, false);
       rowRef.factors++;
     };
     rec(0);
@@ -551,7 +582,7 @@ class Run {
       factorsOf[c].push_back(fi);
       for (VarId p : l.parents) {
         if (find(parent, p) == c)
-          fail(g_.provenance[fi].pos, "directed edge " + g_.graph.variable(p).name() + " -> " +
+          fail(g_.provenance[fi].pos(), "directed edge " + g_.graph.variable(p).name() + " -> " +
                                           g_.graph.variable(l.children[0]).name() +
                                           " inside one chain component (undirected factors also join them)");
         parentsOf[c].insert(p);
@@ -565,7 +596,7 @@ class Run {
         const VarId pc = find(parent, p);
         if (mark[pc] == 1) {
           const std::size_t fi = factorsOf[c].front();
-          fail(g_.provenance[fi].pos, "directed cycle between chain components through " + g_.graph.variable(p).name());
+          fail(g_.provenance[fi].pos(), "directed cycle between chain components through " + g_.graph.variable(p).name());
         }
         if (mark[pc] == 0) dfs(pc);
       }
@@ -597,8 +628,9 @@ class Run {
       Factor z = prod.sumMarginal(std::vector<VarId>(pa.begin(), pa.end()));
       for (auto& x : z.values()) x = x > 0.0 ? 1.0 / x : 1.0;  // Z = 0: the rows are already all zero
       const std::size_t first = fs.front();
-      addFactor(std::move(z), Provenance{"chain component of " + g_.graph.variable(some).name(), "",
-                                         g_.provenance[first].pos, FactorRole::Normaliser},
+      addFactor(std::move(z), Provenance{std::make_shared<Declaration>(Declaration{"chain component of " + g_.graph.variable(some).name(),
+                                                                            g_.provenance[first].pos()}),
+                                         "", FactorRole::Normaliser},
                 {}, {}, false);
       row("(chain normalisers)", "chain").factors++;
     }
@@ -612,8 +644,9 @@ class Run {
   std::map<std::string, std::string> typeOf_;
   std::map<std::string, std::vector<std::string>> inst_;
   std::map<std::string, std::set<std::vector<std::string>>> rels_;
-  std::map<std::string, std::map<std::vector<std::string>, VarId>> vars_;
+  std::map<std::string, std::unordered_map<std::string, VarId>> vars_;  // template -> key -> id
   std::vector<FactorLinks> links_;
+  std::map<std::string, std::shared_ptr<const Declaration>> declarations_;
 };
 
 }  // namespace

@@ -158,9 +158,9 @@ TEST(Tables, KeyedPotentialWithDefaultOverAdjacentAreas) {
   InferenceResult r = BruteForce().run(g.graph);
   EXPECT_NEAR(r.marginals[g.graph.id("cat(r1)")][0], 0.5, 1e-12);
   EXPECT_NEAR(std::exp(*r.logZ), 8.0, 1e-9);
-  EXPECT_EQ(g.provenance[0].templateName, "link");
+  EXPECT_EQ(g.provenance[0].templateName(), "link");
   EXPECT_EQ(g.provenance[0].bindings, "a=r1, b=r2");
-  EXPECT_EQ(g.provenance[0].pos.line, 5u);
+  EXPECT_EQ(g.provenance[0].pos().line, 5u);
 }
 
 // Weighted formulas with a wide existential: the auxiliary chain gives the same
