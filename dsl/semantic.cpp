@@ -341,9 +341,60 @@ class Checker {
         break;
       }
     }
+    std::vector<const VarDecl*> tableVars = children;
+    tableVars.insert(tableVars.end(), parents.begin(), parents.end());
+    checkStateParameters(f, tableVars);
     for (const auto* p : parents)
       for (const auto* c : children) edges_.push_back({p->name, c->name, f.pos});
     m_.factors.push_back(f);
+  }
+
+  // With a ParameterSet, a path whose only placeholders are table states {$k} is
+  // checked for every state of the variables it names ({x} needs instances: grounding).
+  void checkStateParameters(const FactorDecl& f, const std::vector<const VarDecl*>& vars) const {
+    if (!params_) return;
+    for (const auto& e : f.entries)
+      for (const auto& v : e.values) {
+        if (v.kind != Value::Kind::Param || v.hasFallback) continue;
+        std::vector<std::size_t> refs;  // 0-based table positions, in path order
+        std::vector<std::string> pieces{""};
+        bool onlyStates = true;
+        for (std::size_t i = 0; i < v.text.size(); ++i) {
+          if (v.text[i] != '{') {
+            pieces.back() += v.text[i];
+            continue;
+          }
+          const auto close = v.text.find('}', i);
+          if (close == std::string::npos) fail(v.pos, "unclosed '{' in parameter path '" + v.text + "'");
+          const std::string in = v.text.substr(i + 1, close - i - 1);
+          const std::string digits = in.size() > 1 && in[0] == '$' ? in.substr(1) : "";
+          if (digits.empty() || digits.size() > 3 || digits.find_first_not_of("0123456789") != std::string::npos) {
+            onlyStates = false;
+            break;
+          }
+          const std::size_t k = std::stoul(digits);
+          if (k == 0 || k > vars.size())
+            fail(v.pos, "'{$" + digits + "}' in parameter path '" + v.text + "': the table has " +
+                            std::to_string(vars.size()) + " variables");
+          refs.push_back(k - 1);
+          pieces.emplace_back();
+          i = close;
+        }
+        if (!onlyStates || refs.empty()) continue;
+        std::vector<std::size_t> idx(refs.size(), 0);
+        for (;;) {
+          std::string path = pieces[0];
+          for (std::size_t r = 0; r < refs.size(); ++r)
+            path += m_.domains.at(vars[refs[r]]->domain).states[idx[r]] + pieces[r + 1];
+          if (!params_->lookup(path)) fail(v.pos, "unknown parameter '" + path + "': " + params_->explainMissing(path));
+          std::size_t r = 0;
+          for (; r < refs.size(); ++r) {
+            if (++idx[r] < m_.domains.at(vars[refs[r]]->domain).states.size()) break;
+            idx[r] = 0;
+          }
+          if (r == refs.size()) break;
+        }
+      }
   }
 
   std::string stateName(const Value& v) const {

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include "dsl/grounder.h"
 #include "dsl/parse.h"
@@ -57,14 +59,45 @@ TEST(ShippedModels, TwoComputersFavourADoubleOffice) {
 }
 
 TEST(ShippedModels, CheckWithoutParametersAndAMissingParameterPath) {
-  // check works on the model alone; with a parameter file, missing paths are found
-  // at grounding with the model line.
+  // check works on the model alone; with a parameter file, paths over table states
+  // are checked by the semantic pass, paths over instances ({c}) at grounding.
   EXPECT_NO_THROW(checkModel(loadModels({kModels + "object_properties.loci"})));
-  const ParameterSet empty = ParameterSet::fromText("shape: {}\n");
-  const Model model = checkModel(loadModels({kModels + "object_properties.loci"}), &empty);
-  Instances in;
-  in.addInstance("Area", "a1");
-  EXPECT_THROW(Grounder().ground(model, in, &empty), GroundingError);
+  const ParameterSet noShape = ParameterSet::fromText("shape: {}\n");
+  EXPECT_THROW(checkModel(loadModels({kModels + "object_properties.loci"}), &noShape), SemanticError);
+  std::ifstream in(kModels + "params/default.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  const ParameterSet noObjects = ParameterSet::fromText(text.substr(0, text.find("\nobjects:")));
+  const Model model = checkModel(loadModels({kModels + "object_properties.loci"}), &noObjects);
+  Instances inst;
+  inst.addInstance("Area", "a1");
+  inst.addInstance("ObjectClass", "computer");
+  try {
+    Grounder().ground(model, inst, &noObjects);
+    FAIL() << "no error";
+  } catch (const GroundingError& e) {
+    EXPECT_NE(e.message().find("objects/lambda/anteroom/computer"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ShippedModels, KbCheckTriesEveryStateOfATableParameterPath) {
+  const std::string text =
+      "domain Category = {office, kitchen};\ndomain Shape = {square, round};\ntype Area;\n"
+      "var category(a: Area): Category;\nvar shape(a: Area): Shape;\n"
+      "cpt shape_given_category: shape(a) | category(a) for a: Area {\n"
+      "  default: [param(\"shape/{$2}/square\"), param(\"shape/{$2}/round\")]\n}\n";
+  const ParameterSet partial = ParameterSet::fromText("shape:\n  office: {square: 0.5, round: 0.5}\n");
+  try {
+    checkModel(parseModel(text, "kb.loci"), &partial);
+    FAIL() << "no error";
+  } catch (const SemanticError& e) {
+    EXPECT_EQ(e.message(), "unknown parameter 'shape/kitchen/square': no key 'kitchen' under 'shape'");
+    EXPECT_EQ(e.line(), 7u);
+  }
+  const ParameterSet full =
+      ParameterSet::fromText("shape:\n  office: {square: 0.5, round: 0.5}\n  kitchen: {square: 0.2, round: 0.8}\n");
+  EXPECT_NO_THROW(checkModel(parseModel(text, "kb.loci"), &full));
 }
 
 }  // namespace
