@@ -27,7 +27,7 @@ namespace loci::dsl {
 class FormulaCompiler {
  public:
   struct Params {
-    std::size_t maxVars = 8;  // widest table (in variables) built directly
+    std::size_t maxVars = 8;  // widest table (in variables) built directly (aux tables: maxVars + 1)
   };
 
   // `newAux(k)` adds a fresh boolean variable to the graph and returns its id;

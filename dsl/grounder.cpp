@@ -14,17 +14,24 @@ namespace loci::dsl {
 
 namespace {
 
-using Env = std::vector<std::pair<std::string, std::string>>;  // bound variable -> instance
+// Bound variable -> instance name; both point into the model and the instance tables,
+// which outlive a grounding run, so bindings copy no strings.
+using Env = std::vector<std::pair<const std::string*, const std::string*>>;
 
 const std::string* lookupEnv(const Env& env, const std::string& var) {
   for (auto it = env.rbegin(); it != env.rend(); ++it)
-    if (it->first == var) return &it->second;
+    if (*it->first == var) return it->second;
   return nullptr;
 }
 
 std::string describe(const Env& env) {
   std::string s;
-  for (std::size_t i = 0; i < env.size(); ++i) s += (i ? ", " : "") + env[i].first + "=" + env[i].second;
+  for (std::size_t i = 0; i < env.size(); ++i) {
+    if (i) s += ", ";
+    s += *env[i].first;
+    s += '=';
+    s += *env[i].second;
+  }
   return s;
 }
 
@@ -141,7 +148,7 @@ class Run {
         return;
       }
       for (const auto& name : instancesOf(binders[i].type)) {
-        env.emplace_back(binders[i].var, name);
+        env.emplace_back(&binders[i].var, &name);
         rec(i + 1);
         env.pop_back();
       }
@@ -214,7 +221,7 @@ class Run {
     Env env;
     forEachBinding(v.params, env, v.condition ? &*v.condition : nullptr, [&] {
       std::vector<std::string> a;
-      for (const auto& [var, name] : env) a.push_back(name);
+      for (const auto& [var, name] : env) a.push_back(*name);
       const VarId id = g_.graph.addVariable(Variable(groundName(v.name, a), domain.states));
       g_.auxiliary.push_back(false);
       g_.variableTemplate.push_back(v.name);
@@ -258,7 +265,7 @@ class Run {
         Env env;
         for (std::size_t k = 0; k < o.args.size(); ++k) {
           checkInstance(o.args[k], e.params[k].type, path + "/args/" + std::to_string(k));
-          env.emplace_back(e.params[k].var, o.args[k]);
+          env.emplace_back(&e.params[k].var, &o.args[k]);
         }
         const auto a = args(e.target, env);
         auto v = groundVar(e.target.name, a);
