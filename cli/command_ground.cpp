@@ -7,6 +7,7 @@
 #include "cli/command_registry.h"
 #include "cli/model_inputs.h"
 #include "engine/error.h"
+#include "engine/io/model_file.h"
 
 namespace loci::cli {
 namespace {
@@ -21,11 +22,11 @@ struct GroundCommand {
     runReportingModelErrors([&] {
       const dsl::GroundModel g = inputs.ground();
       if (!out.empty()) {
-        // The .fg (libDAI) and .uai writers are written in parallel by other areas;
-        // this command writes them once they are merged.
         const auto ext = std::filesystem::path(out).extension().string();
         if (ext != ".fg" && ext != ".uai") throw InvalidArgument("--out: expected a .fg or .uai file name, got '" + out + "'");
-        throw Error("--out " + ext + ": writing " + ext + " files is not available yet in this build");
+        // Both formats name variables by position: variable i of the file is VarId i,
+        // whose ground name the report lists.
+        writeModelFile(out, g.graph);
       }
       if (json) {
         auto j = g.report.toJson();

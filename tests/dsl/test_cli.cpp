@@ -6,6 +6,13 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <unistd.h>
+
+#include "dsl/grounder.h"
+#include "dsl/parse.h"
+#include "dsl/semantic.h"
+#include "engine/brute_force.h"
+#include "engine/io/uai_format.h"
 
 namespace {
 
@@ -46,7 +53,27 @@ TEST(Cli, GroundReportsCountsAsJson) {
   auto j = nlohmann::json::parse(r.out);
   // n = 3 objects, one base: 3 * m(n-1) = 12 variables.
   EXPECT_EQ(j["variables"], 12);
-  EXPECT_EQ(runCli("ground " + kAxioms + " --instances " + kScene + " --out /tmp/x.uai").status, 1);
+  EXPECT_EQ(runCli("ground " + kAxioms + " --instances " + kScene + " --out /tmp/x.txt").status, 1);
+}
+
+// A grounded model written as UAI reads back as the same tables (variables by position),
+// and gives the same marginals and log Z as the in-memory grounding.
+TEST(Cli, GroundedModelRoundTripsThroughUai) {
+  const std::string uai = "/tmp/loci-ground-roundtrip-" + std::to_string(::getpid()) + ".uai";
+  CliRun r = runCli("ground " + kAxioms + " --instances " + kScene + " --out " + uai);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const loci::FactorGraph back = loci::UaiFormat::read(uai).graph;
+  const auto model = loci::dsl::checkModel(loci::dsl::loadModels({kAxioms}));
+  const auto instances = loci::dsl::Instances::fromFile(kScene);
+  const loci::dsl::GroundModel g = loci::dsl::Grounder().ground(model, instances);
+  ASSERT_EQ(back.numVariables(), g.graph.numVariables());
+  ASSERT_EQ(back.numFactors(), g.graph.numFactors());
+  for (std::size_t a = 0; a < back.numFactors(); ++a)
+    EXPECT_TRUE(back.factor(a).equals(g.graph.factor(a).toLinear(), 1e-12)) << "factor " << a;
+  const auto x = loci::BruteForce().run(g.graph), y = loci::BruteForce().run(back);
+  EXPECT_LT(loci::maxMarginalDiff(x.marginals, y.marginals), 1e-12);
+  EXPECT_NEAR(*x.logZ, *y.logZ, 1e-12);
+  std::remove(uai.c_str());
 }
 
 TEST(Cli, QueryGivesMarginalsOfQueriedVariables) {
