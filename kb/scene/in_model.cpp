@@ -3,7 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/error.h"
+
 namespace loci {
+
+InModel::InModel(InParams params) : params_(std::move(params)) {
+  LOCI_REQUIRE(params_.penetrationFalloff > 0.0, "InParams: penetrationFalloff must be positive");
+}
 
 double InModel::containment(const WorldShape& trajector, const WorldShape& container) const {
   double inside = 0.0;

@@ -28,7 +28,8 @@ struct InTerms {
 
 class InModel {
  public:
-  explicit InModel(InParams params = {}) : params_(std::move(params)) {}
+  // Throws InvalidArgument unless the falloff is positive.
+  explicit InModel(InParams params = {});
 
   InTerms evaluate(const WorldShape& trajector, const WorldShape& container) const;
   InTerms evaluate(const WorldShape& trajector, const WorldShape& container, const SignedDistance& sd) const;

@@ -3,7 +3,17 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/error.h"
+
 namespace loci {
+
+OnModel::OnModel(OnParams params) : params_(std::move(params)) {
+  LOCI_REQUIRE(params_.separationFalloff > 0.0 && params_.penetrationFalloff > 0.0 &&
+                   params_.stabilityFalloff > 0.0 && params_.verticalityFalloff > 0.0,
+               "OnParams: falloff constants must be positive");
+  LOCI_REQUIRE(params_.up.allFinite() && params_.up.norm() > 0.0, "OnParams: up must be a non-zero vector");
+  LOCI_REQUIRE(params_.contact.tolerance >= 0.0, "OnParams: contact tolerance must be non-negative");
+}
 
 double OnModel::distanceTerm(double d) const {
   return d >= 0.0 ? std::exp(-d / params_.separationFalloff) : std::exp(d / params_.penetrationFalloff);

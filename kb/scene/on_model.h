@@ -50,7 +50,8 @@ struct OnTerms {
 
 class OnModel {
  public:
-  explicit OnModel(OnParams params = {}) : params_(std::move(params)) {}
+  // Throws InvalidArgument unless every falloff is positive and up is non-zero.
+  explicit OnModel(OnParams params = {});
 
   OnTerms evaluate(const WorldShape& trajector, const WorldShape& landmark) const;
   // With the signed distance already known (e.g. from a cached Minkowski difference).

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "engine/error.h"
 #include "kb/scene/on_model.h"
 #include "scene_fixtures.h"
 
@@ -148,6 +149,15 @@ TEST(OnModel, ValuesStayInUnitIntervalOnRandomPoses) {
       EXPECT_LE(v, 1.0);
     }
   }
+}
+
+TEST(OnModel, RejectsNonPositiveFalloffs) {
+  OnParams p;
+  p.separationFalloff = 0.0;
+  EXPECT_THROW(OnModel{p}, InvalidArgument);
+  OnParams q;
+  q.up = Eigen::Vector3d::Zero();
+  EXPECT_THROW(OnModel{q}, InvalidArgument);
 }
 
 }  // namespace
