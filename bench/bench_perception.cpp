@@ -2,10 +2,12 @@
 // ordered pair with a non-base trajector) for scenes of 3 to 30 objects: a table (base)
 // with rows of books, every third one carrying a cup, every fifth an open box.
 // Baseline in the same run: BM_PairDistance, one signed distance between two boxes.
+// Also the inverse densities over 10^3 and 20^3 grids.
 #include <benchmark/benchmark.h>
 
 #include "kb/geometry/world_shape.h"
 #include "kb/scene/perceive_relations.h"
+#include "kb/scene/relation_density.h"
 
 namespace {
 
@@ -68,6 +70,23 @@ void BM_PerceiveRelations(benchmark::State& state) {
   state.counters["pairs"] = static_cast<double>((s.objects.size() - 1) * (s.objects.size() - 1));
 }
 BENCHMARK(BM_PerceiveRelations)->Arg(3)->Arg(5)->Arg(10)->Arg(20)->Arg(30)->Unit(benchmark::kMillisecond);
+
+// Inverse use: ON and IN densities of a 10 cm cube over an n^3 grid around an open box
+// standing on nothing (the landmark), bounds 0.6 x 0.6 x 0.4 m.
+void BM_RelationDensity(benchmark::State& state, loci::SpatialRelation relation) {
+  const auto landmark = loci::WorldShape::place(openBox(), Pose{});
+  loci::DensityGrid grid;
+  grid.lower = {-0.3, -0.3, -0.1};
+  grid.upper = {0.3, 0.3, 0.3};
+  const auto n = static_cast<std::size_t>(state.range(0));
+  grid.resolution = {n, n, n};
+  const GeometrySpec cube = GeometrySpec::box({0.1, 0.1, 0.1});
+  for (auto _ : state)
+    benchmark::DoNotOptimize(loci::relationDensity(relation, cube, Eigen::Quaterniond::Identity(), landmark, grid));
+  state.counters["cells"] = static_cast<double>(grid.size());
+}
+BENCHMARK_CAPTURE(BM_RelationDensity, On, loci::SpatialRelation::On)->Arg(10)->Arg(20)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RelationDensity, In, loci::SpatialRelation::In)->Arg(10)->Arg(20)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -25,9 +25,8 @@ ContactRegion contactRegion(const WorldShape& supported, const WorldShape& suppo
       if (!((lower.array() < upper.array()).all())) continue;
       std::vector<Plane> planes = a.planes();
       for (const auto& h : b.planes()) planes.push_back(h.dilated(delta));
-      const auto zone = intersectHalfspaces(planes, lower, upper, params.intersection);
-      if (!zone) continue;
-      for (const auto& v : zone->vertices()) points.push_back(region.project(v));
+      for (const auto& v : intersectionVertices(planes, lower, upper, params.intersection))
+        points.push_back(region.project(v));
     }
   }
   if (!points.empty()) region.polygon = ConvexPolygon::hullOf(points);

@@ -19,11 +19,13 @@ bool ConvexPolytope::spansVolume(const std::vector<Eigen::Vector3d>& points, dou
     mean += p;
   }
   mean /= static_cast<double>(points.size());
-  Eigen::MatrixXd m(points.size(), 3);
-  for (std::size_t i = 0; i < points.size(); ++i) m.row(static_cast<Eigen::Index>(i)) = (points[i] - mean).transpose();
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(m);
-  const auto& s = svd.singularValues();
-  return s(0) > 0.0 && s(2) > relTol * s(0);
+  // Singular values of the centred point matrix are the square roots of the eigenvalues
+  // of its 3 x 3 scatter matrix (cheaper than an SVD of the n x 3 matrix).
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const auto& p : points) scatter += (p - mean) * (p - mean).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(scatter, Eigen::EigenvaluesOnly);
+  const Eigen::Vector3d ev = eig.eigenvalues().cwiseMax(0.0);  // ascending
+  return ev(2) > 0.0 && std::sqrt(ev(0)) > relTol * std::sqrt(ev(2));
 }
 
 ConvexPolytope ConvexPolytope::hullOf(const std::vector<Eigen::Vector3d>& points) {

@@ -36,8 +36,9 @@ class ConvexPolytope {
   static ConvexPolytope hullOf(const std::vector<Eigen::Vector3d>& points);
 
   // True when the points span 3-D: the smallest singular value of the centred point
-  // matrix exceeds relTol times the largest. Used to reject degenerate input early.
-  static bool spansVolume(const std::vector<Eigen::Vector3d>& points, double relTol = 1e-9);
+  // matrix exceeds relTol times the largest (a 1 m object thinner than 1 um is flat;
+  // the margin stays far above rounding noise). Used to reject degenerate input early.
+  static bool spansVolume(const std::vector<Eigen::Vector3d>& points, double relTol = 1e-6);
 
   const std::vector<Eigen::Vector3d>& vertices() const { return vertices_; }
   const std::vector<Plane>& planes() const { return planes_; }

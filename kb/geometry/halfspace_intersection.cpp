@@ -6,23 +6,30 @@
 
 namespace loci {
 
-std::optional<ConvexPolytope> intersectHalfspaces(const std::vector<Plane>& planes, const Eigen::Vector3d& lower,
+std::vector<Eigen::Vector3d> intersectionVertices(const std::vector<Plane>& planes, const Eigen::Vector3d& lower,
                                                   const Eigen::Vector3d& upper, const IntersectionParams& params) {
-  if (planes.size() < 4) return std::nullopt;
+  std::vector<Eigen::Vector3d> vertices;
+  if (planes.size() < 4) return vertices;
   const ChebyshevBall ball = chebyshevCenter(planes, lower, upper, params.chebyshev);
-  if (!(ball.radius > params.minInradius)) return std::nullopt;
+  if (!(ball.radius > params.minInradius)) return vertices;
 
   std::vector<double> coords;
   coords.reserve(planes.size() * 4);
   for (const auto& h : planes) coords.insert(coords.end(), {h.normal.x(), h.normal.y(), h.normal.z(), -h.offset});
   const QhullResult dual = qhullHalfspaces(coords, ball.center);
-  if (!dual.ok) return std::nullopt;  // numerically flat: no volume
-  std::vector<Eigen::Vector3d> vertices;
+  if (!dual.ok) return vertices;  // numerically flat: no volume
   for (const auto& f : dual.facets) {
     if (!(f.offset < 0.0)) continue;  // a vertex at infinity: cannot happen for a bounded set
     vertices.push_back(ball.center - f.normal / f.offset);
   }
-  if (!ConvexPolytope::spansVolume(vertices)) return std::nullopt;
+  if (!ConvexPolytope::spansVolume(vertices)) vertices.clear();
+  return vertices;
+}
+
+std::optional<ConvexPolytope> intersectHalfspaces(const std::vector<Plane>& planes, const Eigen::Vector3d& lower,
+                                                  const Eigen::Vector3d& upper, const IntersectionParams& params) {
+  const std::vector<Eigen::Vector3d> vertices = intersectionVertices(planes, lower, upper, params);
+  if (vertices.empty()) return std::nullopt;
   try {
     return ConvexPolytope::hullOf(vertices);
   } catch (const InvalidArgument&) {

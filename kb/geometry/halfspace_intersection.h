@@ -26,6 +26,11 @@ std::optional<ConvexPolytope> intersectHalfspaces(const std::vector<Plane>& plan
                                                   const Eigen::Vector3d& upper,
                                                   const IntersectionParams& params = {});
 
+// The vertices of the intersection only (one Qhull call less than intersectHalfspaces);
+// empty when the intersection is (numerically) empty or flat.
+std::vector<Eigen::Vector3d> intersectionVertices(const std::vector<Plane>& planes, const Eigen::Vector3d& lower,
+                                                  const Eigen::Vector3d& upper, const IntersectionParams& params = {});
+
 std::optional<ConvexPolytope> intersect(const ConvexPolytope& a, const ConvexPolytope& b,
                                         const IntersectionParams& params = {});
 

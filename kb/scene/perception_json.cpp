@@ -122,9 +122,21 @@ class Reader {
     requireArray(j, path);
     std::vector<Eigen::Vector3d> out;
     for (std::size_t i = 0; i < j.size(); ++i) out.push_back(vector3(j[i], at(path, i)));
-    if (!ConvexPolytope::spansVolume(out, params_.coplanarTolerance))
-      throw DataError(path, "degenerate convex geometry: needs at least 4 vertices that are not coplanar");
+    requireSolid(out, path);
     return out;
+  }
+
+  // The same hull code that later places the object must accept the vertex set.
+  void requireSolid(const std::vector<Eigen::Vector3d>& vertices, const std::string& path) const {
+    bool ok = ConvexPolytope::spansVolume(vertices, params_.coplanarTolerance);
+    if (ok) {
+      try {
+        ConvexPolytope::hullOf(vertices);
+      } catch (const InvalidArgument&) {
+        ok = false;
+      }
+    }
+    if (!ok) throw DataError(path, "degenerate convex geometry: needs at least 4 vertices that are not coplanar");
   }
 
   // A compound part: a convex vertex set, or a box placed in the object frame.
@@ -143,6 +155,7 @@ class Reader {
       if (j.contains("orientation")) local.orientation = quaternion(j["orientation"], at(path, "orientation"));
       std::vector<Eigen::Vector3d> out;
       for (const auto& c : boxCorners(size)) out.push_back(local.apply(c));
+      requireSolid(out, at(path, "size"));
       return out;
     }
     throw DataError(at(path, "type"), "unknown part type '" + type + "' (expected convex or box)");
@@ -153,7 +166,9 @@ class Reader {
     const std::string type = string(member(j, path, "type"), at(path, "type"));
     if (type == "box") {
       allowOnly(j, path, {"type", "size"});
-      return GeometrySpec::box(boxSize(member(j, path, "size"), at(path, "size")));
+      const Eigen::Vector3d size = boxSize(member(j, path, "size"), at(path, "size"));
+      requireSolid(boxCorners(size), at(path, "size"));
+      return GeometrySpec::box(size);
     }
     if (type == "convex") {
       allowOnly(j, path, {"type", "vertices"});

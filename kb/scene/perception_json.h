@@ -16,7 +16,7 @@ namespace loci {
 
 struct PerceptionJsonParams {
   double quaternionNormTolerance = 0.01;  // |q| must lie in [1 - tol, 1 + tol]; q is then normalised
-  double coplanarTolerance = 1e-9;        // relative smallest singular value of a vertex set
+  double coplanarTolerance = 1e-6;        // relative smallest singular value of a vertex set
 };
 
 Scene parsePerception(const nlohmann::json& doc, const PerceptionJsonParams& params = {});

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <cmath>
 #include <map>
+#include <random>
 
 #include "kb/geometry/world_shape.h"
 #include "kb/scene/perceive_relations.h"
@@ -119,6 +121,59 @@ TEST(PerceiveRelations, EqualsTheModelsEvaluatedDirectlyIncludingFarPairs) {
     ++checked;
   }
   EXPECT_EQ(checked, 3u * 3u * 2u);
+}
+
+}  // namespace
+}  // namespace loci
+
+namespace loci {
+namespace {
+
+// Seeded random clutter: boxes, balls and open boxes at random poses around a table,
+// overlapping or not. Every perceived value must be finite and in [0, 1].
+TEST(PerceiveRelations, RandomClutterGivesValuesInTheUnitInterval) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::size_t values = 0;
+  for (int sceneIndex = 0; sceneIndex < 12; ++sceneIndex) {
+    Scene s;
+    SceneObject table;
+    table.id = "table";
+    table.base = true;
+    table.geometry = GeometrySpec::box({1.0, 1.0, 0.05});
+    table.pose = Pose{};
+    s.objects.push_back(table);
+    for (int k = 0; k < 4; ++k) {
+      SceneObject o;
+      o.id = "o" + std::to_string(k);
+      const int kind = (sceneIndex + k) % 3;
+      if (kind == 0) o.geometry = GeometrySpec::box({0.1 + 0.05 * u(rng), 0.1 + 0.05 * u(rng), 0.1 + 0.05 * u(rng)});
+      if (kind == 1) {
+        std::vector<Eigen::Vector3d> v;
+        for (int i = 0; i < 14; ++i) v.push_back(0.06 * Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized());
+        o.geometry = GeometrySpec::convex(v);
+      }
+      if (kind == 2) {
+        const double t = 0.01;
+        o.geometry = GeometrySpec::compound({boxCorners({0.2, 0.2, t}, {0, 0, t / 2}),
+                                             boxCorners({t, 0.2, 0.1}, {0.095, 0, 0.06}),
+                                             boxCorners({t, 0.2, 0.1}, {-0.095, 0, 0.06})});
+      }
+      Pose p;
+      p.position = {0.2 * u(rng), 0.2 * u(rng), 0.03 + 0.1 * std::abs(u(rng))};
+      p.orientation = Eigen::Quaterniond(1.0 + u(rng), 0.3 * u(rng), 0.3 * u(rng), u(rng)).normalized();
+      o.pose = p;
+      s.objects.push_back(o);
+    }
+    for (const auto& r : perceiveRelations(s)) {
+      ASSERT_TRUE(r.p.has_value());
+      EXPECT_TRUE(std::isfinite(*r.p));
+      EXPECT_GE(*r.p, 0.0);
+      EXPECT_LE(*r.p, 1.0);
+      ++values;
+    }
+  }
+  EXPECT_EQ(values, 12u * 4u * 4u * 2u);
 }
 
 }  // namespace

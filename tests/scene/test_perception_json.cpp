@@ -109,6 +109,13 @@ TEST(PerceptionJson, RejectsInvalidInputNamingThePath) {
       {"coplanar vertices",
        [](json& d) { d["objects"][2]["geometry"]["vertices"] = json::parse("[[0,0,0],[1,0,0],[0,1,0],[1,1,0],[2,3,0]]"); },
        "/objects/2/geometry/vertices"},
+      {"coplanar vertices on a tilted plane",
+       [](json& d) {
+         d["objects"][2]["geometry"]["vertices"] =
+             json::parse("[[1,0,0],[0,1,0],[0,0,1],[0.5,0.5,0],[0.2,0.3,0.5],[0.6,0.1,0.3]]");
+       },
+       "/objects/2/geometry/vertices"},
+      {"box too thin to have volume", [](json& d) { d["objects"][0]["geometry"]["size"] = {1.0, 1.0, 1e-9}; }, "/objects/0/geometry/size"},
       {"three vertices",
        [](json& d) { d["objects"][2]["geometry"]["vertices"] = json::parse("[[0,0,0],[1,0,0],[0,1,0]]"); },
        "/objects/2/geometry/vertices"},
