@@ -1,6 +1,6 @@
 file(GLOB_RECURSE kb_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(kb_srcs)
-  loci_library(loci_kb . PUBLIC loci_engine Eigen3::Eigen nlohmann_json::nlohmann_json yaml-cpp PRIVATE Qhull::qhull_r NLopt::nlopt)
+  loci_library(loci_kb . PUBLIC loci_engine Eigen3::Eigen nlohmann_json::nlohmann_json yaml-cpp PRIVATE Qhull::qhullcpp Qhull::qhull_r NLopt::nlopt)
 else()
   add_library(loci_kb INTERFACE)
   target_link_libraries(loci_kb INTERFACE loci_engine)
