@@ -62,14 +62,21 @@ double boundingBoxGap(const WorldShape& a, const WorldShape& b) {
   return gap.norm();
 }
 
-SignedDistance shapeDistance(const WorldShape& a, const WorldShape& b) {
-  SignedDistance best{std::numeric_limits<double>::infinity(), Eigen::Vector3d::UnitZ()};
+std::vector<SignedDistance> partDistances(const WorldShape& a, const WorldShape& b) {
+  std::vector<SignedDistance> out;
+  out.reserve(a.parts().size() * b.parts().size());
   for (const auto& pa : a.parts())
-    for (const auto& pb : b.parts()) {
-      const SignedDistance d = signedDistance(pa, pb);
-      if (d.distance < best.distance) best = d;
-    }
+    for (const auto& pb : b.parts()) out.push_back(signedDistance(pa, pb));
+  return out;
+}
+
+SignedDistance nearest(const std::vector<SignedDistance>& distances) {
+  SignedDistance best{std::numeric_limits<double>::infinity(), Eigen::Vector3d::UnitZ()};
+  for (const auto& d : distances)
+    if (d.distance < best.distance) best = d;
   return best;
 }
+
+SignedDistance shapeDistance(const WorldShape& a, const WorldShape& b) { return nearest(partDistances(a, b)); }
 
 }  // namespace loci

@@ -45,6 +45,10 @@ class WorldShape {
 // compounds it is the deepest pairwise penetration.
 SignedDistance shapeDistance(const WorldShape& a, const WorldShape& b);
 
+// The signed distance of every pair of parts (a-major), and the smallest of a list.
+std::vector<SignedDistance> partDistances(const WorldShape& a, const WorldShape& b);
+SignedDistance nearest(const std::vector<SignedDistance>& distances);
+
 // Distance between the axis-aligned bounding boxes (0 when they meet): a cheap lower
 // bound of the separation, used to skip pairs that are far apart.
 double boundingBoxGap(const WorldShape& a, const WorldShape& b);

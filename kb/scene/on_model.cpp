@@ -25,7 +25,20 @@ double OnModel::verticalityTerm(const Eigen::Vector3d& n) const {
 }
 
 OnTerms OnModel::evaluate(const WorldShape& trajector, const WorldShape& landmark) const {
-  return evaluate(trajector, landmark, shapeDistance(trajector, landmark));
+  return evaluate(trajector, landmark, contactOf(partDistances(trajector, landmark)));
+}
+
+SignedDistance OnModel::contactOf(const std::vector<SignedDistance>& pairs) const {
+  SignedDistance best = nearest(pairs);
+  const Eigen::Vector3d up = params_.up.normalized();
+  double bestUp = best.normal.dot(up);
+  for (const auto& d : pairs) {
+    if (d.distance <= best.distance + params_.contact.tolerance && d.normal.dot(up) > bestUp) {
+      bestUp = d.normal.dot(up);
+      best.normal = d.normal;
+    }
+  }
+  return best;
 }
 
 OnTerms OnModel::evaluate(const WorldShape& trajector, const WorldShape& landmark, const SignedDistance& sd) const {

@@ -12,7 +12,11 @@
 //   V (verticality) = exp(-(1 - n . up) / verticalityFalloff)
 //       n = contact normal, the unit direction from landmark to trajector of the
 //           minimum-distance (or minimum-translation) vector; 1 for a horizontal
-//           contact surface with the trajector on top, falling as it turns vertical
+//           contact surface with the trajector on top, falling as it turns vertical.
+//           With compound shapes several part pairs may be (nearly) equally close, as
+//           a book on a box floor that also touches a wall: of the pairs within the
+//           contact tolerance of the smallest distance, the most upward normal is the
+//           supporting one (contactOf).
 //
 // A product rather than a weighted sum because each criterion is necessary: a floating
 // or toppling object is not supported however well the others score. Falloffs are in
@@ -57,6 +61,10 @@ class OnModel {
   // With the signed distance already known (e.g. from a cached Minkowski difference).
   OnTerms evaluate(const WorldShape& trajector, const WorldShape& landmark, const SignedDistance& sd) const;
   double value(const WorldShape& trajector, const WorldShape& landmark) const { return evaluate(trajector, landmark).value; }
+
+  // From the signed distances of all part pairs: the smallest distance, with the most
+  // upward normal among the pairs within contact.tolerance of it.
+  SignedDistance contactOf(const std::vector<SignedDistance>& partDistances) const;
 
   // D and V alone (cheap: no contact computation).
   double distanceTerm(double signedDistance) const;

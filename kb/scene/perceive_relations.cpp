@@ -45,7 +45,7 @@ std::vector<PerceivedRelation> perceiveRelations(const Scene& scene, const Perce
         const double gap = boundingBoxGap(*shapes[x], *shapes[y]);
         return gap > 0.0 && on.distanceTerm(gap) < params.on.negligible;
       }();
-      std::optional<SignedDistance> sd;  // shared by ON and IN of the pair
+      std::optional<std::vector<SignedDistance>> pairs;  // shared by ON and IN of the pair
       for (SpatialRelation r : {SpatialRelation::On, SpatialRelation::In}) {
         PerceivedRelation pr{r, x, y, std::nullopt, PerceptionSource::None};
         if (const Observation* ob = scene.observation(r, x, y)) {
@@ -55,9 +55,9 @@ std::vector<PerceivedRelation> perceiveRelations(const Scene& scene, const Perce
           pr.p = 0.0;
           pr.source = PerceptionSource::Geometry;
         } else if (geometric) {
-          if (!sd) sd = shapeDistance(*shapes[x], *shapes[y]);
-          const double v = r == SpatialRelation::On ? on.evaluate(*shapes[x], *shapes[y], *sd).value
-                                                    : in.evaluate(*shapes[x], *shapes[y], *sd).value;
+          if (!pairs) pairs = partDistances(*shapes[x], *shapes[y]);
+          const double v = r == SpatialRelation::On ? on.evaluate(*shapes[x], *shapes[y], on.contactOf(*pairs)).value
+                                                    : in.evaluate(*shapes[x], *shapes[y], nearest(*pairs)).value;
           pr.p = std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.0;
           pr.source = PerceptionSource::Geometry;
         }

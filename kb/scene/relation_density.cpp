@@ -70,19 +70,18 @@ RelationDensity relationDensity(SpatialRelation relation, const GeometrySpec& tr
   double total = 0.0;
   for (std::size_t c = 0; c < grid.size(); ++c) {
     const Eigen::Vector3d x = grid.cellCentre(c);
-    SignedDistance sd{std::numeric_limits<double>::infinity(), Eigen::Vector3d::UnitZ()};
-    for (const auto& m : differences) {
-      const SignedDistance d = signedDistanceFromDifference(m, x);
-      if (d.distance < sd.distance) sd = d;
-    }
+    std::vector<SignedDistance> pairs;
+    pairs.reserve(differences.size());
+    for (const auto& m : differences) pairs.push_back(signedDistanceFromDifference(m, x));
     double v = 0.0;
     if (relation == SpatialRelation::On) {
+      const SignedDistance sd = on.contactOf(pairs);
       if (on.distanceTerm(sd.distance) * on.verticalityTerm(sd.normal) >= params.on.negligible)
         v = on.evaluate(t0.translated(x), landmark, sd).value;
     } else {
       const Eigen::Vector3d lo = t0.lower() + x, hi = t0.upper() + x;
       const bool boxesMeet = (lo.array() < landmark.upper().array()).all() && (hi.array() > landmark.lower().array()).all();
-      if (boxesMeet) v = in.evaluate(t0.translated(x), landmark, sd).value;
+      if (boxesMeet) v = in.evaluate(t0.translated(x), landmark, nearest(pairs)).value;
     }
     values[c] = std::isfinite(v) ? std::max(v, 0.0) : 0.0;
     total += values[c];

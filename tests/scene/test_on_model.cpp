@@ -135,6 +135,20 @@ TEST(OnModel, BallInBowlIsSupported) {
   EXPECT_GT(OnModel().value(ball, bowl), 0.9);
 }
 
+TEST(OnModel, BookOnTheFloorOfABoxTouchingAWallIsSupported) {
+  // The wall is listed before the floor, and the book touches both: the floor is the
+  // support (most upward normal among the equally close parts).
+  const double t = 0.01;
+  const GeometrySpec box = GeometrySpec::compound(
+      {boxCorners({t, 0.3, 0.2}, {0.2 - t / 2, 0, t + 0.1}), boxCorners({0.4, 0.3, t}, {0, 0, t / 2})});
+  const WorldShape container = WorldShape::place(box, testing::poseAt({0, 0, 0}));
+  const WorldShape book = boxAt({0.2, 0.15, 0.03}, {0.2 - t - 0.1, 0, t + 0.015});
+  const OnTerms terms = OnModel().evaluate(book, container);
+  EXPECT_NEAR(terms.signedDistance, 0.0, 1e-12);
+  EXPECT_NEAR(terms.contactNormal.z(), 1.0, 1e-9);
+  EXPECT_GT(terms.value, 0.95);
+}
+
 TEST(OnModel, ValuesStayInUnitIntervalOnRandomPoses) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
