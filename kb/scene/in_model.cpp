@@ -11,6 +11,11 @@ InModel::InModel(InParams params) : params_(std::move(params)) {
   LOCI_REQUIRE(params_.penetrationFalloff > 0.0, "InParams: penetrationFalloff must be positive");
 }
 
+void InTerms::print(std::ostream& os) const {
+  os << "IN " << value << " = IN_con " << containment << " * IN_pen " << penetration << " (signed distance "
+     << signedDistance << ")";
+}
+
 double InModel::containment(const WorldShape& trajector, const WorldShape& container) const {
   double inside = 0.0;
   for (const auto& part : trajector.parts()) inside += intersectionVolume(part, container.hull(), params_.intersection);

@@ -8,6 +8,8 @@
 //            object resting inside a bowl is not penalised but one sunk into its wall is.
 #pragma once
 
+#include <ostream>
+
 #include "kb/geometry/halfspace_intersection.h"
 #include "kb/geometry/signed_distance.h"
 #include "kb/geometry/world_shape.h"
@@ -24,6 +26,8 @@ struct InTerms {
   double penetration = 0.0;  // IN_pen
   double value = 0.0;
   double signedDistance = 0.0;
+
+  void print(std::ostream& os) const;
 };
 
 class InModel {

@@ -15,6 +15,12 @@ OnModel::OnModel(OnParams params) : params_(std::move(params)) {
   LOCI_REQUIRE(params_.contact.tolerance >= 0.0, "OnParams: contact tolerance must be non-negative");
 }
 
+void OnTerms::print(std::ostream& os) const {
+  os << "ON " << value << " = D " << distance << " * S " << stability << " * V " << verticality
+     << " (signed distance " << signedDistance << ", centre-of-mass offset " << comOffset << ", normal ["
+     << contactNormal.x() << ", " << contactNormal.y() << ", " << contactNormal.z() << "])";
+}
+
 double OnModel::distanceTerm(double d) const {
   return d >= 0.0 ? std::exp(-d / params_.separationFalloff) : std::exp(d / params_.penetrationFalloff);
 }

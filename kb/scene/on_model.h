@@ -23,6 +23,9 @@
 // metres except verticalityFalloff (dimensionless, 1 - cos of the tilt).
 #pragma once
 
+#include <ostream>
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "kb/geometry/contact_region.h"
@@ -50,6 +53,8 @@ struct OnTerms {
   double signedDistance = 0.0;
   double comOffset = 0.0;  // s: > 0 outside the support polygon
   Eigen::Vector3d contactNormal = Eigen::Vector3d::UnitZ();
+
+  void print(std::ostream& os) const;
 };
 
 class OnModel {
