@@ -3,7 +3,23 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/error.h"
+
 namespace loci {
+
+OnModel::OnModel(OnParams params) : params_(std::move(params)) {
+  LOCI_REQUIRE(params_.separationFalloff > 0.0 && params_.penetrationFalloff > 0.0 &&
+                   params_.stabilityFalloff > 0.0 && params_.verticalityFalloff > 0.0,
+               "OnParams: falloff constants must be positive");
+  LOCI_REQUIRE(params_.up.allFinite() && params_.up.norm() > 0.0, "OnParams: up must be a non-zero vector");
+  LOCI_REQUIRE(params_.contact.tolerance >= 0.0, "OnParams: contact tolerance must be non-negative");
+}
+
+void OnTerms::print(std::ostream& os) const {
+  os << "ON " << value << " = D " << distance << " * S " << stability << " * V " << verticality
+     << " (signed distance " << signedDistance << ", centre-of-mass offset " << comOffset << ", normal ["
+     << contactNormal.x() << ", " << contactNormal.y() << ", " << contactNormal.z() << "])";
+}
 
 double OnModel::distanceTerm(double d) const {
   return d >= 0.0 ? std::exp(-d / params_.separationFalloff) : std::exp(d / params_.penetrationFalloff);
@@ -15,7 +31,20 @@ double OnModel::verticalityTerm(const Eigen::Vector3d& n) const {
 }
 
 OnTerms OnModel::evaluate(const WorldShape& trajector, const WorldShape& landmark) const {
-  return evaluate(trajector, landmark, shapeDistance(trajector, landmark));
+  return evaluate(trajector, landmark, contactOf(partDistances(trajector, landmark)));
+}
+
+SignedDistance OnModel::contactOf(const std::vector<SignedDistance>& pairs) const {
+  SignedDistance best = nearest(pairs);
+  const Eigen::Vector3d up = params_.up.normalized();
+  double bestUp = best.normal.dot(up);
+  for (const auto& d : pairs) {
+    if (d.distance <= best.distance + params_.contact.tolerance && d.normal.dot(up) > bestUp) {
+      bestUp = d.normal.dot(up);
+      best.normal = d.normal;
+    }
+  }
+  return best;
 }
 
 OnTerms OnModel::evaluate(const WorldShape& trajector, const WorldShape& landmark, const SignedDistance& sd) const {

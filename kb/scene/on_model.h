@@ -12,12 +12,19 @@
 //   V (verticality) = exp(-(1 - n . up) / verticalityFalloff)
 //       n = contact normal, the unit direction from landmark to trajector of the
 //           minimum-distance (or minimum-translation) vector; 1 for a horizontal
-//           contact surface with the trajector on top, falling as it turns vertical
+//           contact surface with the trajector on top, falling as it turns vertical.
+//           With compound shapes several part pairs may be (nearly) equally close, as
+//           a book on a box floor that also touches a wall: of the pairs within the
+//           contact tolerance of the smallest distance, the most upward normal is the
+//           supporting one (contactOf).
 //
 // A product rather than a weighted sum because each criterion is necessary: a floating
 // or toppling object is not supported however well the others score. Falloffs are in
 // metres except verticalityFalloff (dimensionless, 1 - cos of the tilt).
 #pragma once
+
+#include <ostream>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -46,16 +53,23 @@ struct OnTerms {
   double signedDistance = 0.0;
   double comOffset = 0.0;  // s: > 0 outside the support polygon
   Eigen::Vector3d contactNormal = Eigen::Vector3d::UnitZ();
+
+  void print(std::ostream& os) const;
 };
 
 class OnModel {
  public:
-  explicit OnModel(OnParams params = {}) : params_(std::move(params)) {}
+  // Throws InvalidArgument unless every falloff is positive and up is non-zero.
+  explicit OnModel(OnParams params = {});
 
   OnTerms evaluate(const WorldShape& trajector, const WorldShape& landmark) const;
   // With the signed distance already known (e.g. from a cached Minkowski difference).
   OnTerms evaluate(const WorldShape& trajector, const WorldShape& landmark, const SignedDistance& sd) const;
   double value(const WorldShape& trajector, const WorldShape& landmark) const { return evaluate(trajector, landmark).value; }
+
+  // From the signed distances of all part pairs: the smallest distance, with the most
+  // upward normal among the pairs within contact.tolerance of it.
+  SignedDistance contactOf(const std::vector<SignedDistance>& partDistances) const;
 
   // D and V alone (cheap: no contact computation).
   double distanceTerm(double signedDistance) const;
