@@ -32,7 +32,9 @@ void header(UaiTokens& t, const std::string& expected) {
 }
 
 void noTrailing(UaiTokens& t) {
-  if (!t.atEnd()) t.fail("unexpected text after the answer: '" + std::string(t.word("")) + "'");
+  if (t.atEnd()) return;
+  const std::size_t line = t.line();
+  throw FormatError(t.name(), line, "unexpected text after the answer: '" + std::string(t.word("")) + "'");
 }
 
 }  // namespace

@@ -115,7 +115,10 @@ UaiModel UaiFormat::parse(const std::string& text, const std::string& name) {
     }
     m.graph.addFactor(std::move(f));
   }
-  if (!t.atEnd()) t.fail("unexpected text after the last factor table: '" + std::string(t.word("")) + "'");
+  if (!t.atEnd()) {
+    const std::size_t line = t.line();
+    throw FormatError(name, line, "unexpected text after the last factor table: '" + std::string(t.word("")) + "'");
+  }
   return m;
 }
 

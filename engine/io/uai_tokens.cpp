@@ -35,7 +35,7 @@ UaiTokens::UaiTokens(std::string text, std::string name) : name_(std::move(name)
       tokens_.push_back({b, i, line});
     }
   }
-  lastLine_ = line;
+  lastLine_ = tokens_.empty() ? 1 : tokens_.back().line;  // a truncated file: blame its last token
 }
 
 std::size_t UaiTokens::line() const { return atEnd() ? lastLine_ : tokens_[next_].line; }

@@ -17,7 +17,7 @@ class UaiTokens {
 
   bool atEnd() const { return next_ >= tokens_.size(); }
   std::size_t remaining() const { return tokens_.size() - next_; }
-  // Line of the next token (of the last line when at the end).
+  // Line of the next token (of the last token when at the end).
   std::size_t line() const;
   const std::string& name() const { return name_; }
 
