@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -40,6 +41,14 @@ using namespace loci;
 using Clock = std::chrono::steady_clock;
 
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// CPU time (user + system) of this process: on a shared machine wall time also counts
+// the time other processes hold the cores.
+double cpuNow() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 // Variable elimination with the generic Factor operations: the baseline.
 double variableEliminationLogZ(const FactorGraph& g, const std::vector<VarId>& order) {
@@ -67,7 +76,7 @@ double variableEliminationLogZ(const FactorGraph& g, const std::vector<VarId>& o
 }
 
 struct ChildReport {
-  double seconds = 0, logZ = 0;
+  double seconds = 0, cpu = 0, logZ = 0;
   double marError = -1, prError = -1;
   char method[32] = {0};
   bool ok = false;
@@ -142,7 +151,7 @@ int main(int argc, char** argv) {
   struct Row {
     std::string name, method, error;
     std::size_t width = 0;
-    double largest = 0, jt = 0, peak = 0, ve = -1, marErr = -1, prErr = -1;
+    double largest = 0, jt = 0, jtCpu = 0, peak = 0, ve = -1, veCpu = -1, marErr = -1, prErr = -1;
   };
   std::vector<Row> rows;
   for (const std::string& name : names) {
@@ -172,14 +181,17 @@ int main(int argc, char** argv) {
     const ChildReport rep = inChild(
         [&]() {
           ChildReport r;
-          double bestT = 1e300;
+          double bestT = 1e300, bestCpu = 1e300;
           InferenceResult res;
           for (int k = 0; k < repeat; ++k) {
             const auto t0 = Clock::now();
+            const double c0 = cpuNow();
             res = JunctionTree().run(model.graph, ev);
+            bestCpu = std::min(bestCpu, cpuNow() - c0);
             bestT = std::min(bestT, since(t0));
           }
           r.seconds = bestT;
+          r.cpu = bestCpu;
           r.logZ = *res.logZ;
           if (std::filesystem::exists(path + ".MAR"))
             r.marError = maxMarginalDiff(res.marginals, UaiAnswers::readMar(path + ".MAR"));
@@ -193,6 +205,7 @@ int main(int argc, char** argv) {
       row.error = rep.error;
     } else {
       row.jt = rep.seconds;
+      row.jtCpu = rep.cpu;
       row.marErr = rep.marError;
       row.prErr = rep.prError;
     }
@@ -202,40 +215,51 @@ int main(int argc, char** argv) {
           [&]() {
             ChildReport r;
             const auto t0 = Clock::now();
+            const double c0 = cpuNow();
             r.logZ = variableEliminationLogZ(gc, best.order());
+            r.cpu = cpuNow() - c0;
             r.seconds = since(t0);
             return r;
           },
           dummy);
-      if (b.ok) row.ve = b.seconds;
+      if (b.ok) {
+        row.ve = b.seconds;
+        row.veCpu = b.cpu;
+      }
     }
     rows.push_back(row);
   }
 
   std::cout << "\nJunction tree, Best order, single thread (sum-product: all marginals, factor marginals, log Z;"
                " best of "
-            << repeat << ")\n";
-  std::cout << std::left << std::setw(20) << "instance" << std::setw(11) << "order" << std::right << std::setw(6)
-            << "width" << std::setw(11) << "largest" << std::setw(11) << "JT [s]" << std::setw(10) << "peak MB"
-            << std::setw(11) << "VE [s]" << std::setw(9) << "VE/JT" << std::setw(11) << "libDAI[s]" << std::setw(10)
-            << "libDAI/JT" << std::setw(10) << "MAR err" << std::setw(10) << "PR err" << "\n";
+            << repeat << " runs)\n";
+  std::cout << std::left << std::setw(19) << "instance" << std::setw(11) << "order" << std::right << std::setw(6)
+            << "width" << std::setw(10) << "largest" << std::setw(9) << "wall[s]" << std::setw(9) << "cpu[s]"
+            << std::setw(9) << "peakMB" << std::setw(9) << "VEcpu[s]" << std::setw(7) << "VE/JT" << std::setw(10)
+            << "libDAI[s]" << std::setw(11) << "libDAI/cpu" << std::setw(12) << "libDAI/wall" << std::setw(9)
+            << "MARerr" << std::setw(9) << "PRerr" << "\n";
   for (const Row& r : rows) {
-    std::cout << std::left << std::setw(20) << r.name << std::setw(11) << r.method << std::right << std::setw(6)
-              << r.width << std::setw(11) << std::setprecision(3) << r.largest;
+    std::cout << std::left << std::setw(19) << r.name << std::setw(11) << r.method << std::right << std::setw(6)
+              << r.width << std::setw(10) << std::setprecision(3) << r.largest;
     if (!r.error.empty()) {
       std::cout << "  refused: " << r.error << "\n";
       continue;
     }
-    std::cout << std::setw(11) << std::setprecision(3) << r.jt << std::setw(10) << std::setprecision(4) << r.peak;
-    if (r.ve >= 0) std::cout << std::setw(11) << std::setprecision(3) << r.ve << std::setw(9) << r.ve / r.jt;
-    else std::cout << std::setw(11) << "-" << std::setw(9) << "-";
+    std::cout << std::setw(9) << std::setprecision(3) << r.jt << std::setw(9) << r.jtCpu << std::setw(9)
+              << std::setprecision(4) << r.peak;
+    if (r.veCpu >= 0) std::cout << std::setw(9) << std::setprecision(3) << r.veCpu << std::setw(7) << r.veCpu / r.jtCpu;
+    else std::cout << std::setw(9) << "-" << std::setw(7) << "-";
     auto it = libdai.find(r.name);
-    if (it != libdai.end()) std::cout << std::setw(11) << it->second << std::setw(10) << std::setprecision(3) << it->second / r.jt;
-    else std::cout << std::setw(11) << "-" << std::setw(10) << "-";
-    std::cout << std::setw(10) << std::setprecision(2) << r.marErr << std::setw(10) << r.prErr << "\n";
+    if (it != libdai.end())
+      std::cout << std::setw(10) << it->second << std::setw(11) << std::setprecision(3) << it->second / r.jtCpu
+                << std::setw(12) << it->second / r.jt;
+    else std::cout << std::setw(10) << "-" << std::setw(11) << "-" << std::setw(12) << "-";
+    std::cout << std::setw(9) << std::setprecision(2) << r.marErr << std::setw(9) << r.prErr << "\n";
   }
-  std::cout << "\nVE = variable elimination with the generic Factor product/sum-out on the same order (log Z only),"
-               " measured in this run.\nlibDAI = JTREE/HUGIN/MINFILL times from benchmarks/README.md (another run,"
-               " same machine class).\n";
+  std::cout << "\nwall = elapsed time, cpu = user+system CPU time of the run (the machine is shared, so wall time"
+               " includes waiting for a core).\nVE = variable elimination with the generic Factor product/sum-out on"
+               " the same order (log Z only, a smaller task than JT's), measured in this run.\nlibDAI = JTREE/HUGIN/"
+               "MINFILL times from benchmarks/README.md (another run, same machine class), divided by ours.\n"
+               "MARerr = largest |p - p_ref| against .MAR; PRerr = |log10 Z - .PR| (the .PR files print 6 digits).\n";
   return 0;
 }

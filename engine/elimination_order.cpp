@@ -201,6 +201,100 @@ std::vector<VarId> greedyOrder(const InteractionGraph& g, const std::vector<std:
   return order;
 }
 
+// The same greedy elimination on dense bitsets (n <= a few thousand): fill counts are
+// popcounts, so min-fill costs O(n * degree * n/64) instead of O(n * degree^3).
+std::vector<VarId> greedyOrderBitset(const InteractionGraph& g, const std::vector<std::size_t>& cards, Ordering how) {
+  const std::size_t n = g.numNodes(), words = (n + 63) / 64;
+  std::vector<std::uint64_t> bits(n * words, 0);
+  auto row = [&](VarId v) { return bits.data() + static_cast<std::size_t>(v) * words; };
+  auto set = [&](VarId v, VarId u) { row(v)[u / 64] |= std::uint64_t{1} << (u % 64); };
+  auto clear = [&](VarId v, VarId u) { row(v)[u / 64] &= ~(std::uint64_t{1} << (u % 64)); };
+  std::vector<std::size_t> degree(n, 0);
+  for (VarId v = 0; v < n; ++v) {
+    for (VarId u : g.neighbors(v)) set(v, u);
+    degree[v] = g.neighbors(v).size();
+  }
+  std::vector<double> logCard(n);
+  for (std::size_t v = 0; v < n; ++v) logCard[v] = std::log(static_cast<double>(cards[v]));
+  auto forEachNeighbor = [&](VarId v, auto&& f) {
+    const std::uint64_t* r = row(v);
+    for (std::size_t w = 0; w < words; ++w)
+      for (std::uint64_t x = r[w]; x; x &= x - 1) f(static_cast<VarId>(w * 64 + static_cast<std::size_t>(__builtin_ctzll(x))));
+  };
+  auto weight = [&](VarId u) {
+    double w = logCard[u];
+    forEachNeighbor(u, [&](VarId a) { w += logCard[a]; });
+    return w;
+  };
+  auto fill = [&](VarId u) {
+    // Pairs of neighbours that are not adjacent: sum over a of |N(u) \ N(a) \ {a}|, halved.
+    const std::uint64_t* ru = row(u);
+    std::size_t missing = 0;
+    forEachNeighbor(u, [&](VarId a) {
+      const std::uint64_t* ra = row(a);
+      for (std::size_t w = 0; w < words; ++w) missing += static_cast<std::size_t>(__builtin_popcountll(ru[w] & ~ra[w]));
+      missing -= 1;  // a itself is in N(u) but not in N(a)
+    });
+    return static_cast<double>(missing) / 2;
+  };
+  using Key = std::tuple<double, double, VarId>;
+  auto key = [&](VarId u) -> Key {
+    const double w = weight(u);
+    switch (how) {
+      case Ordering::MinFill: return {fill(u), w, u};
+      case Ordering::MinDegree: return {static_cast<double>(degree[u]), w, u};
+      default: return {w, 0.0, u};
+    }
+  };
+  std::set<Key> queue;
+  std::vector<Key> current(n);
+  for (VarId v = 0; v < n; ++v) {
+    current[v] = key(v);
+    queue.insert(current[v]);
+  }
+  std::vector<char> done(n, 0);
+  std::vector<VarId> order, nv, touched;
+  order.reserve(n);
+  std::vector<char> mark(n, 0);
+  while (!queue.empty()) {
+    const VarId v = std::get<2>(*queue.begin());
+    queue.erase(queue.begin());
+    done[v] = 1;
+    order.push_back(v);
+    nv.clear();
+    forEachNeighbor(v, [&](VarId a) { nv.push_back(a); });
+    for (VarId a : nv) {
+      std::uint64_t* ra = row(a);
+      const std::uint64_t* rv = row(v);
+      for (std::size_t w = 0; w < words; ++w) ra[w] |= rv[w];
+      clear(a, a);
+      clear(a, v);
+    }
+    std::fill(row(v), row(v) + words, 0);
+    for (VarId a : nv) {
+      std::size_t d = 0;
+      for (std::size_t w = 0; w < words; ++w) d += static_cast<std::size_t>(__builtin_popcountll(row(a)[w]));
+      degree[a] = d;
+    }
+    touched.clear();
+    for (VarId a : nv) {
+      if (!mark[a]) { mark[a] = 1; touched.push_back(a); }
+      if (how == Ordering::MinFill)
+        forEachNeighbor(a, [&](VarId b) {
+          if (!mark[b]) { mark[b] = 1; touched.push_back(b); }
+        });
+    }
+    for (VarId u : touched) {
+      mark[u] = 0;
+      if (done[u]) continue;
+      queue.erase(current[u]);
+      current[u] = key(u);
+      queue.insert(current[u]);
+    }
+  }
+  return order;
+}
+
 std::vector<VarId> orderBy(const InteractionGraph& g, const std::vector<std::size_t>& cards, Ordering how,
                            const EliminationOrder::Params& p) {
   switch (how) {
@@ -213,7 +307,7 @@ std::vector<VarId> orderBy(const InteractionGraph& g, const std::vector<std::siz
         throw ModelTooLarge("elimination order: " + toString(how) + " is limited to " +
                             std::to_string(p.greedyMaxVariables) + " variables, the graph has " +
                             std::to_string(g.numNodes()));
-      return greedyOrder(g, cards, how);
+      return g.numNodes() <= p.bitsetMaxVariables ? greedyOrderBitset(g, cards, how) : greedyOrder(g, cards, how);
     case Ordering::Best: break;
   }
   throw InvalidArgument("elimination order: Best is not a single heuristic");

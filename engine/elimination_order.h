@@ -44,6 +44,9 @@ class EliminationOrder {
     // The greedy heuristics cost O(n * degree^3); Best skips them on larger graphs and
     // an explicit request throws ModelTooLarge.
     std::size_t greedyMaxVariables = 20000;
+    // Up to this many variables the greedy heuristics keep the graph as bitsets
+    // (n^2 / 8 bytes); above, as sorted neighbour lists. Both give the same order.
+    std::size_t bitsetMaxVariables = 4096;
   };
 
   EliminationOrder() = default;

@@ -82,6 +82,24 @@ TEST(EliminationOrder, PermutationsWithCorrectCostAndBestIsBest) {
   }
 }
 
+TEST(EliminationOrder, BitsetAndListGreedyAgree) {
+  testing::RandomModelOptions o;
+  o.maxCard = 4;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    testing::RandomModels rm(seed, o);
+    const FactorGraph g = seed % 2 ? rm.grid(6, 7) : rm.dense(70, 60, 3);  // 70 nodes: two bitset words
+    const InteractionGraph ig(g);
+    for (Ordering h : {Ordering::MinFill, Ordering::MinDegree, Ordering::MinWeight}) {
+      EliminationOrder::Params bitset, lists;
+      bitset.method = lists.method = h;
+      lists.bitsetMaxVariables = 0;
+      EXPECT_EQ(EliminationOrder::compute(ig, g.cards(), bitset).order(),
+                EliminationOrder::compute(ig, g.cards(), lists).order())
+          << toString(h) << " seed " << seed;
+    }
+  }
+}
+
 TEST(EliminationOrder, TreesHaveWidthOne) {
   testing::RandomModels rm(5);
   const FactorGraph g = rm.tree(30);
