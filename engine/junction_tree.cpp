@@ -132,7 +132,7 @@ Piece makePiece(const std::vector<const Factor*>& factors, const std::vector<Var
 // factors in one clique). Factors are taken by their last variable in the clique order
 // so that pieces cover runs of neighbouring dimensions.
 std::vector<Piece> makePieces(const FactorGraph& g, const CliqueTree::Node& node) {
-  const std::size_t cap = std::clamp<std::size_t>(node.size / 16, 256, std::size_t{1} << 15);
+  const std::size_t cap = std::clamp<std::size_t>(node.size / 64, 256, std::size_t{1} << 18);  // entries
   auto posOf = [&](VarId v) {
     return static_cast<std::size_t>(std::find(node.vars.begin(), node.vars.end(), v) - node.vars.begin());
   };
@@ -179,17 +179,18 @@ struct Target {
 
 bool holds(const std::vector<VarId>& vars, VarId v) { return std::find(vars.begin(), vars.end(), v) != vars.end(); }
 
-// Stack-like scratch memory for the marginal tables: reused across cliques so their
-// pages are faulted in once. A block larger than what is left gets its own buffer.
+// Stack-like scratch memory for the marginal tables, over memory the caller no longer
+// needs (the tables of cliques already served), so no new pages are faulted in. A
+// block larger than what is left gets its own buffer.
 class Scratch {
  public:
-  explicit Scratch(std::size_t capacity) : buf_(capacity) {}
+  Scratch(double* base, std::size_t capacity) : base_(base), capacity_(capacity) {}
 
   class Block {
    public:
     Block(Scratch& s, std::size_t n) : s_(s), n_(n) {
-      if (s.top_ + n <= s.buf_.size()) {
-        data_ = s.buf_.data() + s.top_;
+      if (s.top_ + n <= s.capacity_) {
+        data_ = s.base_ + s.top_;
         s.top_ += n;
       } else {
         own_ = HugeBuffer(n);
@@ -211,7 +212,8 @@ class Scratch {
   };
 
  private:
-  HugeBuffer buf_;
+  double* base_;
+  std::size_t capacity_;
   std::size_t top_ = 0;
 };
 
@@ -489,8 +491,13 @@ class Engine {
   }
 
   // Marginals over each target's scope from clique c (after sumProduct).
-  void marginals(std::size_t c, std::vector<Target*> targets, Scratch& scratch) {
-    serve(table(c), nodes_[c].vars, nodes_[c].cards, std::move(targets), scratch);
+  // Marginals over each target's scope, clique by clique in table order: the tables of
+  // the cliques already served become scratch space. Destroys the tables.
+  void marginals(std::vector<std::vector<Target*>>& perNode) {
+    for (std::size_t c = 0; c < nodes_.size(); ++c) {
+      Scratch scratch(pool_.data(), offset_[c]);
+      serve(table(c), nodes_[c].vars, nodes_[c].cards, std::move(perNode[c]), scratch);
+    }
   }
 
  private:
@@ -618,13 +625,7 @@ InferenceResult JunctionTree::run(const FactorGraph& g, const Evidence& e) const
     for (std::size_t a = 0; a < nf; ++a)
       if (gc.factor(a).arity() > 0) targets.push_back({gc.factor(a).vars(), &facMarg[a]});  // condition() keeps indices
     for (Target& t : targets) perNode[smallestHolding(t.scope)].push_back(&t);
-    // Nested marginal tables at most halve at each level, so one largest clique of
-    // scratch holds them all (pages are only touched as needed).
-    std::size_t largest = 0;
-    for (std::size_t c = 0; c < perNode.size(); ++c)
-      if (perNode[c].size() > 1) largest = std::max(largest, tree.nodes()[c].size);
-    Scratch scratch(largest);
-    for (std::size_t c = 0; c < perNode.size(); ++c) engine.marginals(c, std::move(perNode[c]), scratch);
+    engine.marginals(perNode);  // max-product below rebuilds the tables it needs
     r.marginals.resize(gc.numVariables());
     for (VarId v = 0; v < gc.numVariables(); ++v) r.marginals[v] = varMarg[v].values();
     for (std::size_t a = 0; a < nf; ++a) {
