@@ -7,6 +7,7 @@
 #include <climits>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <numeric>
 #include <ostream>
 #include <set>
@@ -124,7 +125,8 @@ std::vector<VarId> camdOrder(const InteractionGraph& g, const std::vector<std::s
 
 // Greedy elimination: repeatedly eliminate the node with the smallest (score, weight),
 // updating only the nodes whose score can change.
-std::vector<VarId> greedyOrder(const InteractionGraph& g, const std::vector<std::size_t>& cards, Ordering how) {
+std::vector<VarId> greedyOrder(const InteractionGraph& g, const std::vector<std::size_t>& cards, Ordering how,
+                               double giveUpLog) {
   const std::size_t n = g.numNodes();
   std::vector<std::vector<VarId>> adj(n);
   for (VarId v = 0; v < n; ++v) adj[v] = g.neighbors(v);
@@ -175,6 +177,7 @@ std::vector<VarId> greedyOrder(const InteractionGraph& g, const std::vector<std:
     queue.erase(queue.begin());
     done[v] = 1;
     order.push_back(v);
+    if (weight(v) > giveUpLog) return {};  // this clique alone is over the caller's limit
     const std::vector<VarId> nv = adj[v];
     for (VarId a : nv) {
       // adj[a] := adj[a] ∪ nv \ {a, v}
@@ -203,7 +206,8 @@ std::vector<VarId> greedyOrder(const InteractionGraph& g, const std::vector<std:
 
 // The same greedy elimination on dense bitsets (n <= a few thousand): fill counts are
 // popcounts, so min-fill costs O(n * degree * n/64) instead of O(n * degree^3).
-std::vector<VarId> greedyOrderBitset(const InteractionGraph& g, const std::vector<std::size_t>& cards, Ordering how) {
+std::vector<VarId> greedyOrderBitset(const InteractionGraph& g, const std::vector<std::size_t>& cards, Ordering how,
+                                     double giveUpLog) {
   const std::size_t n = g.numNodes(), words = (n + 63) / 64;
   std::vector<std::uint64_t> bits(n * words, 0);
   auto row = [&](VarId v) { return bits.data() + static_cast<std::size_t>(v) * words; };
@@ -261,6 +265,7 @@ std::vector<VarId> greedyOrderBitset(const InteractionGraph& g, const std::vecto
     queue.erase(queue.begin());
     done[v] = 1;
     order.push_back(v);
+    if (weight(v) > giveUpLog) return {};  // this clique alone is over the caller's limit
     nv.clear();
     forEachNeighbor(v, [&](VarId a) { nv.push_back(a); });
     for (VarId a : nv) {
@@ -295,8 +300,9 @@ std::vector<VarId> greedyOrderBitset(const InteractionGraph& g, const std::vecto
   return order;
 }
 
+// An empty result means a greedy heuristic gave up (a clique above giveUpLog, in nats).
 std::vector<VarId> orderBy(const InteractionGraph& g, const std::vector<std::size_t>& cards, Ordering how,
-                           const EliminationOrder::Params& p) {
+                           const EliminationOrder::Params& p, double giveUpLog = std::numeric_limits<double>::infinity()) {
   switch (how) {
     case Ordering::Amd: return amdOrder(g);
     case Ordering::Camd: return camdOrder(g, cards, p.camdGroups);
@@ -307,7 +313,8 @@ std::vector<VarId> orderBy(const InteractionGraph& g, const std::vector<std::siz
         throw ModelTooLarge("elimination order: " + toString(how) + " is limited to " +
                             std::to_string(p.greedyMaxVariables) + " variables, the graph has " +
                             std::to_string(g.numNodes()));
-      return g.numNodes() <= p.bitsetMaxVariables ? greedyOrderBitset(g, cards, how) : greedyOrder(g, cards, how);
+      return g.numNodes() <= p.bitsetMaxVariables ? greedyOrderBitset(g, cards, how, giveUpLog)
+                                                  : greedyOrder(g, cards, how, giveUpLog);
     case Ordering::Best: break;
   }
   throw InvalidArgument("elimination order: Best is not a single heuristic");
@@ -349,13 +356,24 @@ EliminationOrder EliminationOrder::compute(const InteractionGraph& g, const std:
   std::vector<Ordering> candidates{Ordering::Amd, Ordering::Camd};
   if (g.numNodes() <= p.greedyMaxVariables)
     candidates.insert(candidates.end(), {Ordering::MinFill, Ordering::MinWeight, Ordering::MinDegree});
+  // Usable candidates (largest clique within giveUpAboveEntries) beat unusable ones;
+  // then the smaller total wins. AMD and CAMD always finish; a greedy run stops once a
+  // clique is unusable or alone exceeds the best usable total (it cannot win).
   EliminationOrder best;
-  bool have = false;
+  bool have = false, haveUsable = false;
+  auto usable = [&](const EliminationOrder& o) { return o.cost_.maxCliqueEntries <= p.giveUpAboveEntries; };
   for (Ordering o : candidates) {
-    EliminationOrder c(g, cards, orderBy(g, cards, o, p), o);
-    if (!have || c.cost_.totalEntries < best.cost_.totalEntries) {
+    double giveUp = p.giveUpAboveEntries;
+    if (haveUsable) giveUp = std::min(giveUp, best.cost_.totalEntries);
+    std::vector<VarId> order = orderBy(g, cards, o, p, std::log(giveUp) + 1e-9);
+    if (order.empty() && g.numNodes() > 0) continue;
+    EliminationOrder c(g, cards, std::move(order), o);
+    const bool better = !have || (usable(c) && !haveUsable) ||
+                        (usable(c) == haveUsable && c.cost_.totalEntries < best.cost_.totalEntries);
+    if (better) {
       best = std::move(c);
       have = true;
+      haveUsable = usable(best);
     }
   }
   return best;

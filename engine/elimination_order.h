@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <iosfwd>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,11 @@ class EliminationOrder {
     // Up to this many variables the greedy heuristics keep the graph as bitsets
     // (n^2 / 8 bytes); above, as sorted neighbour lists. Both give the same order.
     std::size_t bitsetMaxVariables = 4096;
+    // Best: orders whose largest clique exceeds this are used only when no candidate
+    // fits, and a greedy candidate stops at its first such clique (or one above the best
+    // total so far). The junction tree sets its table limit here, so a model far too
+    // wide for exact inference is refused quickly.
+    double giveUpAboveEntries = std::numeric_limits<double>::infinity();
   };
 
   EliminationOrder() = default;

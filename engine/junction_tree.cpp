@@ -571,7 +571,9 @@ std::string sci(double x) {
 EliminationOrder JunctionTree::plan(const FactorGraph& g, const Evidence& e) const {
   const FactorGraph gc = e.empty() ? FactorGraph() : condition(g, e);
   const FactorGraph& model = e.empty() ? g : gc;
-  return EliminationOrder::compute(InteractionGraph(model), model.cards(), params_.ordering);
+  EliminationOrder::Params op = params_.ordering;
+  op.giveUpAboveEntries = std::min(op.giveUpAboveEntries, params_.maxCliqueEntries);
+  return EliminationOrder::compute(InteractionGraph(model), model.cards(), op);
 }
 
 InferenceResult JunctionTree::run(const FactorGraph& g, const Evidence& e) const {
@@ -580,8 +582,9 @@ InferenceResult JunctionTree::run(const FactorGraph& g, const Evidence& e) const
   if (!e.empty()) conditioned = condition(g, e);
   const FactorGraph& gc = conditioned ? *conditioned : g;
 
-  const EliminationOrder order =
-      EliminationOrder::compute(InteractionGraph(gc), gc.cards(), params_.ordering);
+  EliminationOrder::Params op = params_.ordering;
+  op.giveUpAboveEntries = std::min(op.giveUpAboveEntries, params_.maxCliqueEntries);
+  const EliminationOrder order = EliminationOrder::compute(InteractionGraph(gc), gc.cards(), op);
   const EliminationCost& cost = order.cost();
   if (cost.maxCliqueEntries > params_.maxCliqueEntries)
     throw ModelTooLarge("junction tree: the largest clique table would have " + sci(cost.maxCliqueEntries) +

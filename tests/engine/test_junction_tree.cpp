@@ -183,6 +183,21 @@ TEST(JunctionTree, RefusesTooLargeModelsWithSizeAndWidth) {
   EXPECT_NO_THROW(JunctionTree(p).run(g));
 }
 
+TEST(JunctionTree, RefusesAWideGridWithoutTryingEveryOrderToTheEnd) {
+  // 100 x 100: width about 100, far above any limit; the refusal names size and width.
+  RandomModelOptions o;
+  o.minCard = o.maxCard = 2;
+  o.unaries = false;
+  RandomModels rm(1, o);
+  const FactorGraph g = rm.grid(100, 100);
+  try {
+    JunctionTree().run(g);
+    FAIL() << "expected ModelTooLarge";
+  } catch (const ModelTooLarge& ex) {
+    EXPECT_NE(std::string(ex.what()).find("width"), std::string::npos) << ex.what();
+  }
+}
+
 TEST(JunctionTree, NoUnderflowOnLongChains) {
   // 3000 tiny factors: Z is far below the smallest double, log Z must stay exact.
   FactorGraph g;
