@@ -198,6 +198,18 @@ TEST(JunctionTree, RefusesAWideGridWithoutTryingEveryOrderToTheEnd) {
   }
 }
 
+TEST(JunctionTree, EmptyModelAndFullyClampedModel) {
+  const InferenceResult empty = JunctionTree().run(FactorGraph());
+  EXPECT_TRUE(empty.marginals.empty());
+  EXPECT_NEAR(*empty.logZ, 0.0, 0.0);
+  // Every variable clamped: all factors become constants, Z is their product.
+  RandomModels rm(21);
+  const FactorGraph g = rm.chain(4);
+  Evidence e;
+  for (VarId v = 0; v < 4; ++v) e.clamp(v, v % g.variable(v).card());
+  crossCheck(g, e, "fully clamped");
+}
+
 TEST(JunctionTree, NoUnderflowOnLongChains) {
   // 3000 tiny factors: Z is far below the smallest double, log Z must stay exact.
   FactorGraph g;
