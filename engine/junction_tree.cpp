@@ -5,7 +5,6 @@
 #include <cmath>
 #include <iomanip>
 #include <limits>
-#include <memory>
 #include <optional>
 #include <sstream>
 
@@ -131,8 +130,11 @@ Piece makePiece(const std::vector<const Factor*>& factors, const std::vector<Var
 // touched once per piece instead of once per factor (pairwise models put dozens of
 // factors in one clique). Factors are taken by their last variable in the clique order
 // so that pieces cover runs of neighbouring dimensions.
+// Entries of a product table that is multiplied into a clique of `size` entries.
+std::size_t pieceCap(std::size_t size) { return std::clamp<std::size_t>(size / 64, 256, std::size_t{1} << 18); }
+
 std::vector<Piece> makePieces(const FactorGraph& g, const CliqueTree::Node& node) {
-  const std::size_t cap = std::clamp<std::size_t>(node.size / 64, 256, std::size_t{1} << 18);  // entries
+  const std::size_t cap = pieceCap(node.size);
   auto posOf = [&](VarId v) {
     return static_cast<std::size_t>(std::find(node.vars.begin(), node.vars.end(), v) - node.vars.begin());
   };
@@ -323,9 +325,77 @@ void serve(const double* values, const std::vector<VarId>& vars, const std::vect
   serve(values, vars, cards, std::move(with), scratch);
 }
 
+// Children whose messages are multiplied together (in a table over the union of their
+// separators) before entering their parent's clique: a hub clique with hundreds of
+// small children is then touched once per group, not once per child.
+struct Inbox {
+  std::vector<std::size_t> children;
+  std::vector<VarId> vars;         // union of the separators, in the clique's order
+  std::vector<std::size_t> cards;
+  std::size_t size = 1;
+  TableWalk intoClique;            // clique entry -> group table entry
+  std::vector<TableWalk> fromChild;  // group table entry -> child's separator entry
+};
+
+std::vector<VarId> separatorVars(const CliqueTree::Node& n) {
+  return {n.vars.begin() + static_cast<std::ptrdiff_t>(n.numOwn), n.vars.end()};
+}
+std::vector<std::size_t> separatorCards(const CliqueTree::Node& n) {
+  return {n.cards.begin() + static_cast<std::ptrdiff_t>(n.numOwn), n.cards.end()};
+}
+
+std::vector<Inbox> makeInboxes(const std::vector<CliqueTree::Node>& nodes, std::size_t p,
+                               const std::vector<std::size_t>& children) {
+  const auto& node = nodes[p];
+  const std::size_t cap = pieceCap(node.size);
+  auto posOf = [&](VarId v) {
+    return static_cast<std::size_t>(std::find(node.vars.begin(), node.vars.end(), v) - node.vars.begin());
+  };
+  std::vector<std::pair<std::size_t, std::size_t>> byLast;
+  for (std::size_t c : children) {
+    std::size_t last = 0;
+    for (VarId v : separatorVars(nodes[c])) last = std::max(last, posOf(v));
+    byLast.emplace_back(last, c);
+  }
+  std::sort(byLast.begin(), byLast.end());
+  std::vector<Inbox> out;
+  std::vector<char> in(node.vars.size(), 0);
+  Inbox cur;
+  auto flush = [&]() {
+    if (cur.children.empty()) return;
+    for (std::size_t i = 0; i < node.vars.size(); ++i)
+      if (in[i]) {
+        cur.vars.push_back(node.vars[i]);
+        cur.cards.push_back(node.cards[i]);
+      }
+    if (cur.children.size() > 1) {
+      cur.intoClique = TableWalk(node.cards, stridesIn(node.vars, cur.vars, cur.cards));
+      for (std::size_t c : cur.children)
+        cur.fromChild.emplace_back(cur.cards, stridesIn(cur.vars, separatorVars(nodes[c]), separatorCards(nodes[c])));
+    }
+    out.push_back(std::move(cur));
+    cur = Inbox{};
+    std::fill(in.begin(), in.end(), 0);
+  };
+  for (auto [last, c] : byLast) {
+    std::size_t grown = cur.size;
+    for (VarId v : separatorVars(nodes[c]))
+      if (!in[posOf(v)]) grown *= node.cards[posOf(v)];
+    if (!cur.children.empty() && grown > std::max(cap, nodes[c].separatorSize())) {
+      flush();
+      grown = nodes[c].separatorSize();
+    }
+    cur.children.push_back(c);
+    for (VarId v : separatorVars(nodes[c])) in[posOf(v)] = 1;
+    cur.size = grown;
+  }
+  flush();
+  return out;
+}
+
 class Engine {
  public:
-  Engine(const FactorGraph& g, const CliqueTree& tree) : g_(g), tree_(tree), nodes_(tree.nodes()) {
+  Engine(const FactorGraph& g, const CliqueTree& tree) : g_(g), nodes_(tree.nodes()) {
     offset_.resize(nodes_.size() + 1, 0);
     for (std::size_t c = 0; c < nodes_.size(); ++c) offset_[c + 1] = offset_[c] + nodes_[c].size;
     pool_ = HugeBuffer(offset_.back());  // every entry is written before it is read
@@ -345,6 +415,14 @@ class Engine {
                                               node.cards.end());
       up_[c] = TableWalk(par.cards, stridesIn(par.vars, sepVars, sepCards));
     }
+    std::vector<std::vector<std::size_t>> children(nodes_.size());
+    for (std::size_t c = 0; c < nodes_.size(); ++c)
+      if (nodes_[c].parent != CliqueTree::kNone) children[nodes_[c].parent].push_back(c);
+    inbox_.resize(nodes_.size());
+    for (std::size_t c = 0; c < nodes_.size(); ++c) {
+      inbox_[c] = makeInboxes(nodes_, c, children[c]);
+      for (const Inbox& box : inbox_[c]) maxInbox_ = std::max(maxInbox_, box.children.size() > 1 ? box.size : 0);
+    }
     for (std::size_t a : tree.constantFactors()) {
       const double v = g.factor(a).toLog()[0];
       constantsZero_ = constantsZero_ || v == kNegInf;
@@ -362,12 +440,43 @@ class Engine {
     scale_.assign(nodes_.size(), 0.0);
     sepMax_.assign(nodes_.size(), 1.0);
     std::vector<double> rootTotal(nodes_.size(), 0.0);
-    for (std::size_t c = 0; c < nodes_.size(); ++c)
-      if (!initSum(c)) return false;
-    // Collect.
+    std::vector<double> box(maxInbox_);
+    // Collect: children come first, so a node's messages are ready at its turn.
     for (std::size_t c = 0; c < nodes_.size(); ++c) {
       const auto& node = nodes_[c];
       double* b = table(c);
+      if (!initSum(c)) return false;
+      for (const Inbox& in : inbox_[c]) {
+        double pmax = 0.0;
+        auto mulTrack = [&pmax](double& x, double s) {
+          x *= s;
+          pmax = x > pmax ? x : pmax;
+        };
+        if (in.children.size() == 1) {
+          scatter(up_[in.children[0]], b, separator(in.children[0]), mulTrack);
+        } else {
+          // Multiply the group's messages first, renormalising so they cannot underflow.
+          std::fill(box.begin(), box.begin() + static_cast<std::ptrdiff_t>(in.size), 1.0);
+          for (std::size_t k = 0; k < in.children.size(); ++k) {
+            double bmax = 0.0;
+            scatter(in.fromChild[k], box.data(), separator(in.children[k]), [&bmax](double& x, double s) {
+              x *= s;
+              bmax = x > bmax ? x : bmax;
+            });
+            if (!(bmax > 0.0)) return false;
+            if (bmax < kRescaleBelow) {
+              for (std::size_t i = 0; i < in.size; ++i) box[i] /= bmax;
+              scale_[c] += std::log(bmax);
+            }
+          }
+          scatter(in.intoClique, b, box.data(), mulTrack);
+        }
+        for (std::size_t ch : in.children) scale_[c] += scale_[ch] + std::log(sepMax_[ch]);
+        if (pmax < kRescaleBelow) {
+          if (!(pmax > 0.0)) return false;
+          rescale(c, pmax);
+        }
+      }
       if (node.parent == CliqueTree::kNone) {
         double t = 0.0;
         for (std::size_t i = 0; i < node.size; ++i) t += b[i];
@@ -390,46 +499,56 @@ class Engine {
       const double inv = 1.0 / mx;
       for (std::size_t j = 0; j < ns; ++j) msg[j] *= inv;
       sepMax_[c] = mx;
-      const std::size_t p = node.parent;
-      double pmax = 0.0;
-      scatter(up_[c], table(p), msg, [&pmax](double& x, double s) {
-        x *= s;
-        pmax = x > pmax ? x : pmax;
-      });
-      scale_[p] += scale_[c] + std::log(mx);
-      if (pmax < kRescaleBelow) {
-        if (!(pmax > 0.0)) return false;
-        rescale(p, pmax);
-      }
     }
-    // Distribute.
+    // Distribute: parents before children; a group's children share one pass over the
+    // parent (its marginal onto the group's variables) and each child then sums that.
     std::size_t maxSep = 0;
     for (std::size_t c = 0; c < nodes_.size(); ++c) maxSep = std::max(maxSep, sepOffset_[c + 1] - sepOffset_[c]);
     HugeBuffer freshBuf(maxSep);
     double* fresh = freshBuf.data();
-    for (std::size_t c = nodes_.size(); c-- > 0;) {
-      const auto& node = nodes_[c];
-      double* b = table(c);
-      if (node.parent == CliqueTree::kNone) {
-        const double inv = 1.0 / rootTotal[c];
-        for (std::size_t i = 0; i < node.size; ++i) b[i] *= inv;
-        continue;
+    auto plus = [](double acc, double x) { return acc + x; };
+    for (std::size_t p = nodes_.size(); p-- > 0;) {
+      double* b = table(p);
+      if (nodes_[p].parent == CliqueTree::kNone) {
+        const double inv = 1.0 / rootTotal[p];
+        for (std::size_t i = 0; i < nodes_[p].size; ++i) b[i] *= inv;
       }
-      const std::size_t len = node.ownSize, ns = node.separatorSize();
-      std::fill(fresh, fresh + ns, 0.0);
-      gather(up_[c], table(node.parent), fresh, [](double acc, double x) { return acc + x; });
-      double total = 0.0;
-      for (std::size_t j = 0; j < ns; ++j) total += fresh[j];
-      // The child's table sums to sepMax * sum(old) over each block; after the update it
-      // is the clique marginal, normalised to 1 without another pass.
-      const double* old = separator(c);
-      for (std::size_t j = 0; j < ns; ++j) {
-        const double r = old[j] > 0.0 ? fresh[j] / (old[j] * sepMax_[c] * total) : 0.0;
-        double* blk = b + j * len;
-        for (std::size_t k = 0; k < len; ++k) blk[k] *= r;
+      for (const Inbox& in : inbox_[p]) {
+        if (in.children.size() == 1) {
+          const std::size_t c = in.children[0];
+          std::fill(fresh, fresh + nodes_[c].separatorSize(), 0.0);
+          gather(up_[c], b, fresh, plus);
+          update(c, fresh);
+          continue;
+        }
+        std::fill(box.begin(), box.begin() + static_cast<std::ptrdiff_t>(in.size), 0.0);
+        gather(in.intoClique, b, box.data(), plus);
+        for (std::size_t k = 0; k < in.children.size(); ++k) {
+          const std::size_t c = in.children[k];
+          std::fill(fresh, fresh + nodes_[c].separatorSize(), 0.0);
+          gather(in.fromChild[k], box.data(), fresh, plus);
+          update(c, fresh);
+        }
       }
     }
     return true;
+  }
+
+  // Hugin update of child c from the parent's marginal on their separator (`fresh`).
+  void update(std::size_t c, const double* fresh) {
+    const auto& node = nodes_[c];
+    const std::size_t len = node.ownSize, ns = node.separatorSize();
+    double* b = table(c);
+    double total = 0.0;
+    for (std::size_t j = 0; j < ns; ++j) total += fresh[j];
+    // The child's table sums to sepMax * old[j] over block j; after the update it is the
+    // clique marginal, normalised to 1 without another pass.
+    const double* old = separator(c);
+    for (std::size_t j = 0; j < ns; ++j) {
+      const double r = old[j] > 0.0 ? fresh[j] / (old[j] * sepMax_[c] * total) : 0.0;
+      double* blk = b + j * len;
+      for (std::size_t k = 0; k < len; ++k) blk[k] *= r;
+    }
   }
 
   // Max-product collect and traceback. Returns false when every assignment is impossible.
@@ -444,20 +563,30 @@ class Engine {
         scatter(p.walk, b, p.log.data(), [](double& x, double s) { x += s; });
       }
     }
-    std::vector<double> msg;
+    std::vector<double> box(maxInbox_);
     for (std::size_t c = 0; c < nodes_.size(); ++c) {
       const auto& node = nodes_[c];
+      double* b = table(c);
+      auto add = [](double& x, double s) { x += s; };
+      for (const Inbox& in : inbox_[c]) {
+        if (in.children.size() == 1) {
+          scatter(up_[in.children[0]], b, separator(in.children[0]), add);
+          continue;
+        }
+        std::fill(box.begin(), box.begin() + static_cast<std::ptrdiff_t>(in.size), 0.0);
+        for (std::size_t k = 0; k < in.children.size(); ++k)
+          scatter(in.fromChild[k], box.data(), separator(in.children[k]), add);
+        scatter(in.intoClique, b, box.data(), add);
+      }
       if (node.parent == CliqueTree::kNone) continue;
-      const double* b = table(c);
       const std::size_t len = node.ownSize, ns = node.separatorSize();
-      msg.assign(ns, kNegInf);
+      double* msg = separator(c);  // max-product messages reuse the separator storage
       for (std::size_t j = 0; j < ns; ++j) {
         const double* blk = b + j * len;
         double m = kNegInf;
         for (std::size_t k = 0; k < len; ++k) m = blk[k] > m ? blk[k] : m;
         msg[j] = m;
       }
-      scatter(up_[c], table(node.parent), msg.data(), [](double& x, double s) { x += s; });
     }
     assignment.assign(g_.numVariables(), 0);
     for (std::size_t c = nodes_.size(); c-- > 0;) {
@@ -541,7 +670,6 @@ class Engine {
   }
 
   const FactorGraph& g_;
-  const CliqueTree& tree_;
   const std::vector<CliqueTree::Node>& nodes_;
   std::vector<std::size_t> offset_;
   HugeBuffer pool_;                         // all clique tables
@@ -549,6 +677,8 @@ class Engine {
   HugeBuffer seps_;                         // collect messages (normalised)
   std::vector<TableWalk> up_;               // parent table -> this node's separator
   std::vector<std::vector<Piece>> pieces_;  // each node's factors, grouped
+  std::vector<std::vector<Inbox>> inbox_;   // each node's children, grouped
+  std::size_t maxInbox_ = 0;
   double constantsLog_ = 0.0;               // empty-scope factors
   bool constantsZero_ = false;
   std::vector<double> scale_;                // log of each table's removed scale
