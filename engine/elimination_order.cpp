@@ -376,6 +376,13 @@ EliminationOrder EliminationOrder::compute(const InteractionGraph& g, const std:
       haveUsable = usable(best);
     }
   }
+  // Nothing fits: finish the greedy runs that gave up (cheap on bitsets), so a refusal
+  // reports the smallest estimate found.
+  if (!haveUsable && g.numNodes() <= std::min(p.bitsetMaxVariables, p.greedyMaxVariables))
+    for (Ordering o : {Ordering::MinFill, Ordering::MinWeight, Ordering::MinDegree}) {
+      EliminationOrder c(g, cards, orderBy(g, cards, o, p), o);
+      if (c.cost_.maxCliqueEntries < best.cost_.maxCliqueEntries) best = std::move(c);
+    }
   return best;
 }
 
