@@ -8,8 +8,15 @@
 // after which every table is the joint marginal of its clique. Tables and messages are
 // rescaled to a largest entry of 1 and the log scale factors accumulated, so log Z does
 // not underflow or overflow (a clique whose factors span more than 600 nats, so that
-// a linear product could underflow, is initialised in log space instead). A clique's factors are first grouped
-// into a few small product tables, so its table is touched once per group.
+// a linear product could underflow, is initialised in log space instead).
+//
+// Speed: no generic Factor operation runs in the inner loops. Each clique table is a
+// flat [separator][own variables] array (see CliqueTree), so messages to the parent are
+// sums over contiguous blocks; products and marginals onto other tables go through
+// precomputed TableWalk index maps. A clique's factors are multiplied into a few small
+// tables first, and so are the messages of its children, so a clique with dozens of
+// factors or hundreds of children is touched once per group. Marginals of variables
+// and factors are served per clique with few passes (see serve() in the .cpp).
 //
 // Max-product: the same collect pass in log space with max for sum,
 //   m_{C->P}(s) = max_{x_C \ s} log psi_C(x_C),   log psi_P <- log psi_P + m_{C->P},
