@@ -393,6 +393,76 @@ std::vector<Inbox> makeInboxes(const std::vector<CliqueTree::Node>& nodes, std::
   return out;
 }
 
+// One pass that multiplies several small tables into a clique: the leading dimensions
+// form a block (<= 256 entries) whose index offsets into each small table are
+// precomputed, the rest is stepped by an odometer moving one base index per table.
+// The clique is written once instead of once per table (large cliques are memory bound).
+struct FusedPlan {
+  std::size_t block = 1;
+  std::vector<std::size_t> outerCards;
+  std::vector<std::vector<std::uint32_t>> offsets;      // per table, per block entry
+  std::vector<std::vector<std::size_t>> outerStrides;   // per table, per outer dimension
+};
+
+FusedPlan makeFusedPlan(const std::vector<std::size_t>& cards, const std::vector<std::vector<std::size_t>>& strides) {
+  FusedPlan f;
+  std::size_t d = 0;
+  while (d < cards.size() && (d == 0 || f.block * cards[d] <= 256)) f.block *= cards[d++];
+  for (std::size_t e = d; e < cards.size(); ++e) f.outerCards.push_back(cards[e]);
+  for (const auto& st : strides) {
+    std::vector<std::uint32_t> off(f.block, 0);
+    std::vector<std::size_t> ctr(d, 0);
+    std::size_t j = 0;
+    for (std::size_t k = 0; k < f.block; ++k) {
+      off[k] = static_cast<std::uint32_t>(j);
+      for (std::size_t l = 0; l < d; ++l) {
+        if (++ctr[l] < cards[l]) {
+          j += st[l];
+          break;
+        }
+        ctr[l] = 0;
+        j -= (cards[l] - 1) * st[l];
+      }
+    }
+    f.offsets.push_back(std::move(off));
+    f.outerStrides.emplace_back(st.begin() + static_cast<std::ptrdiff_t>(d), st.end());
+  }
+  return f;
+}
+
+// out[i] = prod_t src_t[index_t(i)]; returns the largest entry written.
+double fusedProduct(const FusedPlan& f, const std::vector<const double*>& src, double* out) {
+  const std::size_t nt = src.size(), no = f.outerCards.size(), len = f.block;
+  std::vector<std::size_t> base(nt, 0), ctr(no, 0);
+  double mx = 0.0;
+  std::size_t i = 0;
+  while (true) {
+    double* o = out + i;
+    {
+      const double* s0 = src[0] + base[0];
+      const std::uint32_t* f0 = f.offsets[0].data();
+      for (std::size_t k = 0; k < len; ++k) o[k] = s0[f0[k]];
+    }
+    for (std::size_t t = 1; t < nt; ++t) {
+      const double* st = src[t] + base[t];
+      const std::uint32_t* ft = f.offsets[t].data();
+      for (std::size_t k = 0; k < len; ++k) o[k] *= st[ft[k]];
+    }
+    for (std::size_t k = 0; k < len; ++k) mx = o[k] > mx ? o[k] : mx;
+    i += len;
+    std::size_t l = 0;
+    for (; l < no; ++l) {
+      if (++ctr[l] < f.outerCards[l]) {
+        for (std::size_t t = 0; t < nt; ++t) base[t] += f.outerStrides[t][l];
+        break;
+      }
+      ctr[l] = 0;
+      for (std::size_t t = 0; t < nt; ++t) base[t] -= (f.outerCards[l] - 1) * f.outerStrides[t][l];
+    }
+    if (l == no) return mx;
+  }
+}
+
 class Engine {
  public:
   Engine(const FactorGraph& g, const CliqueTree& tree) : g_(g), nodes_(tree.nodes()) {
@@ -419,6 +489,16 @@ class Engine {
     for (std::size_t c = 0; c < nodes_.size(); ++c)
       if (nodes_[c].parent != CliqueTree::kNone) children[nodes_[c].parent].push_back(c);
     inbox_.resize(nodes_.size());
+    fused_.resize(nodes_.size());
+    children_ = children;
+    for (std::size_t c = 0; c < nodes_.size(); ++c) {
+      std::vector<std::vector<std::size_t>> strides;
+      for (const Piece& p : pieces_[c]) strides.push_back(stridesIn(nodes_[c].vars, p.vars, p.cards));
+      for (std::size_t ch : children[c])
+        strides.push_back(stridesIn(nodes_[c].vars, separatorVars(nodes_[ch]), separatorCards(nodes_[ch])));
+      // Up to a dozen tables; hubs with many children use the grouped messages instead.
+      if (strides.size() >= 2 && strides.size() <= 12) fused_[c] = makeFusedPlan(nodes_[c].cards, strides);
+    }
     for (std::size_t c = 0; c < nodes_.size(); ++c) {
       inbox_[c] = makeInboxes(nodes_, c, children[c]);
       for (const Inbox& box : inbox_[c]) maxInbox_ = std::max(maxInbox_, box.children.size() > 1 ? box.size : 0);
@@ -439,14 +519,43 @@ class Engine {
     if (constantsZero_) return false;
     scale_.assign(nodes_.size(), 0.0);
     sepMax_.assign(nodes_.size(), 1.0);
+    sepRange_.assign(nodes_.size(), 0.0);
     std::vector<double> rootTotal(nodes_.size(), 0.0);
     std::vector<double> box(maxInbox_);
-    // Collect: children come first, so a node's messages are ready at its turn.
+    // Collect: children come first, so a node's messages are ready at its turn. Large
+    // cliques whose tables cannot underflow take their factors and messages in one
+    // fused pass; the others one piece and one group of messages at a time.
+    const std::vector<Inbox> noInbox;
     for (std::size_t c = 0; c < nodes_.size(); ++c) {
       const auto& node = nodes_[c];
       double* b = table(c);
-      if (!initSum(c)) return false;
-      for (const Inbox& in : inbox_[c]) {
+      bool fused = !fused_[c].offsets.empty();
+      if (fused) {
+        double range = 0.0;
+        for (const Piece& p : pieces_[c]) {
+          if (p.allZero) return false;
+          range += p.logRange;
+        }
+        for (std::size_t ch : children_[c]) range += sepRange_[ch];
+        fused = range <= kLinearRange;  // no product of the tables can underflow
+      }
+      if (fused) {
+        std::vector<const double*> src;
+        for (const Piece& p : pieces_[c]) {
+          src.push_back(p.linear.data());
+          scale_[c] += p.logMax;
+        }
+        for (std::size_t ch : children_[c]) {
+          src.push_back(separator(ch));
+          scale_[c] += scale_[ch] + std::log(sepMax_[ch]);
+        }
+        const double mx = fusedProduct(fused_[c], src, b);
+        if (!(mx > 0.0)) return false;
+        if (mx < kRescaleBelow) rescale(c, mx);
+      } else if (!initSum(c)) {
+        return false;
+      }
+      for (const Inbox& in : fused ? noInbox : inbox_[c]) {
         double pmax = 0.0;
         auto mulTrack = [&pmax](double& x, double s) {
           x *= s;
@@ -497,8 +606,13 @@ class Engine {
       }
       if (!(mx > 0.0)) return false;
       const double inv = 1.0 / mx;
-      for (std::size_t j = 0; j < ns; ++j) msg[j] *= inv;
+      double mn = 1.0;
+      for (std::size_t j = 0; j < ns; ++j) {
+        msg[j] *= inv;
+        if (msg[j] > 0.0) mn = std::min(mn, msg[j]);
+      }
       sepMax_[c] = mx;
+      sepRange_[c] = -std::log(mn);
     }
     // Distribute: parents before children; a group's children share one pass over the
     // parent (its marginal onto the group's variables) and each child then sums that.
@@ -678,6 +792,9 @@ class Engine {
   std::vector<TableWalk> up_;               // parent table -> this node's separator
   std::vector<std::vector<Piece>> pieces_;  // each node's factors, grouped
   std::vector<std::vector<Inbox>> inbox_;   // each node's children, grouped
+  std::vector<std::vector<std::size_t>> children_;
+  std::vector<FusedPlan> fused_;            // pieces and children in one pass (large cliques)
+  std::vector<double> sepRange_;            // log(max / smallest nonzero) of each message
   std::size_t maxInbox_ = 0;
   double constantsLog_ = 0.0;               // empty-scope factors
   bool constantsZero_ = false;

@@ -198,6 +198,23 @@ TEST(JunctionTree, RefusesAWideGridWithoutTryingEveryOrderToTheEnd) {
   }
 }
 
+TEST(JunctionTree, HubWithManyChildren) {
+  // A star: the centre's clique receives 16 messages (grouped before entering it).
+  RandomModelOptions o;
+  o.minCard = 2;
+  o.maxCard = 2;
+  o.zeroProbability = 0.1;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    RandomModels rm(seed, o);
+    FactorGraph g;
+    for (int i = 0; i < 17; ++i) g.addVariable(Variable("x" + std::to_string(i), 2));
+    std::normal_distribution<double> n(0.0, 1.0);
+    for (VarId leaf = 1; leaf < 17; ++leaf)
+      g.addFactor(Factor({0, leaf}, {2, 2}, {std::exp(n(rm.rng())), std::exp(n(rm.rng())), std::exp(n(rm.rng())), 0.5}));
+    crossCheck(g, {}, "star seed " + std::to_string(seed));
+  }
+}
+
 TEST(JunctionTree, EmptyModelAndFullyClampedModel) {
   const InferenceResult empty = JunctionTree().run(FactorGraph());
   EXPECT_TRUE(empty.marginals.empty());
