@@ -1,6 +1,5 @@
 #include "engine/huge_buffer.h"
 
-#include <cstdlib>
 #include <new>
 #include <utility>
 
@@ -22,7 +21,7 @@ HugeBuffer::HugeBuffer(std::size_t n) : size_(n) {
     const std::size_t len = (bytes + kHugePage - 1) / kHugePage * kHugePage;
     void* p = mmap(nullptr, len, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
     if (p == MAP_FAILED) throw std::bad_alloc();
-    if (!std::getenv("LOCI_NO_THP")) madvise(p, len, MADV_HUGEPAGE);  // a hint: failure only costs speed
+    madvise(p, len, MADV_HUGEPAGE);  // a hint: failure only costs speed
     data_ = static_cast<double*>(p);
     bytes_ = len;
     return;
