@@ -10,6 +10,8 @@
 
 #include "engine/clique_tree.h"
 #include "engine/error.h"
+#include "engine/fused_product.h"
+#include "engine/marginal_server.h"
 #include "engine/huge_buffer.h"
 #include "engine/interaction_graph.h"
 #include "engine/table_walk.h"
@@ -24,61 +26,6 @@ constexpr double kNegInf = -std::numeric_limits<double>::infinity();
 constexpr double kLinearRange = 600.0;
 // Tables are rescaled when their largest entry drops below this.
 constexpr double kRescaleBelow = 1e-100;
-
-// Stride, in a small table over smallVars (first fastest), of each of bigVars (0 if absent).
-std::vector<std::size_t> stridesIn(const std::vector<VarId>& bigVars, const std::vector<VarId>& smallVars,
-                                   const std::vector<std::size_t>& smallCards) {
-  std::vector<std::size_t> out(bigVars.size(), 0);
-  std::size_t s = 1;
-  for (std::size_t i = 0; i < smallVars.size(); ++i) {
-    const auto it = std::find(bigVars.begin(), bigVars.end(), smallVars[i]);
-    LOCI_REQUIRE(it != bigVars.end(), "junction tree: a table's variable is missing from its clique");
-    out[static_cast<std::size_t>(it - bigVars.begin())] = s;
-    s *= smallCards[i];
-  }
-  return out;
-}
-
-// big[i] op= small[index(i)] for every entry of the big table.
-template <class Op>
-void scatter(const TableWalk& w, double* big, const double* small, Op op) {
-  const std::size_t len = w.block(), st = w.step();
-  if (st == 0) {
-    w.forEach([&](std::size_t i, std::size_t j) {
-      const double s = small[j];
-      double* b = big + i;
-      for (std::size_t k = 0; k < len; ++k) op(b[k], s);
-    });
-  } else if (st == 1) {
-    w.forEach([&](std::size_t i, std::size_t j) {
-      double* b = big + i;
-      const double* s = small + j;
-      for (std::size_t k = 0; k < len; ++k) op(b[k], s[k]);
-    });
-  } else {
-    w.forEach([&](std::size_t i, std::size_t j) {
-      for (std::size_t k = 0; k < len; ++k) op(big[i + k], small[j + k * st]);
-    });
-  }
-}
-
-// small[index(i)] = combine(small[index(i)], big[i]) for every entry of the big table.
-template <class Combine>
-void gather(const TableWalk& w, const double* big, double* small, Combine combine) {
-  const std::size_t len = w.block(), st = w.step();
-  if (st == 0) {
-    w.forEach([&](std::size_t i, std::size_t j) {
-      double acc = small[j];
-      const double* b = big + i;
-      for (std::size_t k = 0; k < len; ++k) acc = combine(acc, b[k]);
-      small[j] = acc;
-    });
-  } else {
-    w.forEach([&](std::size_t i, std::size_t j) {
-      for (std::size_t k = 0; k < len; ++k) small[j + k * st] = combine(small[j + k * st], big[i + k]);
-    });
-  }
-}
 
 // A table over some of a clique's variables (in the clique's order), scaled to a largest
 // entry of 1, in linear and log form, with the walk that multiplies it into the clique.
@@ -173,158 +120,6 @@ std::vector<Piece> makePieces(const FactorGraph& g, const CliqueTree::Node& node
   return pieces;
 }
 
-// A marginal wanted from a clique: over `scope` (any order), delivered as a Factor.
-struct Target {
-  std::vector<VarId> scope;
-  Factor* out;
-};
-
-bool holds(const std::vector<VarId>& vars, VarId v) { return std::find(vars.begin(), vars.end(), v) != vars.end(); }
-
-// Stack-like scratch memory for the marginal tables, over memory the caller no longer
-// needs (the tables of cliques already served), so no new pages are faulted in. A
-// block larger than what is left gets its own buffer.
-class Scratch {
- public:
-  Scratch(double* base, std::size_t capacity) : base_(base), capacity_(capacity) {}
-
-  class Block {
-   public:
-    Block(Scratch& s, std::size_t n) : s_(s), n_(n) {
-      if (s.top_ + n <= s.capacity_) {
-        data_ = s.base_ + s.top_;
-        s.top_ += n;
-      } else {
-        own_ = HugeBuffer(n);
-        data_ = own_.data();
-      }
-    }
-    ~Block() {
-      if (!own_.data()) s_.top_ -= n_;
-    }
-    Block(const Block&) = delete;
-    Block& operator=(const Block&) = delete;
-    double* data() const { return data_; }
-
-   private:
-    Scratch& s_;
-    std::size_t n_;
-    HugeBuffer own_;
-    double* data_ = nullptr;
-  };
-
- private:
-  double* base_;
-  std::size_t capacity_;
-  std::size_t top_ = 0;
-};
-
-// Sums a table (vars/cards, first fastest) onto `keep` (a subset, in the table's order).
-void sumOnto(const double* values, const std::vector<VarId>& vars, const std::vector<std::size_t>& cards,
-             const std::vector<VarId>& keep, std::vector<std::size_t>& keepCards, double* out) {
-  keepCards.clear();
-  for (VarId v : keep) keepCards.push_back(cards[static_cast<std::size_t>(std::find(vars.begin(), vars.end(), v) - vars.begin())]);
-  std::size_t n = 1;
-  for (std::size_t c : keepCards) n *= c;
-  std::fill(out, out + n, 0.0);
-  gather(TableWalk(cards, stridesIn(vars, keep, keepCards)), values, out,
-         [](double acc, double x) { return acc + x; });
-}
-
-std::size_t entriesOf(const std::vector<VarId>& keep, const std::vector<VarId>& vars,
-                      const std::vector<std::size_t>& cards) {
-  std::size_t n = 1;
-  for (VarId v : keep) n *= cards[static_cast<std::size_t>(std::find(vars.begin(), vars.end(), v) - vars.begin())];
-  return n;
-}
-
-// Serves many marginals from one table with few passes: first sum out what no target
-// needs; then split the targets on a variable v that few of them hold, serving those
-// without v from the table with v summed out (half the size or less) and the rest
-// recursively. Pairwise marginals of a k-variable clique cost O(table) instead of
-// O(k * table).
-void serve(const double* values, const std::vector<VarId>& vars, const std::vector<std::size_t>& cards,
-           std::vector<Target*> targets, Scratch& scratch) {
-  if (targets.empty()) return;
-  std::vector<VarId> used;
-  for (VarId v : vars)
-    if (std::any_of(targets.begin(), targets.end(), [&](const Target* t) { return holds(t->scope, v); }))
-      used.push_back(v);
-  if (used.size() < vars.size()) {
-    std::vector<std::size_t> uc;
-    const Scratch::Block m(scratch, entriesOf(used, vars, cards));
-    sumOnto(values, vars, cards, used, uc, m.data());
-    serve(m.data(), used, uc, std::move(targets), scratch);
-    return;
-  }
-  // Many targets: split them in two by their last variable; when both halves need only
-  // part of the table, two passes serve them all.
-  if (targets.size() >= 4) {
-    auto posOf = [&](VarId v) { return std::find(vars.begin(), vars.end(), v) - vars.begin(); };
-    auto last = [&](const Target* t) {
-      std::ptrdiff_t m = 0;
-      for (VarId v : t->scope) m = std::max(m, posOf(v));
-      return m;
-    };
-    std::stable_sort(targets.begin(), targets.end(), [&](const Target* a, const Target* b) { return last(a) < last(b); });
-    const auto mid = targets.begin() + static_cast<std::ptrdiff_t>(targets.size() / 2);
-    std::vector<Target*> lo(targets.begin(), mid), hi(mid, targets.end());
-    auto unionOf = [&](const std::vector<Target*>& ts) {
-      std::vector<VarId> u;
-      for (VarId v : vars)
-        if (std::any_of(ts.begin(), ts.end(), [&](const Target* t) { return holds(t->scope, v); })) u.push_back(v);
-      return u;
-    };
-    const std::vector<VarId> ulo = unionOf(lo), uhi = unionOf(hi);
-    if (ulo.size() < vars.size() && uhi.size() < vars.size()) {
-      std::vector<std::size_t> c1, c2;
-      {
-        const Scratch::Block m1(scratch, entriesOf(ulo, vars, cards));
-        sumOnto(values, vars, cards, ulo, c1, m1.data());
-        serve(m1.data(), ulo, c1, std::move(lo), scratch);
-      }
-      const Scratch::Block m2(scratch, entriesOf(uhi, vars, cards));
-      sumOnto(values, vars, cards, uhi, c2, m2.data());
-      serve(m2.data(), uhi, c2, std::move(hi), scratch);
-      return;
-    }
-  }
-  // Pick the variable held by the fewest targets (but not all of them).
-  std::size_t pick = vars.size(), fewest = targets.size();
-  for (std::size_t i = 0; i < vars.size(); ++i) {
-    const auto count = static_cast<std::size_t>(
-        std::count_if(targets.begin(), targets.end(), [&](const Target* t) { return holds(t->scope, vars[i]); }));
-    if (count < fewest || (count == fewest && pick < vars.size() && cards[i] > cards[pick] && count < targets.size())) {
-      fewest = count;
-      pick = i;
-    }
-  }
-  if (pick == vars.size()) {  // every target is over exactly these variables
-    std::size_t n = 1;
-    for (std::size_t c : cards) n *= c;
-    std::vector<double> v(values, values + n);
-    double t = 0.0;
-    for (double x : v) t += x;
-    if (t > 0.0)
-      for (double& x : v) x /= t;
-    const Factor f(vars, cards, std::move(v));
-    for (Target* tg : targets) *tg->out = f;
-    return;
-  }
-  std::vector<Target*> with, without;
-  for (Target* t : targets) (holds(t->scope, vars[pick]) ? with : without).push_back(t);
-  std::vector<VarId> rest;
-  for (std::size_t i = 0; i < vars.size(); ++i)
-    if (i != pick) rest.push_back(vars[i]);
-  std::vector<std::size_t> rc;
-  {
-    const Scratch::Block m(scratch, entriesOf(rest, vars, cards));
-    sumOnto(values, vars, cards, rest, rc, m.data());
-    serve(m.data(), rest, rc, std::move(without), scratch);
-  }
-  serve(values, vars, cards, std::move(with), scratch);
-}
-
 // Children whose messages are multiplied together (in a table over the union of their
 // separators) before entering their parent's clique: a hub clique with hundreds of
 // small children is then touched once per group, not once per child.
@@ -393,76 +188,6 @@ std::vector<Inbox> makeInboxes(const std::vector<CliqueTree::Node>& nodes, std::
   return out;
 }
 
-// One pass that multiplies several small tables into a clique: the leading dimensions
-// form a block (<= 256 entries) whose index offsets into each small table are
-// precomputed, the rest is stepped by an odometer moving one base index per table.
-// The clique is written once instead of once per table (large cliques are memory bound).
-struct FusedPlan {
-  std::size_t block = 1;
-  std::vector<std::size_t> outerCards;
-  std::vector<std::vector<std::uint32_t>> offsets;      // per table, per block entry
-  std::vector<std::vector<std::size_t>> outerStrides;   // per table, per outer dimension
-};
-
-FusedPlan makeFusedPlan(const std::vector<std::size_t>& cards, const std::vector<std::vector<std::size_t>>& strides) {
-  FusedPlan f;
-  std::size_t d = 0;
-  while (d < cards.size() && (d == 0 || f.block * cards[d] <= 256)) f.block *= cards[d++];
-  for (std::size_t e = d; e < cards.size(); ++e) f.outerCards.push_back(cards[e]);
-  for (const auto& st : strides) {
-    std::vector<std::uint32_t> off(f.block, 0);
-    std::vector<std::size_t> ctr(d, 0);
-    std::size_t j = 0;
-    for (std::size_t k = 0; k < f.block; ++k) {
-      off[k] = static_cast<std::uint32_t>(j);
-      for (std::size_t l = 0; l < d; ++l) {
-        if (++ctr[l] < cards[l]) {
-          j += st[l];
-          break;
-        }
-        ctr[l] = 0;
-        j -= (cards[l] - 1) * st[l];
-      }
-    }
-    f.offsets.push_back(std::move(off));
-    f.outerStrides.emplace_back(st.begin() + static_cast<std::ptrdiff_t>(d), st.end());
-  }
-  return f;
-}
-
-// out[i] = prod_t src_t[index_t(i)]; returns the largest entry written.
-double fusedProduct(const FusedPlan& f, const std::vector<const double*>& src, double* out) {
-  const std::size_t nt = src.size(), no = f.outerCards.size(), len = f.block;
-  std::vector<std::size_t> base(nt, 0), ctr(no, 0);
-  double mx = 0.0;
-  std::size_t i = 0;
-  while (true) {
-    double* o = out + i;
-    {
-      const double* s0 = src[0] + base[0];
-      const std::uint32_t* f0 = f.offsets[0].data();
-      for (std::size_t k = 0; k < len; ++k) o[k] = s0[f0[k]];
-    }
-    for (std::size_t t = 1; t < nt; ++t) {
-      const double* st = src[t] + base[t];
-      const std::uint32_t* ft = f.offsets[t].data();
-      for (std::size_t k = 0; k < len; ++k) o[k] *= st[ft[k]];
-    }
-    for (std::size_t k = 0; k < len; ++k) mx = o[k] > mx ? o[k] : mx;
-    i += len;
-    std::size_t l = 0;
-    for (; l < no; ++l) {
-      if (++ctr[l] < f.outerCards[l]) {
-        for (std::size_t t = 0; t < nt; ++t) base[t] += f.outerStrides[t][l];
-        break;
-      }
-      ctr[l] = 0;
-      for (std::size_t t = 0; t < nt; ++t) base[t] -= (f.outerCards[l] - 1) * f.outerStrides[t][l];
-    }
-    if (l == no) return mx;
-  }
-}
-
 class Engine {
  public:
   Engine(const FactorGraph& g, const CliqueTree& tree) : g_(g), nodes_(tree.nodes()) {
@@ -497,7 +222,7 @@ class Engine {
       for (std::size_t ch : children[c])
         strides.push_back(stridesIn(nodes_[c].vars, separatorVars(nodes_[ch]), separatorCards(nodes_[ch])));
       // Up to a dozen tables; hubs with many children use the grouped messages instead.
-      if (strides.size() >= 2 && strides.size() <= 12) fused_[c] = makeFusedPlan(nodes_[c].cards, strides);
+      if (strides.size() >= 2 && strides.size() <= 12) fused_[c] = FusedProduct(nodes_[c].cards, strides);
     }
     for (std::size_t c = 0; c < nodes_.size(); ++c) {
       inbox_[c] = makeInboxes(nodes_, c, children[c]);
@@ -529,7 +254,7 @@ class Engine {
     for (std::size_t c = 0; c < nodes_.size(); ++c) {
       const auto& node = nodes_[c];
       double* b = table(c);
-      bool fused = !fused_[c].offsets.empty();
+      bool fused = !fused_[c].empty();
       if (fused) {
         double range = 0.0;
         for (const Piece& p : pieces_[c]) {
@@ -549,7 +274,7 @@ class Engine {
           src.push_back(separator(ch));
           scale_[c] += scale_[ch] + std::log(sepMax_[ch]);
         }
-        const double mx = fusedProduct(fused_[c], src, b);
+        const double mx = fused_[c].run(src, b);
         if (!(mx > 0.0)) return false;
         if (mx < kRescaleBelow) rescale(c, mx);
       } else if (!initSum(c)) {
@@ -736,10 +461,9 @@ class Engine {
   // Marginals over each target's scope from clique c (after sumProduct).
   // Marginals over each target's scope, clique by clique in table order: the tables of
   // the cliques already served become scratch space. Destroys the tables.
-  void marginals(std::vector<std::vector<Target*>>& perNode) {
+  void marginals(std::vector<std::vector<MarginalTarget*>>& perNode) {
     for (std::size_t c = 0; c < nodes_.size(); ++c) {
-      Scratch scratch(pool_.data(), offset_[c]);
-      serve(table(c), nodes_[c].vars, nodes_[c].cards, std::move(perNode[c]), scratch);
+      MarginalServer(pool_.data(), offset_[c]).serve(table(c), nodes_[c].vars, nodes_[c].cards, std::move(perNode[c]));
     }
   }
 
@@ -793,7 +517,7 @@ class Engine {
   std::vector<std::vector<Piece>> pieces_;  // each node's factors, grouped
   std::vector<std::vector<Inbox>> inbox_;   // each node's children, grouped
   std::vector<std::vector<std::size_t>> children_;
-  std::vector<FusedPlan> fused_;            // pieces and children in one pass (large cliques)
+  std::vector<FusedProduct> fused_;            // pieces and children in one pass (large cliques)
   std::vector<double> sepRange_;            // log(max / smallest nonzero) of each message
   std::size_t maxInbox_ = 0;
   double constantsLog_ = 0.0;               // empty-scope factors
@@ -868,13 +592,13 @@ InferenceResult JunctionTree::run(const FactorGraph& g, const Evidence& e) const
     };
     const std::size_t nf = params_.factorMarginals ? g.numFactors() : 0;
     std::vector<Factor> varMarg(gc.numVariables()), facMarg(nf, Factor::scalar(1.0));
-    std::vector<Target> targets;
+    std::vector<MarginalTarget> targets;
     targets.reserve(gc.numVariables() + nf);
-    std::vector<std::vector<Target*>> perNode(tree.nodes().size());
+    std::vector<std::vector<MarginalTarget*>> perNode(tree.nodes().size());
     for (VarId v = 0; v < gc.numVariables(); ++v) targets.push_back({{v}, &varMarg[v]});
     for (std::size_t a = 0; a < nf; ++a)
       if (gc.factor(a).arity() > 0) targets.push_back({gc.factor(a).vars(), &facMarg[a]});  // condition() keeps indices
-    for (Target& t : targets) perNode[smallestHolding(t.scope)].push_back(&t);
+    for (MarginalTarget& t : targets) perNode[smallestHolding(t.scope)].push_back(&t);
     engine.marginals(perNode);  // max-product below rebuilds the tables it needs
     r.marginals.resize(gc.numVariables());
     for (VarId v = 0; v < gc.numVariables(); ++v) r.marginals[v] = varMarg[v].values();

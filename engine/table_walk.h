@@ -6,11 +6,17 @@
 // The leading dimensions whose small-table strides continue one another (all absent, or
 // contiguous) are fused into one block, so for a block starting at big index i with
 // small index j the entries are big[i + k] <-> small[j + k * step()], k < block(). The
-// remaining dimensions are stepped with an odometer.
+// remaining dimensions are stepped with an odometer. scatter() and gather() below run
+// the usual loops (product into, sum onto) over a walk.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
+#include <string>
 #include <vector>
+
+#include "engine/error.h"
+#include "engine/variable.h"
 
 namespace loci {
 
@@ -79,5 +85,60 @@ class TableWalk {
   std::vector<std::size_t> outerCards_;
   std::vector<std::size_t> outerStrides_;
 };
+
+// Stride, in a small table over smallVars (first fastest), of each of bigVars (0 if absent).
+inline std::vector<std::size_t> stridesIn(const std::vector<VarId>& bigVars, const std::vector<VarId>& smallVars,
+                                   const std::vector<std::size_t>& smallCards) {
+  std::vector<std::size_t> out(bigVars.size(), 0);
+  std::size_t s = 1;
+  for (std::size_t i = 0; i < smallVars.size(); ++i) {
+    const auto it = std::find(bigVars.begin(), bigVars.end(), smallVars[i]);
+    LOCI_REQUIRE(it != bigVars.end(), "table walk: a small table's variable is missing from the big table");
+    out[static_cast<std::size_t>(it - bigVars.begin())] = s;
+    s *= smallCards[i];
+  }
+  return out;
+}
+
+// big[i] op= small[index(i)] for every entry of the big table.
+template <class Op>
+void scatter(const TableWalk& w, double* big, const double* small, Op op) {
+  const std::size_t len = w.block(), st = w.step();
+  if (st == 0) {
+    w.forEach([&](std::size_t i, std::size_t j) {
+      const double s = small[j];
+      double* b = big + i;
+      for (std::size_t k = 0; k < len; ++k) op(b[k], s);
+    });
+  } else if (st == 1) {
+    w.forEach([&](std::size_t i, std::size_t j) {
+      double* b = big + i;
+      const double* s = small + j;
+      for (std::size_t k = 0; k < len; ++k) op(b[k], s[k]);
+    });
+  } else {
+    w.forEach([&](std::size_t i, std::size_t j) {
+      for (std::size_t k = 0; k < len; ++k) op(big[i + k], small[j + k * st]);
+    });
+  }
+}
+
+// small[index(i)] = combine(small[index(i)], big[i]) for every entry of the big table.
+template <class Combine>
+void gather(const TableWalk& w, const double* big, double* small, Combine combine) {
+  const std::size_t len = w.block(), st = w.step();
+  if (st == 0) {
+    w.forEach([&](std::size_t i, std::size_t j) {
+      double acc = small[j];
+      const double* b = big + i;
+      for (std::size_t k = 0; k < len; ++k) acc = combine(acc, b[k]);
+      small[j] = acc;
+    });
+  } else {
+    w.forEach([&](std::size_t i, std::size_t j) {
+      for (std::size_t k = 0; k < len; ++k) small[j + k * st] = combine(small[j + k * st], big[i + k]);
+    });
+  }
+}
 
 }  // namespace loci
