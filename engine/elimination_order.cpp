@@ -7,6 +7,7 @@
 #include <climits>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <numeric>
 #include <ostream>
 #include <set>
@@ -124,7 +125,8 @@ std::vector<VarId> camdOrder(const InteractionGraph& g, const std::vector<std::s
 
 // Greedy elimination: repeatedly eliminate the node with the smallest (score, weight),
 // updating only the nodes whose score can change.
-std::vector<VarId> greedyOrder(const InteractionGraph& g, const std::vector<std::size_t>& cards, Ordering how) {
+std::vector<VarId> greedyOrder(const InteractionGraph& g, const std::vector<std::size_t>& cards, Ordering how,
+                               double giveUpLog) {
   const std::size_t n = g.numNodes();
   std::vector<std::vector<VarId>> adj(n);
   for (VarId v = 0; v < n; ++v) adj[v] = g.neighbors(v);
@@ -175,6 +177,7 @@ std::vector<VarId> greedyOrder(const InteractionGraph& g, const std::vector<std:
     queue.erase(queue.begin());
     done[v] = 1;
     order.push_back(v);
+    if (weight(v) > giveUpLog) return {};  // this clique alone is over the caller's limit
     const std::vector<VarId> nv = adj[v];
     for (VarId a : nv) {
       // adj[a] := adj[a] ∪ nv \ {a, v}
@@ -201,8 +204,105 @@ std::vector<VarId> greedyOrder(const InteractionGraph& g, const std::vector<std:
   return order;
 }
 
+// The same greedy elimination on dense bitsets (n <= a few thousand): fill counts are
+// popcounts, so min-fill costs O(n * degree * n/64) instead of O(n * degree^3).
+std::vector<VarId> greedyOrderBitset(const InteractionGraph& g, const std::vector<std::size_t>& cards, Ordering how,
+                                     double giveUpLog) {
+  const std::size_t n = g.numNodes(), words = (n + 63) / 64;
+  std::vector<std::uint64_t> bits(n * words, 0);
+  auto row = [&](VarId v) { return bits.data() + static_cast<std::size_t>(v) * words; };
+  auto set = [&](VarId v, VarId u) { row(v)[u / 64] |= std::uint64_t{1} << (u % 64); };
+  auto clear = [&](VarId v, VarId u) { row(v)[u / 64] &= ~(std::uint64_t{1} << (u % 64)); };
+  std::vector<std::size_t> degree(n, 0);
+  for (VarId v = 0; v < n; ++v) {
+    for (VarId u : g.neighbors(v)) set(v, u);
+    degree[v] = g.neighbors(v).size();
+  }
+  std::vector<double> logCard(n);
+  for (std::size_t v = 0; v < n; ++v) logCard[v] = std::log(static_cast<double>(cards[v]));
+  auto forEachNeighbor = [&](VarId v, auto&& f) {
+    const std::uint64_t* r = row(v);
+    for (std::size_t w = 0; w < words; ++w)
+      for (std::uint64_t x = r[w]; x; x &= x - 1) f(static_cast<VarId>(w * 64 + static_cast<std::size_t>(__builtin_ctzll(x))));
+  };
+  auto weight = [&](VarId u) {
+    double w = logCard[u];
+    forEachNeighbor(u, [&](VarId a) { w += logCard[a]; });
+    return w;
+  };
+  auto fill = [&](VarId u) {
+    // Pairs of neighbours that are not adjacent: sum over a of |N(u) \ N(a) \ {a}|, halved.
+    const std::uint64_t* ru = row(u);
+    std::size_t missing = 0;
+    forEachNeighbor(u, [&](VarId a) {
+      const std::uint64_t* ra = row(a);
+      for (std::size_t w = 0; w < words; ++w) missing += static_cast<std::size_t>(__builtin_popcountll(ru[w] & ~ra[w]));
+      missing -= 1;  // a itself is in N(u) but not in N(a)
+    });
+    return static_cast<double>(missing) / 2;
+  };
+  using Key = std::tuple<double, double, VarId>;
+  auto key = [&](VarId u) -> Key {
+    const double w = weight(u);
+    switch (how) {
+      case Ordering::MinFill: return {fill(u), w, u};
+      case Ordering::MinDegree: return {static_cast<double>(degree[u]), w, u};
+      default: return {w, 0.0, u};
+    }
+  };
+  std::set<Key> queue;
+  std::vector<Key> current(n);
+  for (VarId v = 0; v < n; ++v) {
+    current[v] = key(v);
+    queue.insert(current[v]);
+  }
+  std::vector<char> done(n, 0);
+  std::vector<VarId> order, nv, touched;
+  order.reserve(n);
+  std::vector<char> mark(n, 0);
+  while (!queue.empty()) {
+    const VarId v = std::get<2>(*queue.begin());
+    queue.erase(queue.begin());
+    done[v] = 1;
+    order.push_back(v);
+    if (weight(v) > giveUpLog) return {};  // this clique alone is over the caller's limit
+    nv.clear();
+    forEachNeighbor(v, [&](VarId a) { nv.push_back(a); });
+    for (VarId a : nv) {
+      std::uint64_t* ra = row(a);
+      const std::uint64_t* rv = row(v);
+      for (std::size_t w = 0; w < words; ++w) ra[w] |= rv[w];
+      clear(a, a);
+      clear(a, v);
+    }
+    std::fill(row(v), row(v) + words, 0);
+    for (VarId a : nv) {
+      std::size_t d = 0;
+      for (std::size_t w = 0; w < words; ++w) d += static_cast<std::size_t>(__builtin_popcountll(row(a)[w]));
+      degree[a] = d;
+    }
+    touched.clear();
+    for (VarId a : nv) {
+      if (!mark[a]) { mark[a] = 1; touched.push_back(a); }
+      if (how == Ordering::MinFill)
+        forEachNeighbor(a, [&](VarId b) {
+          if (!mark[b]) { mark[b] = 1; touched.push_back(b); }
+        });
+    }
+    for (VarId u : touched) {
+      mark[u] = 0;
+      if (done[u]) continue;
+      queue.erase(current[u]);
+      current[u] = key(u);
+      queue.insert(current[u]);
+    }
+  }
+  return order;
+}
+
+// An empty result means a greedy heuristic gave up (a clique above giveUpLog, in nats).
 std::vector<VarId> orderBy(const InteractionGraph& g, const std::vector<std::size_t>& cards, Ordering how,
-                           const EliminationOrder::Params& p) {
+                           const EliminationOrder::Params& p, double giveUpLog = std::numeric_limits<double>::infinity()) {
   switch (how) {
     case Ordering::Amd: return amdOrder(g);
     case Ordering::Camd: return camdOrder(g, cards, p.camdGroups);
@@ -213,7 +313,8 @@ std::vector<VarId> orderBy(const InteractionGraph& g, const std::vector<std::siz
         throw ModelTooLarge("elimination order: " + toString(how) + " is limited to " +
                             std::to_string(p.greedyMaxVariables) + " variables, the graph has " +
                             std::to_string(g.numNodes()));
-      return greedyOrder(g, cards, how);
+      return g.numNodes() <= p.bitsetMaxVariables ? greedyOrderBitset(g, cards, how, giveUpLog)
+                                                  : greedyOrder(g, cards, how, giveUpLog);
     case Ordering::Best: break;
   }
   throw InvalidArgument("elimination order: Best is not a single heuristic");
@@ -255,15 +356,33 @@ EliminationOrder EliminationOrder::compute(const InteractionGraph& g, const std:
   std::vector<Ordering> candidates{Ordering::Amd, Ordering::Camd};
   if (g.numNodes() <= p.greedyMaxVariables)
     candidates.insert(candidates.end(), {Ordering::MinFill, Ordering::MinWeight, Ordering::MinDegree});
+  // Usable candidates (largest clique within giveUpAboveEntries) beat unusable ones;
+  // then the smaller total wins. AMD and CAMD always finish; a greedy run stops once a
+  // clique is unusable or alone exceeds the best usable total (it cannot win).
   EliminationOrder best;
-  bool have = false;
+  bool have = false, haveUsable = false;
+  auto usable = [&](const EliminationOrder& o) { return o.cost_.maxCliqueEntries <= p.giveUpAboveEntries; };
   for (Ordering o : candidates) {
-    EliminationOrder c(g, cards, orderBy(g, cards, o, p), o);
-    if (!have || c.cost_.totalEntries < best.cost_.totalEntries) {
+    double giveUp = p.giveUpAboveEntries;
+    if (haveUsable) giveUp = std::min(giveUp, best.cost_.totalEntries);
+    std::vector<VarId> order = orderBy(g, cards, o, p, std::log(giveUp) + 1e-9);
+    if (order.empty() && g.numNodes() > 0) continue;
+    EliminationOrder c(g, cards, std::move(order), o);
+    const bool better = !have || (usable(c) && !haveUsable) ||
+                        (usable(c) == haveUsable && c.cost_.totalEntries < best.cost_.totalEntries);
+    if (better) {
       best = std::move(c);
       have = true;
+      haveUsable = usable(best);
     }
   }
+  // Nothing fits: finish the greedy runs that gave up (cheap on bitsets), so a refusal
+  // reports the smallest estimate found.
+  if (!haveUsable && g.numNodes() <= std::min(p.bitsetMaxVariables, p.greedyMaxVariables))
+    for (Ordering o : {Ordering::MinFill, Ordering::MinWeight, Ordering::MinDegree}) {
+      EliminationOrder c(g, cards, orderBy(g, cards, o, p), o);
+      if (c.cost_.maxCliqueEntries < best.cost_.maxCliqueEntries) best = std::move(c);
+    }
   return best;
 }
 

@@ -5,12 +5,13 @@
 #include <cmath>
 #include <iomanip>
 #include <limits>
-#include <memory>
 #include <optional>
 #include <sstream>
 
 #include "engine/clique_tree.h"
 #include "engine/error.h"
+#include "engine/fused_product.h"
+#include "engine/marginal_server.h"
 #include "engine/huge_buffer.h"
 #include "engine/interaction_graph.h"
 #include "engine/table_walk.h"
@@ -25,61 +26,6 @@ constexpr double kNegInf = -std::numeric_limits<double>::infinity();
 constexpr double kLinearRange = 600.0;
 // Tables are rescaled when their largest entry drops below this.
 constexpr double kRescaleBelow = 1e-100;
-
-// Stride, in a small table over smallVars (first fastest), of each of bigVars (0 if absent).
-std::vector<std::size_t> stridesIn(const std::vector<VarId>& bigVars, const std::vector<VarId>& smallVars,
-                                   const std::vector<std::size_t>& smallCards) {
-  std::vector<std::size_t> out(bigVars.size(), 0);
-  std::size_t s = 1;
-  for (std::size_t i = 0; i < smallVars.size(); ++i) {
-    const auto it = std::find(bigVars.begin(), bigVars.end(), smallVars[i]);
-    LOCI_REQUIRE(it != bigVars.end(), "junction tree: a table's variable is missing from its clique");
-    out[static_cast<std::size_t>(it - bigVars.begin())] = s;
-    s *= smallCards[i];
-  }
-  return out;
-}
-
-// big[i] op= small[index(i)] for every entry of the big table.
-template <class Op>
-void scatter(const TableWalk& w, double* big, const double* small, Op op) {
-  const std::size_t len = w.block(), st = w.step();
-  if (st == 0) {
-    w.forEach([&](std::size_t i, std::size_t j) {
-      const double s = small[j];
-      double* b = big + i;
-      for (std::size_t k = 0; k < len; ++k) op(b[k], s);
-    });
-  } else if (st == 1) {
-    w.forEach([&](std::size_t i, std::size_t j) {
-      double* b = big + i;
-      const double* s = small + j;
-      for (std::size_t k = 0; k < len; ++k) op(b[k], s[k]);
-    });
-  } else {
-    w.forEach([&](std::size_t i, std::size_t j) {
-      for (std::size_t k = 0; k < len; ++k) op(big[i + k], small[j + k * st]);
-    });
-  }
-}
-
-// small[index(i)] = combine(small[index(i)], big[i]) for every entry of the big table.
-template <class Combine>
-void gather(const TableWalk& w, const double* big, double* small, Combine combine) {
-  const std::size_t len = w.block(), st = w.step();
-  if (st == 0) {
-    w.forEach([&](std::size_t i, std::size_t j) {
-      double acc = small[j];
-      const double* b = big + i;
-      for (std::size_t k = 0; k < len; ++k) acc = combine(acc, b[k]);
-      small[j] = acc;
-    });
-  } else {
-    w.forEach([&](std::size_t i, std::size_t j) {
-      for (std::size_t k = 0; k < len; ++k) small[j + k * st] = combine(small[j + k * st], big[i + k]);
-    });
-  }
-}
 
 // A table over some of a clique's variables (in the clique's order), scaled to a largest
 // entry of 1, in linear and log form, with the walk that multiplies it into the clique.
@@ -131,8 +77,11 @@ Piece makePiece(const std::vector<const Factor*>& factors, const std::vector<Var
 // touched once per piece instead of once per factor (pairwise models put dozens of
 // factors in one clique). Factors are taken by their last variable in the clique order
 // so that pieces cover runs of neighbouring dimensions.
+// Entries of a product table that is multiplied into a clique of `size` entries.
+std::size_t pieceCap(std::size_t size) { return std::clamp<std::size_t>(size / 64, 256, std::size_t{1} << 18); }
+
 std::vector<Piece> makePieces(const FactorGraph& g, const CliqueTree::Node& node) {
-  const std::size_t cap = std::clamp<std::size_t>(node.size / 16, 256, std::size_t{1} << 15);
+  const std::size_t cap = pieceCap(node.size);
   auto posOf = [&](VarId v) {
     return static_cast<std::size_t>(std::find(node.vars.begin(), node.vars.end(), v) - node.vars.begin());
   };
@@ -171,159 +120,77 @@ std::vector<Piece> makePieces(const FactorGraph& g, const CliqueTree::Node& node
   return pieces;
 }
 
-// A marginal wanted from a clique: over `scope` (any order), delivered as a Factor.
-struct Target {
-  std::vector<VarId> scope;
-  Factor* out;
+// Children whose messages are multiplied together (in a table over the union of their
+// separators) before entering their parent's clique: a hub clique with hundreds of
+// small children is then touched once per group, not once per child.
+struct Inbox {
+  std::vector<std::size_t> children;
+  std::vector<VarId> vars;         // union of the separators, in the clique's order
+  std::vector<std::size_t> cards;
+  std::size_t size = 1;
+  TableWalk intoClique;            // clique entry -> group table entry
+  std::vector<TableWalk> fromChild;  // group table entry -> child's separator entry
 };
 
-bool holds(const std::vector<VarId>& vars, VarId v) { return std::find(vars.begin(), vars.end(), v) != vars.end(); }
+std::vector<VarId> separatorVars(const CliqueTree::Node& n) {
+  return {n.vars.begin() + static_cast<std::ptrdiff_t>(n.numOwn), n.vars.end()};
+}
+std::vector<std::size_t> separatorCards(const CliqueTree::Node& n) {
+  return {n.cards.begin() + static_cast<std::ptrdiff_t>(n.numOwn), n.cards.end()};
+}
 
-// Stack-like scratch memory for the marginal tables: reused across cliques so their
-// pages are faulted in once. A block larger than what is left gets its own buffer.
-class Scratch {
- public:
-  explicit Scratch(std::size_t capacity) : buf_(capacity) {}
-
-  class Block {
-   public:
-    Block(Scratch& s, std::size_t n) : s_(s), n_(n) {
-      if (s.top_ + n <= s.buf_.size()) {
-        data_ = s.buf_.data() + s.top_;
-        s.top_ += n;
-      } else {
-        own_ = HugeBuffer(n);
-        data_ = own_.data();
-      }
-    }
-    ~Block() {
-      if (!own_.data()) s_.top_ -= n_;
-    }
-    Block(const Block&) = delete;
-    Block& operator=(const Block&) = delete;
-    double* data() const { return data_; }
-
-   private:
-    Scratch& s_;
-    std::size_t n_;
-    HugeBuffer own_;
-    double* data_ = nullptr;
+std::vector<Inbox> makeInboxes(const std::vector<CliqueTree::Node>& nodes, std::size_t p,
+                               const std::vector<std::size_t>& children) {
+  const auto& node = nodes[p];
+  const std::size_t cap = pieceCap(node.size);
+  auto posOf = [&](VarId v) {
+    return static_cast<std::size_t>(std::find(node.vars.begin(), node.vars.end(), v) - node.vars.begin());
   };
-
- private:
-  HugeBuffer buf_;
-  std::size_t top_ = 0;
-};
-
-// Sums a table (vars/cards, first fastest) onto `keep` (a subset, in the table's order).
-void sumOnto(const double* values, const std::vector<VarId>& vars, const std::vector<std::size_t>& cards,
-             const std::vector<VarId>& keep, std::vector<std::size_t>& keepCards, double* out) {
-  keepCards.clear();
-  for (VarId v : keep) keepCards.push_back(cards[static_cast<std::size_t>(std::find(vars.begin(), vars.end(), v) - vars.begin())]);
-  std::size_t n = 1;
-  for (std::size_t c : keepCards) n *= c;
-  std::fill(out, out + n, 0.0);
-  gather(TableWalk(cards, stridesIn(vars, keep, keepCards)), values, out,
-         [](double acc, double x) { return acc + x; });
-}
-
-std::size_t entriesOf(const std::vector<VarId>& keep, const std::vector<VarId>& vars,
-                      const std::vector<std::size_t>& cards) {
-  std::size_t n = 1;
-  for (VarId v : keep) n *= cards[static_cast<std::size_t>(std::find(vars.begin(), vars.end(), v) - vars.begin())];
-  return n;
-}
-
-// Serves many marginals from one table with few passes: first sum out what no target
-// needs; then split the targets on a variable v that few of them hold, serving those
-// without v from the table with v summed out (half the size or less) and the rest
-// recursively. Pairwise marginals of a k-variable clique cost O(table) instead of
-// O(k * table).
-void serve(const double* values, const std::vector<VarId>& vars, const std::vector<std::size_t>& cards,
-           std::vector<Target*> targets, Scratch& scratch) {
-  if (targets.empty()) return;
-  std::vector<VarId> used;
-  for (VarId v : vars)
-    if (std::any_of(targets.begin(), targets.end(), [&](const Target* t) { return holds(t->scope, v); }))
-      used.push_back(v);
-  if (used.size() < vars.size()) {
-    std::vector<std::size_t> uc;
-    const Scratch::Block m(scratch, entriesOf(used, vars, cards));
-    sumOnto(values, vars, cards, used, uc, m.data());
-    serve(m.data(), used, uc, std::move(targets), scratch);
-    return;
+  std::vector<std::pair<std::size_t, std::size_t>> byLast;
+  for (std::size_t c : children) {
+    std::size_t last = 0;
+    for (VarId v : separatorVars(nodes[c])) last = std::max(last, posOf(v));
+    byLast.emplace_back(last, c);
   }
-  // Many targets: split them in two by their last variable; when both halves need only
-  // part of the table, two passes serve them all.
-  if (targets.size() >= 4) {
-    auto posOf = [&](VarId v) { return std::find(vars.begin(), vars.end(), v) - vars.begin(); };
-    auto last = [&](const Target* t) {
-      std::ptrdiff_t m = 0;
-      for (VarId v : t->scope) m = std::max(m, posOf(v));
-      return m;
-    };
-    std::stable_sort(targets.begin(), targets.end(), [&](const Target* a, const Target* b) { return last(a) < last(b); });
-    const auto mid = targets.begin() + static_cast<std::ptrdiff_t>(targets.size() / 2);
-    std::vector<Target*> lo(targets.begin(), mid), hi(mid, targets.end());
-    auto unionOf = [&](const std::vector<Target*>& ts) {
-      std::vector<VarId> u;
-      for (VarId v : vars)
-        if (std::any_of(ts.begin(), ts.end(), [&](const Target* t) { return holds(t->scope, v); })) u.push_back(v);
-      return u;
-    };
-    const std::vector<VarId> ulo = unionOf(lo), uhi = unionOf(hi);
-    if (ulo.size() < vars.size() && uhi.size() < vars.size()) {
-      std::vector<std::size_t> c1, c2;
-      {
-        const Scratch::Block m1(scratch, entriesOf(ulo, vars, cards));
-        sumOnto(values, vars, cards, ulo, c1, m1.data());
-        serve(m1.data(), ulo, c1, std::move(lo), scratch);
+  std::sort(byLast.begin(), byLast.end());
+  std::vector<Inbox> out;
+  std::vector<char> in(node.vars.size(), 0);
+  Inbox cur;
+  auto flush = [&]() {
+    if (cur.children.empty()) return;
+    for (std::size_t i = 0; i < node.vars.size(); ++i)
+      if (in[i]) {
+        cur.vars.push_back(node.vars[i]);
+        cur.cards.push_back(node.cards[i]);
       }
-      const Scratch::Block m2(scratch, entriesOf(uhi, vars, cards));
-      sumOnto(values, vars, cards, uhi, c2, m2.data());
-      serve(m2.data(), uhi, c2, std::move(hi), scratch);
-      return;
+    if (cur.children.size() > 1) {
+      cur.intoClique = TableWalk(node.cards, stridesIn(node.vars, cur.vars, cur.cards));
+      for (std::size_t c : cur.children)
+        cur.fromChild.emplace_back(cur.cards, stridesIn(cur.vars, separatorVars(nodes[c]), separatorCards(nodes[c])));
     }
-  }
-  // Pick the variable held by the fewest targets (but not all of them).
-  std::size_t pick = vars.size(), fewest = targets.size();
-  for (std::size_t i = 0; i < vars.size(); ++i) {
-    const auto count = static_cast<std::size_t>(
-        std::count_if(targets.begin(), targets.end(), [&](const Target* t) { return holds(t->scope, vars[i]); }));
-    if (count < fewest || (count == fewest && pick < vars.size() && cards[i] > cards[pick] && count < targets.size())) {
-      fewest = count;
-      pick = i;
+    out.push_back(std::move(cur));
+    cur = Inbox{};
+    std::fill(in.begin(), in.end(), 0);
+  };
+  for (auto [last, c] : byLast) {
+    std::size_t grown = cur.size;
+    for (VarId v : separatorVars(nodes[c]))
+      if (!in[posOf(v)]) grown *= node.cards[posOf(v)];
+    if (!cur.children.empty() && grown > std::max(cap, nodes[c].separatorSize())) {
+      flush();
+      grown = nodes[c].separatorSize();
     }
+    cur.children.push_back(c);
+    for (VarId v : separatorVars(nodes[c])) in[posOf(v)] = 1;
+    cur.size = grown;
   }
-  if (pick == vars.size()) {  // every target is over exactly these variables
-    std::size_t n = 1;
-    for (std::size_t c : cards) n *= c;
-    std::vector<double> v(values, values + n);
-    double t = 0.0;
-    for (double x : v) t += x;
-    if (t > 0.0)
-      for (double& x : v) x /= t;
-    const Factor f(vars, cards, std::move(v));
-    for (Target* tg : targets) *tg->out = f;
-    return;
-  }
-  std::vector<Target*> with, without;
-  for (Target* t : targets) (holds(t->scope, vars[pick]) ? with : without).push_back(t);
-  std::vector<VarId> rest;
-  for (std::size_t i = 0; i < vars.size(); ++i)
-    if (i != pick) rest.push_back(vars[i]);
-  std::vector<std::size_t> rc;
-  {
-    const Scratch::Block m(scratch, entriesOf(rest, vars, cards));
-    sumOnto(values, vars, cards, rest, rc, m.data());
-    serve(m.data(), rest, rc, std::move(without), scratch);
-  }
-  serve(values, vars, cards, std::move(with), scratch);
+  flush();
+  return out;
 }
 
 class Engine {
  public:
-  Engine(const FactorGraph& g, const CliqueTree& tree) : g_(g), tree_(tree), nodes_(tree.nodes()) {
+  Engine(const FactorGraph& g, const CliqueTree& tree) : g_(g), nodes_(tree.nodes()) {
     offset_.resize(nodes_.size() + 1, 0);
     for (std::size_t c = 0; c < nodes_.size(); ++c) offset_[c + 1] = offset_[c] + nodes_[c].size;
     pool_ = HugeBuffer(offset_.back());  // every entry is written before it is read
@@ -343,6 +210,24 @@ class Engine {
                                               node.cards.end());
       up_[c] = TableWalk(par.cards, stridesIn(par.vars, sepVars, sepCards));
     }
+    std::vector<std::vector<std::size_t>> children(nodes_.size());
+    for (std::size_t c = 0; c < nodes_.size(); ++c)
+      if (nodes_[c].parent != CliqueTree::kNone) children[nodes_[c].parent].push_back(c);
+    inbox_.resize(nodes_.size());
+    fused_.resize(nodes_.size());
+    children_ = children;
+    for (std::size_t c = 0; c < nodes_.size(); ++c) {
+      std::vector<std::vector<std::size_t>> strides;
+      for (const Piece& p : pieces_[c]) strides.push_back(stridesIn(nodes_[c].vars, p.vars, p.cards));
+      for (std::size_t ch : children[c])
+        strides.push_back(stridesIn(nodes_[c].vars, separatorVars(nodes_[ch]), separatorCards(nodes_[ch])));
+      // Up to a dozen tables; hubs with many children use the grouped messages instead.
+      if (strides.size() >= 2 && strides.size() <= 12) fused_[c] = FusedProduct(nodes_[c].cards, strides);
+    }
+    for (std::size_t c = 0; c < nodes_.size(); ++c) {
+      inbox_[c] = makeInboxes(nodes_, c, children[c]);
+      for (const Inbox& box : inbox_[c]) maxInbox_ = std::max(maxInbox_, box.children.size() > 1 ? box.size : 0);
+    }
     for (std::size_t a : tree.constantFactors()) {
       const double v = g.factor(a).toLog()[0];
       constantsZero_ = constantsZero_ || v == kNegInf;
@@ -359,13 +244,73 @@ class Engine {
     if (constantsZero_) return false;
     scale_.assign(nodes_.size(), 0.0);
     sepMax_.assign(nodes_.size(), 1.0);
+    sepRange_.assign(nodes_.size(), 0.0);
     std::vector<double> rootTotal(nodes_.size(), 0.0);
-    for (std::size_t c = 0; c < nodes_.size(); ++c)
-      if (!initSum(c)) return false;
-    // Collect.
+    std::vector<double> box(maxInbox_);
+    // Collect: children come first, so a node's messages are ready at its turn. Large
+    // cliques whose tables cannot underflow take their factors and messages in one
+    // fused pass; the others one piece and one group of messages at a time.
+    const std::vector<Inbox> noInbox;
     for (std::size_t c = 0; c < nodes_.size(); ++c) {
       const auto& node = nodes_[c];
       double* b = table(c);
+      bool fused = !fused_[c].empty();
+      if (fused) {
+        double range = 0.0;
+        for (const Piece& p : pieces_[c]) {
+          if (p.allZero) return false;
+          range += p.logRange;
+        }
+        for (std::size_t ch : children_[c]) range += sepRange_[ch];
+        fused = range <= kLinearRange;  // no product of the tables can underflow
+      }
+      if (fused) {
+        std::vector<const double*> src;
+        for (const Piece& p : pieces_[c]) {
+          src.push_back(p.linear.data());
+          scale_[c] += p.logMax;
+        }
+        for (std::size_t ch : children_[c]) {
+          src.push_back(separator(ch));
+          scale_[c] += scale_[ch] + std::log(sepMax_[ch]);
+        }
+        const double mx = fused_[c].run(src, b);
+        if (!(mx > 0.0)) return false;
+        if (mx < kRescaleBelow) rescale(c, mx);
+      } else if (!initSum(c)) {
+        return false;
+      }
+      for (const Inbox& in : fused ? noInbox : inbox_[c]) {
+        double pmax = 0.0;
+        auto mulTrack = [&pmax](double& x, double s) {
+          x *= s;
+          pmax = x > pmax ? x : pmax;
+        };
+        if (in.children.size() == 1) {
+          scatter(up_[in.children[0]], b, separator(in.children[0]), mulTrack);
+        } else {
+          // Multiply the group's messages first, renormalising so they cannot underflow.
+          std::fill(box.begin(), box.begin() + static_cast<std::ptrdiff_t>(in.size), 1.0);
+          for (std::size_t k = 0; k < in.children.size(); ++k) {
+            double bmax = 0.0;
+            scatter(in.fromChild[k], box.data(), separator(in.children[k]), [&bmax](double& x, double s) {
+              x *= s;
+              bmax = x > bmax ? x : bmax;
+            });
+            if (!(bmax > 0.0)) return false;
+            if (bmax < kRescaleBelow) {
+              for (std::size_t i = 0; i < in.size; ++i) box[i] /= bmax;
+              scale_[c] += std::log(bmax);
+            }
+          }
+          scatter(in.intoClique, b, box.data(), mulTrack);
+        }
+        for (std::size_t ch : in.children) scale_[c] += scale_[ch] + std::log(sepMax_[ch]);
+        if (pmax < kRescaleBelow) {
+          if (!(pmax > 0.0)) return false;
+          rescale(c, pmax);
+        }
+      }
       if (node.parent == CliqueTree::kNone) {
         double t = 0.0;
         for (std::size_t i = 0; i < node.size; ++i) t += b[i];
@@ -386,48 +331,63 @@ class Engine {
       }
       if (!(mx > 0.0)) return false;
       const double inv = 1.0 / mx;
-      for (std::size_t j = 0; j < ns; ++j) msg[j] *= inv;
-      sepMax_[c] = mx;
-      const std::size_t p = node.parent;
-      double pmax = 0.0;
-      scatter(up_[c], table(p), msg, [&pmax](double& x, double s) {
-        x *= s;
-        pmax = x > pmax ? x : pmax;
-      });
-      scale_[p] += scale_[c] + std::log(mx);
-      if (pmax < kRescaleBelow) {
-        if (!(pmax > 0.0)) return false;
-        rescale(p, pmax);
+      double mn = 1.0;
+      for (std::size_t j = 0; j < ns; ++j) {
+        msg[j] *= inv;
+        if (msg[j] > 0.0) mn = std::min(mn, msg[j]);
       }
+      sepMax_[c] = mx;
+      sepRange_[c] = -std::log(mn);
     }
-    // Distribute.
+    // Distribute: parents before children; a group's children share one pass over the
+    // parent (its marginal onto the group's variables) and each child then sums that.
     std::size_t maxSep = 0;
     for (std::size_t c = 0; c < nodes_.size(); ++c) maxSep = std::max(maxSep, sepOffset_[c + 1] - sepOffset_[c]);
     HugeBuffer freshBuf(maxSep);
     double* fresh = freshBuf.data();
-    for (std::size_t c = nodes_.size(); c-- > 0;) {
-      const auto& node = nodes_[c];
-      double* b = table(c);
-      if (node.parent == CliqueTree::kNone) {
-        const double inv = 1.0 / rootTotal[c];
-        for (std::size_t i = 0; i < node.size; ++i) b[i] *= inv;
-        continue;
+    auto plus = [](double acc, double x) { return acc + x; };
+    for (std::size_t p = nodes_.size(); p-- > 0;) {
+      double* b = table(p);
+      if (nodes_[p].parent == CliqueTree::kNone) {
+        const double inv = 1.0 / rootTotal[p];
+        for (std::size_t i = 0; i < nodes_[p].size; ++i) b[i] *= inv;
       }
-      const std::size_t len = node.ownSize, ns = node.separatorSize();
-      std::fill(fresh, fresh + ns, 0.0);
-      gather(up_[c], table(node.parent), fresh, [](double acc, double x) { return acc + x; });
-      double total = 0.0;
-      for (std::size_t j = 0; j < ns; ++j) total += fresh[j];
-      // The child's table sums to sepMax * sum(old) over each block; after the update it
-      // is the clique marginal, normalised to 1 without another pass.
-      const double* old = separator(c);
-      for (std::size_t j = 0; j < ns; ++j) {
-        const double r = old[j] > 0.0 ? fresh[j] / (old[j] * sepMax_[c] * total) : 0.0;
-        double* blk = b + j * len;
-        for (std::size_t k = 0; k < len; ++k) blk[k] *= r;
+      for (const Inbox& in : inbox_[p]) {
+        if (in.children.size() == 1) {
+          const std::size_t c = in.children[0];
+          std::fill(fresh, fresh + nodes_[c].separatorSize(), 0.0);
+          gather(up_[c], b, fresh, plus);
+          update(c, fresh);
+          continue;
+        }
+        std::fill(box.begin(), box.begin() + static_cast<std::ptrdiff_t>(in.size), 0.0);
+        gather(in.intoClique, b, box.data(), plus);
+        for (std::size_t k = 0; k < in.children.size(); ++k) {
+          const std::size_t c = in.children[k];
+          std::fill(fresh, fresh + nodes_[c].separatorSize(), 0.0);
+          gather(in.fromChild[k], box.data(), fresh, plus);
+          update(c, fresh);
+        }
       }
     }
     return true;
+  }
+
+  // Hugin update of child c from the parent's marginal on their separator (`fresh`).
+  void update(std::size_t c, const double* fresh) {
+    const auto& node = nodes_[c];
+    const std::size_t len = node.ownSize, ns = node.separatorSize();
+    double* b = table(c);
+    double total = 0.0;
+    for (std::size_t j = 0; j < ns; ++j) total += fresh[j];
+    // The child's table sums to sepMax * old[j] over block j; after the update it is the
+    // clique marginal, normalised to 1 without another pass.
+    const double* old = separator(c);
+    for (std::size_t j = 0; j < ns; ++j) {
+      const double r = old[j] > 0.0 ? fresh[j] / (old[j] * sepMax_[c] * total) : 0.0;
+      double* blk = b + j * len;
+      for (std::size_t k = 0; k < len; ++k) blk[k] *= r;
+    }
   }
 
   // Max-product collect and traceback. Returns false when every assignment is impossible.
@@ -442,20 +402,30 @@ class Engine {
         scatter(p.walk, b, p.log.data(), [](double& x, double s) { x += s; });
       }
     }
-    std::vector<double> msg;
+    std::vector<double> box(maxInbox_);
     for (std::size_t c = 0; c < nodes_.size(); ++c) {
       const auto& node = nodes_[c];
+      double* b = table(c);
+      auto add = [](double& x, double s) { x += s; };
+      for (const Inbox& in : inbox_[c]) {
+        if (in.children.size() == 1) {
+          scatter(up_[in.children[0]], b, separator(in.children[0]), add);
+          continue;
+        }
+        std::fill(box.begin(), box.begin() + static_cast<std::ptrdiff_t>(in.size), 0.0);
+        for (std::size_t k = 0; k < in.children.size(); ++k)
+          scatter(in.fromChild[k], box.data(), separator(in.children[k]), add);
+        scatter(in.intoClique, b, box.data(), add);
+      }
       if (node.parent == CliqueTree::kNone) continue;
-      const double* b = table(c);
       const std::size_t len = node.ownSize, ns = node.separatorSize();
-      msg.assign(ns, kNegInf);
+      double* msg = separator(c);  // max-product messages reuse the separator storage
       for (std::size_t j = 0; j < ns; ++j) {
         const double* blk = b + j * len;
         double m = kNegInf;
         for (std::size_t k = 0; k < len; ++k) m = blk[k] > m ? blk[k] : m;
         msg[j] = m;
       }
-      scatter(up_[c], table(node.parent), msg.data(), [](double& x, double s) { x += s; });
     }
     assignment.assign(g_.numVariables(), 0);
     for (std::size_t c = nodes_.size(); c-- > 0;) {
@@ -489,8 +459,12 @@ class Engine {
   }
 
   // Marginals over each target's scope from clique c (after sumProduct).
-  void marginals(std::size_t c, std::vector<Target*> targets, Scratch& scratch) {
-    serve(table(c), nodes_[c].vars, nodes_[c].cards, std::move(targets), scratch);
+  // Marginals over each target's scope, clique by clique in table order: the tables of
+  // the cliques already served become scratch space. Destroys the tables.
+  void marginals(std::vector<std::vector<MarginalTarget*>>& perNode) {
+    for (std::size_t c = 0; c < nodes_.size(); ++c) {
+      MarginalServer(pool_.data(), offset_[c]).serve(table(c), nodes_[c].vars, nodes_[c].cards, std::move(perNode[c]));
+    }
   }
 
  private:
@@ -534,7 +508,6 @@ class Engine {
   }
 
   const FactorGraph& g_;
-  const CliqueTree& tree_;
   const std::vector<CliqueTree::Node>& nodes_;
   std::vector<std::size_t> offset_;
   HugeBuffer pool_;                         // all clique tables
@@ -542,6 +515,11 @@ class Engine {
   HugeBuffer seps_;                         // collect messages (normalised)
   std::vector<TableWalk> up_;               // parent table -> this node's separator
   std::vector<std::vector<Piece>> pieces_;  // each node's factors, grouped
+  std::vector<std::vector<Inbox>> inbox_;   // each node's children, grouped
+  std::vector<std::vector<std::size_t>> children_;
+  std::vector<FusedProduct> fused_;            // pieces and children in one pass (large cliques)
+  std::vector<double> sepRange_;            // log(max / smallest nonzero) of each message
+  std::size_t maxInbox_ = 0;
   double constantsLog_ = 0.0;               // empty-scope factors
   bool constantsZero_ = false;
   std::vector<double> scale_;                // log of each table's removed scale
@@ -564,7 +542,9 @@ std::string sci(double x) {
 EliminationOrder JunctionTree::plan(const FactorGraph& g, const Evidence& e) const {
   const FactorGraph gc = e.empty() ? FactorGraph() : condition(g, e);
   const FactorGraph& model = e.empty() ? g : gc;
-  return EliminationOrder::compute(InteractionGraph(model), model.cards(), params_.ordering);
+  EliminationOrder::Params op = params_.ordering;
+  op.giveUpAboveEntries = std::min(op.giveUpAboveEntries, params_.maxCliqueEntries);
+  return EliminationOrder::compute(InteractionGraph(model), model.cards(), op);
 }
 
 InferenceResult JunctionTree::run(const FactorGraph& g, const Evidence& e) const {
@@ -573,8 +553,9 @@ InferenceResult JunctionTree::run(const FactorGraph& g, const Evidence& e) const
   if (!e.empty()) conditioned = condition(g, e);
   const FactorGraph& gc = conditioned ? *conditioned : g;
 
-  const EliminationOrder order =
-      EliminationOrder::compute(InteractionGraph(gc), gc.cards(), params_.ordering);
+  EliminationOrder::Params op = params_.ordering;
+  op.giveUpAboveEntries = std::min(op.giveUpAboveEntries, params_.maxCliqueEntries);
+  const EliminationOrder order = EliminationOrder::compute(InteractionGraph(gc), gc.cards(), op);
   const EliminationCost& cost = order.cost();
   if (cost.maxCliqueEntries > params_.maxCliqueEntries)
     throw ModelTooLarge("junction tree: the largest clique table would have " + sci(cost.maxCliqueEntries) +
@@ -611,20 +592,14 @@ InferenceResult JunctionTree::run(const FactorGraph& g, const Evidence& e) const
     };
     const std::size_t nf = params_.factorMarginals ? g.numFactors() : 0;
     std::vector<Factor> varMarg(gc.numVariables()), facMarg(nf, Factor::scalar(1.0));
-    std::vector<Target> targets;
+    std::vector<MarginalTarget> targets;
     targets.reserve(gc.numVariables() + nf);
-    std::vector<std::vector<Target*>> perNode(tree.nodes().size());
+    std::vector<std::vector<MarginalTarget*>> perNode(tree.nodes().size());
     for (VarId v = 0; v < gc.numVariables(); ++v) targets.push_back({{v}, &varMarg[v]});
     for (std::size_t a = 0; a < nf; ++a)
       if (gc.factor(a).arity() > 0) targets.push_back({gc.factor(a).vars(), &facMarg[a]});  // condition() keeps indices
-    for (Target& t : targets) perNode[smallestHolding(t.scope)].push_back(&t);
-    // Nested marginal tables at most halve at each level, so one largest clique of
-    // scratch holds them all (pages are only touched as needed).
-    std::size_t largest = 0;
-    for (std::size_t c = 0; c < perNode.size(); ++c)
-      if (perNode[c].size() > 1) largest = std::max(largest, tree.nodes()[c].size);
-    Scratch scratch(largest);
-    for (std::size_t c = 0; c < perNode.size(); ++c) engine.marginals(c, std::move(perNode[c]), scratch);
+    for (MarginalTarget& t : targets) perNode[smallestHolding(t.scope)].push_back(&t);
+    engine.marginals(perNode);  // max-product below rebuilds the tables it needs
     r.marginals.resize(gc.numVariables());
     for (VarId v = 0; v < gc.numVariables(); ++v) r.marginals[v] = varMarg[v].values();
     for (std::size_t a = 0; a < nf; ++a) {

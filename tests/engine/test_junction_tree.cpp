@@ -183,6 +183,50 @@ TEST(JunctionTree, RefusesTooLargeModelsWithSizeAndWidth) {
   EXPECT_NO_THROW(JunctionTree(p).run(g));
 }
 
+TEST(JunctionTree, RefusesAWideGridWithoutTryingEveryOrderToTheEnd) {
+  // 100 x 100: width about 100, far above any limit; the refusal names size and width.
+  RandomModelOptions o;
+  o.minCard = o.maxCard = 2;
+  o.unaries = false;
+  RandomModels rm(1, o);
+  const FactorGraph g = rm.grid(100, 100);
+  try {
+    JunctionTree().run(g);
+    FAIL() << "expected ModelTooLarge";
+  } catch (const ModelTooLarge& ex) {
+    EXPECT_NE(std::string(ex.what()).find("width"), std::string::npos) << ex.what();
+  }
+}
+
+TEST(JunctionTree, HubWithManyChildren) {
+  // A star: the centre's clique receives 16 messages (grouped before entering it).
+  RandomModelOptions o;
+  o.minCard = 2;
+  o.maxCard = 2;
+  o.zeroProbability = 0.1;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    RandomModels rm(seed, o);
+    FactorGraph g;
+    for (int i = 0; i < 17; ++i) g.addVariable(Variable("x" + std::to_string(i), 2));
+    std::normal_distribution<double> n(0.0, 1.0);
+    for (VarId leaf = 1; leaf < 17; ++leaf)
+      g.addFactor(Factor({0, leaf}, {2, 2}, {std::exp(n(rm.rng())), std::exp(n(rm.rng())), std::exp(n(rm.rng())), 0.5}));
+    crossCheck(g, {}, "star seed " + std::to_string(seed));
+  }
+}
+
+TEST(JunctionTree, EmptyModelAndFullyClampedModel) {
+  const InferenceResult empty = JunctionTree().run(FactorGraph());
+  EXPECT_TRUE(empty.marginals.empty());
+  EXPECT_NEAR(*empty.logZ, 0.0, 0.0);
+  // Every variable clamped: all factors become constants, Z is their product.
+  RandomModels rm(21);
+  const FactorGraph g = rm.chain(4);
+  Evidence e;
+  for (VarId v = 0; v < 4; ++v) e.clamp(v, v % g.variable(v).card());
+  crossCheck(g, e, "fully clamped");
+}
+
 TEST(JunctionTree, NoUnderflowOnLongChains) {
   // 3000 tiny factors: Z is far below the smallest double, log Z must stay exact.
   FactorGraph g;
