@@ -37,8 +37,7 @@ InferenceResult BruteForce::run(const FactorGraph& g0, const Evidence& e) const 
     }
   }
   if (bestScore == kNegInf)
-    throw InconsistentEvidence("brute force: the model has probability zero everywhere (Z = 0) given " +
-                               e.describe(g0));
+    throw InconsistentEvidence("brute force: " + zeroProbabilityReason(g0, e));
 
   // Pass 2: weights relative to the maximum.
   InferenceResult r;

@@ -82,6 +82,11 @@ bool Evidence::equals(const Evidence& other, double tol) const {
   return true;
 }
 
+std::string zeroProbabilityReason(const FactorGraph& g, const Evidence& e) {
+  if (e.empty()) return "the model's hard constraints admit no assignment (Z = 0)";
+  return "the evidence " + e.describe(g) + " is inconsistent with the model (Z = 0)";
+}
+
 FactorGraph condition(const FactorGraph& g, const Evidence& e) {
   e.validate(g);
   FactorGraph out;

@@ -33,6 +33,10 @@ class Evidence {
   std::map<VarId, std::vector<double>> soft_;
 };
 
+// Why Z = 0, in words for an InconsistentEvidence message: names the evidence, or says
+// that the model's hard constraints admit no assignment when there is none.
+std::string zeroProbabilityReason(const FactorGraph& g, const Evidence& e);
+
 // The graph conditioned on e, with the same variables and ids. Every factor is reduced
 // by the clamps (clamped variables leave its scope; a factor left with no variables
 // keeps its constant, so log Z stays right), each clamped variable gets a delta unary

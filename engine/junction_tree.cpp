@@ -533,8 +533,7 @@ std::string sci(double x) {
 }
 
 [[noreturn]] void inconsistent(const FactorGraph& g, const Evidence& e) {
-  throw InconsistentEvidence("junction tree: the model has probability zero everywhere (Z = 0) given " +
-                             e.describe(g));
+  throw InconsistentEvidence("junction tree: " + zeroProbabilityReason(g, e));
 }
 
 }  // namespace

@@ -231,8 +231,7 @@ void LoopyBP::resetZeroMessages() {
 }
 
 void LoopyBP::inconsistent(const std::string& where) const {
-  throw InconsistentEvidence("loopy BP: " + where + ": the evidence has probability zero under the model (given " +
-                             e_.describe(g_) + ")");
+  throw InconsistentEvidence("loopy BP: " + where + ": " + zeroProbabilityReason(g_, e_));
 }
 
 std::vector<double> LoopyBP::message(std::size_t a, VarId v) const {
