@@ -7,6 +7,7 @@
 
 #include "engine/io/fg_format.h"
 #include "engine/io/reference_marginals.h"
+#include "engine/junction_tree.h"
 #include "engine/loopy_bp.h"
 
 namespace loci {
@@ -55,6 +56,17 @@ TEST(SharedGrids, ConceptualSampleMatchesLibdaiJunctionTree) {
   writeFg(out, g);
   std::istringstream in(out.str());
   EXPECT_TRUE(readFg(in, "round trip").equals(g, 0.0));
+}
+
+TEST(SharedGrids, ConceptualSampleJunctionTreeMatchesLibdai) {
+  const std::string fg = shared("robot/conceptual-sample1.fg"),
+                    ref = shared("robot/conceptual-sample1.libdai-jtree.marginals");
+  REQUIRE_FILES(fg, ref);
+  const FactorGraph g = readFgFile(fg);
+  const ReferenceMarginals jt = readReferenceMarginalsFile(ref);
+  const InferenceResult r = JunctionTree().run(g);
+  EXPECT_LE(worstDiff(g, r, jt), 1e-9);
+  EXPECT_NEAR(*r.logZ, jt.logZ, 1e-8);
 }
 
 TEST(SharedGrids, Grid100MatchesLibdaiBPFixedPoint) {

@@ -19,8 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kTestBudget = 5e7;  // total clique-table entries run in the test suite
-
 std::string dir() { return std::string(LOCI_SHARED_DIR) + "/benchmarks/uai2014"; }
 
 std::vector<std::string> instances() {
@@ -61,11 +59,6 @@ TEST(Uai2014, JunctionTreeMatchesTheReferenceAnswers) {
       EXPECT_THROW(jt.run(model.graph, ev), ModelTooLarge);
       std::cout << "[ refused  ] " << name << ": largest clique " << cost.maxCliqueEntries << " entries, width "
                 << cost.width << "\n";
-      continue;
-    }
-    if (cost.totalEntries > kTestBudget) {
-      std::cout << "[ skipped  ] " << name << ": " << cost.totalEntries
-                << " clique entries, too slow for the test suite (see bench_jt)\n";
       continue;
     }
     const InferenceResult r = jt.run(model.graph, ev);
