@@ -244,6 +244,30 @@ std::vector<double> LoopyBP::message(std::size_t a, VarId v) const {
                         std::to_string(v));
 }
 
+void LoopyBP::setMessage(std::size_t a, VarId v, const std::vector<double>& m) {
+  LOCI_REQUIRE(v < L_.numVariables(), "loopy BP: no variable " + std::to_string(v));
+  const std::uint32_t c = L_.card[v];
+  LOCI_REQUIRE(m.size() == c, "loopy BP: seeded message has the wrong length");
+  double sum = 0.0;
+  for (double x : m) {
+    LOCI_REQUIRE(x >= 0.0 && std::isfinite(x), "loopy BP: seeded message entries must be finite and >= 0");
+    sum += x;
+  }
+  LOCI_REQUIRE(sum > 0.0, "loopy BP: seeded message is all zero");
+  for (std::uint32_t e = L_.varEdgeBegin[v]; e < L_.varEdgeBegin[v + 1]; ++e) {
+    if (L_.edgeFactor[e] != a) continue;
+    if (!warm_) initMessages();
+    double* dst = &msg_[L_.msgOff[e]];
+    for (std::uint32_t s = 0; s < c; ++s) {
+      const double x = m[s] / sum;
+      dst[s] = p_.logDomain ? (x > 0.0 ? std::log(x) : kNegInf) : x;
+    }
+    return;
+  }
+  throw InvalidArgument("loopy BP: factor " + std::to_string(a) + " sends no message to variable " +
+                        std::to_string(v));
+}
+
 void LoopyBP::print(std::ostream& os) const {
   os << "LoopyBP: " << (p_.semiring == BPSemiring::SumProduct ? "sum" : "max") << "-product, "
      << toString(p_.schedule) << " schedule, " << (p_.logDomain ? "log" : "linear") << " domain, damping "

@@ -113,6 +113,10 @@ class LoopyBP {
   // Normalised linear copy of the message from factor a to variable v (a must be a
   // factor of arity >= 2 holding v): for tests and diagnostics.
   std::vector<double> message(std::size_t a, VarId v) const;
+  // Seeds the message from factor a to variable v (linear, any positive scale; it is
+  // normalised), so that a rebuilt graph can start from the messages of a previous run
+  // matched by name. Messages not seeded start uniform; the next run() warm-starts.
+  void setMessage(std::size_t a, VarId v, const std::vector<double>& m);
 
   void print(std::ostream& os) const;
 
