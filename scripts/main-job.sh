@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# loci's main job on the shipped default knowledge.
+# loci's main job: the conceptual-map exploration demo on the shipped floor plan and
+# default knowledge (per-room truth, MAP category, accuracy; plots in out/demo).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-build/cli/loci infer examples/engine/sprinkler.uai --method jt "$@"
+build/cli/loci map demo --out out/demo "$@"

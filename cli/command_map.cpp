@@ -1,0 +1,115 @@
+// `loci map demo [--seed N] [--out DIR] [--json]`: the exploration demo on the shipped
+// floor plan (models/map_demo.h): per room the ground truth, the MAP category with its
+// probability and the accuracy; writes beliefs.png, areas.dot (and areas.png with
+// Graphviz) into DIR.
+// `loci map run --kb FILE.yaml... --instances FILE.json [--json]`: loads a layered
+// knowledge base and an instance file (docs/map-instances-json.md), updates the
+// conceptual map once with all of it and prints the beliefs.
+// JSON form: models/map_report.h.
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli/command_registry.h"
+#include "engine/error.h"
+#include "kb/instance_json.h"
+#include "kb/knowledge_base.h"
+#include "models/conceptual_map.h"
+#include "models/map_demo.h"
+#include "models/map_report.h"
+
+namespace loci::cli {
+namespace {
+
+struct DemoOptions {
+  std::uint64_t seed = 1;
+  std::string out;
+  bool json = false;
+};
+
+struct RunOptions {
+  std::vector<std::string> kb;
+  std::string instances;
+  bool json = false;
+};
+
+void runDemo(const DemoOptions& o) {
+  const KnowledgeBase kb = MapDemo::knowledgeBase();
+  const FloorPlan plan = MapDemo::floorPlan(kb.knowledge());
+  const SensorModel sensors = MapDemo::sensors(kb.knowledge());
+  MapDemoParams p;
+  p.seed = o.seed;
+  std::size_t shown = 0;
+  p.progress = [&shown](std::size_t done, std::size_t total) {
+    const std::size_t quarter = 4 * done / total;
+    if (quarter > shown || done == total) {
+      shown = quarter;
+      std::cerr << "loci map demo: step " << done << "/" << total << "\n";
+    }
+  };
+  const MapDemoResult r = MapDemo::run(kb.knowledge(), plan, sensors, p);
+  std::vector<std::string> written;
+  if (!o.out.empty()) written = MapDemo::writeOutputs(r, o.out);
+  if (o.json) {
+    nlohmann::ordered_json j = r.report.toJson();
+    j["seed"] = o.seed;
+    j["steps"] = r.numSteps;
+    j["files"] = written;
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::cout << "exploration of " << plan.rooms().size() << " rooms, " << r.numSteps << " steps, seed " << o.seed
+            << "\n";
+  r.report.print(std::cout);
+  for (const auto& f : written) std::cout << "wrote " << f << "\n";
+}
+
+void runMap(const RunOptions& o) {
+  const KnowledgeBase kb = KnowledgeBase::load(o.kb);
+  std::vector<InstanceUpdate> updates;
+  try {
+    updates = readInstanceFile(o.instances, &kb.knowledge());
+  } catch (const DataError& e) {
+    throw DataError(o.instances + ":" + e.path(), std::string(e.what()).substr(e.path().size() + 2));
+  }
+  ConceptualMap map(kb.knowledge());
+  UpdateReport u;
+  try {
+    u = map.applyAll(updates);
+  } catch (const InvalidArgument& e) {
+    throw Error(o.instances + ": " + e.what());
+  }
+  const MapReport rep = MapReport::of(map, nullptr, {u.milliseconds});
+  if (o.json) {
+    std::cout << rep.toJson().dump(2) << "\n";
+    return;
+  }
+  std::cout << "knowledge: ";
+  for (std::size_t i = 0; i < kb.files().size(); ++i) std::cout << (i ? " + " : "") << kb.files()[i];
+  std::cout << "\ninstances: " << o.instances << " (" << map.state().instance().numPlaces() << " places, "
+            << map.areas().size() << " areas)\n";
+  rep.print(std::cout);
+}
+
+const CommandRegistrar registrar([](CLI::App& app) {
+  CLI::App* map = app.add_subcommand("map", "The conceptual map: exploration demo and beliefs of an instance file");
+  map->require_subcommand(1);
+
+  auto demo = std::make_shared<DemoOptions>();
+  CLI::App* d = map->add_subcommand("demo", "Explore the shipped floor plan with simulated sensors, updating after each step");
+  d->add_option("--seed", demo->seed, "seed of the observation simulator")->capture_default_str();
+  d->add_option("--out", demo->out, "directory for beliefs.png, areas.dot and areas.png");
+  d->add_flag("--json", demo->json, "print JSON instead of a table");
+  d->callback([demo]() { runDemo(*demo); });
+
+  auto run = std::make_shared<RunOptions>();
+  CLI::App* r = map->add_subcommand("run", "Beliefs of a layered knowledge base and an instance file");
+  r->add_option("--kb", run->kb, "knowledge files, generic first (later files override)")->required()->expected(1, -1);
+  r->add_option("--instances", run->instances, "instance JSON file (docs/map-instances-json.md)")->required();
+  r->add_flag("--json", run->json, "print JSON instead of a table");
+  r->callback([run]() { runMap(*run); });
+});
+
+}  // namespace
+}  // namespace loci::cli

@@ -1,0 +1,117 @@
+#include "models/conceptual_map_graph.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "engine/error.h"
+
+namespace loci {
+namespace {
+
+// exp(l - max l): a likelihood scaled to a largest entry of 1 (all ones without evidence,
+// whose log-likelihood is all zeros).
+std::vector<double> scaledFromLog(const std::vector<double>& log) {
+  double mx = -std::numeric_limits<double>::infinity();
+  for (double l : log) mx = std::max(mx, l);
+  // Impossible evidence stays all zero, for BP to refuse (InconsistentEvidence).
+  std::vector<double> out(log.size(), 0.0);
+  if (log.empty()) return out;
+  if (mx == -std::numeric_limits<double>::infinity()) return out;
+  for (std::size_t i = 0; i < log.size(); ++i) out[i] = std::exp(log[i] - mx);
+  return out;
+}
+
+}  // namespace
+
+const ConceptualMapGraph::AreaSlot& ConceptualMapGraph::at(AreaId a) const {
+  auto it = slot_.find(a);
+  if (it == slot_.end()) throw InvalidArgument("conceptual map: no area " + std::to_string(a));
+  return it->second;
+}
+
+std::optional<std::size_t> ConceptualMapGraph::factorIndex(const std::string& key) const {
+  auto it = byKey_.find(key);
+  if (it == byKey_.end()) return std::nullopt;
+  return it->second;
+}
+
+std::size_t ConceptualMapGraph::add(Factor f, std::string key) {
+  const std::size_t i = graph_.addFactor(std::move(f));
+  byKey_.emplace(key, i);
+  keys_.push_back(std::move(key));
+  return i;
+}
+
+Factor ConceptualMapGraph::propertyEvidence(const DefaultKnowledge& k, const MapState& m, AreaId a,
+                                            std::size_t property, VarId v) {
+  const PropertyModel& pm = k.properties().at(property);
+  const AreaPropertyEvidence ev = m.propertyEvidence(a, pm);
+  return Factor({v}, {pm.numValues()}, scaledFromLog(ev.logLikelihood(pm.numValues())));
+}
+
+Factor ConceptualMapGraph::detectionEvidence(const DefaultKnowledge& k, const MapState& m, AreaId a,
+                                             std::size_t objectClass, VarId v, std::size_t maxCount) {
+  const ObjectClassModel& oc = k.objectClasses().at(objectClass);
+  const AreaObjectEvidence ev = m.objectEvidence(a, oc.name());
+  if (ev.empty()) return Factor::constant({v}, {maxCount + 1}, 1.0);
+  return Factor({v}, {maxCount + 1}, scaledFromLog(ev.logLikelihood(k.detector(oc.name()), maxCount)));
+}
+
+ConceptualMapGraph ConceptualMapGraph::build(const DefaultKnowledge& k, const MapState& m, Params p) {
+  LOCI_REQUIRE(p.maxCount >= 1, "conceptual map: maxCount must be >= 1");
+  ConceptualMapGraph out;
+  out.params_ = p;
+  const std::size_t nc = k.numCategories();
+  const std::size_t counts = p.maxCount + 1;
+  std::vector<std::string> countStates;
+  for (std::size_t n = 0; n < counts; ++n) countStates.push_back(std::to_string(n));
+
+  for (const MapArea& area : m.segmentation().areas()) {
+    const AreaId a = area.id;
+    AreaSlot s;
+    const std::string an = areaName(a);
+    s.category = out.graph_.addVariable(Variable(categoryName(a), k.categories()));
+    for (std::size_t pi = 0; pi < k.properties().size(); ++pi) {
+      const PropertyModel& pm = k.properties()[pi];
+      const VarId v = out.graph_.addVariable(Variable(propertyName(pm.name(), a), pm.values()));
+      s.properties.push_back(v);
+      // Table over (P, category), P fastest: entry v + |P| * c = p(v | c).
+      std::vector<double> t;
+      t.reserve(pm.numValues() * nc);
+      for (std::size_t c = 0; c < nc; ++c)
+        for (std::size_t x = 0; x < pm.numValues(); ++x) t.push_back(pm.p(x, c));
+      out.add(Factor({v, s.category}, {pm.numValues(), nc}, std::move(t)), pm.name() + "_given_category(" + an + ")");
+      s.propertyEvidence.push_back(out.add(propertyEvidence(k, m, a, pi, v), "evidence:" + propertyName(pm.name(), a)));
+    }
+    for (std::size_t ci = 0; ci < k.objectClasses().size(); ++ci) {
+      const ObjectClassModel& oc = k.objectClasses()[ci];
+      const VarId v = out.graph_.addVariable(Variable(countName(oc.name(), a), countStates));
+      s.counts.push_back(v);
+      std::vector<double> t;
+      t.reserve(counts * nc);
+      for (std::size_t c = 0; c < nc; ++c) {
+        const std::vector<double> d = oc.countDistribution(c, p.maxCount);
+        t.insert(t.end(), d.begin(), d.end());
+      }
+      out.add(Factor({v, s.category}, {counts, nc}, std::move(t)), "objects(" + oc.name() + "," + an + ")");
+      s.detections.push_back(
+          out.add(detectionEvidence(k, m, a, ci, v, p.maxCount), "evidence:" + countName(oc.name(), a)));
+    }
+    out.areas_.push_back(a);
+    out.slot_.emplace(a, std::move(s));
+  }
+  std::sort(out.areas_.begin(), out.areas_.end());
+  for (const AreaLink& l : m.segmentation().links()) {
+    const VarId ca = out.categoryVar(l.a), cb = out.categoryVar(l.b);
+    std::vector<double> t(nc * nc);
+    for (std::size_t y = 0; y < nc; ++y)
+      for (std::size_t x = 0; x < nc; ++x) t[x + nc * y] = k.connectivity(x, y);
+    const std::size_t f = out.add(Factor({ca, cb}, {nc, nc}, std::move(t)),
+                                  "connectivity(" + areaName(l.a) + "," + areaName(l.b) + ")");
+    out.links_.push_back({l.a, l.b, f});
+  }
+  return out;
+}
+
+}  // namespace loci
