@@ -117,7 +117,9 @@ UpdateReport ConceptualMap::update(const MapChange& change, double startedMs) {
 }
 
 void ConceptualMap::runBP(UpdateReport& r) {
+  const double t0 = nowMs();
   result_ = bp_->run();
+  r.bpMilliseconds = nowMs() - t0;
   r.iterations = result_.iterations;
   r.converged = result_.converged();
   r.areas = graph_.areas().size();

@@ -67,6 +67,25 @@ ConceptualMapGraph ConceptualMapGraph::build(const DefaultKnowledge& k, const Ma
   std::vector<std::string> countStates;
   for (std::size_t n = 0; n < counts; ++n) countStates.push_back(std::to_string(n));
 
+  // The model tables are the same for every area: computed once, in the factors' own
+  // layout (scope (category, leaf) sorted by VarId, category fastest), so that
+  // constructing each area's factors is a copy.
+  std::vector<std::vector<double>> propertyTables, countTables;
+  for (const PropertyModel& pm : k.properties()) {
+    std::vector<double> t(pm.numValues() * nc);
+    for (std::size_t c = 0; c < nc; ++c)
+      for (std::size_t x = 0; x < pm.numValues(); ++x) t[c + nc * x] = pm.p(x, c);
+    propertyTables.push_back(std::move(t));
+  }
+  for (const ObjectClassModel& oc : k.objectClasses()) {
+    std::vector<double> t(counts * nc);
+    for (std::size_t c = 0; c < nc; ++c) {
+      const std::vector<double> d = oc.countDistribution(c, p.maxCount);
+      for (std::size_t n = 0; n < counts; ++n) t[c + nc * n] = d[n];
+    }
+    countTables.push_back(std::move(t));
+  }
+
   for (const MapArea& area : m.segmentation().areas()) {
     const AreaId a = area.id;
     AreaSlot s;
@@ -76,25 +95,14 @@ ConceptualMapGraph ConceptualMapGraph::build(const DefaultKnowledge& k, const Ma
       const PropertyModel& pm = k.properties()[pi];
       const VarId v = out.graph_.addVariable(Variable(propertyName(pm.name(), a), pm.values()));
       s.properties.push_back(v);
-      // Table over (P, category), P fastest: entry v + |P| * c = p(v | c).
-      std::vector<double> t;
-      t.reserve(pm.numValues() * nc);
-      for (std::size_t c = 0; c < nc; ++c)
-        for (std::size_t x = 0; x < pm.numValues(); ++x) t.push_back(pm.p(x, c));
-      out.add(Factor({v, s.category}, {pm.numValues(), nc}, std::move(t)), pm.name() + "_given_category(" + an + ")");
+      out.add(Factor({s.category, v}, {nc, pm.numValues()}, propertyTables[pi]), pm.name() + "_given_category(" + an + ")");
       s.propertyEvidence.push_back(out.add(propertyEvidence(k, m, a, pi, v), "evidence:" + propertyName(pm.name(), a)));
     }
     for (std::size_t ci = 0; ci < k.objectClasses().size(); ++ci) {
       const ObjectClassModel& oc = k.objectClasses()[ci];
       const VarId v = out.graph_.addVariable(Variable(countName(oc.name(), a), countStates));
       s.counts.push_back(v);
-      std::vector<double> t;
-      t.reserve(counts * nc);
-      for (std::size_t c = 0; c < nc; ++c) {
-        const std::vector<double> d = oc.countDistribution(c, p.maxCount);
-        t.insert(t.end(), d.begin(), d.end());
-      }
-      out.add(Factor({v, s.category}, {counts, nc}, std::move(t)), "objects(" + oc.name() + "," + an + ")");
+      out.add(Factor({s.category, v}, {nc, counts}, countTables[ci]), "objects(" + oc.name() + "," + an + ")");
       s.detections.push_back(
           out.add(detectionEvidence(k, m, a, ci, v, p.maxCount), "evidence:" + countName(oc.name(), a)));
     }

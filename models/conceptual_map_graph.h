@@ -23,6 +23,7 @@
 
 #include <cstddef>
 #include <map>
+#include <unordered_map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -89,7 +90,7 @@ class ConceptualMapGraph {
   Params params_;
   FactorGraph graph_;
   std::vector<std::string> keys_;
-  std::map<std::string, std::size_t> byKey_;
+  std::unordered_map<std::string, std::size_t> byKey_;
   std::vector<AreaId> areas_;
   std::map<AreaId, AreaSlot> slot_;
   std::vector<Link> links_;
