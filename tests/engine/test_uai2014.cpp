@@ -1,7 +1,7 @@
 // JT against the UAI 2014 competition's reference answers (../shared/benchmarks/uai2014).
 // Instances whose largest clique exceeds the default limit must be refused with
-// ModelTooLarge; instances above kTestBudget total entries are left to bench_jt so the
-// suite stays fast (they are listed in the test output).
+// ModelTooLarge; every other instance is solved and compared (CSP_11, the largest,
+// needs about 1.6 GB and several seconds).
 #include <gtest/gtest.h>
 
 #include <cmath>
