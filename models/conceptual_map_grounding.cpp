@@ -1,3 +1,4 @@
+#include <memory>
 #include "models/conceptual_map_grounding.h"
 
 #include <cctype>
@@ -98,10 +99,12 @@ dsl::GroundModel ConceptualMapGrounding::ground(const DefaultKnowledge& k, const
   std::size_t maxCount = 0;
   for (const auto& [name, d] : model.domains)
     if (name == "Count") maxCount = static_cast<std::size_t>(d.hi);
+  // Place evidence comes from the map, not from a model line.
+  const auto evidenceDecl = std::make_shared<const dsl::Declaration>(dsl::Declaration{"evidence", {}});
   for (const MapArea& area : m.segmentation().areas()) {
     auto add = [&](Factor f, const std::string& var) {
       gm.graph.addFactor(std::move(f));
-      gm.provenance.push_back({"evidence", var, {}, dsl::FactorRole::Evidence});
+      gm.provenance.push_back({evidenceDecl, var, dsl::FactorRole::Evidence});
     };
     for (std::size_t p = 0; p < k.properties().size(); ++p) {
       const std::string var = ConceptualMapGraph::propertyName(k.properties()[p].name(), area.id);
