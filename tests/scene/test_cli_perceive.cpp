@@ -11,13 +11,13 @@
 
 namespace {
 
-struct Run {
+struct CliRun {
   std::string out;
   int status = -1;
 };
 
-Run run(const std::string& args) {
-  Run r;
+CliRun runCli(const std::string& args) {
+  CliRun r;
   const std::string cmd = std::string(LOCI_CLI) + " " + args + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   if (p == nullptr) return r;
@@ -29,7 +29,7 @@ Run run(const std::string& args) {
 
 TEST(CliPerceive, JsonForTheBookInTheBox) {
   const std::string file = std::string(LOCI_SOURCE_DIR) + "/examples/scenes/book_in_box_on_table.json";
-  const Run r = run("perceive " + file + " --json");
+  const CliRun r = runCli("perceive " + file + " --json");
   ASSERT_EQ(r.status, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["relations"].size(), 8u);
@@ -50,7 +50,7 @@ TEST(CliPerceive, BadInputNamesTheJsonPath) {
     std::ofstream out(path);
     out << R"({"objects": [{"id": "A", "geometry": {"type": "box", "size": [1, 0, 1]}, "pose": {"position": [0, 0, 0]}}]})";
   }
-  const Run r = run("perceive " + path.string());
+  const CliRun r = runCli("perceive " + path.string());
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.out.find("loci: error: /objects/0/geometry/size/1:"), std::string::npos) << r.out;
   std::filesystem::remove(path);
