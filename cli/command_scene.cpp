@@ -1,0 +1,50 @@
+// `loci scene FILE.json [--json] [--method auto|exact|approximate]`: reasoning on a
+// perception JSON scene (issue 4). Perceived On/In values (observation, else geometry)
+// become unary factors of the grounded spatial axioms; the output is the MAP world's
+// qualitative description, every grounded relation's perceived value, marginal P(true)
+// and MAP value, and which method ran (exact or approximate).
+#include <iostream>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "cli/command_registry.h"
+#include "kb/scene/perception_json.h"
+#include "models/scene_reasoner.h"
+
+namespace loci::cli {
+namespace {
+
+struct SceneOptions {
+  std::string file;
+  bool json = false;
+  SceneMethod method = SceneMethod::Auto;
+};
+
+void runScene(const SceneOptions& o) {
+  const Scene scene = loadPerceptionFile(o.file);
+  SceneReasonerParams p;
+  p.method = o.method;
+  const SceneReasoning result = SceneReasoner(p).run(scene);
+  if (o.json) std::cout << result.toJson().dump(2) << "\n";
+  else result.print(std::cout);
+}
+
+const CommandRegistrar registrar([](CLI::App& app) {
+  auto opts = std::make_shared<SceneOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "scene", "MAP world, marginals and a qualitative description of a perception JSON scene under the spatial axioms");
+  cmd->add_option("file", opts->file, "perception JSON file (docs/perception-json.md)")->required();
+  cmd->add_flag("--json", opts->json, "print JSON (method, relations, description, map_log_probability, ...)");
+  const std::map<std::string, SceneMethod> methods{
+      {"auto", SceneMethod::Auto}, {"exact", SceneMethod::Exact}, {"approximate", SceneMethod::Approximate}};
+  cmd->add_option("--method", opts->method,
+                  "auto (exact up to 5 non-base objects when it fits, else approximate), exact (junction tree or "
+                  "constrained enumeration), approximate (loopy BP + local search)")
+      ->transform(CLI::CheckedTransformer(methods, CLI::ignore_case))
+      ->default_str("auto");
+  cmd->callback([opts]() { runScene(*opts); });
+});
+
+}  // namespace
+}  // namespace loci::cli

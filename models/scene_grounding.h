@@ -1,0 +1,60 @@
+// A perceived scene grounded against the spatial-axioms model: Object instances for
+// the scene objects, base(x) for base objects, and the perceived values of On/In
+// (kb/scene/perceive_relations.h: observation, else geometry, else none) as the soft
+// evidence perceived_On / perceived_In, i.e. unary factors [1-p, p]. Keeps, for every
+// grounded relation variable On/In/On_t(x, y), its VarId and perceived value, so a
+// solver's assignment reads back as RelationValues.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "dsl/ground_model.h"
+#include "dsl/grounder.h"
+#include "dsl/model.h"
+#include "kb/scene/perceive_relations.h"
+#include "kb/scene/relation_values.h"
+#include "kb/scene/scene.h"
+
+namespace loci {
+
+struct GroundedRelation {
+  SpatialRelation relation = SpatialRelation::On;
+  std::size_t trajector = 0;  // indices into Scene::objects
+  std::size_t landmark = 0;
+  VarId var = 0;
+  std::optional<double> perceived;  // none for On_t and for unperceived On/In
+  PerceptionSource source = PerceptionSource::None;
+};
+
+class SceneGrounding {
+ public:
+  // Grounds `model` (the spatial axioms, or a model declaring the same names) for the
+  // scene with the given perceived values. Throws loci::Error from the grounder.
+  SceneGrounding(const Scene& scene, const std::vector<PerceivedRelation>& perceived, const dsl::Model& model,
+                 const dsl::Grounder::Params& params = {});
+
+  const dsl::GroundModel& ground() const { return ground_; }
+  const FactorGraph& graph() const { return ground_.graph; }
+  // One entry per grounded relation variable: by trajector, then landmark (scene
+  // order), On, In, On_t.
+  const std::vector<GroundedRelation>& relations() const { return relations_; }
+  std::size_t objectCount() const { return objects_; }
+  std::size_t nonBaseCount() const { return nonBase_; }
+  std::size_t baseCount() const { return objects_ - nonBase_; }
+
+  // The relation values of an assignment (indexed by VarId).
+  RelationValues truth(const std::vector<std::size_t>& assignment) const;
+  // An assignment of the relation variables from truth values; auxiliary variables
+  // are left at 0 (a solver or repair sets them).
+  std::vector<std::size_t> assignment(const RelationValues& truth) const;
+
+ private:
+  dsl::GroundModel ground_;
+  std::vector<GroundedRelation> relations_;
+  std::size_t objects_ = 0;
+  std::size_t nonBase_ = 0;
+};
+
+}  // namespace loci

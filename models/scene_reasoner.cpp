@@ -1,0 +1,205 @@
+#include "models/scene_reasoner.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "engine/error.h"
+#include "engine/junction_tree.h"
+#include "kb/scene/scene_description.h"
+#include "models/spatial_axiom_model.h"
+
+namespace loci {
+
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void requireBaseObject(const Scene& scene) {
+  bool base = false, nonBase = false;
+  for (const SceneObject& o : scene.objects) (o.base ? base : nonBase) = true;
+  if (nonBase && !base)
+    throw DataError("/objects",
+                    "a scene with non-base objects needs at least one base object (\"base\": true): otherwise no "
+                    "world satisfies the spatial axioms (every object must rest on or in something)");
+}
+
+// Every non-base object directly on the first base object: satisfies all twelve axioms.
+RelationValues safeWorld(const Scene& scene) {
+  RelationValues w(scene.objects.size());
+  std::size_t b = 0;
+  while (b < scene.objects.size() && !scene.objects[b].base) ++b;
+  for (std::size_t x = 0; x < scene.objects.size() && b < scene.objects.size(); ++x)
+    if (!scene.objects[x].base) {
+      w.set(SpatialRelation::On, x, b);
+      w.set(SpatialRelation::OnT, x, b);
+    }
+  return w;
+}
+
+[[noreturn]] void contradiction(const InconsistentEvidence& e) {
+  throw InconsistentEvidence(
+      "scene: no world satisfying the spatial axioms has nonzero probability under the perceived values (perceived "
+      "values of exactly 0 or 1 that contradict the axioms?): " +
+      std::string(e.what()));
+}
+
+// Sum-product or max-product BP, continued with damping when the undamped run does
+// not converge (warm start from its messages).
+InferenceResult runBP(const FactorGraph& g, const BPParams& p, double damping, std::size_t& iterations) {
+  LoopyBP bp(g, p);
+  InferenceResult r = bp.run();
+  iterations += r.iterations;
+  if (!r.converged() && damping > 0.0 && p.damping < damping) {
+    BPParams q = p;
+    q.damping = damping;
+    bp.setParams(q);
+    r = bp.run();
+    iterations += r.iterations;
+  }
+  return r;
+}
+
+}  // namespace
+
+std::string toString(SceneMethod m) {
+  switch (m) {
+    case SceneMethod::Auto: return "auto";
+    case SceneMethod::Exact: return "exact";
+    case SceneMethod::Approximate: return "approximate";
+  }
+  return "?";
+}
+
+std::optional<SceneMethod> parseSceneMethod(const std::string& s) {
+  for (SceneMethod m : {SceneMethod::Auto, SceneMethod::Exact, SceneMethod::Approximate})
+    if (toString(m) == s) return m;
+  return std::nullopt;
+}
+
+SceneReasoning SceneReasoner::run(const Scene& scene) const {
+  requireBaseObject(scene);
+  return run(scene, perceiveRelations(scene, params_.perception));
+}
+
+SceneReasoning SceneReasoner::run(const Scene& scene, const std::vector<PerceivedRelation>& perceived) const {
+  requireBaseObject(scene);
+  const auto t0 = std::chrono::steady_clock::now();
+  const SceneGrounding grounding(scene, perceived, spatialAxiomModel(), params_.grounding);
+  const double groundingSeconds = secondsSince(t0);
+  SceneReasoning out = infer(scene, grounding);
+  out.groundingSeconds = groundingSeconds;
+  return out;
+}
+
+SceneReasoning SceneReasoner::infer(const Scene& scene, const SceneGrounding& grounding) const {
+  requireBaseObject(scene);
+  const auto t0 = std::chrono::steady_clock::now();
+  const FactorGraph& g = grounding.graph();
+  SceneReasoning out;
+  for (const SceneObject& o : scene.objects) out.objectIds.push_back(o.id);
+  out.variables = g.numVariables();
+  out.factors = g.numFactors();
+  for (bool a : grounding.ground().auxiliary) out.auxiliaryVariables += a ? 1 : 0;
+
+  InferenceResult r;
+  std::optional<MapResult> map;
+  bool exact = false;
+  const bool small = grounding.nonBaseCount() <= params_.maxExactNonBase;
+  if (params_.method == SceneMethod::Exact || (params_.method == SceneMethod::Auto && small)) {
+    try {
+      JunctionTree::Params jp;
+      jp.map = true;
+      jp.factorMarginals = false;
+      const JunctionTree jt(jp);
+      const double clique = jt.plan(g).cost().maxCliqueEntries;
+      if (clique <= params_.jtMaxCliqueEntries) {
+        out.solver = "junction-tree";
+        out.reason = "junction tree plan fits (largest clique " + std::to_string(static_cast<long long>(clique)) +
+                     " entries)";
+        r = jt.run(g);
+      } else {
+        out.solver = "constrained-enumeration";
+        out.reason = "junction tree too wide (largest clique 2^" +
+                     std::to_string(static_cast<int>(std::lround(std::log2(clique)))) +
+                     " entries); enumeration of the worlds satisfying the axioms";
+        ConstrainedEnumeration::Params ep;
+        ep.maxNodes = params_.enumerationMaxNodes;
+        ConstrainedEnumeration::Stats stats;
+        r = ConstrainedEnumeration(ep).run(g, {}, &stats);
+        out.iterations = static_cast<std::size_t>(stats.nodes);
+      }
+      map = r.map;
+      exact = true;
+    } catch (const ModelTooLarge& e) {
+      if (params_.method == SceneMethod::Exact) throw;
+      out.reason = std::string("exact refused (") + e.what() + "); approximate";
+    } catch (const InconsistentEvidence& e) {
+      contradiction(e);
+    }
+  } else if (params_.method == SceneMethod::Auto) {
+    out.reason = std::to_string(grounding.nonBaseCount()) + " non-base objects > " +
+                 std::to_string(params_.maxExactNonBase) + " (exact limit)";
+  } else {
+    out.reason = "approximate requested";
+  }
+
+  if (!exact) {
+    out.solver = "loopy-bp+local-search";
+    out.iterations = 0;
+    try {
+      // Certain perceived values (p exactly 0 or 1; geometry gives 0 for far pairs) are
+      // clamps: conditioning on them shrinks or removes most axiom factors, and the
+      // conditioned graph defines the same distribution (its unary [1-p, p] already
+      // was a delta).
+      Evidence certain;
+      for (const GroundedRelation& gr : grounding.relations())
+        if (gr.perceived && (*gr.perceived == 0.0 || *gr.perceived == 1.0))
+          certain.clamp(gr.var, *gr.perceived == 1.0 ? 1 : 0);
+      const FactorGraph conditioned = certain.empty() ? g : condition(g, certain);
+      r = runBP(conditioned, params_.sumProduct, params_.dampingIfNeeded, out.iterations);
+      out.converged = r.converged();
+      BPParams mp = params_.maxProduct;
+      mp.semiring = BPSemiring::MaxProduct;
+      const InferenceResult m = runBP(conditioned, mp, params_.dampingIfNeeded, out.iterations);
+      const LocalSearchMap search(params_.search);
+      MapResult best = search.run(conditioned, m.map->assignment);
+      if (!best.feasible) {
+        const MapResult fromSafe = search.run(conditioned, grounding.assignment(safeWorld(scene)));
+        if (fromSafe.feasible) best = fromSafe;
+      }
+      map = best;
+    } catch (const InconsistentEvidence& e) {
+      contradiction(e);
+    }
+  }
+
+  // The MAP must satisfy every hard factor: checked here on the graph itself.
+  out.method = exact ? "exact" : "approximate";
+  out.feasible = map && map->feasible && g.logScore(map->assignment) > -std::numeric_limits<double>::infinity();
+  out.logZ = r.logZ;
+  out.mapWorld = RelationValues(scene.objects.size());
+  if (out.feasible) {
+    out.mapWorld = grounding.truth(map->assignment);
+    out.mapLogScore = g.logScore(map->assignment);
+    if (r.logZ) out.mapLogProbability = *out.mapLogScore - *r.logZ;
+    out.description = describeSceneText(out.objectIds, out.mapWorld);
+  }
+  for (const GroundedRelation& gr : grounding.relations()) {
+    SceneRelation s;
+    s.relation = gr.relation;
+    s.trajector = gr.trajector;
+    s.landmark = gr.landmark;
+    s.perceived = gr.perceived;
+    s.source = gr.source;
+    s.marginal = r.marginals.at(gr.var).at(1);
+    s.map = out.feasible && out.mapWorld.get(gr.relation, gr.trajector, gr.landmark);
+    out.relations.push_back(s);
+  }
+  out.inferenceSeconds = secondsSince(t0);
+  return out;
+}
+
+}  // namespace loci

@@ -1,0 +1,104 @@
+// Scene reasoning (issue 4): a perceived scene -> perceived On/In values -> the
+// spatial axioms grounded against the objects -> MAP world, marginals and a
+// qualitative description.
+//
+// Methods:
+//   exact: the junction tree when its plan (JunctionTree::plan, no tables built) has
+//     a largest clique of at most jtMaxCliqueEntries entries; otherwise the constrained
+//     enumeration (engine/constrained_enumeration.h), which visits only worlds that
+//     satisfy the hard axioms, within enumerationMaxNodes search nodes.
+//   approximate: relation variables with a certain perceived value (p = 0 or 1) are
+//     clamped (condition(): same distribution, smaller factors); then sum-product
+//     loopy BP in the log domain for the marginals (undamped first; if it does not
+//     converge, continued with damping `dampingIfNeeded`), max-product BP decoded for a
+//     MAP start, then LocalSearchMap from that start (repair of violated axioms, then
+//     ICM improvement). If that is still infeasible, local search runs again from the
+//     world "every non-base object directly on the first base object", which satisfies
+//     all twelve axioms. The result is checked (log score > -inf); an infeasible one is
+//     reported with feasible = false, never silently. log P(MAP) uses the Bethe log Z.
+// Automatic rule (SceneMethod::Auto): exact when the scene has at most
+// maxExactNonBase non-base objects and the chosen exact solver finishes within its
+// budget (a ModelTooLarge from the enumeration falls back to approximate, and
+// SceneReasoning::reason says so); approximate otherwise. Forcing Exact throws
+// ModelTooLarge when the budget is exceeded.
+//
+// A scene with non-base objects but no base object has no world satisfying the axioms
+// (On_t u In is a strict partial order by (3)-(9), and by (11) every non-base object
+// must have a successor in it, so a maximal element must be a base object); it is
+// rejected with a DataError at /objects before grounding.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+
+#include "dsl/grounder.h"
+#include "engine/constrained_enumeration.h"
+#include "engine/local_search_map.h"
+#include "engine/loopy_bp.h"
+#include "kb/scene/perception_params.h"
+#include "kb/scene/scene.h"
+#include "models/scene_grounding.h"
+#include "models/scene_reasoning.h"
+
+namespace loci {
+
+enum class SceneMethod { Auto, Exact, Approximate };
+std::string toString(SceneMethod m);
+// "auto", "exact", "approximate"; nullopt otherwise.
+std::optional<SceneMethod> parseSceneMethod(const std::string& s);
+
+struct SceneReasonerParams {
+  SceneMethod method = SceneMethod::Auto;
+  PerceptionParams perception;
+  dsl::Grounder::Params grounding;
+  // Automatic rule.
+  std::size_t maxExactNonBase = 5;
+  // Exact solvers.
+  double jtMaxCliqueEntries = double(std::size_t{1} << 22);
+  double enumerationMaxNodes = 5e8;  // 5 non-base + 2 base objects with uninformative values: 3e8
+  // Approximate.
+  BPParams sumProduct = defaultBP(BPSemiring::SumProduct);
+  BPParams maxProduct = defaultBP(BPSemiring::MaxProduct);
+  double dampingIfNeeded = 0.5;
+  LocalSearchMap::Params search = defaultSearch();
+
+  static BPParams defaultBP(BPSemiring s) {
+    BPParams p;
+    p.semiring = s;
+    p.schedule = BPSchedule::Sequential;
+    p.tolerance = 1e-6;
+    // Perceived values as small as exp(-200) occur (far pairs); in linear mode their
+    // ratios underflow to spurious zeros, which BP reports as a contradiction.
+    p.logDomain = true;
+    p.maxIterations = 200;
+    p.factorBeliefs = false;
+    return p;
+  }
+  static LocalSearchMap::Params defaultSearch() {
+    LocalSearchMap::Params p;
+    p.restarts = 10;
+    p.timeLimitSeconds = 0.5;
+    return p;
+  }
+};
+
+class SceneReasoner {
+ public:
+  SceneReasoner() = default;
+  explicit SceneReasoner(SceneReasonerParams p) : params_(std::move(p)) {}
+
+  // Perceives (observations, else geometry), grounds the shipped axiom model and infers.
+  SceneReasoning run(const Scene& scene) const;
+  // The same with perceived values given by the caller.
+  SceneReasoning run(const Scene& scene, const std::vector<PerceivedRelation>& perceived) const;
+  // Inference on a grounding already made (for benchmarks that time the stages).
+  SceneReasoning infer(const Scene& scene, const SceneGrounding& grounding) const;
+
+  const SceneReasonerParams& params() const { return params_; }
+
+ private:
+  SceneReasonerParams params_;
+};
+
+}  // namespace loci
