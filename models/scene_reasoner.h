@@ -67,7 +67,7 @@ struct SceneReasonerParams {
     BPParams p;
     p.semiring = s;
     p.schedule = BPSchedule::Sequential;
-    p.tolerance = 1e-6;
+    p.tolerance = 1e-4;  // marginals to 1e-4 suffice for a description
     // Perceived values as small as exp(-200) occur (far pairs); in linear mode their
     // ratios underflow to spurious zeros, which BP reports as a contradiction.
     p.logDomain = true;
