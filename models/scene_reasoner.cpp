@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "engine/arc_consistency.h"
 #include "engine/error.h"
 #include "engine/junction_tree.h"
 #include "kb/scene/scene_description.h"
@@ -150,22 +151,23 @@ SceneReasoning SceneReasoner::infer(const Scene& scene, const SceneGrounding& gr
     out.solver = "loopy-bp+local-search";
     out.iterations = 0;
     try {
-      // Certain perceived values (p exactly 0 or 1; geometry gives 0 for far pairs) are
-      // clamps: conditioning on them shrinks or removes most axiom factors, and the
-      // conditioned graph defines the same distribution (its unary [1-p, p] already
-      // was a delta).
-      Evidence certain;
-      for (const GroundedRelation& gr : grounding.relations())
-        if (gr.perceived && (*gr.perceived == 0.0 || *gr.perceived == 1.0))
-          certain.clamp(gr.var, *gr.perceived == 1.0 ? 1 : 0);
-      const FactorGraph conditioned = certain.empty() ? g : condition(g, certain);
+      // States in no world of nonzero probability are pruned by arc consistency over
+      // the hard zeros (certain perceived values, p = 0 or 1, start it: geometry gives
+      // exactly 0 for far pairs), and the variables left with one state are clamped.
+      // The conditioned graph has the same distribution and far smaller factors.
+      const std::optional<Evidence> forced = ArcConsistency::forcedStates(g);
+      if (!forced) throw InconsistentEvidence("arc consistency emptied a domain");
+      const FactorGraph conditioned = forced->empty() ? g : condition(g, *forced);
       r = runBP(conditioned, params_.sumProduct, params_.dampingIfNeeded, out.iterations);
       out.converged = r.converged();
       BPParams mp = params_.maxProduct;
       mp.semiring = BPSemiring::MaxProduct;
       const InferenceResult m = runBP(conditioned, mp, params_.dampingIfNeeded, out.iterations);
       const LocalSearchMap search(params_.search);
-      MapResult best = search.run(conditioned, m.map->assignment);
+      // When arc consistency determined every variable, the decoded world is the only
+      // one with nonzero probability: nothing to search.
+      const bool determined = forced->hard().size() == g.numVariables() && m.map->feasible;
+      MapResult best = determined ? *m.map : search.run(conditioned, m.map->assignment);
       if (!best.feasible) {
         const MapResult fromSafe = search.run(conditioned, grounding.assignment(safeWorld(scene)));
         if (fromSafe.feasible) best = fromSafe;

@@ -7,8 +7,9 @@
 //     a largest clique of at most jtMaxCliqueEntries entries; otherwise the constrained
 //     enumeration (engine/constrained_enumeration.h), which visits only worlds that
 //     satisfy the hard axioms, within enumerationMaxNodes search nodes.
-//   approximate: relation variables with a certain perceived value (p = 0 or 1) are
-//     clamped (condition(): same distribution, smaller factors); then sum-product
+//   approximate: arc consistency over the hard zeros (engine/arc_consistency.h; the
+//     certain perceived values p = 0 or 1 seed it) clamps every variable left with one
+//     state (condition(): same distribution, smaller factors); then sum-product
 //     loopy BP in the log domain for the marginals (undamped first; if it does not
 //     converge, continued with damping `dampingIfNeeded`), max-product BP decoded for a
 //     MAP start, then LocalSearchMap from that start (repair of violated axioms, then
