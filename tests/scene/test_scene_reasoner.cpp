@@ -357,3 +357,29 @@ TEST(SceneReasoner, ForcedExactRefusesBeyondItsBudget) {
 
 }  // namespace
 }  // namespace loci
+
+namespace loci {
+namespace {
+
+// Geometric scenes give perceived values near e^-200 for far pairs. BP in the linear
+// domain must not turn their underflowing products into a reported contradiction: the
+// answer equals the log-domain run.
+TEST(SceneReasoner, LinearDomainBPAgreesWithLogDomain) {
+  for (std::size_t n : {6, 12}) {
+    const Scene s = parsePerception(testing::syntheticScene(n));
+    SceneReasonerParams logP;
+    logP.method = SceneMethod::Approximate;
+    SceneReasonerParams linP = logP;
+    linP.sumProduct.logDomain = false;
+    linP.maxProduct.logDomain = false;
+    const SceneReasoning a = SceneReasoner(logP).run(s);
+    SceneReasoning b;
+    ASSERT_NO_THROW(b = SceneReasoner(linP).run(s)) << n << " objects";
+    ASSERT_EQ(a.relations.size(), b.relations.size());
+    for (std::size_t i = 0; i < a.relations.size(); ++i)
+      EXPECT_NEAR(a.relations[i].marginal, b.relations[i].marginal, 1e-6) << n << " objects, relation " << i;
+  }
+}
+
+}  // namespace
+}  // namespace loci
