@@ -6,7 +6,7 @@ packages=(
   libeigen3-dev libsuitesparse-dev libnlopt-cxx-dev libboost-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libqhull-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  pybind11-dev python3-dev python3-numpy libpng-dev libcairo2-dev graphviz
+  pybind11-dev python3-dev libpng-dev libcairo2-dev graphviz
 )
 missing=()
 for p in "${packages[@]}"; do
