@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "engine/error.h"
+#include "engine/io/json_file.h"
 
 namespace loci::dsl {
 
@@ -86,14 +87,7 @@ Instances Instances::fromJson(const nlohmann::json& j) {
 }
 
 Instances Instances::fromFile(const std::string& file) {
-  std::ifstream f(file);
-  if (!f) throw loci::Error("cannot read instances file '" + file + "'");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(f);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw loci::Error(file + ": invalid JSON: " + e.what());
-  }
+  const nlohmann::json j = readJsonFile(file, "instances file");
   try {
     return fromJson(j);
   } catch (const DataError& e) {

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "engine/error.h"
+#include "engine/io/json_file.h"
 #include "kb/json_access.h"
 
 namespace loci {
@@ -96,14 +97,7 @@ FloorPlan FloorPlan::fromJson(const nlohmann::json& j, const DefaultKnowledge* k
 }
 
 FloorPlan FloorPlan::fromFile(const std::string& path, const DefaultKnowledge* k) {
-  std::ifstream in(path);
-  if (!in) throw FormatError(path, 0, "cannot open floor plan");
-  Json j;
-  try {
-    j = Json::parse(in);
-  } catch (const Json::parse_error& e) {
-    throw FormatError(path, 0, std::string("not JSON: ") + e.what());
-  }
+  const Json j = readJsonFile(path, "floor plan");
   return fromJson(j, k);
 }
 

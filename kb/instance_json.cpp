@@ -5,6 +5,7 @@
 #include <set>
 
 #include "engine/error.h"
+#include "engine/io/json_file.h"
 #include "kb/json_access.h"
 #include "kb/observation_likelihood.h"
 
@@ -125,14 +126,7 @@ std::vector<InstanceUpdate> readInstanceUpdates(const Json& j, const DefaultKnow
 }
 
 std::vector<InstanceUpdate> readInstanceFile(const std::string& path, const DefaultKnowledge* k) {
-  std::ifstream in(path);
-  if (!in) throw FormatError(path, 0, "cannot open instance file");
-  Json j;
-  try {
-    j = Json::parse(in);
-  } catch (const Json::parse_error& e) {
-    throw FormatError(path, 0, std::string("not JSON: ") + e.what());
-  }
+  const Json j = readJsonFile(path, "instance file");
   return readInstanceUpdates(j, k);
 }
 

@@ -5,6 +5,7 @@
 #include <ostream>
 
 #include "engine/error.h"
+#include "engine/io/json_file.h"
 #include "kb/json_access.h"
 
 namespace loci {
@@ -71,14 +72,7 @@ SensorModel SensorModel::fromJson(const nlohmann::json& j, const DefaultKnowledg
 }
 
 SensorModel SensorModel::fromFile(const std::string& path, const DefaultKnowledge* k) {
-  std::ifstream in(path);
-  if (!in) throw FormatError(path, 0, "cannot open sensor file");
-  Json j;
-  try {
-    j = Json::parse(in);
-  } catch (const Json::parse_error& e) {
-    throw FormatError(path, 0, std::string("not JSON: ") + e.what());
-  }
+  const Json j = readJsonFile(path, "sensor file");
   return fromJson(j, k);
 }
 

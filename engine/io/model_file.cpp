@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/error.h"
+#include "engine/io/json_file.h"
 #include "engine/io/fg_format.h"
 #include "engine/io/uai_format.h"
 
@@ -15,14 +16,7 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 }
 
 Evidence readJsonEvidence(const std::string& path, const FactorGraph& g) {
-  std::ifstream in(path);
-  if (!in) throw FormatError(path, 0, "cannot open evidence file");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw DataError(path, std::string("not valid JSON: ") + e.what());
-  }
+  const nlohmann::json j = readJsonFile(path, "evidence file");
   if (!j.is_object()) throw DataError(path + ": /", "evidence must be an object {\"variable\": state}");
   Evidence e;
   for (const auto& [name, state] : j.items()) {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "engine/error.h"
+#include "engine/io/json_file.h"
 #include "kb/geometry/convex_polytope.h"
 
 namespace loci {
@@ -252,20 +253,7 @@ Scene parsePerceptionText(const std::string& text, const PerceptionJsonParams& p
 }
 
 Scene loadPerceptionFile(const std::string& path, const PerceptionJsonParams& params) {
-  std::ifstream in(path);
-  if (!in) throw FormatError(path, 0, "cannot open file");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  const std::string text = buf.str();
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    const std::size_t upto = std::min<std::size_t>(e.byte, text.size());
-    const std::size_t line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(upto), '\n'));
-    throw FormatError(path, line, std::string("invalid JSON: ") + e.what());
-  }
-  return parsePerception(doc, params);
+  return parsePerception(readJsonFile(path, "perception file"), params);
 }
 
 }  // namespace loci

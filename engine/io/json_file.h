@@ -1,0 +1,15 @@
+// Reading a JSON document from a file, the one way every loci input does it: a file
+// that cannot be opened or is not JSON is a FormatError naming the file (and the line
+// of a syntax error). What the document means is checked by its reader, which names
+// JSON paths (DataError).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace loci {
+
+// `what` names the document in the message ("instance file", "floor plan", ...).
+nlohmann::json readJsonFile(const std::string& path, const std::string& what);
+
+}  // namespace loci
