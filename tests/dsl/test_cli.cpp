@@ -2,6 +2,8 @@
 // and model errors printed as diagnostics with exit status 1.
 #include <gtest/gtest.h>
 
+#include "tests/support/run_command.h"
+
 #include <array>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -22,16 +24,12 @@ struct CliRun {
 };
 
 CliRun runCli(const std::string& args) {
-  const std::string cmd = std::string(LOCI_CLI) + " " + args + " 2>&1";
-  CliRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  std::size_t n = 0;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
+  // stdout and stderr together: the checks look for messages in either.
+  const auto r = loci::testing::runCommand(std::string(LOCI_CLI) + " " + args);
+  CliRun out;
+  out.status = r.exitCode;
+  out.out = r.out + r.err;
+  return out;
 }
 
 const std::string kSrc = LOCI_SOURCE_DIR;

@@ -1,4 +1,6 @@
 #include <gtest/gtest.h>
+
+#include "tests/support/run_command.h"
 #include <nlohmann/json.hpp>
 
 #include <array>
@@ -16,14 +18,12 @@ struct CliRun {
 };
 
 CliRun run(const std::string& args) {
-  CliRun r;
-  const std::string cmd = std::string(LOCI_CLI) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) r.out += buf.data();
-  r.status = pclose(p);
-  return r;
+  // stdout and stderr together: the checks look for messages in either.
+  const auto r = loci::testing::runCommand(std::string(LOCI_CLI) + " " + args);
+  CliRun out;
+  out.status = r.exitCode;
+  out.out = r.out + r.err;
+  return out;
 }
 
 const std::string kDefault = std::string(LOCI_SOURCE_DIR) + "/kb/default/conceptual-map.yaml";
@@ -51,7 +51,7 @@ TEST(CliKb, BadFileIsALociErrorWithThePath) {
   std::fputs("connectivity:\n  hallway: {garage: 1}\n", f);
   std::fclose(f);
   const CliRun r = run("kb --kb " + kDefault + " " + bad);
-  EXPECT_EQ(WEXITSTATUS(r.status), 1);
+  EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.out.find("loci: error: " + bad + ":2: connectivity/hallway/garage: unknown room category"),
             std::string::npos)
       << r.out;

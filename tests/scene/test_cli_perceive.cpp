@@ -1,6 +1,8 @@
 // `loci perceive`: JSON output on an example and the error message for bad input.
 #include <gtest/gtest.h>
 
+#include "tests/support/run_command.h"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -17,14 +19,12 @@ struct CliRun {
 };
 
 CliRun runCli(const std::string& args) {
-  CliRun r;
-  const std::string cmd = std::string(LOCI_CLI) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p) != nullptr) r.out += buf.data();
-  r.status = pclose(p);
-  return r;
+  // stdout and stderr together: the checks look for messages in either.
+  const auto r = loci::testing::runCommand(std::string(LOCI_CLI) + " " + args);
+  CliRun out;
+  out.status = r.exitCode;
+  out.out = r.out + r.err;
+  return out;
 }
 
 TEST(CliPerceive, JsonForTheBookInTheBox) {
