@@ -11,6 +11,7 @@
 #include "engine/io/uai_format.h"
 #include "tests/support/random_models.h"
 #include "tests/support/run_command.h"
+#include "tests/support/temp_dir.h"
 
 namespace loci {
 namespace {
@@ -19,17 +20,9 @@ namespace fs = std::filesystem;
 
 class InferCommand : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("loci-infer-" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
-  fs::path dir_;
+  std::string write(const std::string& name, const std::string& text) { return tmp_.write(name, text); }
+  testing::TempDir tmp_{"loci-infer"};
+  const fs::path& dir_ = tmp_.path();
 };
 
 TEST_F(InferCommand, HelpListsTheOptions) {

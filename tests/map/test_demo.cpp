@@ -2,6 +2,8 @@
 // outputs written, JSON keys, errors with exit code 1 naming the file or JSON path.
 #include <gtest/gtest.h>
 
+#include "tests/support/temp_dir.h"
+
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -46,17 +48,9 @@ TEST(MapDemo, AccuracyStaysAboveTheFloorOnSeveralSeeds) {
 
 class MapCommand : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("loci-map-" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
-  fs::path dir_;
+  std::string write(const std::string& name, const std::string& text) { return tmp_.write(name, text); }
+  loci::testing::TempDir tmp_{"loci-map"};
+  const fs::path& dir_ = tmp_.path();
 };
 
 void expectReportKeys(const nlohmann::json& j, bool truth) {
