@@ -1,7 +1,9 @@
 // Conceptual-map update latency on a synthetic 100-area building, incremental
-// (warm-started BP, messages carried over by name) against a full rebuild (fresh graph,
-// cold BP) and against grounding the shipped models, all measured in the same run; the
-// ratios are printed at the end.
+// (warm-started BP on the category graph, link messages carried over) against three
+// baselines measured in the same run: a full rebuild (every area summed out again, a
+// fresh category graph, cold BP), the full graph (properties and counts as variables,
+// about 10x the variables) built and solved by cold BP, and grounding the shipped models
+// then cold BP. The ratios and the 5 ms target are printed at the end.
 //
 //   build/bench/bench_conceptual_map                      # latency benchmarks + ratios
 //   build/bench/bench_conceptual_map --accuracy-seeds=20  # demo accuracy over seeds 1..20
@@ -166,6 +168,14 @@ void BM_FullRebuild(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(m.rebuild());
 }
 
+void BM_FullGraphColdBP(benchmark::State& state) {
+  ConceptualMap& m = builtMap();
+  for (auto _ : state) {
+    const ConceptualMapGraph g = ConceptualMapGraph::build(kb().knowledge(), m.state(), m.params().graph);
+    benchmark::DoNotOptimize(LoopyBP(g.graph(), m.params().bp).run());
+  }
+}
+
 void BM_GroundShippedModelsAndRunBP(benchmark::State& state) {
   ConceptualMap& m = builtMap();
   for (auto _ : state) {
@@ -178,6 +188,7 @@ void BM_GroundShippedModelsAndRunBP(benchmark::State& state) {
 BENCHMARK(BM_EvidenceUpdate)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StructuralUpdate)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FullRebuild)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FullGraphColdBP)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GroundShippedModelsAndRunBP)->Unit(benchmark::kMillisecond);
 
 class RatioReporter : public benchmark::ConsoleReporter {
@@ -225,8 +236,15 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     if (std::strncmp(argv[i], "--accuracy-seeds=", 17) == 0) return loci::accuracyOverSeeds(std::atoi(argv[i] + 17));
     // Variations of the BP settings, to compare schedules and tolerances.
-    if (std::strncmp(argv[i], "--bp-schedule=", 14) == 0)
-      loci::mapParams().bp.schedule = loci::parseBPSchedule(argv[i] + 14).value_or(loci::BPSchedule::Sequential);
+    if (std::strncmp(argv[i], "--bp-schedule=", 14) == 0) {
+      const auto s = loci::parseBPSchedule(argv[i] + 14);
+      if (!s) {
+        std::cerr << "bench_conceptual_map: unknown schedule '" << (argv[i] + 14)
+                  << "' (parallel, sequential, random, residual)\n";
+        return 2;
+      }
+      loci::mapParams().bp.schedule = *s;
+    }
     if (std::strncmp(argv[i], "--bp-tol=", 9) == 0) loci::mapParams().bp.tolerance = std::atof(argv[i] + 9);
   }
   benchmark::Initialize(&argc, argv);
@@ -238,12 +256,18 @@ int main(int argc, char** argv) {
     return it == t.end() ? 0.0 : it->second;
   };
   const double ev = get("BM_EvidenceUpdate"), st = get("BM_StructuralUpdate"), fr = get("BM_FullRebuild"),
-               gr = get("BM_GroundShippedModelsAndRunBP");
+               fg = get("BM_FullGraphColdBP"), gr = get("BM_GroundShippedModelsAndRunBP");
   std::cout << std::fixed << std::setprecision(3) << "\nper update on " << loci::builtMap().areas().size()
-            << " areas: evidence " << ev << " ms, structural " << st << " ms; full rebuild " << fr
-            << " ms, grounding the shipped models + cold BP " << gr << " ms\n";
-  if (ev > 0 && st > 0)
-    std::cout << "rebuild / evidence update: " << fr / ev << "x, rebuild / structural update: " << fr / st
-              << "x, grounding / evidence update: " << gr / ev << "x\n";
+            << " areas: evidence " << ev << " ms, structural " << st << " ms; baselines: rebuild " << fr
+            << " ms, full graph + cold BP " << fg << " ms, grounding the shipped models + cold BP " << gr << " ms\n";
+  auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
+  if (ev > 0 && st > 0) {
+    std::cout << "rebuild / evidence: " << ratio(fr, ev) << "x, rebuild / structural: " << ratio(fr, st)
+              << "x, full graph / structural: " << ratio(fg, st) << "x, grounding / evidence: " << ratio(gr, ev)
+              << "x\n";
+    const double worst = std::max(ev, st);
+    std::cout << "target < 5 ms per update: " << (worst < 5.0 ? "met" : "NOT met") << " (slowest kind " << worst
+              << " ms)\n";
+  }
   return 0;
 }

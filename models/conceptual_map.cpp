@@ -1,6 +1,7 @@
 #include "models/conceptual_map.h"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 
 #include "engine/error.h"
@@ -31,9 +32,7 @@ std::string toString(UpdateReport::Kind k) {
 }
 
 ConceptualMap::ConceptualMap(const DefaultKnowledge& knowledge, Params p)
-    : knowledge_(knowledge), params_(std::move(p)), state_(&knowledge) {
-  graph_ = ConceptualMapGraph::build(knowledge_, state_, params_.graph);
-}
+    : knowledge_(knowledge), params_(std::move(p)), tables_(knowledge, params_.graph.maxCount), state_(&knowledge) {}
 
 UpdateReport ConceptualMap::apply(const InstanceUpdate& u) {
   const double t0 = nowMs();
@@ -47,12 +46,20 @@ UpdateReport ConceptualMap::applyAll(const std::vector<InstanceUpdate>& us) {
   return update(change, t0);
 }
 
+void ConceptualMap::sumOut(AreaId a) { leaves_.insert_or_assign(a, AreaLeaves::compute(knowledge_, state_, tables_, a)); }
+
 UpdateReport ConceptualMap::rebuild() {
   const double t0 = nowMs();
   UpdateReport r;
   r.kind = UpdateReport::Kind::Rebuild;
-  graph_ = ConceptualMapGraph::build(knowledge_, state_, params_.graph);
-  bp_ = std::make_unique<LoopyBP>(graph_.graph(), params_.bp);
+  full_.reset();
+  fullResult_.reset();
+  bp_.reset();  // if summing out throws, the next update rebuilds again
+  leaves_.clear();
+  for (const MapArea& area : state_.segmentation().areas()) sumOut(area.id);
+  r.areasSummedOut = leaves_.size();
+  cat_ = CategoryGraph::build(knowledge_, tables_, leaves_, state_.segmentation().links());
+  bp_ = std::make_unique<LoopyBP>(cat_.graph(), params_.bp);
   runBP(r);
   r.milliseconds = nowMs() - t0;
   return r;
@@ -65,76 +72,145 @@ UpdateReport ConceptualMap::update(const MapChange& change, double startedMs) {
     return r;
   }
   UpdateReport r;
-  if (structural(change)) {
-    r.kind = UpdateReport::Kind::Structural;
-    ConceptualMapGraph next = ConceptualMapGraph::build(knowledge_, state_, params_.graph);
-    auto bp = std::make_unique<LoopyBP>(next.graph(), params_.bp);
-    // Carry every message over whose factor and variable exist by name in both graphs.
-    const FactorGraph& og = graph_.graph();
-    const FactorGraph& ng = next.graph();
-    for (std::size_t a = 0; a < ng.numFactors(); ++a) {
-      const Factor& f = ng.factor(a);
-      if (f.arity() < 2) continue;
-      const auto oa = graph_.factorIndex(next.factorKeys()[a]);
-      if (!oa) continue;
-      for (VarId v : f.vars()) {
-        const auto ov = og.find(ng.variable(v).name());
-        if (!ov) continue;
-        bp->setMessage(a, v, bp_->message(*oa, *ov));
-        ++r.seededMessages;
-      }
-    }
-    graph_ = std::move(next);
-    bp_ = std::move(bp);
-  } else {
-    const std::vector<AreaId> dirty = change.dirtyAreas();
-    if (dirty.empty()) {
-      r.kind = UpdateReport::Kind::None;
-      r.areas = graph_.areas().size();
-      r.milliseconds = nowMs() - startedMs;
-      return r;
-    }
-    r.kind = UpdateReport::Kind::Evidence;
-    // The graph keeps the current factors too (queries read it), BP its own copy.
-    auto set = [&](std::size_t i, Factor f) {
-      graph_.setFactor(i, f);
-      bp_->setFactor(i, std::move(f));
-    };
-    for (AreaId a : dirty) {
-      if (!graph_.hasArea(a)) continue;
-      for (std::size_t p = 0; p < knowledge_.properties().size(); ++p)
-        set(graph_.propertyEvidenceFactor(a, p),
-            ConceptualMapGraph::propertyEvidence(knowledge_, state_, a, p, graph_.propertyVar(a, p)));
-      for (std::size_t k = 0; k < knowledge_.objectClasses().size(); ++k)
-        set(graph_.detectionFactor(a, k), ConceptualMapGraph::detectionEvidence(knowledge_, state_, a, k,
-                                                                               graph_.countVar(a, k),
-                                                                               params_.graph.maxCount));
-    }
+  full_.reset();
+  fullResult_.reset();
+  try {
+    if (structural(change))
+      updateStructure(change, r);
+    else
+      updateEvidence(change, r);
+  } catch (...) {
+    bp_.reset();  // the leaves or messages may be half-updated: the next update rebuilds
+    throw;
   }
-  runBP(r);
+  if (r.kind != UpdateReport::Kind::None) runBP(r);
+  r.areas = cat_.areas().size();
   r.milliseconds = nowMs() - startedMs;
   return r;
 }
 
+void ConceptualMap::updateStructure(const MapChange& change, UpdateReport& r) {
+  r.kind = UpdateReport::Kind::Structural;
+  // The leaves must match the new segmentation: dirty areas are summed out again, gone
+  // ones dropped (the check against the segmentation also covers merges and splits).
+  for (AreaId a : change.removed) leaves_.erase(a);
+  for (AreaId a : change.dirtyAreas()) sumOut(a), ++r.areasSummedOut;
+  const std::vector<MapArea>& areas = state_.segmentation().areas();
+  if (areas.size() != leaves_.size() ||
+      std::any_of(areas.begin(), areas.end(), [&](const MapArea& m) { return leaves_.count(m.id) == 0; })) {
+    std::map<AreaId, AreaLeaves> kept;
+    for (const MapArea& m : areas) {
+      auto it = leaves_.find(m.id);
+      if (it != leaves_.end()) {
+        kept.emplace(m.id, std::move(it->second));
+      } else {
+        kept.emplace(m.id, AreaLeaves::compute(knowledge_, state_, tables_, m.id));
+        ++r.areasSummedOut;
+      }
+    }
+    leaves_ = std::move(kept);
+  }
+  CategoryGraph next = CategoryGraph::build(knowledge_, tables_, leaves_, state_.segmentation().links());
+  auto bp = std::make_unique<LoopyBP>(next.graph(), params_.bp);
+  // Carry every link message over whose link existed before.
+  for (const CategoryGraph::Link& l : next.links()) {
+    const auto old = cat_.linkFactor(l.a, l.b);
+    if (!old) continue;
+    for (AreaId a : {l.a, l.b}) {
+      bp->setMessage(l.factor, next.var(a), bp_->message(*old, cat_.var(a)));
+      ++r.seededMessages;
+    }
+  }
+  cat_ = std::move(next);
+  bp_ = std::move(bp);
+}
+
+void ConceptualMap::updateEvidence(const MapChange& change, UpdateReport& r) {
+  const std::vector<AreaId> dirty = change.dirtyAreas();
+  if (dirty.empty()) {
+    r.kind = UpdateReport::Kind::None;
+    return;
+  }
+  r.kind = UpdateReport::Kind::Evidence;
+  for (AreaId a : dirty) {
+    if (!cat_.hasArea(a)) continue;
+    sumOut(a);
+    ++r.areasSummedOut;
+    const std::vector<double>& u = leaves_.at(a).unary;
+    // The category graph keeps the current unary too (the MAP labelling reads it).
+    const std::size_t i = cat_.setUnary(a, u);
+    bp_->setFactor(i, cat_.graph().factor(i));
+  }
+}
+
 void ConceptualMap::runBP(UpdateReport& r) {
   const double t0 = nowMs();
-  result_ = bp_->run();
+  catResult_ = bp_->run();
   r.bpMilliseconds = nowMs() - t0;
-  r.iterations = result_.iterations;
-  r.converged = result_.converged();
-  r.areas = graph_.areas().size();
+  r.iterations = catResult_.iterations;
+  r.converged = catResult_.converged();
+  r.areas = cat_.areas().size();
+}
+
+const ConceptualMapGraph& ConceptualMap::graph() const {
+  if (!full_) full_ = ConceptualMapGraph::build(knowledge_, state_, params_.graph);
+  return *full_;
+}
+
+const InferenceResult& ConceptualMap::result() const {
+  if (fullResult_) return *fullResult_;
+  const ConceptualMapGraph& g = graph();
+  InferenceResult r;
+  r.method = catResult_.method;
+  r.stop = catResult_.stop;
+  r.iterations = catResult_.iterations;
+  r.maxDiff = catResult_.maxDiff;
+  r.seconds = catResult_.seconds;
+  r.marginals.resize(g.graph().numVariables());
+  const std::size_t np = knowledge_.properties().size();
+  for (AreaId a : cat_.areas()) {
+    r.marginals[g.categoryVar(a)] = categoryBelief(a);
+    for (std::size_t l = 0; l < tables_.numLeaves(); ++l)
+      r.marginals[l < np ? g.propertyVar(a, l) : g.countVar(a, l - np)] = leafBelief(a, l);
+  }
+  if (catResult_.logZ) {
+    double lz = *catResult_.logZ;
+    for (const auto& entry : leaves_) lz += entry.second.logScale;
+    r.logZ = lz;
+  }
+  fullResult_ = std::move(r);
+  return *fullResult_;
 }
 
 std::vector<double> ConceptualMap::categoryBelief(AreaId a) const {
-  const VarId v = graph_.categoryVar(a);
-  LOCI_REQUIRE(v < result_.marginals.size(), "conceptual map: no beliefs yet");
-  return result_.marginals[v];
+  const VarId v = cat_.var(a);
+  LOCI_REQUIRE(v < catResult_.marginals.size(), "conceptual map: no beliefs yet");
+  return catResult_.marginals[v];
+}
+
+std::vector<double> ConceptualMap::linkProduct(AreaId a) const {
+  LOCI_REQUIRE(bp_ != nullptr, "conceptual map: no beliefs yet");
+  const VarId v = cat_.var(a);
+  std::vector<double> L(tables_.numCategories, 1.0);
+  for (std::size_t f : cat_.linksOf(a)) {
+    const std::vector<double> m = bp_->message(f, v);
+    for (std::size_t c = 0; c < L.size(); ++c) L[c] *= m[c];
+  }
+  return L;
+}
+
+std::vector<double> ConceptualMap::leafBelief(AreaId a, std::size_t leaf) const {
+  return leaves_.at(a).leafBelief(tables_, leaf, linkProduct(a));
+}
+
+std::size_t ConceptualMap::propertyIndex(const std::string& property) const {
+  for (std::size_t p = 0; p < knowledge_.properties().size(); ++p)
+    if (knowledge_.properties()[p].name() == property) return p;
+  throw InvalidArgument("conceptual map: unknown property '" + property + "'");
 }
 
 std::vector<double> ConceptualMap::propertyBelief(AreaId a, const std::string& property) const {
-  for (std::size_t p = 0; p < knowledge_.properties().size(); ++p)
-    if (knowledge_.properties()[p].name() == property) return result_.marginals.at(graph_.propertyVar(a, p));
-  throw InvalidArgument("conceptual map: unknown property '" + property + "'");
+  return leafBelief(a, propertyIndex(property));
 }
 
 std::size_t ConceptualMap::classIndex(const std::string& objectClass) const {
@@ -144,7 +220,7 @@ std::size_t ConceptualMap::classIndex(const std::string& objectClass) const {
 }
 
 std::vector<double> ConceptualMap::countBelief(AreaId a, const std::string& objectClass) const {
-  return result_.marginals.at(graph_.countVar(a, classIndex(objectClass)));
+  return leafBelief(a, knowledge_.properties().size() + classIndex(objectClass));
 }
 
 double ConceptualMap::presence(AreaId a, const std::string& objectClass) const {
@@ -156,33 +232,8 @@ double ConceptualMap::presenceGivenCategory(const std::string& objectClass, cons
 }
 
 MapLabelling ConceptualMap::mapLabelling() const {
-  // The category graph with each area's leaves summed out into a unary:
-  //   u_a(c) = prod_P sum_x p(x | c) e_P(x) * prod_k sum_n p(n | c) e_k(n).
-  const FactorGraph& g = graph_.graph();
-  FactorGraph cg;
-  std::map<AreaId, VarId> cv;
-  for (AreaId a : graph_.areas()) {
-    const VarId c = graph_.categoryVar(a);
-    const VarId id = cg.addVariable(g.variable(c));
-    cv[a] = id;
-    Factor u = Factor::constant({c}, {knowledge_.numCategories()}, 1.0);
-    auto fold = [&](VarId leaf) {
-      Factor joint = Factor::constant({leaf}, {g.variable(leaf).card()}, 1.0);
-      for (std::size_t fi : g.factorsOf(leaf)) joint = joint * g.factor(fi);
-      Factor m = joint.sumOut(leaf);
-      const double mx = m.maxValue();
-      LOCI_REQUIRE(mx > 0.0, "conceptual map: evidence of " + g.variable(leaf).name() + " is impossible");
-      for (double& x : m.values()) x /= mx;
-      u = u * m;
-    };
-    for (std::size_t p = 0; p < knowledge_.properties().size(); ++p) fold(graph_.propertyVar(a, p));
-    for (std::size_t k = 0; k < knowledge_.objectClasses().size(); ++k) fold(graph_.countVar(a, k));
-    cg.addFactor(Factor({id}, {knowledge_.numCategories()}, u.values()));
-  }
-  for (const auto& l : graph_.links()) {
-    const Factor& f = g.factor(l.factor);
-    cg.addFactor(Factor({cv.at(l.a), cv.at(l.b)}, f.cards(), f.values()));
-  }
+  // The category graph is the marginal-MAP problem itself: the leaves are summed out.
+  const FactorGraph& cg = cat_.graph();
   MapLabelling out;
   std::vector<std::size_t> assignment;
   try {
@@ -200,7 +251,7 @@ MapLabelling ConceptualMap::mapLabelling() const {
     const InferenceResult r = LoopyBP(cg, bp).run();
     assignment = r.map.value().assignment;
   }
-  for (const auto& [a, id] : cv) out.category[a] = assignment.at(id);
+  for (AreaId a : cat_.areas()) out.category[a] = assignment.at(cat_.var(a));
   return out;
 }
 

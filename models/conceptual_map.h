@@ -2,25 +2,34 @@
 // knowledge (MapState), and inference over the graph of ConceptualMapGraph, kept up to
 // date incrementally as instance updates arrive.
 //
+// Inference runs on the category graph (models/category_graph.h): each area's leaves
+// (properties, object counts) are summed out exactly into a unary on its category
+// (models/area_leaves.h), so BP works on one variable per area and its door links. Its
+// fixed points are those of BP on the full graph; the leaves' beliefs follow in closed
+// form from their category's cavity. The full graph (graph()) and its InferenceResult
+// (result()) are built on demand, for export and cross-checks.
+//
 // Update rule (apply / applyAll). MapState applies the update(s) and reports a
-// MapChange.
-//  - Evidence only (no area created or removed, no link added or removed): the evidence
-//    unaries of the dirty areas are recomputed and replaced by LoopyBP::setFactor, and
-//    BP runs from its previous messages (warm start).
-//  - Structural (areas created, removed, merged or split, links changed): the graph is
-//    rebuilt, and every message of the new graph whose factor key and variable name
-//    existed before (category(area3), connectivity(area1,area3), ...) is seeded with
-//    its previous value (LoopyBP::setMessage); the rest start uniform. Area ids are
-//    stable (kb/map_segmenter.h), so an area that grew or merged keeps its messages.
-//  - Rebuild (Params::incremental = false, or rebuild()): a fresh graph and a cold BP
-//    run, the baseline the benchmark compares against.
+// MapChange; the leaves of its dirty areas are summed out again.
+//  - Evidence only (no area created or removed, no link added or removed): the dirty
+//    areas' unaries are replaced by LoopyBP::setFactor, and BP runs from its previous
+//    messages (warm start).
+//  - Structural (areas created, removed, merged or split, links changed): the category
+//    graph is rebuilt (a hundred areas: tens of microseconds), and every link message
+//    whose link (a, b) existed before is seeded with its previous value
+//    (LoopyBP::setMessage); the rest start uniform. Area ids are stable
+//    (kb/map_segmenter.h), so an area that grew or merged keeps its messages.
+//  - Rebuild (Params::incremental = false, or rebuild()): every area summed out again,
+//    a fresh graph and a cold BP run, the baseline the benchmark compares against.
 // Each call reports its wall time (including MapState's own work) in an UpdateReport.
 //
-// Queries: P(category(a)), P(count(k, a)), P(count(k, a) >= 1) from the BP marginals;
+// Queries: P(category(a)), P(count(k, a)), P(count(k, a) >= 1) from the BP beliefs;
 // P(k present | category) = 1 - exp(-lambda) from the knowledge; the MAP labelling of
 // the areas' categories (marginal MAP: properties and counts summed out, which is exact
 // because they hang off their category alone), by the junction tree on the category
 // graph when its cliques are small, else by max-product BP.
+//
+// Not thread-safe: graph() and result() fill caches on first use.
 #pragma once
 
 #include <cstddef>
@@ -34,6 +43,9 @@
 #include "engine/loopy_bp.h"
 #include "kb/default_knowledge.h"
 #include "kb/map_state.h"
+#include "models/area_leaves.h"
+#include "models/area_model_tables.h"
+#include "models/category_graph.h"
 #include "models/conceptual_map_graph.h"
 
 namespace loci {
@@ -64,7 +76,8 @@ struct UpdateReport {
   std::size_t iterations = 0;     // BP passes
   bool converged = true;
   std::size_t areas = 0;
-  std::size_t seededMessages = 0;  // structural: messages carried over by name
+  std::size_t seededMessages = 0;  // structural: link messages carried over
+  std::size_t areasSummedOut = 0;  // areas whose leaves were summed out again
 };
 std::string toString(UpdateReport::Kind k);
 
@@ -89,10 +102,16 @@ class ConceptualMap {
 
   const DefaultKnowledge& knowledge() const { return knowledge_; }
   const MapState& state() const { return state_; }
-  const ConceptualMapGraph& graph() const { return graph_; }
-  const InferenceResult& result() const { return result_; }
   const Params& params() const { return params_; }
-  std::vector<AreaId> areas() const { return graph_.areas(); }
+  std::vector<AreaId> areas() const { return cat_.areas(); }
+  bool hasArea(AreaId a) const { return cat_.hasArea(a); }
+  // The graph BP runs on, and its last result (indexed by the category graph's VarIds).
+  const CategoryGraph& categoryGraph() const { return cat_; }
+  const InferenceResult& categoryResult() const { return catResult_; }
+  // The full graph (categories, properties, counts), as the shipped models ground to,
+  // and the beliefs of all its variables, with log Z: built on first use after a change.
+  const ConceptualMapGraph& graph() const;
+  const InferenceResult& result() const;
 
   std::vector<double> categoryBelief(AreaId a) const;
   std::vector<double> propertyBelief(AreaId a, const std::string& property) const;
@@ -105,15 +124,25 @@ class ConceptualMap {
 
  private:
   UpdateReport update(const MapChange& change, double startedMs);
+  void updateStructure(const MapChange& change, UpdateReport& r);
+  void updateEvidence(const MapChange& change, UpdateReport& r);
+  void sumOut(AreaId a);
   void runBP(UpdateReport& r);
+  std::vector<double> linkProduct(AreaId a) const;
+  std::vector<double> leafBelief(AreaId a, std::size_t leaf) const;
   std::size_t classIndex(const std::string& objectClass) const;
+  std::size_t propertyIndex(const std::string& property) const;
 
   const DefaultKnowledge& knowledge_;
   Params params_;
+  AreaModelTables tables_;
   MapState state_;
-  ConceptualMapGraph graph_;
+  std::map<AreaId, AreaLeaves> leaves_;
+  CategoryGraph cat_;
   std::unique_ptr<LoopyBP> bp_;
-  InferenceResult result_;
+  InferenceResult catResult_;
+  mutable std::optional<ConceptualMapGraph> full_;
+  mutable std::optional<InferenceResult> fullResult_;
 };
 
 }  // namespace loci

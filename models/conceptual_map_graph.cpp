@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "engine/error.h"
+#include "models/area_model_tables.h"
 
 namespace loci {
 namespace {
@@ -59,7 +60,6 @@ Factor ConceptualMapGraph::detectionEvidence(const DefaultKnowledge& k, const Ma
 }
 
 ConceptualMapGraph ConceptualMapGraph::build(const DefaultKnowledge& k, const MapState& m, Params p) {
-  LOCI_REQUIRE(p.maxCount >= 1, "conceptual map: maxCount must be >= 1");
   ConceptualMapGraph out;
   out.params_ = p;
   const std::size_t nc = k.numCategories();
@@ -67,24 +67,7 @@ ConceptualMapGraph ConceptualMapGraph::build(const DefaultKnowledge& k, const Ma
   std::vector<std::string> countStates;
   for (std::size_t n = 0; n < counts; ++n) countStates.push_back(std::to_string(n));
 
-  // The model tables are the same for every area: computed once, in the factors' own
-  // layout (scope (category, leaf) sorted by VarId, category fastest), so that
-  // constructing each area's factors is a copy.
-  std::vector<std::vector<double>> propertyTables, countTables;
-  for (const PropertyModel& pm : k.properties()) {
-    std::vector<double> t(pm.numValues() * nc);
-    for (std::size_t c = 0; c < nc; ++c)
-      for (std::size_t x = 0; x < pm.numValues(); ++x) t[c + nc * x] = pm.p(x, c);
-    propertyTables.push_back(std::move(t));
-  }
-  for (const ObjectClassModel& oc : k.objectClasses()) {
-    std::vector<double> t(counts * nc);
-    for (std::size_t c = 0; c < nc; ++c) {
-      const std::vector<double> d = oc.countDistribution(c, p.maxCount);
-      for (std::size_t n = 0; n < counts; ++n) t[c + nc * n] = d[n];
-    }
-    countTables.push_back(std::move(t));
-  }
+  const AreaModelTables tables(k, p.maxCount);
 
   for (const MapArea& area : m.segmentation().areas()) {
     const AreaId a = area.id;
@@ -95,14 +78,14 @@ ConceptualMapGraph ConceptualMapGraph::build(const DefaultKnowledge& k, const Ma
       const PropertyModel& pm = k.properties()[pi];
       const VarId v = out.graph_.addVariable(Variable(propertyName(pm.name(), a), pm.values()));
       s.properties.push_back(v);
-      out.add(Factor({s.category, v}, {nc, pm.numValues()}, propertyTables[pi]), pm.name() + "_given_category(" + an + ")");
+      out.add(Factor({s.category, v}, {nc, pm.numValues()}, tables.property[pi]), pm.name() + "_given_category(" + an + ")");
       s.propertyEvidence.push_back(out.add(propertyEvidence(k, m, a, pi, v), "evidence:" + propertyName(pm.name(), a)));
     }
     for (std::size_t ci = 0; ci < k.objectClasses().size(); ++ci) {
       const ObjectClassModel& oc = k.objectClasses()[ci];
       const VarId v = out.graph_.addVariable(Variable(countName(oc.name(), a), countStates));
       s.counts.push_back(v);
-      out.add(Factor({s.category, v}, {nc, counts}, countTables[ci]), "objects(" + oc.name() + "," + an + ")");
+      out.add(Factor({s.category, v}, {nc, counts}, tables.count[ci]), "objects(" + oc.name() + "," + an + ")");
       s.detections.push_back(
           out.add(detectionEvidence(k, m, a, ci, v, p.maxCount), "evidence:" + countName(oc.name(), a)));
     }
@@ -112,10 +95,7 @@ ConceptualMapGraph ConceptualMapGraph::build(const DefaultKnowledge& k, const Ma
   std::sort(out.areas_.begin(), out.areas_.end());
   for (const AreaLink& l : m.segmentation().links()) {
     const VarId ca = out.categoryVar(l.a), cb = out.categoryVar(l.b);
-    std::vector<double> t(nc * nc);
-    for (std::size_t y = 0; y < nc; ++y)
-      for (std::size_t x = 0; x < nc; ++x) t[x + nc * y] = k.connectivity(x, y);
-    const std::size_t f = out.add(Factor({ca, cb}, {nc, nc}, std::move(t)),
+    const std::size_t f = out.add(Factor({ca, cb}, {nc, nc}, tables.connectivity),
                                   "connectivity(" + areaName(l.a) + "," + areaName(l.b) + ")");
     out.links_.push_back({l.a, l.b, f});
   }

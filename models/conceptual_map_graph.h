@@ -1,9 +1,10 @@
 // The factor graph of the conceptual map for one segmentation, built from the knowledge
 // base and the accumulated evidence: the same variables and factors the shipped models
 // (models/room_topology.loci, models/object_properties.loci) ground to, with the same
-// names, but built directly so that an incremental update costs no grounding.
-// models/conceptual_map_grounding.h grounds the shipped models themselves; the tests
-// check that both give the same graph.
+// names, but built directly (no grounding). The map infers on its category graph
+// (models/category_graph.h, the leaves summed out) and builds this full graph on demand,
+// for export and cross-checks. models/conceptual_map_grounding.h grounds the shipped
+// models themselves; the tests check that both give the same graph.
 //
 // Per area a (named "area<id>"), for K = the knowledge's categories:
 //   category(a)              states: categories

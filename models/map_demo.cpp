@@ -55,7 +55,7 @@ MapDemoResult MapDemo::run(const DefaultKnowledge& k, const FloorPlan& plan, con
   }
   // Areas that did not survive to the end (merged away) are left out of the history.
   for (auto it = out.steps.begin(); it != out.steps.end();) {
-    if (!map.graph().hasArea(it->first)) {
+    if (!map.hasArea(it->first)) {
       out.beliefs.erase(it->first);
       it = out.steps.erase(it);
     } else {

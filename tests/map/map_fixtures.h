@@ -2,7 +2,11 @@
 // updates by hand.
 #pragma once
 
+#include <algorithm>
+#include <cstdint>
+#include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "kb/instance_update.h"
@@ -41,6 +45,70 @@ inline InstanceUpdate count(PlaceId p, const std::string& cls, std::size_t n) {
   d.form = ObjectDetection::Form::Count;
   d.count = n;
   return DetectObject{d};
+}
+
+// A 3 x 3 grid of two-place rooms with doors between grid neighbours (an area graph
+// with cycles); doors are opened (unmarked: the rooms merge) and closed again (split),
+// with random observations in between.
+inline std::vector<InstanceUpdate> gridScenario(std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<InstanceUpdate> us;
+  std::vector<PlaceId> rooms;
+  auto p1 = [](int i, int j) { return static_cast<PlaceId>(10 * (3 * i + j) + 1); };
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      us.push_back(place(p1(i, j), 4.0 * j, 4.0 * i));
+      us.push_back(AddPlace{Place{p1(i, j) + 1, 4.0 * j + 1, 4.0 * i, false}, p1(i, j)});
+      rooms.push_back(p1(i, j));
+    }
+  std::vector<PlaceId> doors;
+  PlaceId d = 200;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      if (j + 1 < 3) {
+        us.push_back(AddPlace{Place{d, 4.0 * j + 2.5, 4.0 * i, true}, p1(i, j) + 1});
+        us.push_back(edge(d, p1(i, j + 1)));
+        doors.push_back(d++);
+      }
+      if (i + 1 < 3) {
+        us.push_back(AddPlace{Place{d, 4.0 * j, 4.0 * i + 2, true}, p1(i, j)});
+        us.push_back(edge(d, p1(i + 1, j)));
+        doors.push_back(d++);
+      }
+    }
+  const std::vector<std::pair<std::string, std::vector<std::string>>> props = {
+      {"shape", {"elongated", "rectangular", "square"}},
+      {"size", {"small", "medium", "large"}},
+      {"appearance", {"anteroom", "bathroom", "hallway", "kitchen", "lab", "meetingroom", "office"}}};
+  const std::vector<std::string> classes = {"book", "computer", "robot"};
+  std::vector<PlaceId> added;  // non-door places added so far
+  auto randomEvidence = [&]() {
+    const PlaceId at = added[rng() % added.size()];
+    if (rng() % 3 == 0) return count(at, classes[rng() % classes.size()], rng() % 3);
+    const auto& [name, values] = props[rng() % props.size()];
+    return label(at, name, values[rng() % values.size()], 0.5 + 0.4 * static_cast<double>(rng() % 100) / 100.0);
+  };
+  std::vector<InstanceUpdate> out;
+  for (const auto& u : us) {
+    out.push_back(u);
+    if (const auto* a = std::get_if<AddPlace>(&u.get()); a && !a->place.door) added.push_back(a->place.id);
+    if (rng() % 2) out.push_back(randomEvidence());
+  }
+  std::vector<PlaceId> opened;
+  for (int t = 0; t < 12; ++t) {
+    if (!opened.empty() && rng() % 3 == 0) {
+      out.push_back(MarkDoor{opened.back(), true});
+      opened.pop_back();
+    } else {
+      const PlaceId door = doors[rng() % doors.size()];
+      if (std::find(opened.begin(), opened.end(), door) == opened.end()) {
+        out.push_back(MarkDoor{door, false});
+        opened.push_back(door);
+      }
+    }
+    out.push_back(randomEvidence());
+  }
+  return out;
 }
 
 }  // namespace loci::maptest

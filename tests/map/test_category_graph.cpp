@@ -1,0 +1,110 @@
+// The conceptual map infers on the category graph (leaves summed out, models/area_leaves.h):
+// its beliefs and log Z must be those of BP on the full graph, exact on forests, and
+// impossible evidence is refused with the variable's name.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "engine/error.h"
+#include "engine/junction_tree.h"
+#include "engine/loopy_bp.h"
+#include "models/conceptual_map.h"
+#include "models/map_demo.h"
+#include "tests/map/map_fixtures.h"
+
+namespace loci {
+namespace {
+
+using namespace maptest;
+
+BPParams tightBP() {
+  BPParams p;
+  p.tolerance = 1e-12;
+  p.maxIterations = 5000;
+  return p;
+}
+
+bool isForest(const ConceptualMap& m) {
+  std::map<AreaId, AreaId> parent;
+  for (AreaId a : m.areas()) parent[a] = a;
+  auto find = [&](AreaId x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (const auto& l : m.categoryGraph().links()) {
+    const AreaId ra = find(l.a), rb = find(l.b);
+    if (ra == rb) return false;
+    parent[ra] = rb;
+  }
+  return true;
+}
+
+TEST(ConceptualMapCategoryGraph, BeliefsAndLogZEqualBPOnTheFullGraph) {
+  const KnowledgeBase kb = siteKb();
+  const DefaultKnowledge& k = kb.knowledge();
+  ConceptualMapParams mp;
+  mp.bp = tightBP();
+  std::size_t checks = 0, loopy = 0;
+  for (std::uint64_t seed : {4u, 5u}) {
+    ConceptualMap m(k, mp);
+    const std::vector<InstanceUpdate> us = gridScenario(seed);
+    for (std::size_t i = 0; i < us.size(); ++i) {
+      m.apply(us[i]);
+      if (i % 7 != 0 && i + 1 != us.size()) continue;
+      // BP on the full graph (properties and counts as variables), cold.
+      const InferenceResult full = LoopyBP(m.graph().graph(), tightBP()).run();
+      ASSERT_TRUE(full.converged());
+      const InferenceResult& r = m.result();
+      EXPECT_LT(maxMarginalDiff(r.marginals, full.marginals), 1e-8) << "seed " << seed << " step " << i;
+      ASSERT_TRUE(r.logZ && full.logZ);
+      EXPECT_NEAR(*r.logZ, *full.logZ, 1e-7 * std::max(1.0, std::abs(*full.logZ)));
+      loopy += !isForest(m);
+      ++checks;
+    }
+  }
+  EXPECT_GT(checks, 10u);
+  EXPECT_GT(loopy, 0u);
+}
+
+TEST(ConceptualMapCategoryGraph, LogZIsExactOnForests) {
+  const KnowledgeBase kb = MapDemo::knowledgeBase(root());
+  const DefaultKnowledge& k = kb.knowledge();
+  const FloorPlan plan = MapDemo::floorPlan(k, root());
+  const SensorModel sensors = MapDemo::sensors(k, root());
+  ExplorationSimulatorParams sp;
+  sp.seed = 3;
+  ConceptualMapParams mp;
+  mp.bp = tightBP();
+  ConceptualMap m(k, mp);
+  std::size_t checks = 0;
+  const auto steps = ExplorationSimulator(plan, k, sensors, sp).run();
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    m.applyAll(steps[i].updates);
+    if (i % 15 != 0 || !isForest(m)) continue;
+    const InferenceResult exact = JunctionTree().run(m.graph().graph());
+    EXPECT_NEAR(m.result().logZ.value(), exact.logZ.value(), 1e-8 * std::max(1.0, std::abs(*exact.logZ)));
+    EXPECT_LT(maxMarginalDiff(m.result().marginals, exact.marginals), 1e-8);
+    ++checks;
+  }
+  EXPECT_GT(checks, 3u);
+}
+
+TEST(ConceptualMapCategoryGraph, ImpossibleEvidenceNamesTheVariable) {
+  const KnowledgeBase kb = siteKb();
+  ConceptualMap m(kb.knowledge());
+  m.applyAll({place(1, 0, 0), place(2, 1, 0), edge(1, 2), label(1, "shape", "square", 0.9)});
+  const AreaId a = m.areas().at(0);
+  try {
+    m.apply(label(2, "shape", "elongated", 1.0));
+    m.apply(label(1, "shape", "square", 1.0));
+    FAIL() << "contradictory certain labels were accepted";
+  } catch (const InconsistentEvidence& e) {
+    EXPECT_NE(std::string(e.what()).find("shape(area" + std::to_string(a) + ")"), std::string::npos) << e.what();
+  }
+  // The map is not left half-updated: the next update rebuilds, and still refuses.
+  EXPECT_THROW(m.apply(label(2, "size", "small", 0.7)), InconsistentEvidence);
+}
+
+}  // namespace
+}  // namespace loci
