@@ -83,17 +83,26 @@ ObjectDetection readDetection(const Json& o, const std::string& p, const std::se
 }  // namespace
 
 std::vector<InstanceUpdate> readInstanceUpdates(const Json& j, const DefaultKnowledge* k) {
+  return readInstanceUpdates(j, k, nullptr);
+}
+
+std::vector<InstanceUpdate> readInstanceUpdates(const Json& j, const DefaultKnowledge* k, const InstanceKnowledge* known) {
   allowKeys(j, "", {"places", "edges", "observations", "detections"});
   std::vector<InstanceUpdate> out;
   std::set<PlaceId> places;
-  const Json& ps = member(j, "", "places");
+  if (known)
+    for (const Place& pl : known->places()) places.insert(pl.id);
+  static const Json none = Json::array();
+  // A continuation of a known instance may leave "places" out.
+  const Json& ps = known && !optionalMember(j, "places") ? none : member(j, "", "places");
   requireArray(ps, "/places");
   for (std::size_t i = 0; i < ps.size(); ++i) {
     const std::string p = at("/places", i);
     allowKeys(ps[i], p, {"id", "x", "y", "door"});
     Place pl;
     pl.id = id(member(ps[i], p, "id"), at(p, "id"));
-    if (!places.insert(pl.id).second) throw DataError(at(p, "id"), "place " + std::to_string(pl.id) + " given twice");
+    if (!places.insert(pl.id).second)
+      throw DataError(at(p, "id"), "place " + std::to_string(pl.id) + (known && known->hasPlace(pl.id) ? " exists already" : " given twice"));
     pl.x = number(member(ps[i], p, "x"), at(p, "x"));
     pl.y = number(member(ps[i], p, "y"), at(p, "y"));
     if (const Json* d = optionalMember(ps[i], "door")) pl.door = boolean(*d, at(p, "door"));

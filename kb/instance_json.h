@@ -17,6 +17,10 @@ namespace loci {
 
 // With `knowledge`, property names and values and object classes are checked too.
 std::vector<InstanceUpdate> readInstanceUpdates(const nlohmann::json& j, const DefaultKnowledge* knowledge = nullptr);
+// A continuation of `known` (the places a map holds already): observations, detections
+// and edges may name its places, new places must have new ids, and "places" may be left out.
+std::vector<InstanceUpdate> readInstanceUpdates(const nlohmann::json& j, const DefaultKnowledge* knowledge,
+                                                const InstanceKnowledge* known);
 // Throws FormatError when the file cannot be read or is not JSON.
 std::vector<InstanceUpdate> readInstanceFile(const std::string& path, const DefaultKnowledge* knowledge = nullptr);
 InstanceKnowledge instanceFromUpdates(const std::vector<InstanceUpdate>& updates);

@@ -200,7 +200,8 @@ std::vector<double> ConceptualMap::linkProduct(AreaId a) const {
 }
 
 std::vector<double> ConceptualMap::leafBelief(AreaId a, std::size_t leaf) const {
-  return leaves_.at(a).leafBelief(tables_, leaf, linkProduct(a));
+  const std::vector<double> L = linkProduct(a);  // throws InvalidArgument for an unknown area
+  return leaves_.at(a).leafBelief(tables_, leaf, L);
 }
 
 std::size_t ConceptualMap::propertyIndex(const std::string& property) const {

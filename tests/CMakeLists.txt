@@ -26,4 +26,8 @@ endforeach()
 if(TARGET loci_python)
   add_test(NAME python.bindings COMMAND ${LOCI_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bindings/test_python.py)
   set_tests_properties(python.bindings PROPERTIES ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:loci_python>" LABELS bindings)
+  add_test(NAME python.map_and_scene
+           COMMAND ${LOCI_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bindings/test_python_map_scene.py ${LOCI_ROOT}
+                   $<TARGET_FILE:loci>)
+  set_tests_properties(python.map_and_scene PROPERTIES ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:loci_python>" LABELS bindings)
 endif()

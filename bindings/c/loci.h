@@ -18,7 +18,8 @@ typedef enum {
   LOCI_ERR_INCONSISTENT_EVIDENCE = 2,
   LOCI_ERR_MODEL_TOO_LARGE = 3,
   LOCI_ERR_FORMAT = 4,
-  LOCI_ERR_OTHER = 5
+  LOCI_ERR_OTHER = 5,
+  LOCI_ERR_DATA = 6 /* bad JSON content; the message names the JSON path */
 } loci_status;
 
 typedef enum { LOCI_METHOD_JUNCTION_TREE = 0, LOCI_METHOD_LOOPY_BP = 1, LOCI_METHOD_BRUTE_FORCE = 2 } loci_method;
@@ -53,5 +54,7 @@ int loci_result_converged(const loci_result* r);
 #ifdef __cplusplus
 }
 #endif
+
+#include "bindings/c/loci_map.h"
 
 #endif

@@ -1,5 +1,6 @@
-// The C API over the engine: converts exceptions to status codes at the boundary.
+// The C API over the engine; exceptions become status codes at the boundary (c_api_guard.h).
 #include "bindings/c/loci.h"
+#include "bindings/c/c_api_guard.h"
 
 #include <algorithm>
 #include <exception>
@@ -10,6 +11,9 @@
 #include "engine/factor_graph.h"
 #include "engine/inference.h"
 
+using loci::capi::guarded;
+using loci::capi::requireNonNull;
+
 struct loci_graph {
   loci::FactorGraph graph;
 };
@@ -17,43 +21,10 @@ struct loci_result {
   loci::InferenceResult result;
 };
 
-namespace {
-
-thread_local std::string lastError;
-
-template <class F>
-loci_status guarded(F&& body) {
-  try {
-    body();
-    lastError.clear();
-    return LOCI_OK;
-  } catch (const loci::InconsistentEvidence& e) {
-    lastError = e.what();
-    return LOCI_ERR_INCONSISTENT_EVIDENCE;
-  } catch (const loci::ModelTooLarge& e) {
-    lastError = e.what();
-    return LOCI_ERR_MODEL_TOO_LARGE;
-  } catch (const loci::FormatError& e) {
-    lastError = e.what();
-    return LOCI_ERR_FORMAT;
-  } catch (const loci::InvalidArgument& e) {
-    lastError = e.what();
-    return LOCI_ERR_INVALID_ARGUMENT;
-  } catch (const std::exception& e) {
-    lastError = e.what();
-    return LOCI_ERR_OTHER;
-  }
-}
-
-void requireNonNull(const void* p, const char* what) {
-  if (!p) throw loci::InvalidArgument(std::string(what) + " is NULL");
-}
-
-}  // namespace
 
 extern "C" {
 
-const char* loci_last_error(void) { return lastError.c_str(); }
+const char* loci_last_error(void) { return loci::capi::lastError().c_str(); }
 
 loci_status loci_graph_new(loci_graph** out) {
   return guarded([&] {

@@ -11,5 +11,7 @@ namespace loci {
 
 // `what` names the document in the message ("instance file", "floor plan", ...).
 nlohmann::json readJsonFile(const std::string& path, const std::string& what);
+// The same for a document held in memory; `name` stands for its file in the message.
+nlohmann::json parseJsonText(const std::string& text, const std::string& name, const std::string& what);
 
 }  // namespace loci

@@ -87,5 +87,32 @@ TEST(InstanceJson, ErrorsNameTheJsonPath) {
   EXPECT_THROW(readInstanceFile("/nonexistent.json"), FormatError);
 }
 
+TEST(InstanceJson, AContinuationMayReferToKnownPlaces) {
+  const InstanceKnowledge known = instanceFromUpdates(readInstanceUpdates(Json::parse(kGood), &knowledge()));
+  const Json more = Json::parse(R"({"observations": [{"place": 3, "property": "size", "label": "small", "confidence": 0.7}],
+                                    "edges": [[1, 4]], "places": [{"id": 4, "x": 0, "y": 1}]})");
+  const auto us = readInstanceUpdates(more, &knowledge(), &known);
+  ASSERT_EQ(us.size(), 3u);
+  EXPECT_TRUE(std::holds_alternative<AddPlace>(us[0].get()));
+  // Without the known places the same document names unknown ones.
+  try {
+    readInstanceUpdates(more, &knowledge());
+    ADD_FAILURE() << "expected a DataError";
+  } catch (const DataError& e) {
+    EXPECT_EQ(e.path(), "/edges/0/0");
+  }
+  // A known id is not a new place.
+  try {
+    readInstanceUpdates(Json::parse(R"({"places": [{"id": 3, "x": 5, "y": 5}]})"), &knowledge(), &known);
+    ADD_FAILURE() << "expected a DataError";
+  } catch (const DataError& e) {
+    EXPECT_EQ(e.path(), "/places/0/id");
+    EXPECT_NE(std::string(e.what()).find("exists already"), std::string::npos) << e.what();
+  }
+  // Only a continuation may leave the places out.
+  EXPECT_THROW(readInstanceUpdates(Json::parse(R"({"edges": []})"), &knowledge()), DataError);
+  EXPECT_NO_THROW(readInstanceUpdates(Json::parse(R"({"edges": []})"), &knowledge(), &known));
+}
+
 }  // namespace
 }  // namespace loci

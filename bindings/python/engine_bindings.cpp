@@ -1,24 +1,25 @@
-// The Python module `loci`: factor graphs, evidence and inference for embedding
-// (a planner is the first client). Errors become Python exceptions with loci's message.
+// The Python module's engine part: factor graphs, evidence and inference.
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include <sstream>
 
+#include "bindings/python/bindings.h"
 #include "engine/error.h"
 #include "engine/factor_graph.h"
 #include "engine/inference.h"
 
 namespace py = pybind11;
 
-PYBIND11_MODULE(loci, m) {
-  m.doc() = "loci: probabilistic inference for spatial knowledge";
+namespace loci::python {
 
+void bindEngine(py::module_& m) {
   auto base = py::register_exception<loci::Error>(m, "Error");
   py::register_exception<loci::InvalidArgument>(m, "InvalidArgument", base.ptr());
   py::register_exception<loci::InconsistentEvidence>(m, "InconsistentEvidence", base.ptr());
   py::register_exception<loci::ModelTooLarge>(m, "ModelTooLarge", base.ptr());
   py::register_exception<loci::FormatError>(m, "FormatError", base.ptr());
+  py::register_exception<loci::DataError>(m, "DataError", base.ptr());
 
   py::enum_<loci::Method>(m, "Method")
       .value("JunctionTree", loci::Method::JunctionTree)
@@ -89,3 +90,5 @@ PYBIND11_MODULE(loci, m) {
       py::arg("method") = loci::Method::JunctionTree, py::arg("map") = false,
       "Marginals (and MAP) given evidence {variable name: state name}.");
 }
+
+}  // namespace loci::python

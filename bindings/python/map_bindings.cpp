@@ -1,0 +1,128 @@
+// The Python module's conceptual-map part: a layered knowledge base, the map fed with
+// instance JSON (docs/map-instances-json.md), and the planner's queries.
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bindings/python/bindings.h"
+#include "engine/io/json_file.h"
+#include "kb/instance_json.h"
+#include "kb/knowledge_base.h"
+#include "models/conceptual_map.h"
+#include "models/map_demo.h"
+#include "models/map_report.h"
+
+namespace py = pybind11;
+
+namespace loci::python {
+namespace {
+
+py::dict reportDict(const UpdateReport& r) {
+  py::dict d;
+  d["kind"] = toString(r.kind);
+  d["milliseconds"] = r.milliseconds;
+  d["bp_milliseconds"] = r.bpMilliseconds;
+  d["iterations"] = r.iterations;
+  d["converged"] = r.converged;
+  d["areas"] = r.areas;
+  return d;
+}
+
+std::map<std::string, double> named(const std::vector<std::string>& names, const std::vector<double>& p) {
+  std::map<std::string, double> out;
+  for (std::size_t i = 0; i < names.size(); ++i) out[names[i]] = p.at(i);
+  return out;
+}
+
+}  // namespace
+
+void bindMap(py::module_& m) {
+  py::class_<KnowledgeBase>(m, "KnowledgeBase", "Stacked knowledge files; later files override earlier ones.")
+      .def(py::init([](const std::vector<std::string>& files) { return KnowledgeBase::load(files); }),
+           py::arg("files"))
+      .def_static(
+          "default_file", []() { return KnowledgeBase::defaultFile(MapDemo::sourceRoot()); },
+          "The shipped default knowledge (kb/default/conceptual-map.yaml).")
+      .def_property_readonly("files", &KnowledgeBase::files)
+      .def_property_readonly("categories", [](const KnowledgeBase& k) { return k.knowledge().categories(); })
+      .def_property_readonly("object_classes",
+                             [](const KnowledgeBase& k) {
+                               std::vector<std::string> out;
+                               for (const auto& c : k.knowledge().objectClasses()) out.push_back(c.name());
+                               return out;
+                             })
+      .def(
+          "provenance",
+          [](const KnowledgeBase& k, const std::string& key) {
+            const ValueOrigin o = k.provenance(key);
+            py::dict d;
+            d["file"] = o.file;
+            d["layer"] = o.layer;
+            d["yaml_path"] = o.yamlPath;
+            d["line"] = o.line;
+            d["via_default"] = o.viaDefault;
+            return d;
+          },
+          py::arg("key"), "Where a value came from, e.g. provenance('connectivity/hallway/kitchen').");
+
+  py::class_<ConceptualMap>(m, "ConceptualMap",
+                            "The conceptual map: feed it instance JSON, query its beliefs. Updates are incremental.")
+      .def(py::init([](const KnowledgeBase& k) { return new ConceptualMap(k.knowledge()); }), py::arg("kb"),
+           py::keep_alive<1, 2>())
+      .def(
+          "apply_json",
+          [](ConceptualMap& map, const std::string& text) {
+            const nlohmann::json j = parseJsonText(text, "<instances>", "instance document");
+            const auto updates = readInstanceUpdates(j, &map.knowledge(), &map.state().instance());
+            py::gil_scoped_release release;
+            return map.applyAll(updates);
+          },
+          py::arg("text"),
+          "Applies an instance document (places, edges, observations, detections) as one update; returns its report.\n"
+          "Later documents may refer to the places of earlier ones.")
+      .def(
+          "apply_file",
+          [](ConceptualMap& map, const std::string& path) {
+            const nlohmann::json j = readJsonFile(path, "instance file");
+            const auto updates = readInstanceUpdates(j, &map.knowledge(), &map.state().instance());
+            py::gil_scoped_release release;
+            return map.applyAll(updates);
+          },
+          py::arg("path"))
+      .def_property_readonly("areas", &ConceptualMap::areas)
+      .def(
+          "category_belief",
+          [](const ConceptualMap& map, AreaId a) { return named(map.knowledge().categories(), map.categoryBelief(a)); },
+          py::arg("area"), "P(category(area)) as {category: p}.")
+      .def("count_belief", &ConceptualMap::countBelief, py::arg("area"), py::arg("object_class"),
+           "P(count = 0, 1, ..., the last: that many or more).")
+      .def("presence", &ConceptualMap::presence, py::arg("area"), py::arg("object_class"),
+           "P(at least one object of the class in the area).")
+      .def("presence_given_category", &ConceptualMap::presenceGivenCategory, py::arg("object_class"),
+           py::arg("category"), "P(at least one | category), from the knowledge.")
+      .def(
+          "map_labelling",
+          [](const ConceptualMap& map) {
+            std::map<AreaId, std::string> out;
+            for (const auto& [a, c] : map.mapLabelling().category) out[a] = map.knowledge().categories().at(c);
+            return out;
+          },
+          "The MAP category of every area, {area: category}.")
+      .def(
+          "report", [](const ConceptualMap& map) { return toPython(MapReport::of(map, nullptr, {}).toJson()); },
+          "The beliefs as `loci map run --json` prints them.");
+
+  py::class_<UpdateReport>(m, "UpdateReport")
+      .def_property_readonly("kind", [](const UpdateReport& r) { return toString(r.kind); })
+      .def_readonly("milliseconds", &UpdateReport::milliseconds)
+      .def_readonly("iterations", &UpdateReport::iterations)
+      .def_readonly("converged", &UpdateReport::converged)
+      .def_readonly("areas", &UpdateReport::areas)
+      .def("as_dict", &reportDict);
+}
+
+}  // namespace loci::python

@@ -1,0 +1,109 @@
+"""The Python module's conceptual map and scene reasoning, against the loci CLI's JSON
+(a separate path through the library) and against the laws the beliefs must obey.
+
+usage: test_python_map_scene.py SOURCE_DIR LOCI_CLI
+"""
+import json
+import math
+import subprocess
+import sys
+
+import loci
+
+
+def cli_json(cli, *args):
+    out = subprocess.run([cli, *args, "--json"], check=True, capture_output=True, text=True).stdout
+    return json.loads(out)
+
+
+def expect_raises(exc, fn, needle):
+    try:
+        fn()
+    except exc as e:
+        assert needle in str(e), (needle, str(e))
+    else:
+        raise AssertionError(f"expected {exc.__name__} containing {needle!r}")
+
+
+def check_map(src, cli):
+    files = [loci.KnowledgeBase.default_file(), f"{src}/examples/map/site-example.yaml"]
+    kb = loci.KnowledgeBase(files)
+    assert len(kb.categories) == 11 and "computer" in kb.object_classes
+    origin = kb.provenance("objects/classes/computer/given/doubleoffice")
+    assert origin["file"].endswith("site-example.yaml"), origin
+
+    instances = f"{src}/examples/map/instances-example.json"
+    m = loci.ConceptualMap(kb)
+    report = m.apply_file(instances)
+    assert report.kind in ("rebuild", "structural") and report.converged and report.areas == 3
+
+    want = cli_json(cli, "map", "run", "--kb", files[0], "--kb", files[1], "--instances", instances)
+    assert [a["id"] for a in want["areas"]] == m.areas
+    labels = m.map_labelling()
+    for area in want["areas"]:
+        a = area["id"]
+        got = m.category_belief(a)
+        assert abs(sum(got.values()) - 1.0) < 1e-9
+        for name, p in area["category"].items():
+            assert abs(got[name] - p) < 1e-6, (a, name, got[name], p)
+        assert labels[a] == area["map"], (a, labels[a], area["map"])
+        for cls in kb.object_classes:
+            counts = m.count_belief(a, cls)
+            assert abs(sum(counts) - 1.0) < 1e-9
+            assert abs(m.presence(a, cls) - (1.0 - counts[0])) < 1e-12
+            assert abs(area["objects"][cls]["present"] - m.presence(a, cls)) < 1e-6
+    # P(present | category) = 1 - exp(-lambda) with lambda = -ln(1 - p): a value in (0, 1).
+    p = m.presence_given_category("computer", "doubleoffice")
+    assert 0.0 < p < 1.0
+
+    # Incremental: the same document in two halves gives the one-batch beliefs.
+    doc = json.load(open(instances))
+    first = {"places": doc["places"], "edges": doc["edges"]}
+    second = {"places": [], "observations": doc["observations"], "detections": doc["detections"]}
+    inc = loci.ConceptualMap(kb)
+    inc.apply_json(json.dumps(first))
+    r = inc.apply_json(json.dumps(second))
+    assert r.kind == "evidence", r.kind
+    for a in m.areas:
+        for name, p in m.category_belief(a).items():
+            assert abs(inc.category_belief(a)[name] - p) < 1e-6
+    assert m.report()["areas"][0]["id"] == m.areas[0]
+
+    expect_raises(loci.FormatError, lambda: inc.apply_json('{"places": [ }'), "line 1")
+    expect_raises(loci.DataError, lambda: inc.apply_json('{"places": [{"id": 1, "x": 0, "y": 0, "colour": 3}]}'),
+                  "/places/0")
+    expect_raises(loci.Error, lambda: m.presence(m.areas[0], "unicorn"), "unicorn")
+    return 5
+
+
+def check_scene(src, cli):
+    path = f"{src}/examples/scenes/book_in_box_on_table.json"
+    text = open(path).read()
+    got = loci.reason_scene(text)
+    want = cli_json(cli, "scene", path)
+    assert got["method"] == want["method"] and got["description"] == want["description"]
+    key = lambda r: (r["relation"], tuple(r["args"]))
+    wanted = {key(r): r for r in want["relations"]}
+    assert len(got["relations"]) == len(wanted)
+    for r in got["relations"]:
+        w = wanted[key(r)]
+        assert abs(r["marginal"] - w["marginal"]) < 1e-9 and r["map"] == w["map"], (r, w)
+    assert math.isfinite(got["map_log_probability"])
+    approx = loci.reason_scene(text, method="approximate")
+    assert approx["method"] == "approximate" and approx["feasible"]
+    expect_raises(loci.InvalidArgument, lambda: loci.reason_scene(text, method="fast"), "fast")
+    bad = json.loads(text)
+    bad["objects"][0]["pose"]["orientation"] = [2, 0, 0, 0]
+    expect_raises(loci.DataError, lambda: loci.reason_scene(json.dumps(bad)), "/objects/0/pose/orientation")
+    return 4
+
+
+def main():
+    src, cli = sys.argv[1], sys.argv[2]
+    n = check_map(src, cli) + check_scene(src, cli)
+    print(f"python map and scene bindings: {n} check groups passed")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
