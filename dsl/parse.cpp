@@ -2,6 +2,7 @@
 // (dsl/program.h), turning X3 positions into file:line:column.
 #include "dsl/parse.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -30,6 +31,37 @@ Iterator skipBlank(Iterator it, Iterator end) {
     }
   }
   return it;
+}
+
+// Just after the last token before `where`, skipping blanks and comments as the skipper
+// does (a string is one token): where a missing ';' or ':' belongs.
+Iterator endOfPreviousToken(Iterator begin, Iterator where) {
+  Iterator it = begin, lastEnd = begin;
+  while (it != where) {
+    if (std::isspace(static_cast<unsigned char>(*it))) {
+      ++it;
+    } else if (*it == '#' || (*it == '/' && std::next(it) != where && *std::next(it) == '/')) {
+      while (it != where && *it != '\n') ++it;
+    } else if (*it == '"') {
+      ++it;
+      while (it != where && *it != '"') ++it;
+      if (it != where) ++it;
+      lastEnd = it;
+    } else {
+      lastEnd = ++it;
+    }
+  }
+  return lastEnd;
+}
+
+// The token at `it` for "found ...": a whole word, or one character.
+std::string tokenAt(Iterator it, Iterator end) {
+  if (it == end) return "end of file";
+  auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  Iterator stop = std::next(it);
+  if (word(*it))
+    while (stop != end && word(*stop)) ++stop;
+  return "'" + std::string(it, stop) + "'";
 }
 
 class Converter {
@@ -310,8 +342,16 @@ Program parseModel(const std::string& text, const std::string& fileName) {
   try {
     ok = x3::phrase_parse(first, last, grammar, parser::skipper, tree);
   } catch (const x3::expectation_failure<Iterator>& e) {
-    Iterator where = skipBlank(e.where(), last);
-    std::string found = where == last ? "end of file" : "'" + std::string(1, *where) + "'";
+    const Iterator where = skipBlank(e.where(), last);
+    const std::string found = tokenAt(where, last);
+    // When the next token is on a later line, the missing piece belongs at the end of
+    // the previous token's line: point there, and say where the parser went on.
+    const Iterator prev = endOfPreviousToken(text.begin(), where);
+    if (prev != text.begin() && std::find(prev, where, '\n') != where)
+      throw ParseError(converter.at(prev),
+                       "expected " + e.which() + ", found " + found +
+                           (where == last ? "" : " on line " + std::to_string(converter.at(where).line)),
+                       text);
     throw ParseError(converter.at(where), "expected " + e.which() + ", found " + found, text);
   }
   first = skipBlank(first, last);

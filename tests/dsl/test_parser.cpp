@@ -129,7 +129,7 @@ TEST(Parser, SyntaxErrorNamesPositionLineCaretAndExpectation) {
     EXPECT_EQ(e.line(), 2u);
     EXPECT_EQ(e.column(), 30u);
     EXPECT_EQ(std::string(e.what()),
-              "m.loci:2:30: error: expected ':', found 'b'\n"
+              "m.loci:2:30: error: expected ':', found 'bool'\n"
               "  var On(x: Object, y: Object) bool;\n"
               "                               ^");
   }
