@@ -37,9 +37,18 @@ void runInfer(const InferArgs& a) {
   o.bp.maxIterations = a.maxIter;
   o.bp.logDomain = a.logDomain;
   if (a.maxSeconds > 0) o.bp.maxSeconds = a.maxSeconds;
-  if (a.method == Method::LoopyBP && !a.json)
+  double shownAt = 0.0;
+  if (a.method == Method::LoopyBP && !a.json) {
     std::cerr << "loci: running loopy BP on " << g.numVariables() << " variables, " << g.numFactors()
               << " factors...\n";
+    // A line a second while it runs; quick runs print none.
+    o.bp.progress = [&shownAt, tol = a.tol](const BPProgress& p) {
+      if (p.seconds < shownAt + 1.0) return;
+      shownAt = p.seconds;
+      std::cerr << "loci: BP pass " << p.passes << ", largest message change " << p.maxDiff << " (tolerance " << tol
+                << "), " << static_cast<long>(p.seconds) << " s\n";
+    };
+  }
   const InferenceResult r = infer(g, e, o);
   if (!a.answers.empty()) {
     std::ofstream mar(a.answers + ".MAR");

@@ -591,6 +591,7 @@ InferenceResult LoopyBP::runImpl() {
       std::copy(&next_[L_.msgOff[e]], &next_[L_.msgOff[e + 1]], M + L_.msgOff[e]);
       heap.update(e, 0.0);
       ++updates;
+      if (p_.progress && updates % ne == 0) p_.progress({updates / ne, heap.topKey(), since(t0)});
       const std::uint32_t i = L_.edgeVar[e], a = L_.edgeFactor[e];
       refreshProd<Log>(i, M, prod_.data());
       for (std::uint32_t e2 = L_.varEdgeBegin[i]; e2 < L_.varEdgeBegin[i + 1]; ++e2) {
@@ -636,6 +637,7 @@ InferenceResult LoopyBP::runImpl() {
       }
       ++passes;
       maxDiff = md;
+      if (p_.progress) p_.progress({passes, md, since(t0)});
       if (md <= tol) {
         stop = StopReason::Converged;
         break;

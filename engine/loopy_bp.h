@@ -35,7 +35,8 @@
 //   Residual    always the message whose recomputation changes most (an indexed
 //               max-heap of residuals); a pass is as many updates as there are edges
 //               (edges: variable-factor pairs of factors of arity >= 2).
-// The time limit is checked between passes (Residual: every 1024 updates).
+// The time limit is checked between passes (Residual: every 1024 updates), and
+// Params::progress, when set, is called after each pass.
 //
 // log Z is the Bethe approximation -F_Bethe (exact on trees):
 //   log Z ≈ sum_a sum_x b_a log(f_a / b_a) + sum_i [ sum_x b_i log psi_i
@@ -69,6 +70,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <iosfwd>
 #include <limits>
 #include <optional>
@@ -90,6 +92,13 @@ std::string toString(BPSchedule s);
 // "parallel", "sequential", "random", "residual"; nullopt otherwise.
 std::optional<BPSchedule> parseBPSchedule(const std::string& name);
 
+// What a run reports between passes (BPParams::progress).
+struct BPProgress {
+  std::size_t passes = 0;  // completed (Residual: updates / edges)
+  double maxDiff = 0.0;    // largest message change of the last pass (Residual: largest residual)
+  double seconds = 0.0;    // since run() started
+};
+
 struct BPParams {
   BPSemiring semiring = BPSemiring::SumProduct;
   BPSchedule schedule = BPSchedule::Sequential;
@@ -100,6 +109,9 @@ struct BPParams {
   double maxSeconds = std::numeric_limits<double>::infinity();  // wall-time limit of run()
   std::uint64_t seed = 1;     // for the Random schedule
   bool factorBeliefs = true;  // fill InferenceResult::factorMarginals
+  // Called after every pass (Residual: every pass-worth of updates), e.g. to show
+  // progress; empty: not called.
+  std::function<void(const BPProgress&)> progress;
 };
 
 class LoopyBP {

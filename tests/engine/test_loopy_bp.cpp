@@ -444,6 +444,34 @@ TEST(LoopyBP, LimitsSetTheStopReason) {
   }
 }
 
+TEST(LoopyBP, ProgressIsReportedAfterEveryPass) {
+  testing::RandomModels rm(701);
+  const FactorGraph g = rm.grid(4, 4);
+  for (BPSchedule s : kSchedules) {
+    BPParams p;
+    p.schedule = s;
+    p.tolerance = 1e-10;
+    std::vector<BPProgress> seen;
+    p.progress = [&seen](const BPProgress& x) { seen.push_back(x); };
+    const InferenceResult r = LoopyBP(g, p).run();
+    ASSERT_TRUE(r.converged()) << toString(s);
+    ASSERT_FALSE(seen.empty()) << toString(s);
+    for (std::size_t i = 0; i < seen.size(); ++i) {
+      EXPECT_EQ(seen[i].passes, i + 1) << toString(s);
+      EXPECT_GE(seen[i].seconds, i ? seen[i - 1].seconds : 0.0);
+    }
+    if (s == BPSchedule::Residual) {
+      // Whole passes only: the last, partial one is not reported.
+      EXPECT_GE(seen.size() + 1, r.iterations);
+      EXPECT_LE(seen.size(), r.iterations);
+    } else {
+      EXPECT_EQ(seen.size(), r.iterations) << toString(s);
+      EXPECT_EQ(seen.back().maxDiff, r.maxDiff);
+      EXPECT_LE(seen.back().maxDiff, p.tolerance);
+    }
+  }
+}
+
 TEST(LoopyBP, WarmStartReachesTheColdFixedPoint) {
   testing::RandomModelOptions o;
   o.logScale = 0.5;
