@@ -160,13 +160,9 @@ const ConceptualMapGraph& ConceptualMap::graph() const {
 const InferenceResult& ConceptualMap::result() const {
   if (fullResult_) return *fullResult_;
   const ConceptualMapGraph& g = graph();
-  InferenceResult r;
-  r.method = catResult_.method;
-  r.stop = catResult_.stop;
-  r.iterations = catResult_.iterations;
-  r.maxDiff = catResult_.maxDiff;
-  r.seconds = catResult_.seconds;
-  r.marginals.resize(g.graph().numVariables());
+  InferenceResult r = catResult_;  // how the run ended; the beliefs follow per variable
+  r.factorMarginals.clear();
+  r.marginals.assign(g.graph().numVariables(), {});
   const std::size_t np = knowledge_.properties().size();
   for (AreaId a : cat_.areas()) {
     r.marginals[g.categoryVar(a)] = categoryBelief(a);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <map>
 #include <random>
 #include <string>
 #include <utility>
@@ -11,6 +12,7 @@
 
 #include "kb/instance_update.h"
 #include "kb/knowledge_base.h"
+#include "models/conceptual_map.h"
 
 namespace loci::maptest {
 
@@ -49,6 +51,22 @@ inline InstanceUpdate count(PlaceId p, const std::string& cls, std::size_t n) {
 
 // A 3 x 3 grid of two-place rooms with doors between grid neighbours (an area graph
 // with cycles); doors are opened (unmarked: the rooms merge) and closed again (split),
+// The area graph has no cycle.
+inline bool isForest(const ConceptualMap& m) {
+  std::map<AreaId, AreaId> parent;
+  for (AreaId a : m.areas()) parent[a] = a;
+  auto find = [&](AreaId x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (const auto& l : m.categoryGraph().links()) {
+    const AreaId ra = find(l.a), rb = find(l.b);
+    if (ra == rb) return false;
+    parent[ra] = rb;
+  }
+  return true;
+}
+
 // with random observations in between.
 inline std::vector<InstanceUpdate> gridScenario(std::uint64_t seed) {
   std::mt19937_64 rng(seed);

@@ -25,21 +25,6 @@ BPParams tightBP() {
   return p;
 }
 
-bool isForest(const ConceptualMap& m) {
-  std::map<AreaId, AreaId> parent;
-  for (AreaId a : m.areas()) parent[a] = a;
-  auto find = [&](AreaId x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  for (const auto& l : m.categoryGraph().links()) {
-    const AreaId ra = find(l.a), rb = find(l.b);
-    if (ra == rb) return false;
-    parent[ra] = rb;
-  }
-  return true;
-}
-
 TEST(ConceptualMapCategoryGraph, BeliefsAndLogZEqualBPOnTheFullGraph) {
   const KnowledgeBase kb = siteKb();
   const DefaultKnowledge& k = kb.knowledge();

@@ -46,21 +46,6 @@ double maxDiffByName(const ConceptualMap& a, const ConceptualMap& b) {
   return d;
 }
 
-bool isForest(const ConceptualMap& m) {
-  std::map<AreaId, AreaId> parent;
-  for (AreaId a : m.areas()) parent[a] = a;
-  auto find = [&](AreaId x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  for (const auto& l : m.graph().links()) {
-    const AreaId ra = find(l.a), rb = find(l.b);
-    if (ra == rb) return false;
-    parent[ra] = rb;
-  }
-  return true;
-}
-
 double maxDiffToExact(const ConceptualMap& m) {
   const InferenceResult exact = JunctionTree().run(m.graph().graph());
   return maxMarginalDiff(m.result().marginals, exact.marginals);
