@@ -4,50 +4,20 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
-#include <memory>
 #include <numbers>
+#include <tuple>
 
 #include "engine/error.h"
+#include "viz/cairo_canvas.h"
 #include "viz/category_palette.h"
 
 namespace loci::viz {
 
 namespace {
 
-using Surface = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
-using Context = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
-
 // Panel insets: room for tick labels (left, bottom) and the panel title (top).
 constexpr double kInLeft = 38, kInRight = 12, kInTop = 24, kInBottom = 26;
-
-void setColour(cairo_t* cr, const Rgb& c) { cairo_set_source_rgb(cr, c.r, c.g, c.b); }
-
-void text(cairo_t* cr, double x, double y, const std::string& s, double size, double alignX = 0,
-          bool bold = false) {
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
-                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, size);
-  cairo_text_extents_t e;
-  cairo_text_extents(cr, s.c_str(), &e);
-  cairo_move_to(cr, x - alignX * e.x_advance, y);
-  cairo_show_text(cr, s.c_str());
-}
-
-// A "nice" tick spacing (1, 2 or 5 times a power of ten) giving about `n` ticks.
-double tickStep(double range, int n) {
-  if (!(range > 0)) return 1;
-  const double raw = range / n, mag = std::pow(10.0, std::floor(std::log10(raw)));
-  const double f = raw / mag;
-  return (f < 1.5 ? 1 : f < 3.5 ? 2 : f < 7.5 ? 5 : 10) * mag;
-}
-
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
 
 void check(const std::vector<std::string>& categories, const std::vector<BeliefSeries>& series) {
   LOCI_REQUIRE(!categories.empty(), "belief plot: no categories");
@@ -78,12 +48,8 @@ void BeliefPlot::writePng(const std::string& path, const std::vector<std::string
                           const std::vector<BeliefSeries>& series, const BeliefPlotParams& p) {
   check(categories, series);
   const auto [width, height] = imageSize(series.size(), p);
-  Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height), &cairo_surface_destroy);
-  if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) throw Error("belief plot: cannot create the image");
-  Context ctx(cairo_create(surface.get()), &cairo_destroy);
-  cairo_t* cr = ctx.get();
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
+  const CairoCanvas canvas(width, height, "belief plot");
+  cairo_t* cr = canvas.cr();
 
   // Shared x range (per-panel ranges are set in the loop).
   double x0 = std::numeric_limits<double>::infinity(), x1 = -x0;
@@ -94,7 +60,7 @@ void BeliefPlot::writePng(const std::string& path, const std::vector<std::string
   if (x1 <= x0) x1 = x0 + 1;
 
   cairo_set_source_rgb(cr, 0, 0, 0);
-  text(cr, width / 2.0, p.headerHeight * 0.55, p.title, 18, 0.5, true);
+  canvas.text(width / 2.0, p.headerHeight * 0.55, p.title, 18, 0.5, true);
 
   const double sharedX0 = x0, sharedX1 = x1;
   for (std::size_t i = 0; i < series.size(); ++i) {
@@ -116,7 +82,7 @@ void BeliefPlot::writePng(const std::string& path, const std::vector<std::string
     cairo_set_source_rgb(cr, 0, 0, 0);
     std::string title = s.title;
     if (s.truth) title += "  (truth: " + categories[*s.truth] + ")";
-    text(cr, (l + r) / 2, py + 16, title, 12, 0.5, true);
+    canvas.text((l + r) / 2, py + 16, title, 12, 0.5, true);
 
     // Grid and ticks.
     cairo_set_line_width(cr, 1);
@@ -126,14 +92,14 @@ void BeliefPlot::writePng(const std::string& path, const std::vector<std::string
       cairo_line_to(cr, r, Y(v));
       cairo_stroke(cr);
       cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
-      text(cr, l - 5, Y(v) + 4, number(v), 10, 1.0);
+      canvas.text(l - 5, Y(v) + 4, tickLabel(v), 10, 1.0);
     }
     for (double v = std::ceil(x0 / xStep) * xStep; v <= x1 + 1e-9; v += xStep) {
       cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
       cairo_move_to(cr, X(v), b);
       cairo_line_to(cr, X(v), b + 4);
       cairo_stroke(cr);
-      text(cr, X(v), b + 15, number(v), 10, 0.5);
+      canvas.text(X(v), b + 15, tickLabel(v), 10, 0.5);
     }
     cairo_set_source_rgb(cr, 0, 0, 0);
     cairo_rectangle(cr, l, t, r - l, b - t);
@@ -149,7 +115,7 @@ void BeliefPlot::writePng(const std::string& path, const std::vector<std::string
     cairo_clip(cr);
     for (std::size_t c : order) {
       if (s.beliefs.empty()) break;
-      setColour(cr, categoryColour(c));
+      canvas.colour(categoryColour(c));
       cairo_set_line_width(cr, s.truth && c == *s.truth ? 3.5 : 1.4);
       cairo_move_to(cr, X(s.steps[0]), Y(s.beliefs[0][c]));
       for (std::size_t k = 1; k < s.steps.size(); ++k) cairo_line_to(cr, X(s.steps[k]), Y(s.beliefs[k][c]));
@@ -161,7 +127,7 @@ void BeliefPlot::writePng(const std::string& path, const std::vector<std::string
     if (!s.beliefs.empty()) {
       const auto& last = s.beliefs.back();
       const std::size_t m = static_cast<std::size_t>(std::max_element(last.begin(), last.end()) - last.begin());
-      setColour(cr, categoryColour(m));
+      canvas.colour(categoryColour(m));
       cairo_arc(cr, X(s.steps.back()), Y(last[m]), 4.5, 0, 2 * std::numbers::pi);
       cairo_fill_preserve(cr);
       cairo_set_source_rgb(cr, 0, 0, 0);
@@ -174,12 +140,8 @@ void BeliefPlot::writePng(const std::string& path, const std::vector<std::string
   const int rows = (static_cast<int>(std::max<std::size_t>(series.size(), 1)) + p.columns - 1) / p.columns;
   const double gridBottom = p.headerHeight + rows * p.panelHeight;
   cairo_set_source_rgb(cr, 0, 0, 0);
-  text(cr, width / 2.0, gridBottom + 16, p.xLabel, 13, 0.5);
-  cairo_save(cr);
-  cairo_translate(cr, p.margin * 0.5 + 6, p.headerHeight + rows * p.panelHeight / 2.0);
-  cairo_rotate(cr, -std::numbers::pi / 2);
-  text(cr, 0, 0, p.yLabel, 13, 0.5);
-  cairo_restore(cr);
+  canvas.text(width / 2.0, gridBottom + 16, p.xLabel, 13, 0.5);
+  canvas.verticalText(p.margin * 0.5 + 6, p.headerHeight + rows * p.panelHeight / 2.0, p.yLabel, 13);
 
   const int perRow = 6;
   const double colW = (width - 2.0 * p.margin) / perRow, ly = gridBottom + 36;
@@ -188,21 +150,19 @@ void BeliefPlot::writePng(const std::string& path, const std::vector<std::string
   for (std::size_t k = 0; k < items.size(); ++k) {
     const double ix = p.margin + static_cast<double>(k % perRow) * colW;
     const double iy = ly + static_cast<double>(k / perRow) * 18;
-    setColour(cr, categoryColour(items[k].second));
+    canvas.colour(categoryColour(items[k].second));
     cairo_set_line_width(cr, 3);
     cairo_move_to(cr, ix, iy - 4);
     cairo_line_to(cr, ix + 22, iy - 4);
     cairo_stroke(cr);
     cairo_set_source_rgb(cr, 0, 0, 0);
-    text(cr, ix + 28, iy, items[k].first, 12);
+    canvas.text(ix + 28, iy, items[k].first, 12);
   }
   cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
-  text(cr, width - p.margin, ly + 18 * ((items.size() + perRow - 1) / perRow) + 2,
+  canvas.text(width - p.margin, ly + 18 * ((items.size() + perRow - 1) / perRow) + 2,
        "thick line: true category;  dot: MAP category at the end", 11, 1.0);
 
-  cairo_surface_flush(surface.get());
-  if (cairo_surface_write_to_png(surface.get(), path.c_str()) != CAIRO_STATUS_SUCCESS)
-    throw Error("belief plot: cannot write " + path);
+  canvas.writePng(path);
 }
 
 }  // namespace loci::viz

@@ -12,62 +12,14 @@
 #include "viz/area_graph_dot.h"
 #include "viz/belief_plot.h"
 #include "viz/graphviz_renderer.h"
+#include "viz/heatmap_plot.h"
+#include "tests/support/png_inspect.h"
 
 namespace loci::viz {
 namespace {
 
-std::vector<unsigned char> readBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-std::uint32_t be32(const std::vector<unsigned char>& b, std::size_t at) {
-  return (std::uint32_t(b[at]) << 24) | (std::uint32_t(b[at + 1]) << 16) | (std::uint32_t(b[at + 2]) << 8) | b[at + 3];
-}
-
-// CRC-32 of PNG chunks (ISO 3309), written out for the check.
-std::uint32_t crc32(const unsigned char* p, std::size_t n) {
-  std::uint32_t c = 0xffffffffu;
-  for (std::size_t i = 0; i < n; ++i) {
-    c ^= p[i];
-    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
-  }
-  return c ^ 0xffffffffu;
-}
-
-struct PngInfo {
-  bool valid = false;
-  std::uint32_t width = 0, height = 0;
-};
-
-// Walks the chunks: signature, IHDR first, every CRC right, IEND last.
-PngInfo inspectPng(const std::string& path) {
-  const auto b = readBytes(path);
-  PngInfo info;
-  const std::array<unsigned char, 8> sig = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  if (b.size() < 8 || !std::equal(sig.begin(), sig.end(), b.begin())) return info;
-  std::size_t at = 8;
-  bool first = true, sawEnd = false;
-  while (at + 12 <= b.size()) {
-    const std::uint32_t len = be32(b, at);
-    if (at + 12 + len > b.size()) return info;
-    const std::string type(b.begin() + at + 4, b.begin() + at + 8);
-    if (crc32(&b[at + 4], 4 + len) != be32(b, at + 8 + len)) return info;
-    if (first) {
-      if (type != "IHDR") return info;
-      info.width = be32(b, at + 8);
-      info.height = be32(b, at + 12);
-      first = false;
-    }
-    at += 12 + len;
-    if (type == "IEND") {
-      sawEnd = at == b.size();
-      break;
-    }
-  }
-  info.valid = sawEnd;
-  return info;
-}
+using loci::testing::inspectPng;
+using loci::testing::PngInfo;
 
 std::vector<BeliefSeries> syntheticSeries(std::size_t rooms, std::size_t cats) {
   std::vector<BeliefSeries> out;
@@ -115,6 +67,54 @@ TEST(BeliefPlot, RefusesBadData) {
   s = syntheticSeries(1, 3);
   EXPECT_THROW(BeliefPlot::writePng("/tmp/never.png", cats, s), InvalidArgument);
   EXPECT_THROW(BeliefPlot::writePng("/nonexistent-dir/x.png", cats, syntheticSeries(1, 2)), Error);
+}
+
+Heatmap gaussianMap(std::size_t nx, std::size_t ny, double w, double h) {
+  Heatmap m;
+  m.title = "test";
+  m.nx = nx;
+  m.ny = ny;
+  m.xMax = w;
+  m.yMax = h;
+  for (std::size_t j = 0; j < ny; ++j)
+    for (std::size_t i = 0; i < nx; ++i) m.values.push_back(std::exp(-0.1 * double((i - nx / 2) * (i - nx / 2) + j)));
+  m.outlines.push_back({0.1 * w, 0.1 * h, 0.5 * w, 0.5 * h, "box"});
+  m.marker = std::make_pair(0.5 * w, 0.2 * h);
+  return m;
+}
+
+TEST(HeatmapPlot, WritesAValidPngOfTheLayoutSize) {
+  const std::string path = (std::filesystem::temp_directory_path() / "loci_test_heatmap.png").string();
+  HeatmapPlotParams p;
+  p.title = "two panels";
+  const std::vector<Heatmap> panels = {gaussianMap(20, 10, 2.0, 1.0), gaussianMap(7, 7, 0.5, 0.5)};
+  HeatmapPlot::writePng(path, panels, p);
+  const PngInfo info = inspectPng(path);
+  ASSERT_TRUE(info.valid);
+  const auto [w, h] = HeatmapPlot::imageSize(panels, p);
+  EXPECT_EQ(info.width, std::uint32_t(w));
+  EXPECT_EQ(info.height, std::uint32_t(h));
+  // Metres stay square: the 2 m x 1 m panel is panelSize wide, half as high; the square
+  // one panelSize on each side; each with its margins.
+  EXPECT_EQ(w, 2 * (p.panelSize + 2 * p.margin));
+  EXPECT_EQ(h, p.panelSize + 2 * p.margin + p.headerHeight);
+  std::filesystem::remove(path);
+}
+
+TEST(HeatmapPlot, RefusesBadData) {
+  EXPECT_THROW(HeatmapPlot::writePng("/tmp/never.png", {}), InvalidArgument);
+  Heatmap m = gaussianMap(4, 4, 1, 1);
+  m.values.pop_back();
+  EXPECT_THROW(HeatmapPlot::writePng("/tmp/never.png", {m}), InvalidArgument);
+  m = gaussianMap(4, 4, 1, 1);
+  m.values[3] = std::nan("");
+  EXPECT_THROW(HeatmapPlot::writePng("/tmp/never.png", {m}), InvalidArgument);
+  m.values[3] = -1;
+  EXPECT_THROW(HeatmapPlot::writePng("/tmp/never.png", {m}), InvalidArgument);
+  m = gaussianMap(4, 4, 1, 1);
+  m.xMax = m.xMin;
+  EXPECT_THROW(HeatmapPlot::writePng("/tmp/never.png", {m}), InvalidArgument);
+  EXPECT_THROW(HeatmapPlot::writePng("/nonexistent-dir/x.png", {gaussianMap(4, 4, 1, 1)}), Error);
 }
 
 TEST(AreaGraphDot, HoldsTheNodesAndEdges) {
