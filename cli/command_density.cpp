@@ -8,6 +8,7 @@
 // the trajector's height.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -120,6 +121,9 @@ void runDensity(const DensityOptions& o) {
     viz::Heatmap front = project(d, 1, "from the front (summed over y)", bestCentre);
     front.outlines.push_back({landmark.lower().x(), landmark.lower().z(), landmark.upper().x(), landmark.upper().z(),
                               o.landmark});
+    const std::filesystem::path dir = std::filesystem::path(o.png).parent_path();
+    std::error_code ec;
+    if (!dir.empty()) std::filesystem::create_directories(dir, ec);  // a failure shows when writing
     viz::HeatmapPlot::writePng(o.png, {above, front}, pp);
   }
   if (o.json) {
