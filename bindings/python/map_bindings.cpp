@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bindings/python/bindings.h"
+#include "engine/error.h"
 #include "engine/io/json_file.h"
 #include "kb/instance_json.h"
 #include "kb/knowledge_base.h"
@@ -94,6 +95,18 @@ void bindMap(py::module_& m) {
           },
           py::arg("path"))
       .def_property_readonly("areas", &ConceptualMap::areas)
+      .def(
+          "area_places",
+          [](const ConceptualMap& map, AreaId a) { return map.state().segmentation().area(a).places; },
+          py::arg("area"), "The ids of the area's places.")
+      .def(
+          "place_position",
+          [](const ConceptualMap& map, PlaceId p) {
+            for (const Place& pl : map.state().instance().places())
+              if (pl.id == p) return std::make_pair(pl.x, pl.y);
+            throw InvalidArgument("conceptual map: no place " + std::to_string(p));
+          },
+          py::arg("place"), "(x, y) of a place, in metres.")
       .def(
           "category_belief",
           [](const ConceptualMap& map, AreaId a) { return named(map.knowledge().categories(), map.categoryBelief(a)); },

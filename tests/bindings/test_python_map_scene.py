@@ -98,9 +98,32 @@ def check_scene(src, cli):
     return 4
 
 
+def check_planner_example(src):
+    """examples/planner/where_to_look.py: the area where a cereal box was seen ranks first."""
+    files = [loci.KnowledgeBase.default_file(), f"{src}/examples/map/site-example.yaml"]
+    instances = f"{src}/examples/map/instances-example.json"
+    args = [sys.executable, f"{src}/examples/planner/where_to_look.py", "cerealbox", "--instances", instances,
+            "--kb", files[0], "--kb", files[1], "--at", "0", "0", "--json"]
+    out = json.loads(subprocess.run(args, check=True, capture_output=True, text=True).stdout)
+    rows = out["ranking"]
+    m = loci.ConceptualMap(loci.KnowledgeBase(files))
+    m.apply_file(instances)
+    assert sorted(r["area"] for r in rows) == m.areas
+    assert [r["score"] for r in rows] == sorted((r["score"] for r in rows), reverse=True)
+    for r in rows:
+        assert abs(r["score"] - r["p_present"] * math.exp(-r["distance"] / 10.0)) < 1e-12
+    seen_at = {a for a in m.areas if 8 in m.area_places(a)}  # the detection's place
+    assert rows[0]["area"] in seen_at, rows
+    assert m.place_position(8) == (3.0, -2.0)
+    expect_raises(loci.InvalidArgument, lambda: m.place_position(999), "999")
+    bad = subprocess.run(args[:2] + ["unicorn", "--instances", instances], capture_output=True, text=True)
+    assert bad.returncode == 2 and "unknown object class" in bad.stderr
+    return 1
+
+
 def main():
     src, cli = sys.argv[1], sys.argv[2]
-    n = check_map(src, cli) + check_scene(src, cli)
+    n = check_map(src, cli) + check_scene(src, cli) + check_planner_example(src)
     print(f"python map and scene bindings: {n} check groups passed")
     return 0
 
