@@ -18,22 +18,26 @@ namespace {
 namespace fs = std::filesystem;
 using namespace maptest;
 
-// The accuracy floor. Measured with `build/bench/bench_conceptual_map --accuracy-seeds=20`
-// (seeds 1..20) and --accuracy-seeds=60: min 0.688, median 0.875 (docs/conceptual-map.md). The
-// floor sits below the smallest accuracy of those 60 seeds, so it is a property of the
-// model and the simulator, not of one lucky seed; the test checks seeds 1..5.
-constexpr double kAccuracyFloor = 0.625;  // 10 of 16; the worst of seeds 1..60 is 11 of 16
+// The accuracy floors. Measured with `build/bench/bench_conceptual_map --accuracy-seeds=60`:
+// min 0.688, median 0.875, mean 0.850 (docs/conceptual-map.md). Each floor sits below
+// what those 60 seeds gave, so it is a property of the model and the simulator, not of
+// one lucky seed; the test runs all 60 (half a second).
+constexpr double kAccuracyFloor = 0.625;      // per seed: 10 of 16; the worst seed is 11 of 16
+constexpr double kMeanAccuracyFloor = 0.80;   // over the 60 seeds (measured 0.850)
+constexpr std::uint64_t kSeeds = 60;
 
 TEST(MapDemo, AccuracyStaysAboveTheFloorOnSeveralSeeds) {
   const KnowledgeBase kb = MapDemo::knowledgeBase(root());
   const FloorPlan plan = MapDemo::floorPlan(kb.knowledge(), root());
   const SensorModel sensors = MapDemo::sensors(kb.knowledge(), root());
-  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+  double mean = 0;
+  for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
     MapDemoParams p;
     p.seed = seed;
     const MapDemoResult r = MapDemo::run(kb.knowledge(), plan, sensors, p);
     ASSERT_TRUE(r.report.accuracy);
     EXPECT_GE(*r.report.accuracy, kAccuracyFloor) << "seed " << seed;
+    mean += *r.report.accuracy / static_cast<double>(kSeeds);
     // Every room of the plan is explored and becomes one area with its truth.
     EXPECT_EQ(r.report.areas.size(), plan.rooms().size());
     EXPECT_EQ(r.report.updateMs.size(), plan.exploration().size());
@@ -44,6 +48,7 @@ TEST(MapDemo, AccuracyStaysAboveTheFloorOnSeveralSeeds) {
       EXPECT_NEAR(sum, 1.0, 1e-9);
     }
   }
+  EXPECT_GE(mean, kMeanAccuracyFloor);
 }
 
 class MapCommand : public ::testing::Test {
