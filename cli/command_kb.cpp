@@ -2,6 +2,7 @@
 // knowledge files (docs/knowledge-base.md), prints what they define, and for each --key
 // the value and where it came from (file, line, YAML path; "default" when a default
 // entry supplies it). A checking aid for site-specific knowledge files.
+#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -15,6 +16,17 @@
 
 namespace loci::cli {
 namespace {
+
+// P(at least one object of class k | category c) = 1 - exp(-lambda_k(c)), [k][c].
+std::vector<std::vector<double>> presenceTable(const DefaultKnowledge& k) {
+  std::vector<std::vector<double>> t;
+  for (const auto& oc : k.objectClasses()) {
+    std::vector<double> row;
+    for (std::size_t c = 0; c < k.numCategories(); ++c) row.push_back(oc.presence(c));
+    t.push_back(std::move(row));
+  }
+  return t;
+}
 
 struct KbOptions {
   std::vector<std::string> files;
@@ -42,6 +54,13 @@ void runKb(const KbOptions& o) {
     for (const auto& p : k.properties()) out["properties"][p.name()] = p.values();
     out["object_classes"] = nlohmann::ordered_json::array();
     for (const auto& c : k.objectClasses()) out["object_classes"].push_back(c.name());
+    // For planners: P(present | category), per class and category.
+    out["presence_given_category"] = nlohmann::ordered_json::object();
+    const auto pt = presenceTable(k);
+    for (std::size_t i = 0; i < pt.size(); ++i) {
+      auto& row = out["presence_given_category"][k.objectClasses()[i].name()];
+      for (std::size_t c = 0; c < k.numCategories(); ++c) row[k.categories()[c]] = pt[i][c];
+    }
     out["provenance"] = nlohmann::ordered_json::object();
     for (const auto& key : o.keys) {
       const ValueOrigin v = kb.provenance(key);
@@ -64,6 +83,16 @@ void runKb(const KbOptions& o) {
   std::cout << k.objectClasses().size() << " object classes:";
   for (const auto& c : k.objectClasses()) std::cout << " " << c.name();
   std::cout << "\n";
+  std::cout << "P(at least one | category):\n" << std::left << std::setw(18) << "category";
+  for (const auto& c : k.objectClasses()) std::cout << std::right << std::setw(12) << c.name();
+  std::cout << "\n";
+  const auto pt = presenceTable(k);
+  for (std::size_t c = 0; c < k.numCategories(); ++c) {
+    std::cout << std::left << std::setw(18) << k.categories()[c] << std::right << std::fixed << std::setprecision(3);
+    for (const auto& row : pt) std::cout << std::setw(12) << row[c];
+    std::cout << "\n";
+  }
+  std::cout << std::defaultfloat;
   for (const auto& key : o.keys) {
     const ValueOrigin v = kb.provenance(key);
     std::cout << key << " = " << valueText(kb, v) << "    (" << v.file << ":" << v.line << ": " << v.yamlPath

@@ -87,6 +87,17 @@ void MapReport::print(std::ostream& os) const {
        << "\n";
   }
   os << std::right;
+  // For planners: P(at least one object of each class) per area.
+  if (!objectClasses.empty()) {
+    os << "P(at least one object):\n" << std::left << std::setw(8) << "area" << std::right;
+    for (const auto& c : objectClasses) os << std::setw(12) << c;
+    os << "\n";
+    for (const AreaBelief& b : areas) {
+      os << std::left << std::setw(8) << b.id << std::right << std::fixed << std::setprecision(3);
+      for (const auto& counts : b.counts) os << std::setw(12) << 1.0 - counts.at(0);
+      os << "\n";
+    }
+  }
   if (accuracy) {
     std::size_t n = 0;
     for (const AreaBelief& b : areas) n += b.truth ? 1 : 0;

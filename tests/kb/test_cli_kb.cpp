@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -42,6 +43,10 @@ TEST(CliKb, JsonTracesValuesToTheirFiles) {
   EXPECT_EQ(j["provenance"]["connectivity/hallway/kitchen"]["value"], "0.5");
   EXPECT_EQ(j["provenance"]["objects/classes/computer/given/doubleoffice"]["file"], kSite);
   EXPECT_EQ(j["provenance"]["connectivity/bathroom/kitchen"]["via_default"], true);
+  // The site's expected count of 2 computers: P(at least one) = 1 - e^-2.
+  EXPECT_NEAR(j["presence_given_category"]["computer"]["doubleoffice"].get<double>(), 1 - std::exp(-2.0), 1e-12);
+  EXPECT_EQ(j["presence_given_category"].size(), 6u);
+  EXPECT_EQ(j["presence_given_category"]["book"].size(), 11u);
 }
 
 TEST(CliKb, BadFileIsALociErrorWithThePath) {
