@@ -1,0 +1,141 @@
+// The forest enumeration of the spatial-axiom worlds (models/spatial_world_enumeration.h)
+// against the generic exact solver (ConstrainedEnumeration) on the grounded shipped
+// model: the same worlds, log Z, marginals of every On/In/On_t atom and MAP score; and
+// every MAP world satisfies the axioms by the independent checker.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "engine/constrained_enumeration.h"
+#include "engine/error.h"
+#include "kb/scene/perceive_relations.h"
+#include "models/scene_grounding.h"
+#include "models/spatial_axiom_model.h"
+#include "models/spatial_world_enumeration.h"
+#include "tests/support/spatial_axioms_checker.h"
+
+namespace loci {
+namespace {
+
+// n objects, the last `bases` of them base objects; each On/In pair perceived with
+// probability `observed` (p ~ U(0.02, 0.98)), or exactly 0 / 1 with probability `certain`.
+Scene randomScene(std::size_t n, std::size_t bases, double observed, double certain, std::mt19937_64& rng) {
+  Scene s;
+  for (std::size_t i = 0; i < n; ++i) {
+    SceneObject o;
+    o.id = std::string(1, static_cast<char>('A' + i));
+    o.base = i >= n - bases;
+    s.objects.push_back(o);
+  }
+  std::uniform_real_distribution<double> u(0.02, 0.98), coin(0.0, 1.0);
+  for (std::size_t x = 0; x < n; ++x)
+    for (std::size_t y = 0; y < n; ++y) {
+      if (x == y || s.objects[x].base) continue;
+      for (SpatialRelation r : {SpatialRelation::On, SpatialRelation::In}) {
+        if (coin(rng) < certain) s.observations.push_back(Observation{r, x, y, coin(rng) < 0.8 ? 0.0 : 1.0});
+        else if (coin(rng) < observed) s.observations.push_back(Observation{r, x, y, u(rng)});
+      }
+    }
+  return s;
+}
+
+std::vector<bool> bases(const Scene& s) {
+  std::vector<bool> b;
+  for (const auto& o : s.objects) b.push_back(o.base);
+  return b;
+}
+
+testing::AxiomWorld toWorld(const Scene& s, const RelationValues& v) {
+  testing::AxiomWorld w(s.objects.size());
+  for (std::size_t x = 0; x < w.size(); ++x) {
+    w.base[x] = s.objects[x].base;
+    for (std::size_t y = 0; y < w.size(); ++y) {
+      w.on[x][y] = v.get(SpatialRelation::On, x, y);
+      w.in[x][y] = v.get(SpatialRelation::In, x, y);
+      w.ont[x][y] = v.get(SpatialRelation::OnT, x, y);
+    }
+  }
+  return w;
+}
+
+void expectSameAsGeneric(const Scene& s, const std::string& what) {
+  const auto perceived = perceiveRelations(s);
+  const SceneGrounding grounding(s, perceived, spatialAxiomModel());
+  ConstrainedEnumeration::Params gp;
+  gp.maxNodes = 0;
+  ConstrainedEnumeration::Stats stats;
+  InferenceResult generic;
+  bool feasible = true;
+  try {
+    generic = ConstrainedEnumeration(gp).run(grounding.graph(), {}, &stats);
+  } catch (const InconsistentEvidence&) {
+    feasible = false;
+  }
+  if (!feasible) {
+    EXPECT_THROW(SpatialWorldEnumeration::run(bases(s), perceived), InconsistentEvidence) << what;
+    return;
+  }
+  const SpatialWorlds w = SpatialWorldEnumeration::run(bases(s), perceived);
+  EXPECT_NEAR(w.logZ, *generic.logZ, 1e-9) << what;
+  EXPECT_NEAR(w.mapLogScore, generic.map->logScore, 1e-9) << what;
+  if (s.observations.empty()) {
+    EXPECT_EQ(w.worlds, stats.solutions) << what;
+  }
+  for (const GroundedRelation& g : grounding.relations())
+    EXPECT_NEAR(w.marginal(g.relation, g.trajector, g.landmark), generic.marginals[g.var][1], 1e-9)
+        << what << " " << relationName(g.relation) << "(" << s.objects[g.trajector].id << ", "
+        << s.objects[g.landmark].id << ")";
+  const auto violations = testing::checkSpatialAxioms(toWorld(s, w.map));
+  EXPECT_TRUE(violations.empty()) << what << ": " << (violations.empty() ? "" : violations.front().describe());
+  // The MAP world's weight is the reported score: its atoms read back through the grounding.
+  const auto a = grounding.assignment(w.map);
+  double score = 0.0;
+  for (const GroundedRelation& g : grounding.relations())
+    if (g.perceived) score += std::log(a[g.var] ? *g.perceived : 1.0 - *g.perceived);
+  EXPECT_NEAR(score, w.mapLogScore, 1e-9) << what;
+}
+
+TEST(SpatialWorldEnumeration, CountsTheWorldsOfTheGroundedAxioms) {
+  // No perception: every world weighs 1, so Z is the number of worlds.
+  for (auto [n, b] : {std::pair<std::size_t, std::size_t>{2, 1}, {3, 1}, {3, 2}, {4, 1}, {4, 2}, {4, 3}, {5, 1}}) {
+    std::mt19937_64 rng(1);
+    const Scene s = randomScene(n, b, 0.0, 0.0, rng);
+    expectSameAsGeneric(s, "n=" + std::to_string(n) + " b=" + std::to_string(b));
+    const SpatialWorlds w = SpatialWorldEnumeration::run(bases(s), {});
+    EXPECT_NEAR(std::exp(w.logZ), w.worlds, 1e-6 * w.worlds);
+  }
+}
+
+TEST(SpatialWorldEnumeration, EqualsTheGenericSolverOnRandomScenes) {
+  std::mt19937_64 rng(2026);
+  for (auto [n, b] : {std::pair<std::size_t, std::size_t>{3, 1}, {3, 2}, {4, 1}, {4, 2}, {5, 1}, {5, 2}}) {
+    for (int trial = 0; trial < 4; ++trial) {
+      const double certain = trial == 3 ? 0.15 : 0.0;
+      const Scene s = randomScene(n, b, trial == 0 ? 1.0 : 0.6, certain, rng);
+      expectSameAsGeneric(s, "n=" + std::to_string(n) + " b=" + std::to_string(b) + " trial " + std::to_string(trial));
+    }
+  }
+}
+
+TEST(SpatialWorldEnumeration, RefusesImpossibleEvidenceAndBadInput) {
+  std::mt19937_64 rng(3);
+  Scene s = randomScene(3, 1, 0.0, 0.0, rng);
+  // A on B and A on C, both certain: (12) allows one direct support only.
+  s.observations = {Observation{SpatialRelation::On, 0, 1, 1.0}, Observation{SpatialRelation::On, 0, 2, 1.0}};
+  EXPECT_THROW(SpatialWorldEnumeration::run(bases(s), perceiveRelations(s)), InconsistentEvidence);
+  PerceivedRelation bad;
+  bad.relation = SpatialRelation::On;
+  bad.trajector = 2;  // a base object
+  bad.landmark = 0;
+  bad.p = 0.5;
+  EXPECT_THROW(SpatialWorldEnumeration::run(bases(s), {bad}), InvalidArgument);
+  SpatialWorldEnumeration::Params p;
+  p.maxNodes = 10;
+  EXPECT_THROW(SpatialWorldEnumeration::run(bases(randomScene(5, 1, 0.0, 0.0, rng)), {}, p), ModelTooLarge);
+}
+
+}  // namespace
+}  // namespace loci
