@@ -88,7 +88,9 @@ ValueOrigin KnowledgeBase::provenance(const std::string& key) const {
   if (s.size() == 4 && s[0] == "detectors" && knowledge_.findObjectClass(s[2]) &&
       (s[3] == "true_positive" || s[3] == "true_negative"))
     return viaDefault("detectors/default/" + s[3]);
-  throw InvalidArgument("no knowledge value at '" + key + "'");
+  throw InvalidArgument("no knowledge value at '" + key +
+                        "' (keys are YAML paths such as connectivity/A/B, properties/P/given/C, "
+                        "objects/classes/K/given/C, detectors/CONTEXT/K/true_positive; docs/knowledge-base.md)");
 }
 
 }  // namespace loci
