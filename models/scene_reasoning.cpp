@@ -1,5 +1,6 @@
 #include "models/scene_reasoning.h"
 
+#include <cmath>
 #include <iomanip>
 #include <ostream>
 #include <sstream>
@@ -51,7 +52,12 @@ void SceneReasoning::print(std::ostream& os) const {
   os << "\nmethod: " << method << " (" << solver << "; " << reason << ")";
   if (method == "approximate") os << (converged ? ", converged" : ", NOT converged");
   os << "\n";
-  if (mapLogProbability) os << "MAP log probability: " << *mapLogProbability << "\n";
+  if (mapLogProbability) {
+    // Six decimals: a certain MAP shows 0, not the rounding residue of log-sum-exp.
+    const double lp = std::abs(*mapLogProbability) < 5e-7 ? 0.0 : *mapLogProbability;
+    os << "MAP log probability: " << std::fixed << std::setprecision(6) << lp << " (P = " << std::setprecision(4)
+       << std::exp(lp) << ")\n" << std::defaultfloat;
+  }
   os << "grounding: " << variables << " variables (" << auxiliaryVariables << " auxiliary), " << factors
      << " factors\n\n";
   os << std::left << std::setw(32) << "relation" << std::setw(11) << "perceived" << std::setw(11) << "marginal"
