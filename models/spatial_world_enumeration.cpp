@@ -1,5 +1,6 @@
 #include "models/spatial_world_enumeration.h"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -28,8 +29,9 @@ void forEach(Mask m, F&& f) {
 
 class Enumerator {
  public:
-  Enumerator(const std::vector<bool>& base, const std::vector<PerceivedRelation>& perceived, double maxNodes)
-      : n_(static_cast<int>(base.size())), base_(base), maxNodes_(maxNodes) {
+  Enumerator(const std::vector<bool>& base, const std::vector<PerceivedRelation>& perceived,
+             const SpatialWorldEnumerationParams& params)
+      : n_(static_cast<int>(base.size())), base_(base), maxNodes_(params.maxNodes) {
     const std::size_t nn = base.size() * base.size();
     // Unaries: log weight of the atom true / false (no perception: 0 / 0).
     onTrue_.assign(nn, 0.0), onFalse_.assign(nn, 0.0), inTrue_.assign(nn, 0.0), inFalse_.assign(nn, 0.0);
@@ -56,6 +58,38 @@ class Enumerator {
       else ++m_;
     }
     on_.assign(nn, 0.0), in0_.assign(nn, 0.0), onT_.assign(nn, 0.0);
+    // Candidate supports and containers: those the perception does not rule out.
+    choicesP_.resize(base.size()), choicesQ_.resize(base.size()), targets_.resize(base.size());
+    ub_.assign(base.size(), 0.0);
+    for (int y = 0; y < n_; ++y) {
+      if (base[static_cast<std::size_t>(y)]) continue;
+      choicesP_[static_cast<std::size_t>(y)].push_back(-1);
+      choicesQ_[static_cast<std::size_t>(y)].push_back(-1);
+      double bestOn = kNegInf, in = 0.0;
+      for (int p = -1; p < n_; ++p) {
+        if (p == y) continue;
+        if (p >= 0 && onTrue_[at(y, p)] > kNegInf) choicesP_[static_cast<std::size_t>(y)].push_back(p);
+        double row = 0.0;
+        for (int z = 0; z < n_; ++z)
+          if (z != y) row += z == p ? onTrue_[at(y, z)] : onFalse_[at(y, z)];
+        bestOn = std::max(bestOn, row);
+      }
+      for (int q = 0; q < n_; ++q) {
+        if (q == y) continue;
+        if (inTrue_[at(y, q)] > kNegInf) choicesQ_[static_cast<std::size_t>(y)].push_back(q);
+        in += std::max(inTrue_[at(y, q)], inFalse_[at(y, q)]);
+      }
+      ub_[static_cast<std::size_t>(y)] = bestOn + in;
+      for (int p : choicesP_[static_cast<std::size_t>(y)])
+        for (int q : choicesQ_[static_cast<std::size_t>(y)])
+          if (p >= 0 || q >= 0) targets_[static_cast<std::size_t>(y)].push_back((p >= 0 ? bit(p) : 0) | (q >= 0 ? bit(q) : 0));
+      ubLeft_ += ub_[static_cast<std::size_t>(y)];
+    }
+    if (params.pruneBelow > 0.0) {
+      logPrune_ = std::log(params.pruneBelow);
+      pruneRef_ = params.knownLogWeight;
+      logChoices_ = 2.0 * std::log(static_cast<double>(n_));
+    }
   }
 
   void run() { dfs(0, 0.0); }
@@ -68,6 +102,7 @@ class Enumerator {
     out.nodes = nodes_;
     if (!(z_ > 0.0)) return out;  // the caller reports Z = 0
     out.logZ = offset_ + std::log(z_);
+    out.droppedMass = dropped_ == kNegInf ? 0.0 : std::exp(dropped_ - out.logZ);
     out.mapLogScore = bestW_;
     out.on.resize(n * n), out.in.resize(n * n), out.onT.resize(n * n);
     for (std::size_t i = 0; i < n * n; ++i) {
@@ -121,11 +156,11 @@ class Enumerator {
           waited = steps_[static_cast<std::size_t>(t)].before;
           break;
         }
-      const Mask candidates = placed_ & ~bit(y);
-      for (int p = -1; p < n_; ++p) {
-        if (p >= 0 && !(candidates & bit(p))) continue;
-        for (int q = -1; q < n_; ++q) {
-          if (q >= 0 && !(candidates & bit(q))) continue;
+      const std::size_t yi = static_cast<std::size_t>(y);
+      for (int p : choicesP_[yi]) {
+        if (p >= 0 && !(placed_ & bit(p))) continue;
+        for (int q : choicesQ_[yi]) {
+          if (q >= 0 && !(placed_ & bit(q))) continue;
           if (p < 0 && q < 0) continue;  // (11)
           const Mask targets = (p >= 0 ? bit(p) : 0) | (q >= 0 ? bit(q) : 0);
           if (constrained && !(targets & ~waited)) continue;
@@ -159,10 +194,33 @@ class Enumerator {
     }
     if (wy == kNegInf) return;
     const std::size_t yi = static_cast<std::size_t>(y);
+    // Canonical order, looking ahead: every smaller object still waiting must keep a
+    // choice with a target not placed yet, or it could have come before y.
+    for (int z = 0; z < y; ++z) {
+      if ((placed_ & bit(z)) || base_[static_cast<std::size_t>(z)]) continue;
+      bool later = false;
+      for (Mask t : targets_[static_cast<std::size_t>(z)])
+        if (t & ~placed_) {
+          later = true;
+          break;
+        }
+      if (!later) return;
+    }
+    const double ubRest = ubLeft_ - ub_[yi];
+    if (logPrune_ > kNegInf) {
+      const double ref = std::max(pruneRef_, bestW_);
+      const double bound = w + wy + ubRest + static_cast<double>(m_ - depth - 1) * logChoices_;
+      if (ref > kNegInf && bound < ref + logPrune_) {
+        dropped_ = dropped_ == kNegInf ? bound : std::max(dropped_, bound) + std::log1p(std::exp(-std::abs(dropped_ - bound)));
+        return;
+      }
+    }
     p_[yi] = p, q_[yi] = q, in_[yi] = in, l_[yi] = l;
     steps_.push_back({y, placed_});
     placed_ |= bit(y);
+    ubLeft_ = ubRest;
     dfs(depth + 1, w + wy);
+    ubLeft_ += ub_[yi];
     placed_ &= ~bit(y);
     steps_.pop_back();
     in_[yi] = 0, l_[yi] = 0;
@@ -207,6 +265,11 @@ class Enumerator {
   std::vector<Step> steps_;
   Mask placed_ = 0;
   std::vector<double> on_, in0_, onT_;
+  std::vector<std::vector<int>> choicesP_, choicesQ_;
+  std::vector<std::vector<Mask>> targets_;  // the target sets of each object's choices
+  std::vector<double> ub_;  // upper bound of each object's log weight
+  double ubLeft_ = 0.0;     // sum of ub_ over the unplaced objects
+  double logPrune_ = kNegInf, pruneRef_ = kNegInf, logChoices_ = 0.0, dropped_ = kNegInf;
   double z_ = 0.0, offset_ = kNegInf, bestW_ = kNegInf;
   double worlds_ = 0, nodes_ = 0;
 };
@@ -226,7 +289,8 @@ double SpatialWorlds::marginal(SpatialRelation r, std::size_t x, std::size_t y) 
 SpatialWorlds SpatialWorldEnumeration::run(const std::vector<bool>& base, const std::vector<PerceivedRelation>& perceived,
                                            const Params& p) {
   LOCI_REQUIRE(base.size() <= 64, "spatial worlds: at most 64 objects");
-  Enumerator e(base, perceived, p.maxNodes);
+  LOCI_REQUIRE(p.pruneBelow >= 0.0 && p.pruneBelow < 1.0, "spatial worlds: pruneBelow must be in [0, 1)");
+  Enumerator e(base, perceived, p);
   e.run();
   SpatialWorlds out = e.result();
   if (out.worlds == 0 || out.on.empty())

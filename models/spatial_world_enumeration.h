@@ -21,6 +21,13 @@
 // generated once by taking its topological orders' lexicographically smallest
 // (at every step the smallest-index object that could be placed is).
 //
+// Pruning (Params::pruneBelow > 0): each unplaced object's weight is bounded above by
+// its best On row plus, per In atom, the larger of p and 1 - p; a partial world whose
+// weight times those bounds times n^(2k) (k objects left, at most n^2 choices each)
+// falls below pruneBelow times the best world so far is dropped, and that bound is
+// added to droppedMass. For peaked perception (geometry: most pairs exactly 0) almost
+// everything is pruned and marginals stay within ~1e-9 of exact.
+//
 // Weights: the perceived values' unaries, p^On(x,y) (1-p)^(1-On(x,y)) and the same for
 // In (On_t has none). Sums are kept in the linear domain against a running offset
 // (the largest world log weight so far; rescaled when it grows), so nothing underflows
@@ -28,6 +35,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 #include "kb/scene/perceive_relations.h"
@@ -37,6 +45,13 @@ namespace loci {
 
 struct SpatialWorldEnumerationParams {
   double maxNodes = 2e9;  // placements tried before giving up (ModelTooLarge); <= 0: no limit
+  // Pruning (0: none, exact). A partial world is dropped when even its best completion,
+  // times the number of completions it could have, weighs less than pruneBelow times the
+  // best world found so far (or knownLogWeight, the log weight of a world the caller
+  // already has, e.g. an approximate MAP). What is dropped is bounded and reported
+  // (SpatialWorlds::droppedMass), so marginals are certified to within that bound.
+  double pruneBelow = 0.0;
+  double knownLogWeight = -std::numeric_limits<double>::infinity();
 };
 
 struct SpatialWorlds {
@@ -48,6 +63,10 @@ struct SpatialWorlds {
   double mapLogScore = 0.0;  // log weight of the MAP world
   double worlds = 0;         // worlds of nonzero weight
   double nodes = 0;          // placements tried
+  // Upper bound on the weight of the pruned worlds relative to Z (0 without pruning):
+  // every marginal and exp(logZ) is within this fraction of the exact value.
+  double droppedMass = 0.0;
+  bool exact() const { return droppedMass == 0.0; }
 
   double marginal(SpatialRelation r, std::size_t x, std::size_t y) const;
 };

@@ -12,9 +12,11 @@
 #include "engine/constrained_enumeration.h"
 #include "engine/error.h"
 #include "kb/scene/perceive_relations.h"
+#include "kb/scene/perception_json.h"
 #include "models/scene_grounding.h"
 #include "models/spatial_axiom_model.h"
 #include "models/spatial_world_enumeration.h"
+#include "tests/support/synthetic_scenes.h"
 #include "tests/support/spatial_axioms_checker.h"
 
 namespace loci {
@@ -118,6 +120,45 @@ TEST(SpatialWorldEnumeration, EqualsTheGenericSolverOnRandomScenes) {
       expectSameAsGeneric(s, "n=" + std::to_string(n) + " b=" + std::to_string(b) + " trial " + std::to_string(trial));
     }
   }
+}
+
+TEST(SpatialWorldEnumeration, EqualsTheGenericSolverOnGeometricScenes) {
+  // Geometry rules out most pairs exactly, which both solvers exploit.
+  for (std::size_t n : {5u, 8u, 10u}) {
+    const Scene s = parsePerception(testing::syntheticScene(n));
+    expectSameAsGeneric(s, "synthetic scene of " + std::to_string(n));
+  }
+}
+
+TEST(SpatialWorldEnumeration, PruningStaysWithinTheReportedBound) {
+  std::mt19937_64 rng(77);
+  std::size_t pruned = 0;
+  for (auto [n, b] : {std::pair<std::size_t, std::size_t>{4, 1}, {5, 1}, {5, 2}}) {
+    for (int trial = 0; trial < 4; ++trial) {
+      const Scene s = randomScene(n, b, 1.0, 0.3, rng);
+      const auto perceived = perceiveRelations(s);
+      SpatialWorlds exact;
+      try {
+        exact = SpatialWorldEnumeration::run(bases(s), perceived);
+      } catch (const InconsistentEvidence&) {
+        continue;
+      }
+      SpatialWorldEnumeration::Params p;
+      p.pruneBelow = 1e-4;
+      const SpatialWorlds w = SpatialWorldEnumeration::run(bases(s), perceived, p);
+      pruned += w.droppedMass > 0 ? 1 : 0;
+      EXPECT_LE(w.nodes, exact.nodes);
+      EXPECT_LE(w.logZ, exact.logZ + 1e-12);
+      EXPECT_GE(w.logZ, exact.logZ - std::log1p(w.droppedMass) - 1e-12);
+      EXPECT_NEAR(w.mapLogScore, exact.mapLogScore, 1e-12);
+      for (std::size_t i = 0; i < exact.on.size(); ++i) {
+        EXPECT_NEAR(w.on[i], exact.on[i], w.droppedMass + 1e-12);
+        EXPECT_NEAR(w.in[i], exact.in[i], w.droppedMass + 1e-12);
+        EXPECT_NEAR(w.onT[i], exact.onT[i], w.droppedMass + 1e-12);
+      }
+    }
+  }
+  EXPECT_GT(pruned, 3u);  // the bound was exercised
 }
 
 TEST(SpatialWorldEnumeration, RefusesImpossibleEvidenceAndBadInput) {
