@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "engine/arc_consistency.h"
+#include "engine/clamped_graph.h"
 #include "engine/error.h"
 #include "engine/junction_tree.h"
 #include "kb/scene/scene_description.h"
@@ -154,24 +155,39 @@ SceneReasoning SceneReasoner::infer(const Scene& scene, const SceneGrounding& gr
       // States in no world of nonzero probability are pruned by arc consistency over
       // the hard zeros (certain perceived values, p = 0 or 1, start it: geometry gives
       // exactly 0 for far pairs), and the variables left with one state are clamped.
-      // The conditioned graph has the same distribution and far smaller factors.
+      // They leave the graph (engine/clamped_graph.h): BP and the search see only the
+      // free variables, under the same conditional distribution.
       const std::optional<Evidence> forced = ArcConsistency::forcedStates(g);
       if (!forced) throw InconsistentEvidence("arc consistency emptied a domain");
-      const FactorGraph conditioned = forced->empty() ? g : condition(g, *forced);
-      r = runBP(conditioned, params_.sumProduct, params_.dampingIfNeeded, out.iterations);
-      out.converged = r.converged();
-      BPParams mp = params_.maxProduct;
-      mp.semiring = BPSemiring::MaxProduct;
-      const InferenceResult m = runBP(conditioned, mp, params_.dampingIfNeeded, out.iterations);
-      const LocalSearchMap search(params_.search);
-      // When arc consistency determined every variable, the decoded world is the only
-      // one with nonzero probability: nothing to search.
-      const bool determined = forced->hard().size() == g.numVariables() && m.map->feasible;
-      MapResult best = determined ? *m.map : search.run(conditioned, m.map->assignment);
-      if (!best.feasible) {
-        const MapResult fromSafe = search.run(conditioned, grounding.assignment(safeWorld(scene)));
-        if (fromSafe.feasible) best = fromSafe;
+      const ClampedGraph clamped(g, *forced);
+      if (clamped.logConstant() == -std::numeric_limits<double>::infinity())
+        throw InconsistentEvidence("the forced states give a factor the value 0");
+      const FactorGraph& free = clamped.graph();
+      MapResult best;
+      if (free.numVariables() == 0) {
+        // Arc consistency determined every variable: the one world of nonzero
+        // probability, nothing to propagate or search.
+        r.marginals = clamped.expandMarginals({});
+        r.logZ = clamped.logConstant();
+        best.assignment = clamped.expand({});
+      } else {
+        r = runBP(free, params_.sumProduct, params_.dampingIfNeeded, out.iterations);
+        out.converged = r.converged();
+        r.marginals = clamped.expandMarginals(r.marginals);
+        if (r.logZ) r.logZ = *r.logZ + clamped.logConstant();
+        BPParams mp = params_.maxProduct;
+        mp.semiring = BPSemiring::MaxProduct;
+        const InferenceResult m = runBP(free, mp, params_.dampingIfNeeded, out.iterations);
+        const LocalSearchMap search(params_.search);
+        MapResult reducedBest = search.run(free, m.map->assignment);
+        if (!reducedBest.feasible) {
+          const MapResult fromSafe = search.run(free, clamped.restrict(grounding.assignment(safeWorld(scene))));
+          if (fromSafe.feasible) reducedBest = fromSafe;
+        }
+        best.assignment = clamped.expand(reducedBest.assignment);
       }
+      best.logScore = g.logScore(best.assignment);
+      best.feasible = best.logScore > -std::numeric_limits<double>::infinity();
       map = best;
     } catch (const InconsistentEvidence& e) {
       contradiction(e);

@@ -9,7 +9,8 @@
 //     satisfy the hard axioms, within enumerationMaxNodes search nodes.
 //   approximate: arc consistency over the hard zeros (engine/arc_consistency.h; the
 //     certain perceived values p = 0 or 1 seed it) clamps every variable left with one
-//     state (condition(): same distribution, smaller factors); then sum-product
+//     state and removes it (ClampedGraph: the same conditional distribution over the
+//     free variables, log Z shifted by the dropped factors' constant); then sum-product
 //     loopy BP in the log domain for the marginals (undamped first; if it does not
 //     converge, continued with damping `dampingIfNeeded`), max-product BP decoded for a
 //     MAP start, then LocalSearchMap from that start (repair of violated axioms, then
