@@ -79,9 +79,13 @@ class Run {
     double p;
     std::string bindings;
   };
+  // Directed structure of a factor for the chain components. Undirected factors (the
+  // most numerous: formulas, auxiliaries) have children = their scope, read from the
+  // graph instead of copied.
   struct FactorLinks {
     std::vector<VarId> children, parents;
     bool selfNormalised = false;
+    bool childrenAreScope = false;
   };
 
   [[noreturn]] void fail(const SourcePos& pos, const std::string& msg) const {
@@ -328,8 +332,19 @@ class Run {
                         bool selfNormalised) {
     const std::size_t i = g_.graph.addFactor(std::move(f));
     g_.provenance.push_back(std::move(prov));
-    links_.push_back(FactorLinks{std::move(children), std::move(parents), selfNormalised});
+    anyParents_ = anyParents_ || !parents.empty();
+    links_.push_back(FactorLinks{std::move(children), std::move(parents), selfNormalised, false});
     return i;
+  }
+  // An undirected factor: its scope is its children.
+  std::size_t addUndirected(Factor f, Provenance prov) {
+    const std::size_t i = g_.graph.addFactor(std::move(f));
+    g_.provenance.push_back(std::move(prov));
+    links_.push_back(FactorLinks{{}, {}, false, true});
+    return i;
+  }
+  const std::vector<VarId>& childrenOf(std::size_t fi) const {
+    return links_[fi].childrenAreScope ? g_.graph.factor(fi).vars() : links_[fi].children;
   }
 
   // Enumerates the configurations of `vars` (first fastest) and returns the state names.
@@ -534,8 +549,7 @@ class Run {
           return id;
         },
         [&](Factor aux) {
-          std::vector<VarId> scope = aux.vars();
-          addFactor(std::move(aux), Provenance{decl, bindings, FactorRole::Auxiliary}, scope, {}, false);
+          addUndirected(std::move(aux), Provenance{decl, bindings, FactorRole::Auxiliary});
           rowRef.auxFactors++;
         },
         [&](VarId v) { return g_.graph.variable(v).card(); });
@@ -558,9 +572,7 @@ class Run {
         return;
       }
       Prop reduced = compiler.reduce(std::move(p));
-      Factor t = compiler.table(reduced, whenTrue, whenFalse);
-      std::vector<VarId> scope = t.vars();
-      addFactor(std::move(t), Provenance{decl, bindings, FactorRole::Model}, scope, {}, false);
+      addUndirected(compiler.table(reduced, whenTrue, whenFalse), Provenance{decl, bindings, FactorRole::Model});
       rowRef.factors++;
     };
     rec(0);
@@ -575,22 +587,27 @@ class Run {
   }
 
   void normaliseComponents() {
+    // Without directed edges no component has parents: nothing to normalise or check.
+    if (!anyParents_) return;
     const std::size_t n = g_.graph.numVariables();
     std::vector<VarId> parent(n);
     std::iota(parent.begin(), parent.end(), VarId{0});
-    for (const auto& l : links_)
-      for (std::size_t i = 1; i < l.children.size(); ++i) parent[find(parent, l.children[i])] = find(parent, l.children[0]);
+    for (std::size_t fi = 0; fi < links_.size(); ++fi) {
+      const auto& children = childrenOf(fi);
+      for (std::size_t i = 1; i < children.size(); ++i) parent[find(parent, children[i])] = find(parent, children[0]);
+    }
     std::map<VarId, std::vector<std::size_t>> factorsOf;  // component root -> factors
     std::map<VarId, std::set<VarId>> parentsOf;
     for (std::size_t fi = 0; fi < links_.size(); ++fi) {
       const auto& l = links_[fi];
-      if (l.children.empty()) continue;
-      const VarId c = find(parent, l.children[0]);
+      const auto& children = childrenOf(fi);
+      if (children.empty()) continue;
+      const VarId c = find(parent, children[0]);
       factorsOf[c].push_back(fi);
       for (VarId p : l.parents) {
         if (find(parent, p) == c)
           fail(g_.provenance[fi].pos(), "directed edge " + g_.graph.variable(p).name() + " -> " +
-                                          g_.graph.variable(l.children[0]).name() +
+                                          g_.graph.variable(children[0]).name() +
                                           " inside one chain component (undirected factors also join them)");
         parentsOf[c].insert(p);
       }
@@ -653,6 +670,7 @@ class Run {
   std::map<std::string, std::set<std::vector<std::string>>> rels_;
   std::map<std::string, std::unordered_map<std::string, VarId>> vars_;  // template -> key -> id
   std::vector<FactorLinks> links_;
+  bool anyParents_ = false;
   std::map<std::string, std::shared_ptr<const Declaration>> declarations_;
 };
 
