@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <set>
@@ -15,22 +16,35 @@ namespace loci::dsl {
 namespace {
 
 // Bound variable -> instance name; both point into the model and the instance tables,
-// which outlive a grounding run, so bindings copy no strings.
-using Env = std::vector<std::pair<const std::string*, const std::string*>>;
+// which outlive a grounding run, so bindings copy no strings. A binding made by a
+// quantifier also knows the instance list it ranges over and the instance's position
+// there, so ground variables are found by index instead of by name.
+struct Bound {
+  const std::string* var;
+  const std::string* name;
+  const std::vector<std::string>* list = nullptr;
+  std::size_t index = 0;  // *name == (*list)[index] when list is set
+};
+using Env = std::vector<Bound>;
+
+const Bound* lookupBound(const Env& env, const std::string& var) {
+  for (auto it = env.rbegin(); it != env.rend(); ++it)
+    if (*it->var == var) return &*it;
+  return nullptr;
+}
 
 const std::string* lookupEnv(const Env& env, const std::string& var) {
-  for (auto it = env.rbegin(); it != env.rend(); ++it)
-    if (*it->first == var) return it->second;
-  return nullptr;
+  const Bound* b = lookupBound(env, var);
+  return b ? b->name : nullptr;
 }
 
 std::string describe(const Env& env) {
   std::string s;
   for (std::size_t i = 0; i < env.size(); ++i) {
     if (i) s += ", ";
-    s += *env[i].first;
+    s += *env[i].var;
     s += '=';
-    s += *env[i].second;
+    s += *env[i].name;
   }
   return s;
 }
@@ -151,8 +165,9 @@ class Run {
         if (!cond || condition(*cond, env)) fn();
         return;
       }
-      for (const auto& name : instancesOf(binders[i].type)) {
-        env.emplace_back(&binders[i].var, &name);
+      const auto& list = instancesOf(binders[i].type);
+      for (std::size_t k = 0; k < list.size(); ++k) {
+        env.push_back(Bound{&binders[i].var, &list[k], &list, k});
         rec(i + 1);
         env.pop_back();
       }
@@ -176,6 +191,12 @@ class Run {
       k += '\x1f';
     }
     return k;
+  }
+
+  bool isRelation(const Atom& a) const {
+    auto it = atomIsRelation_.find(&a);
+    if (it == atomIsRelation_.end()) it = atomIsRelation_.emplace(&a, m_.relations.count(a.name) > 0).first;
+    return it->second;
   }
 
   std::vector<std::string> args(const Atom& a, const Env& env) const {
@@ -222,14 +243,27 @@ class Run {
   void groundVariables(const VarDecl& v) {
     auto& rowRef = row(v.name, "var");
     const auto& domain = m_.domains.at(v.domain);
+    VarTable& table = tables_[v.name];
+    double size = 1.0;
+    for (const Binder& b : v.params) {
+      table.lists.push_back(&instancesOf(b.type));
+      table.strides.push_back(static_cast<std::size_t>(size));
+      size *= static_cast<double>(table.lists.back()->size());
+    }
+    if (size <= kMaxDenseTable) table.ids.assign(static_cast<std::size_t>(size), kNoVar);
     Env env;
     forEachBinding(v.params, env, v.condition ? &*v.condition : nullptr, [&] {
       std::vector<std::string> a;
-      for (const auto& [var, name] : env) a.push_back(*name);
+      std::size_t index = 0;
+      for (std::size_t k = 0; k < env.size(); ++k) {
+        a.push_back(*env[k].name);
+        index += env[k].index * table.strides[k];
+      }
       const VarId id = g_.graph.addVariable(Variable(groundName(v.name, a), domain.states));
       g_.auxiliary.push_back(false);
       g_.variableTemplate.push_back(v.name);
       vars_[v.name][key(a)] = id;
+      if (!table.ids.empty()) table.ids[index] = id;
       rowRef.variables++;
     });
   }
@@ -243,6 +277,32 @@ class Run {
     auto it = t->second.find(k);
     if (it == t->second.end()) return std::nullopt;
     return it->second;
+  }
+
+  // The ground variable of a template atom under env: by instance positions in the
+  // template's dense table when every argument is bound by a quantifier over the
+  // parameter's type, else by name.
+  std::optional<VarId> atomVar(const Atom& a, const Env& env) const {
+    auto cached = atomTable_.find(&a);
+    if (cached == atomTable_.end()) {
+      auto t = tables_.find(a.name);
+      cached = atomTable_.emplace(&a, t == tables_.end() ? nullptr : &t->second).first;
+    }
+    const VarTable* table = cached->second;
+    if (table && !table->ids.empty() && table->lists.size() == a.args.size()) {
+      std::size_t index = 0;
+      bool indexed = true;
+      for (std::size_t k = 0; k < a.args.size() && indexed; ++k) {
+        const Bound* b = lookupBound(env, a.args[k]);
+        indexed = b->list == table->lists[k];
+        index += b->index * table->strides[k];
+      }
+      if (indexed) {
+        const VarId id = table->ids[index];
+        return id == kNoVar ? std::nullopt : std::optional<VarId>(id);
+      }
+    }
+    return groundVarByKey(a.name, atomKey(a, env));
   }
 
   VarId requireVar(const Atom& atom, const Env& env, const std::string& decl) const {
@@ -269,7 +329,7 @@ class Run {
         Env env;
         for (std::size_t k = 0; k < o.args.size(); ++k) {
           checkInstance(o.args[k], e.params[k].type, path + "/args/" + std::to_string(k));
-          env.emplace_back(&e.params[k].var, &o.args[k]);
+          env.push_back(Bound{&e.params[k].var, &o.args[k]});
         }
         const auto a = args(e.target, env);
         auto v = groundVar(e.target.name, a);
@@ -474,8 +534,8 @@ class Run {
       case K::True: return Prop::constant(true);
       case K::False: return Prop::constant(false);
       case K::Atom: {
-        if (m_.relations.count(f.atom.name)) return Prop::constant(condition(f, env));
-        auto v = groundVarByKey(f.atom.name, atomKey(f.atom, env));
+        if (isRelation(f.atom)) return Prop::constant(condition(f, env));
+        auto v = atomVar(f.atom, env);
         return v ? Prop::literal(*v, 1) : Prop::constant(false);
       }
       case K::Equal:
@@ -484,7 +544,7 @@ class Run {
         if (!f.lhsVar.empty()) {
           p = Prop::constant(*lookupEnv(env, f.lhsVar) == *lookupEnv(env, f.rhsName));
         } else {
-          auto v = groundVar(f.atom.name, args(f.atom, env));
+          auto v = atomVar(f.atom, env);
           if (!v) {
             p = Prop::constant(false);
           } else {
@@ -669,6 +729,18 @@ class Run {
   std::map<std::string, std::vector<std::string>> inst_;
   std::map<std::string, std::set<std::vector<std::string>>> rels_;
   std::map<std::string, std::unordered_map<std::string, VarId>> vars_;  // template -> key -> id
+  // Per template: its variables by instance positions, first parameter fastest
+  // (kNoVar: excluded by the condition); ids empty when the table would be too large.
+  struct VarTable {
+    std::vector<const std::vector<std::string>*> lists;
+    std::vector<std::size_t> strides;
+    std::vector<VarId> ids;
+  };
+  static constexpr VarId kNoVar = std::numeric_limits<VarId>::max();
+  static constexpr double kMaxDenseTable = double(std::size_t{1} << 22);
+  std::map<std::string, VarTable> tables_;
+  mutable std::unordered_map<const Atom*, const VarTable*> atomTable_;
+  mutable std::unordered_map<const Atom*, bool> atomIsRelation_;
   std::vector<FactorLinks> links_;
   bool anyParents_ = false;
   std::map<std::string, std::shared_ptr<const Declaration>> declarations_;
