@@ -35,11 +35,13 @@ bool allBinary(const Factor& f) {
 
 std::optional<ArcConsistency::Domains> ArcConsistency::run(const FactorGraph& g) {
   const std::size_t n = g.numVariables(), nf = g.numFactors();
-  Domains d(n);
-  for (VarId v = 0; v < n; ++v) d[v].assign(g.variable(v).card(), true);
+  // Domains flat: state s of v is allowed[offset[v] + s].
+  std::vector<std::size_t> offset(n + 1, 0);
+  for (VarId v = 0; v < n; ++v) offset[v + 1] = offset[v] + g.variable(v).card();
+  std::vector<std::uint8_t> allowed(offset[n], 1);
   std::vector<std::uint8_t> hard(nf, 0), bits(nf, 0);
   std::deque<std::size_t> queue;
-  std::vector<bool> queued(nf, false);
+  std::vector<std::uint8_t> queued(nf, 0);
   for (std::size_t a = 0; a < nf; ++a) {
     const Factor& f = g.factor(a);
     if (f.arity() == 0) {
@@ -49,28 +51,28 @@ std::optional<ArcConsistency::Domains> ArcConsistency::run(const FactorGraph& g)
     if (!hasZero(f)) continue;
     hard[a] = 1;
     bits[a] = allBinary(f) ? 1 : 0;
-    queued[a] = true;
+    queued[a] = 1;
     queue.push_back(a);
   }
-  std::vector<std::vector<bool>> support;
-  std::vector<std::size_t> states;
-  // Removes the states of f's variable at position p that `supported` rejects; false
-  // when its domain empties. Queues the other hard factors of a changed variable.
-  auto prune = [&](std::size_t a, std::size_t p, auto supported) {
-    const VarId v = g.factor(a).vars()[p];
+  std::vector<std::uint8_t> support;
+  std::vector<std::size_t> states, supportOffset;
+  // Removes the states of v that `supported` rejects; false when its domain empties.
+  // Queues the other hard factors of v when it changed.
+  auto prune = [&](std::size_t a, VarId v, auto supported) {
     bool changed = false, any = false;
-    for (std::size_t s = 0; s < d[v].size(); ++s) {
-      if (d[v][s] && !supported(s)) {
-        d[v][s] = false;
+    for (std::size_t s = 0; s < offset[v + 1] - offset[v]; ++s) {
+      std::uint8_t& x = allowed[offset[v] + s];
+      if (x && !supported(s)) {
+        x = 0;
         changed = true;
       }
-      any = any || d[v][s];
+      any = any || x;
     }
     if (!any) return false;
     if (changed)
       for (std::size_t b : g.factorsOf(v))
         if (b != a && hard[b] && !queued[b]) {
-          queued[b] = true;
+          queued[b] = 1;
           queue.push_back(b);
         }
     return true;
@@ -78,14 +80,15 @@ std::optional<ArcConsistency::Domains> ArcConsistency::run(const FactorGraph& g)
   while (!queue.empty()) {
     const std::size_t a = queue.front();
     queue.pop_front();
-    queued[a] = false;
+    queued[a] = 0;
     const Factor& f = g.factor(a);
     const std::size_t ar = f.arity();
+    const VarId* vars = f.vars().data();
     if (bits[a]) {
       // Entry index bit p = state of the variable at position p (first fastest).
       std::uint32_t freeMask = 0, fixedVal = 0;
       for (std::size_t p = 0; p < ar; ++p) {
-        const auto& dv = d[f.vars()[p]];
+        const std::uint8_t* dv = &allowed[offset[vars[p]]];
         if (dv[0] && dv[1]) freeMask |= std::uint32_t{1} << p;
         else if (dv[1]) fixedVal |= std::uint32_t{1} << p;
       }
@@ -106,26 +109,30 @@ std::optional<ArcConsistency::Domains> ArcConsistency::run(const FactorGraph& g)
       for (std::size_t p = 0; p < ar; ++p) {
         if (!((freeMask >> p) & 1)) continue;  // a fixed state is supported by any supported entry
         const bool s1 = (one >> p) & 1, s0 = (zero >> p) & 1;
-        if (!prune(a, p, [&](std::size_t s) { return s == 1 ? s1 : s0; })) return std::nullopt;
+        if (s0 && s1) continue;
+        if (!prune(a, vars[p], [&](std::size_t s) { return s == 1 ? s1 : s0; })) return std::nullopt;
       }
       continue;
     }
-    support.assign(ar, {});
-    for (std::size_t p = 0; p < ar; ++p) support[p].assign(f.cards()[p], false);
+    supportOffset.assign(ar + 1, 0);
+    for (std::size_t p = 0; p < ar; ++p) supportOffset[p + 1] = supportOffset[p] + f.cards()[p];
+    support.assign(supportOffset[ar], 0);
     states.assign(ar, 0);
     for (std::size_t idx = 0; idx < f.size(); ++idx) {
       bool inDomain = !isZero(f, idx);
-      for (std::size_t p = 0; p < ar && inDomain; ++p) inDomain = d[f.vars()[p]][states[p]];
+      for (std::size_t p = 0; p < ar && inDomain; ++p) inDomain = allowed[offset[vars[p]] + states[p]];
       if (inDomain)
-        for (std::size_t p = 0; p < ar; ++p) support[p][states[p]] = true;
+        for (std::size_t p = 0; p < ar; ++p) support[supportOffset[p] + states[p]] = 1;
       for (std::size_t p = 0; p < ar; ++p) {  // first variable fastest, as the table
         if (++states[p] < f.cards()[p]) break;
         states[p] = 0;
       }
     }
     for (std::size_t p = 0; p < ar; ++p)
-      if (!prune(a, p, [&](std::size_t s) { return bool(support[p][s]); })) return std::nullopt;
+      if (!prune(a, vars[p], [&](std::size_t s) { return support[supportOffset[p] + s] != 0; })) return std::nullopt;
   }
+  Domains d(n);
+  for (VarId v = 0; v < n; ++v) d[v].assign(allowed.begin() + offset[v], allowed.begin() + offset[v + 1]);
   return d;
 }
 

@@ -186,8 +186,8 @@ SceneReasoning SceneReasoner::infer(const Scene& scene, const SceneGrounding& gr
         }
         best.assignment = clamped.expand(reducedBest.assignment);
       }
-      best.logScore = g.logScore(best.assignment);
-      best.feasible = best.logScore > -std::numeric_limits<double>::infinity();
+      // Scored on g itself below.
+      best.feasible = true;
       map = best;
     } catch (const InconsistentEvidence& e) {
       contradiction(e);
@@ -196,12 +196,13 @@ SceneReasoning SceneReasoner::infer(const Scene& scene, const SceneGrounding& gr
 
   // The MAP must satisfy every hard factor: checked here on the graph itself.
   out.method = exact ? "exact" : "approximate";
-  out.feasible = map && map->feasible && g.logScore(map->assignment) > -std::numeric_limits<double>::infinity();
+  const double mapScore = map ? g.logScore(map->assignment) : -std::numeric_limits<double>::infinity();
+  out.feasible = map && map->feasible && mapScore > -std::numeric_limits<double>::infinity();
   out.logZ = r.logZ;
   out.mapWorld = RelationValues(scene.objects.size());
   if (out.feasible) {
     out.mapWorld = grounding.truth(map->assignment);
-    out.mapLogScore = g.logScore(map->assignment);
+    out.mapLogScore = mapScore;
     if (r.logZ) out.mapLogProbability = *out.mapLogScore - *r.logZ;
     out.description = describeSceneText(out.objectIds, out.mapWorld);
   }
