@@ -1,6 +1,7 @@
 #include "dsl/grounder.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -558,11 +559,18 @@ class Run {
       case K::And:
       case K::Or: {
         std::vector<Prop> kids;
+        kids.reserve(f.children.size());
         for (const auto& c : f.children) kids.push_back(prop(c, env));
         return f.kind == K::And ? Prop::conjunction(std::move(kids)) : Prop::disjunction(std::move(kids));
       }
-      case K::Implies:
-        return Prop::disjunction({Prop::negation(prop(f.children[0], env)), prop(f.children[1], env)});
+      case K::Implies: {
+        // Moved in: an initializer list would copy both subtrees.
+        std::vector<Prop> kids;
+        kids.reserve(2);
+        kids.push_back(Prop::negation(prop(f.children[0], env)));
+        kids.push_back(prop(f.children[1], env));
+        return Prop::disjunction(std::move(kids));
+      }
       case K::Iff: return Prop::equivalence(prop(f.children[0], env), prop(f.children[1], env));
       case K::Forall:
       case K::Exists: {
@@ -596,6 +604,8 @@ class Run {
     }
     Env env;
     const auto decl = declaration(f.name, f.pos);
+    const bool dedupe = params_.dropDuplicateHardFactors && f.mode == FormulaDecl::Mode::Hard;
+    std::unordered_multimap<std::uint64_t, std::size_t> seen;  // table hash -> factor index
     std::string bindings;
     std::size_t auxCount = 0;
     FormulaCompiler compiler(
@@ -632,10 +642,29 @@ class Run {
         return;
       }
       Prop reduced = compiler.reduce(std::move(p));
-      addUndirected(compiler.table(reduced, whenTrue, whenFalse), Provenance{decl, bindings, FactorRole::Model});
+      Factor t = compiler.table(reduced, whenTrue, whenFalse);
+      if (dedupe && isDuplicate(t, seen)) return;
+      addUndirected(std::move(t), Provenance{decl, std::move(bindings), FactorRole::Model});
       rowRef.factors++;
     };
     rec(0);
+  }
+
+  // A hard table equal (scope and entries) to one this formula already gave: f * f = f
+  // for a 0/1 table, so dropping it leaves the distribution unchanged. Records t
+  // otherwise; `seen` maps table hashes to the factor index t will get.
+  bool isDuplicate(const Factor& t, std::unordered_multimap<std::uint64_t, std::size_t>& seen) const {
+    std::uint64_t h = 1469598103934665603ull;
+    auto mix = [&h](std::uint64_t x) { h = (h ^ x) * 1099511628211ull; };
+    for (VarId v : t.vars()) mix(v);
+    for (double x : t.values()) mix(x != 0.0 ? 1 : 2);
+    auto [lo, hi] = seen.equal_range(h);
+    for (auto it = lo; it != hi; ++it) {
+      const Factor& other = g_.graph.factor(it->second);
+      if (other.vars() == t.vars() && other.values() == t.values()) return true;
+    }
+    seen.emplace(h, g_.graph.numFactors());
+    return false;
   }
 
   VarId find(std::vector<VarId>& parent, VarId v) const {

@@ -17,6 +17,7 @@ namespace {
 Prop junction(Prop::Kind kind, std::vector<Prop> kids, bool absorbing) {
   Prop p;
   p.kind = kind;
+  p.kids.reserve(kids.size());
   for (auto& k : kids) {
     if (k.kind == Prop::Kind::Const) {
       if (k.value == absorbing) return Prop::constant(absorbing);

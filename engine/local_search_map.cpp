@@ -35,17 +35,13 @@ class SearchState {
     index_.assign(g_.numFactors(), 0);
     for (VarId v = 0; v < x_.size(); ++v)
       for (auto [a, stride] : incidence_[v]) index_[a] += x_[v] * stride;
-    violations_ = 0;
     score_ = 0.0;
-    violated_.assign(g_.numFactors(), false);
+    violatedList_.clear();
+    position_.assign(g_.numFactors(), kNone);
     for (std::size_t a = 0; a < g_.numFactors(); ++a) {
       const double l = logTables_[a][index_[a]];
-      if (l == kNegInf) {
-        violated_[a] = true;
-        ++violations_;
-      } else {
-        score_ += l;
-      }
+      if (l == kNegInf) mark(a, true);
+      else score_ += l;
     }
   }
 
@@ -70,9 +66,9 @@ class SearchState {
       const double before = logTables_[a][index_[a]];
       index_[a] = static_cast<std::size_t>(static_cast<long>(index_[a]) + shift * static_cast<long>(stride));
       const double after = logTables_[a][index_[a]];
-      if (before == kNegInf) --violations_; else score_ -= before;
-      if (after == kNegInf) ++violations_; else score_ += after;
-      violated_[a] = after == kNegInf;
+      if (before != kNegInf) score_ -= before;
+      if (after != kNegInf) score_ += after;
+      if ((before == kNegInf) != (after == kNegInf)) mark(a, after == kNegInf);
     }
     x_[v] = s;
   }
@@ -81,11 +77,29 @@ class SearchState {
   double exactScore() const { return g_.logScore(x_); }
 
   const std::vector<std::size_t>& x() const { return x_; }
-  std::size_t violations() const { return violations_; }
+  std::size_t violations() const { return violatedList_.size(); }
   double score() const { return score_; }
-  bool violated(std::size_t a) const { return violated_[a]; }
+  // A violated factor drawn uniformly (violations() > 0).
+  std::size_t randomViolated(std::mt19937_64& rng) const {
+    return violatedList_[std::uniform_int_distribution<std::size_t>(0, violatedList_.size() - 1)(rng)];
+  }
 
  private:
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  // The violated factors as a list with each one's position: O(1) updates and draws.
+  void mark(std::size_t a, bool violated) {
+    if (violated) {
+      position_[a] = violatedList_.size();
+      violatedList_.push_back(a);
+    } else {
+      const std::size_t p = position_[a], last = violatedList_.back();
+      violatedList_[p] = last;
+      position_[last] = p;
+      violatedList_.pop_back();
+      position_[a] = kNone;
+    }
+  }
+
   struct Incidence {
     std::size_t factor, stride;
   };
@@ -93,8 +107,7 @@ class SearchState {
   std::vector<std::vector<double>> logTables_;
   std::vector<std::vector<Incidence>> incidence_;
   std::vector<std::size_t> x_, index_;
-  std::vector<bool> violated_;
-  std::size_t violations_ = 0;
+  std::vector<std::size_t> violatedList_, position_;
   double score_ = 0.0;
 };
 
@@ -121,15 +134,11 @@ MapResult LocalSearchMap::run(const FactorGraph& g, std::vector<std::size_t> ini
   std::vector<std::size_t> best = initial;
   std::pair<long, double> bestObj{static_cast<long>(st.violations()), st.score()};
 
-  std::vector<std::size_t> violatedList;
   for (std::size_t round = 0; round <= params_.restarts && elapsed() < params_.timeLimitSeconds; ++round) {
     // Repair.
     for (std::size_t flip = 0; flip < params_.maxFlipsPerRestart && st.violations() > 0; ++flip) {
       if ((flip & 255) == 0 && elapsed() >= params_.timeLimitSeconds) break;
-      violatedList.clear();
-      for (std::size_t a = 0; a < g.numFactors(); ++a)
-        if (st.violated(a)) violatedList.push_back(a);
-      const Factor& f = g.factor(violatedList[std::uniform_int_distribution<std::size_t>(0, violatedList.size() - 1)(rng)]);
+      const Factor& f = g.factor(st.randomViolated(rng));
       if (f.arity() == 0) break;  // a zero constant: nothing can repair it
       if (coin(rng) < params_.noise) {
         const VarId v = f.vars()[std::uniform_int_distribution<std::size_t>(0, f.arity() - 1)(rng)];

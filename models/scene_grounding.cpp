@@ -68,6 +68,20 @@ std::vector<std::size_t> SceneGrounding::assignment(const RelationValues& truth)
   LOCI_REQUIRE(truth.size() == objects_, "SceneGrounding::assignment: object count");
   std::vector<std::size_t> a(ground_.graph.numVariables(), 0);
   for (const GroundedRelation& g : relations_) a[g.var] = truth.get(g.relation, g.trajector, g.landmark) ? 1 : 0;
+  // Auxiliary definitions in factor order; the defined variable is the newest (highest
+  // id) of the scope, its operands were created (and so completed) before it.
+  const FactorGraph& graph = ground_.graph;
+  for (std::size_t fi = 0; fi < graph.numFactors(); ++fi) {
+    if (ground_.provenance[fi].role != dsl::FactorRole::Auxiliary) continue;
+    const Factor& f = graph.factor(fi);
+    if (f.arity() == 0) continue;
+    const VarId v = f.vars().back();
+    if (!ground_.auxiliary[v]) continue;
+    for (std::size_t s = 0; s < graph.variable(v).card(); ++s) {
+      a[v] = s;
+      if (f.valueAt(a) > 0.0) break;
+    }
+  }
   return a;
 }
 

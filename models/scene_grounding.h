@@ -33,7 +33,14 @@ class SceneGrounding {
   // Grounds `model` (the spatial axioms, or a model declaring the same names) for the
   // scene with the given perceived values. Throws loci::Error from the grounder.
   SceneGrounding(const Scene& scene, const std::vector<PerceivedRelation>& perceived, const dsl::Model& model,
-                 const dsl::Grounder::Params& params = {});
+                 const dsl::Grounder::Params& params = defaultParams());
+  // The grounder's defaults, with duplicate hard tables dropped: axioms (12)-(14) are
+  // symmetric in y <-> z, so every binding's table appears twice.
+  static dsl::Grounder::Params defaultParams() {
+    dsl::Grounder::Params p;
+    p.dropDuplicateHardFactors = true;
+    return p;
+  }
 
   const dsl::GroundModel& ground() const { return ground_; }
   const FactorGraph& graph() const { return ground_.graph; }
@@ -46,8 +53,11 @@ class SceneGrounding {
 
   // The relation values of an assignment (indexed by VarId).
   RelationValues truth(const std::vector<std::size_t>& assignment) const;
-  // An assignment of the relation variables from truth values; auxiliary variables
-  // are left at 0 (a solver or repair sets them).
+  // An assignment from relation truth values, the auxiliary variables completed: each
+  // is defined by one hard equivalence over variables created before it (dsl/
+  // formula_compiler.h), so one pass in creation order sets each to the only value
+  // its definition allows. A world satisfying the axioms thus gets a full assignment
+  // of nonzero probability (if its perceived values allow it).
   std::vector<std::size_t> assignment(const RelationValues& truth) const;
 
  private:

@@ -41,6 +41,54 @@ RelationValues safeWorld(const Scene& scene) {
   return w;
 }
 
+// A support forest: every non-base object directly on one object, base objects the
+// roots, On_t the transitive closure of On, no In. Such a world satisfies all twelve
+// axioms. Each object is attached, breadth-first from the base objects, to the
+// already attached object with the largest perceived On value that is not exactly 0
+// (unperceived counts as 0.5), so certain zeros (far pairs) are respected. nullopt
+// when some object cannot be attached or some In value is certain (p = 1).
+std::optional<RelationValues> supportForest(const Scene& scene, const SceneGrounding& grounding) {
+  const std::size_t n = scene.objects.size();
+  std::vector<std::vector<double>> pOn(n, std::vector<double>(n, 0.5));
+  for (const GroundedRelation& r : grounding.relations()) {
+    if (!r.perceived) continue;
+    if (r.relation == SpatialRelation::In && *r.perceived >= 1.0) return std::nullopt;
+    if (r.relation == SpatialRelation::On) pOn[r.trajector][r.landmark] = *r.perceived;
+  }
+  std::vector<std::optional<std::size_t>> parent(n);
+  std::vector<bool> attached(n, false);
+  std::size_t left = 0;
+  for (std::size_t x = 0; x < n; ++x) {
+    attached[x] = scene.objects[x].base;
+    if (!attached[x]) ++left;
+  }
+  while (left > 0) {
+    // Attach one object: the best (object, support) pair with the support attached.
+    double best = 0.0;
+    std::size_t bx = n, by = n;
+    for (std::size_t x = 0; x < n; ++x) {
+      if (attached[x]) continue;
+      for (std::size_t y = 0; y < n; ++y)
+        if (attached[y] && y != x && pOn[x][y] > best) {
+          best = pOn[x][y];
+          bx = x;
+          by = y;
+        }
+    }
+    if (bx == n) return std::nullopt;
+    parent[bx] = by;
+    attached[bx] = true;
+    --left;
+  }
+  RelationValues w(n);
+  for (std::size_t x = 0; x < n; ++x) {
+    if (!parent[x]) continue;
+    w.set(SpatialRelation::On, x, *parent[x]);
+    for (std::optional<std::size_t> y = parent[x]; y; y = parent[*y]) w.set(SpatialRelation::OnT, x, *y);
+  }
+  return w;
+}
+
 [[noreturn]] void contradiction(const InconsistentEvidence& e) {
   throw InconsistentEvidence(
       "scene: no world satisfying the spatial axioms has nonzero probability under the perceived values (perceived "
@@ -181,7 +229,9 @@ SceneReasoning SceneReasoner::infer(const Scene& scene, const SceneGrounding& gr
         const LocalSearchMap search(params_.search);
         MapResult reducedBest = search.run(free, m.map->assignment);
         if (!reducedBest.feasible) {
-          const MapResult fromSafe = search.run(free, clamped.restrict(grounding.assignment(safeWorld(scene))));
+          // From a world known to satisfy the axioms: the search keeps it feasible.
+          const RelationValues start = supportForest(scene, grounding).value_or(safeWorld(scene));
+          const MapResult fromSafe = search.run(free, clamped.restrict(grounding.assignment(start)));
           if (fromSafe.feasible) reducedBest = fromSafe;
         }
         best.assignment = clamped.expand(reducedBest.assignment);

@@ -14,9 +14,12 @@
 //     loopy BP in the log domain for the marginals (undamped first; if it does not
 //     converge, continued with damping `dampingIfNeeded`), max-product BP decoded for a
 //     MAP start, then LocalSearchMap from that start (repair of violated axioms, then
-//     ICM improvement). If that is still infeasible, local search runs again from the
-//     world "every non-base object directly on the first base object", which satisfies
-//     all twelve axioms. The result is checked (log score > -inf); an infeasible one is
+//     ICM improvement). If that is still infeasible, local search runs again from a
+//     support forest (every non-base object directly on one object, attached from the
+//     base objects along the largest perceived On values that are not exactly 0; On_t
+//     its closure, no In), which satisfies all twelve axioms and respects certain zeros,
+//     with the auxiliaries completed exactly (SceneGrounding::assignment); failing
+//     that, from "every non-base object on the first base object". The result is checked (log score > -inf); an infeasible one is
 //     reported with feasible = false, never silently. log P(MAP) uses the Bethe log Z.
 // Automatic rule (SceneMethod::Auto): exact when the scene has at most
 // maxExactNonBase non-base objects and the chosen exact solver finishes within its
@@ -53,7 +56,7 @@ std::optional<SceneMethod> parseSceneMethod(const std::string& s);
 struct SceneReasonerParams {
   SceneMethod method = SceneMethod::Auto;
   PerceptionParams perception;
-  dsl::Grounder::Params grounding;
+  dsl::Grounder::Params grounding = SceneGrounding::defaultParams();
   // Automatic rule.
   std::size_t maxExactNonBase = 5;
   // Exact solvers.

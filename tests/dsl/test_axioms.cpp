@@ -110,7 +110,7 @@ struct DirectAxioms {
   }
 };
 
-void checkAgainstDirect(std::size_t n, std::size_t b, std::size_t maxVars, unsigned seed) {
+void checkAgainstDirect(std::size_t n, std::size_t b, std::size_t maxVars, unsigned seed, bool dedupe = false) {
   const Model model = axiomModel();
   Instances in = scene(n, b);
   std::mt19937 rng(seed);
@@ -132,6 +132,7 @@ void checkAgainstDirect(std::size_t n, std::size_t b, std::size_t maxVars, unsig
   }
   Grounder::Params gp;
   gp.formulas.maxVars = maxVars;
+  gp.dropDuplicateHardFactors = dedupe;
   GroundModel g = Grounder(gp).ground(model, in);
   if (maxVars <= 5) {
     EXPECT_GT(g.graph.numVariables(), 3 * pairs.size()) << "no auxiliary variables were made";
@@ -188,6 +189,33 @@ TEST(AxiomModel, MarginalsEqualDirectEnumerationFourObjectsTwoBases) { checkAgai
 TEST(AxiomModel, AuxiliaryChainsKeepMarginalsExact) {
   checkAgainstDirect(3, 1, 3, 4);
   checkAgainstDirect(4, 2, 5, 5);
+}
+
+// Dropping duplicate hard tables: (3), (4) are symmetric in x <-> y and (12)-(14) in
+// y <-> z, so half of their bindings repeat a table; (6) and (7) with z = x fold to !R(x,y) | !R(y,x), which the
+// binding (y, x, y) repeats, m(m-1)/2 times. Nothing else repeats within a formula.
+// The marginals stay exact.
+TEST(AxiomModel, DuplicateHardTablesDroppedKeepMarginalsExact) {
+  const Model model = axiomModel();
+  Grounder::Params gp;
+  gp.dropDuplicateHardFactors = true;
+  for (std::size_t n = 3; n <= 6; ++n) {
+    const std::size_t b = 1 + n % 2, m = n - b;
+    const GroundModel all = Grounder().ground(model, scene(n, b)), kept = Grounder(gp).ground(model, scene(n, b));
+    for (const auto& row : all.report.rows) {
+      const std::string& t = row.templateName;
+      std::size_t expected = row.factors;
+      if (t == "ax3_on_t_antisymmetric" || t == "ax4_in_antisymmetric" || t == "ax12_unique_support" ||
+          t == "ax13_on_t_hierarchy" || t == "ax14_in_hierarchy")
+        expected = row.factors / 2;
+      if (t == "ax6_on_t_transitive" || t == "ax7_in_transitive") expected = row.factors - m * (m - 1) / 2;
+      EXPECT_EQ(kept.report.find(t)->factors, expected) << t << " n=" << n;
+    }
+    EXPECT_EQ(kept.graph.numFactors(), kept.provenance.size());
+  }
+  checkAgainstDirect(3, 1, 8, 6, true);
+  checkAgainstDirect(4, 2, 8, 7, true);
+  checkAgainstDirect(4, 2, 5, 8, true);
 }
 
 TEST(AxiomModel, FewerThanTwoObjectsIsInconsistent) {

@@ -320,6 +320,40 @@ TEST(SceneReasoner, ApproximateAgreesWithExactOnSmallScenes) {
   EXPECT_GE(2 * equalMaps, scenes) << equalMaps << " of " << scenes;
 }
 
+// SceneGrounding::assignment completes the auxiliaries: a world satisfying the axioms
+// (checked by the independent evaluator), here a tower on the first base object, gets
+// an assignment of nonzero probability when no perceived value is certain; changing
+// one auxiliary makes it impossible (each is determined).
+TEST(SceneReasoner, AssignmentOfAnAxiomWorldHasNonzeroProbability) {
+  std::mt19937_64 rng(5);
+  for (std::size_t n : {4, 6, 8}) {
+    const Scene s = randomScene(n, 2, 0.7, rng);
+    const SceneGrounding grounding(s, perceiveRelations(s), spatialAxiomModel());
+    RelationValues w(n);
+    const std::size_t base = n - 2;
+    for (std::size_t x = 0; x < base; ++x) {  // x on x + 1, the top of the tower on the base
+      const std::size_t below = x + 1 < base ? x + 1 : base;
+      w.set(SpatialRelation::On, x, below);
+      for (std::size_t y = x + 1; y < base; ++y) w.set(SpatialRelation::OnT, x, y);
+      w.set(SpatialRelation::OnT, x, base);
+    }
+    ASSERT_TRUE(testing::satisfiesSpatialAxioms(toWorld(s, w))) << n;
+    auto a = grounding.assignment(w);
+    EXPECT_GT(grounding.graph().logScore(a), -std::numeric_limits<double>::infinity()) << n;
+    std::size_t aux = 0;
+    for (VarId v = 0; v < a.size(); ++v)
+      if (grounding.ground().auxiliary[v]) {
+        ++aux;
+        a[v] = 1 - a[v];
+        EXPECT_EQ(grounding.graph().logScore(a), -std::numeric_limits<double>::infinity()) << n << " aux " << v;
+        a[v] = 1 - a[v];
+      }
+    if (n == 8) {
+      EXPECT_GT(aux, 0u);
+    }
+  }
+}
+
 TEST(SceneReasoner, RejectsASceneWithoutBaseObjects) {
   Scene s;
   s.objects.push_back(SceneObject{"A", "", false, std::nullopt, std::nullopt});
