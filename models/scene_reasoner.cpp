@@ -144,6 +144,39 @@ SceneReasoning SceneReasoner::run(const Scene& scene, const std::vector<Perceive
   return out;
 }
 
+bool SceneReasoner::exactOnResidual(const FactorGraph& free, const ClampedGraph& clamped, InferenceResult& r,
+                                    MapResult& best, SceneReasoning& out) const {
+  try {
+    JunctionTree::Params jp;
+    jp.map = true;
+    jp.factorMarginals = false;
+    const JunctionTree jt(jp);
+    const double clique = jt.plan(free).cost().maxCliqueEntries;
+    std::string how;
+    if (clique <= params_.jtMaxCliqueEntries) {
+      r = jt.run(free);
+      out.solver = "arc-consistency+junction-tree";
+      how = "junction tree";
+    } else {
+      ConstrainedEnumeration::Params ep;
+      ep.maxNodes = params_.residualEnumerationMaxNodes;
+      ConstrainedEnumeration::Stats stats;
+      r = ConstrainedEnumeration(ep).run(free, {}, &stats);
+      out.iterations = static_cast<std::size_t>(stats.nodes);
+      out.solver = "arc-consistency+constrained-enumeration";
+      how = "constrained enumeration";
+    }
+    r.marginals = clamped.expandMarginals(r.marginals);
+    if (r.logZ) r.logZ = *r.logZ + clamped.logConstant();
+    best.assignment = clamped.expand(r.map->assignment);
+    out.reason += "; exact on the " + std::to_string(free.numVariables()) +
+                  " variables arc consistency left free (" + how + ")";
+    return true;
+  } catch (const ModelTooLarge&) {
+    return false;  // too large even after clamping: approximate
+  }
+}
+
 SceneReasoning SceneReasoner::infer(const Scene& scene, const SceneGrounding& grounding) const {
   requireBaseObject(scene);
   const auto t0 = std::chrono::steady_clock::now();
@@ -212,12 +245,20 @@ SceneReasoning SceneReasoner::infer(const Scene& scene, const SceneGrounding& gr
         throw InconsistentEvidence("the forced states give a factor the value 0");
       const FactorGraph& free = clamped.graph();
       MapResult best;
+      const bool residualExact = params_.method == SceneMethod::Auto && params_.residualEnumerationMaxNodes > 0;
       if (free.numVariables() == 0) {
         // Arc consistency determined every variable: the one world of nonzero
         // probability, nothing to propagate or search.
         r.marginals = clamped.expandMarginals({});
         r.logZ = clamped.logConstant();
         best.assignment = clamped.expand({});
+        if (residualExact) {
+          exact = true;
+          out.solver = "arc-consistency";
+          out.reason += "; arc consistency determined every variable";
+        }
+      } else if (residualExact && exactOnResidual(free, clamped, r, best, out)) {
+        exact = true;
       } else {
         r = runBP(free, params_.sumProduct, params_.dampingIfNeeded, out.iterations);
         out.converged = r.converged();

@@ -24,7 +24,10 @@
 // Automatic rule (SceneMethod::Auto): exact when the scene has at most
 // maxExactNonBase non-base objects and the chosen exact solver finishes within its
 // budget (a ModelTooLarge from the enumeration falls back to approximate, and
-// SceneReasoning::reason says so); approximate otherwise. Forcing Exact throws
+// SceneReasoning::reason says so). Otherwise arc consistency first, and exact on the
+// variables it leaves free when they are few (solver "arc-consistency" when it
+// determined all, else "arc-consistency+junction-tree" or "+constrained-enumeration",
+// within residualEnumerationMaxNodes); approximate when that is too large. Forcing Exact throws
 // ModelTooLarge when the budget is exceeded.
 //
 // A scene with non-base objects but no base object has no world satisfying the axioms
@@ -38,6 +41,7 @@
 #include <string>
 
 #include "dsl/grounder.h"
+#include "engine/clamped_graph.h"
 #include "engine/constrained_enumeration.h"
 #include "engine/local_search_map.h"
 #include "engine/loopy_bp.h"
@@ -62,6 +66,11 @@ struct SceneReasonerParams {
   // Exact solvers.
   double jtMaxCliqueEntries = double(std::size_t{1} << 22);
   double enumerationMaxNodes = 5e8;  // 5 non-base + 2 base objects with uninformative values: 3e8
+  // Auto beyond maxExactNonBase: after arc consistency, exact inference on the free
+  // variables when they are few enough (junction tree within jtMaxCliqueEntries, else
+  // constrained enumeration within this many nodes; 0: never, straight to
+  // approximate). Forced Approximate never takes this step.
+  double residualEnumerationMaxNodes = 1e6;
   // Approximate.
   BPParams sumProduct = defaultBP(BPSemiring::SumProduct);
   BPParams maxProduct = defaultBP(BPSemiring::MaxProduct);
@@ -103,6 +112,10 @@ class SceneReasoner {
   const SceneReasonerParams& params() const { return params_; }
 
  private:
+  // Exact marginals and MAP on the clamped graph; false when it is too large.
+  bool exactOnResidual(const FactorGraph& free, const ClampedGraph& clamped, InferenceResult& r, MapResult& best,
+                       SceneReasoning& out) const;
+
   SceneReasonerParams params_;
 };
 

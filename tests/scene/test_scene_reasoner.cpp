@@ -11,7 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "engine/arc_consistency.h"
 #include "engine/brute_force.h"
+#include "engine/constrained_enumeration.h"
 #include "engine/error.h"
 #include "kb/scene/perception_json.h"
 #include "models/scene_reasoner.h"
@@ -352,6 +354,47 @@ TEST(SceneReasoner, AssignmentOfAnAxiomWorldHasNonzeroProbability) {
       EXPECT_GT(aux, 0u);
     }
   }
+}
+
+// Beyond the exact limit, Auto runs arc consistency and then exact inference on the
+// variables it leaves free when they are few: on seeded scenes of 7-9 objects with
+// many certain zeros (as geometry gives), its marginals, log Z and MAP score equal
+// the constrained enumeration of the whole grounding conditioned on the forced states
+// with condition() (every variable kept, delta unaries), i.e. without the clamping
+// (ArcConsistency and ClampedGraph have their own tests against brute force).
+TEST(SceneReasoner, AutoIsExactOnWhatArcConsistencyLeavesFree) {
+  std::mt19937_64 rng(17);
+  int compared = 0;
+  for (std::size_t n : {7, 8, 9}) {
+    for (int trial = 0; trial < 3; ++trial) {
+      Scene s = randomScene(n, 1, 0.6, rng, 0.85);  // 6-8 non-base objects
+      // Every object may rest on the base (no certain zero there): a feasible world.
+      std::erase_if(s.observations, [&](const Observation& o) {
+        return o.relation == SpatialRelation::On && s.objects[o.landmark].base && o.p == 0.0;
+      });
+      const std::string what = "n=" + std::to_string(n) + " trial " + std::to_string(trial);
+      const SceneReasoning a = reason(s, SceneMethod::Auto);
+      if (a.method != "exact") continue;  // the residual was too large: approximate
+      EXPECT_NE(a.solver.find("arc-consistency"), std::string::npos) << what;
+      expectAxioms(s, a, what);
+      const SceneGrounding grounding(s, perceiveRelations(s), spatialAxiomModel());
+      const auto forced = ArcConsistency::forcedStates(grounding.graph());
+      ASSERT_TRUE(forced.has_value());
+      ConstrainedEnumeration::Params ep;
+      ep.maxNodes = 5e7;
+      const InferenceResult e = ConstrainedEnumeration(ep).run(condition(grounding.graph(), *forced));
+      ++compared;
+      for (const SceneRelation& rel : a.relations) {
+        VarId v = 0;
+        for (const GroundedRelation& g : grounding.relations())
+          if (g.relation == rel.relation && g.trajector == rel.trajector && g.landmark == rel.landmark) v = g.var;
+        EXPECT_NEAR(rel.marginal, e.marginals[v][1], 1e-9) << what;
+      }
+      EXPECT_NEAR(*a.logZ, *e.logZ, 1e-9) << what;
+      EXPECT_NEAR(*a.mapLogScore, e.map->logScore, 1e-9) << what;
+    }
+  }
+  EXPECT_GE(compared, 3);
 }
 
 TEST(SceneReasoner, RejectsASceneWithoutBaseObjects) {
