@@ -60,7 +60,11 @@ std::vector<Variant> variants() {
   SceneReasonerParams autoLarge;
   autoLarge.method = SceneMethod::Auto;
   autoLarge.maxExactNonBase = 0;
-  return {{"bp+dup", dup}, {"bp", bp}, {"auto", autoLarge}};
+  SceneReasonerParams nb = bp;
+  nb.approximateMarginals = ApproximateMarginals::MapNeighbourhood;
+  SceneReasonerParams blend = bp;
+  blend.approximateMarginals = ApproximateMarginals::Blend;
+  return {{"bp+dup", dup}, {"bp", bp}, {"nbhd", nb}, {"blend", blend}, {"auto", autoLarge}};
 }
 
 struct Errors {

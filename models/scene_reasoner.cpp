@@ -1,6 +1,7 @@
 #include "models/scene_reasoner.h"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -87,6 +88,68 @@ std::optional<RelationValues> supportForest(const Scene& scene, const SceneGroun
     for (std::optional<std::size_t> y = parent[x]; y; y = parent[*y]) w.set(SpatialRelation::OnT, x, *y);
   }
   return w;
+}
+
+// Marginals over the set S of worlds that differ from the MAP world m only in the
+// relations of one trajector x, computed on the clamped graph `free`: for each
+// non-base x, every free relation variable of another trajector is clamped at m, and
+// the constrained enumeration sums x's relations and the auxiliaries (determined by
+// the rest) exactly. The sets S_x meet only in m, so with weights relative to w(m),
+//   Z_S = sum_x Z_x - (k - 1),   Z_S p_S(v = s) = sum_x Z_x p_x(v = s) - (k - 1) [m_v = s]
+// (k trajectors with free relations). Every world of S satisfies the axioms, so these
+// marginals respect them (P(On) <= P(On_t), ...), which loopy BP's need not; they are
+// exact when S holds all the mass. nullopt when an enumeration exceeds `maxNodes`.
+// logZ gets log Z_S of `free`.
+std::optional<std::vector<std::vector<double>>> neighbourhoodMarginals(const FactorGraph& free,
+                                                                      const ClampedGraph& clamped,
+                                                                      const SceneGrounding& grounding,
+                                                                      const std::vector<std::size_t>& map,
+                                                                      double maxNodes, double& logZ) {
+  const std::size_t n = free.numVariables();
+  const double mapScore = free.logScore(map);
+  std::vector<std::vector<double>> acc(n);
+  for (VarId v = 0; v < n; ++v) acc[v].assign(free.variable(v).card(), 0.0);
+  std::vector<std::vector<VarId>> rowOf(grounding.objectCount());
+  std::vector<bool> isRelation(n, false);
+  for (const GroundedRelation& r : grounding.relations())
+    if (const auto v = clamped.reducedId(r.var)) {
+      rowOf[r.trajector].push_back(*v);
+      isRelation[*v] = true;
+    }
+  double total = 0.0;
+  std::size_t k = 0;
+  for (const auto& row : rowOf) {
+    if (row.empty()) continue;
+    ++k;
+    std::vector<bool> isFree(n, false);
+    for (VarId v : row) isFree[v] = true;
+    Evidence e;
+    for (VarId v = 0; v < n; ++v)
+      if (isRelation[v] && !isFree[v]) e.clamp(v, map[v]);
+    const ClampedGraph c(free, e);
+    ConstrainedEnumeration::Params ep;
+    ep.maxNodes = maxNodes;
+    InferenceResult r;
+    try {
+      r = ConstrainedEnumeration(ep).run(c.graph());
+    } catch (const ModelTooLarge&) {
+      return std::nullopt;
+    }
+    const double zx = std::exp(*r.logZ + c.logConstant() - mapScore);
+    const auto mx = c.expandMarginals(r.marginals);
+    for (VarId v = 0; v < n; ++v)
+      for (std::size_t st = 0; st < mx[v].size(); ++st) acc[v][st] += zx * mx[v][st];
+    total += zx;
+  }
+  if (k == 0) return std::nullopt;
+  const double overlap = static_cast<double>(k - 1);
+  total -= overlap;
+  for (VarId v = 0; v < n; ++v) {
+    acc[v][map[v]] -= overlap;
+    for (double& x : acc[v]) x = std::clamp(x / total, 0.0, 1.0);
+  }
+  logZ = mapScore + std::log(total);
+  return acc;
 }
 
 [[noreturn]] void contradiction(const InconsistentEvidence& e) {
@@ -276,6 +339,23 @@ SceneReasoning SceneReasoner::infer(const Scene& scene, const SceneGrounding& gr
           if (fromSafe.feasible) reducedBest = fromSafe;
         }
         best.assignment = clamped.expand(reducedBest.assignment);
+        if (params_.approximateMarginals != ApproximateMarginals::Bethe && reducedBest.feasible) {
+          double logZS = 0.0;
+          const auto nb =
+              neighbourhoodMarginals(free, clamped, grounding, reducedBest.assignment, params_.neighbourhoodMaxNodes, logZS);
+          if (nb) {
+            std::vector<std::vector<double>> mixed = clamped.expandMarginals(*nb);
+            if (params_.approximateMarginals == ApproximateMarginals::Blend && r.logZ) {
+              // The worlds of S count exactly (Z_S); BP accounts for the rest of its
+              // Bethe mass Z_B, if any: weights Z_S and max(0, Z_B - Z_S).
+              const double rest = std::max(0.0, std::exp(*r.logZ - clamped.logConstant() - logZS) - 1.0);
+              for (VarId v = 0; v < mixed.size(); ++v)
+                for (std::size_t st = 0; st < mixed[v].size(); ++st)
+                  mixed[v][st] = (mixed[v][st] + rest * r.marginals[v][st]) / (1.0 + rest);
+            }
+            r.marginals = std::move(mixed);
+          }
+        }
       }
       // Scored on g itself below.
       best.feasible = true;

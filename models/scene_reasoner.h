@@ -21,6 +21,12 @@
 //     with the auxiliaries completed exactly (SceneGrounding::assignment); failing
 //     that, from "every non-base object on the first base object". The result is checked (log score > -inf); an infeasible one is
 //     reported with feasible = false, never silently. log P(MAP) uses the Bethe log Z.
+//     Marginals (approximateMarginals, default Blend): the worlds S that differ from the
+//     MAP world in one trajector's relations are summed exactly (one constrained
+//     enumeration per trajector on the clamped graph; the sets meet only in the MAP
+//     world), and BP's marginals cover the Bethe mass beyond Z_S:
+//       p = (Z_S p_S + max(0, Z_Bethe - Z_S) p_BP) / (Z_S + max(0, Z_Bethe - Z_S)).
+//     Measured by bench_scene_accuracy; Bethe alone and MapNeighbourhood alone remain.
 // Automatic rule (SceneMethod::Auto): exact when the scene has at most
 // maxExactNonBase non-base objects and the chosen exact solver finishes within its
 // budget (a ModelTooLarge from the enumeration falls back to approximate, and
@@ -57,6 +63,11 @@ std::string toString(SceneMethod m);
 // "auto", "exact", "approximate"; nullopt otherwise.
 std::optional<SceneMethod> parseSceneMethod(const std::string& s);
 
+// Approximate marginals: Bethe (sum-product BP); MapNeighbourhood (exact over the
+// worlds differing from the MAP world in one trajector's relations); Blend (those
+// worlds exactly, plus BP for the Bethe mass beyond them).
+enum class ApproximateMarginals { Bethe, MapNeighbourhood, Blend };
+
 struct SceneReasonerParams {
   SceneMethod method = SceneMethod::Auto;
   PerceptionParams perception;
@@ -75,6 +86,8 @@ struct SceneReasonerParams {
   BPParams sumProduct = defaultBP(BPSemiring::SumProduct);
   BPParams maxProduct = defaultBP(BPSemiring::MaxProduct);
   double dampingIfNeeded = 0.5;
+  ApproximateMarginals approximateMarginals = ApproximateMarginals::Blend;
+  double neighbourhoodMaxNodes = 1e6;  // per trajector
   LocalSearchMap::Params search = defaultSearch();
 
   static BPParams defaultBP(BPSemiring s) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <random>
@@ -395,6 +396,47 @@ TEST(SceneReasoner, AutoIsExactOnWhatArcConsistencyLeavesFree) {
     }
   }
   EXPECT_GE(compared, 3);
+}
+
+// Approximate marginals on seeded random scenes of 4 and 5 objects (every On/In pair
+// perceived with probability 0.9): Blend (the default: worlds one trajector away from
+// the MAP counted exactly, BP for the Bethe mass beyond) against exact. Stated bounds:
+// the mean over scenes of the per-scene mean |error| is at most 0.17 (0.145 measured;
+// BP alone 0.149), and at most
+// Bethe's (BP alone) on the same scenes. MapNeighbourhood marginals come from worlds
+// that satisfy the axioms, so they respect (5): P(On(x,y)) <= P(On_t(x,y)).
+TEST(SceneReasoner, BlendedMarginalsAreWithinTheStatedBound) {
+  std::mt19937_64 rng(4242);
+  double blendSum = 0, betheSum = 0;
+  int scenes = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    const std::size_t n = 4 + trial % 2, b = 1 + (trial / 2) % 2;
+    const Scene s = randomScene(n, b, 0.9, rng);
+    SceneReasonerParams p;
+    p.method = SceneMethod::Approximate;
+    const SceneReasoning ex = reason(s, SceneMethod::Exact), blend = SceneReasoner(p).run(s);
+    p.approximateMarginals = ApproximateMarginals::Bethe;
+    const SceneReasoning bethe = SceneReasoner(p).run(s);
+    p.approximateMarginals = ApproximateMarginals::MapNeighbourhood;
+    const SceneReasoning nb = SceneReasoner(p).run(s);
+    double eb = 0, et = 0;
+    for (std::size_t i = 0; i < ex.relations.size(); ++i) {
+      eb += std::abs(blend.relations[i].marginal - ex.relations[i].marginal);
+      et += std::abs(bethe.relations[i].marginal - ex.relations[i].marginal);
+    }
+    blendSum += eb / static_cast<double>(ex.relations.size());
+    betheSum += et / static_cast<double>(ex.relations.size());
+    ++scenes;
+    for (std::size_t i = 0; i + 2 < nb.relations.size(); i += 3) {  // On, In, On_t of one pair
+      ASSERT_EQ(nb.relations[i].relation, SpatialRelation::On);
+      ASSERT_EQ(nb.relations[i + 2].relation, SpatialRelation::OnT);
+      EXPECT_LE(nb.relations[i].marginal, nb.relations[i + 2].marginal + 1e-12) << "trial " << trial;
+    }
+  }
+  const double blendMean = blendSum / scenes, betheMean = betheSum / scenes;
+  std::printf("mean |error|: blend %.4f, bethe %.4f over %d scenes\n", blendMean, betheMean, scenes);
+  EXPECT_LE(blendMean, 0.17);
+  EXPECT_LE(blendMean, betheMean + 1e-12);
 }
 
 TEST(SceneReasoner, RejectsASceneWithoutBaseObjects) {
