@@ -605,7 +605,7 @@ class Run {
     Env env;
     const auto decl = declaration(f.name, f.pos);
     const bool dedupe = params_.dropDuplicateHardFactors && f.mode == FormulaDecl::Mode::Hard;
-    std::unordered_multimap<std::uint64_t, std::size_t> seen;  // table hash -> factor index
+    TableIndex seen;
     std::string bindings;
     std::size_t auxCount = 0;
     FormulaCompiler compiler(
@@ -650,20 +650,38 @@ class Run {
     rec(0);
   }
 
+  // Factor indices by table hash: open addressing, linear probing, at most half full.
+  struct TableIndex {
+    std::vector<std::pair<std::uint64_t, std::size_t>> slots;  // (hash, factor index + 1); 0: empty
+    std::size_t used = 0;
+  };
+
   // A hard table equal (scope and entries) to one this formula already gave: f * f = f
   // for a 0/1 table, so dropping it leaves the distribution unchanged. Records t
-  // otherwise; `seen` maps table hashes to the factor index t will get.
-  bool isDuplicate(const Factor& t, std::unordered_multimap<std::uint64_t, std::size_t>& seen) const {
+  // otherwise, under the factor index it will get.
+  bool isDuplicate(const Factor& t, TableIndex& seen) const {
     std::uint64_t h = 1469598103934665603ull;
     auto mix = [&h](std::uint64_t x) { h = (h ^ x) * 1099511628211ull; };
     for (VarId v : t.vars()) mix(v);
     for (double x : t.values()) mix(x != 0.0 ? 1 : 2);
-    auto [lo, hi] = seen.equal_range(h);
-    for (auto it = lo; it != hi; ++it) {
-      const Factor& other = g_.graph.factor(it->second);
+    if (2 * (seen.used + 1) > seen.slots.size()) {
+      std::vector<std::pair<std::uint64_t, std::size_t>> old(std::max<std::size_t>(64, 2 * seen.slots.size()));
+      old.swap(seen.slots);
+      for (const auto& e : old)
+        if (e.second) {
+          std::size_t i = e.first & (seen.slots.size() - 1);
+          while (seen.slots[i].second) i = (i + 1) & (seen.slots.size() - 1);
+          seen.slots[i] = e;
+        }
+    }
+    std::size_t i = h & (seen.slots.size() - 1);
+    for (; seen.slots[i].second; i = (i + 1) & (seen.slots.size() - 1)) {
+      if (seen.slots[i].first != h) continue;
+      const Factor& other = g_.graph.factor(seen.slots[i].second - 1);
       if (other.vars() == t.vars() && other.values() == t.values()) return true;
     }
-    seen.emplace(h, g_.graph.numFactors());
+    seen.slots[i] = {h, g_.graph.numFactors() + 1};
+    ++seen.used;
     return false;
   }
 
