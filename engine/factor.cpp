@@ -60,6 +60,15 @@ Factor::Factor(std::vector<VarId> vars, std::vector<std::size_t> cards, std::vec
     LOCI_REQUIRE(space == Space::Log ? v != std::numeric_limits<double>::infinity() : v >= 0.0 && std::isfinite(v),
                  space == Space::Log ? "factor: log entry is +inf" : "factor: entry is negative or infinite");
   }
+  // Already strictly increasing (the common case): taken as given, no copies.
+  bool increasing = true;
+  for (std::size_t i = 1; i < vars.size() && increasing; ++i) increasing = vars[i - 1] < vars[i];
+  if (increasing) {
+    vars_ = std::move(vars);
+    cards_ = std::move(cards);
+    values_ = std::move(values);
+    return;
+  }
   std::vector<std::size_t> order(vars.size());
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return vars[a] < vars[b]; });
