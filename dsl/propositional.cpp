@@ -17,6 +17,12 @@ namespace {
 Prop junction(Prop::Kind kind, std::vector<Prop> kids, bool absorbing) {
   Prop p;
   p.kind = kind;
+  bool plain = kids.size() >= 2;  // nothing to fold or flatten: keep the vector
+  for (const auto& k : kids) plain = plain && k.kind != Prop::Kind::Const && k.kind != kind;
+  if (plain) {
+    p.kids = std::move(kids);
+    return p;
+  }
   p.kids.reserve(kids.size());
   for (auto& k : kids) {
     if (k.kind == Prop::Kind::Const) {
