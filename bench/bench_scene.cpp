@@ -112,16 +112,19 @@ void summary(int repeat) {
                 loci::toString(m).c_str(), repeat);
     std::printf("%4s %6s %8s %6s %-12s %-40s %6s %5s %9s %9s %9s %9s %7s\n", "n", "vars", "factors", "aux", "method",
                 "solver", "iters", "conv", "perceive", "ground", "infer", "total", "ratio");
-    double base = 0;
+    double base = 0, last = 0;
     for (std::size_t n : {3, 5, 10, 20, 30}) {
       const Row row = measure(n, m, repeat);
       if (n == 3) base = row.total;
+      last = row.total;
       std::printf("%4zu %6zu %8zu %6zu %-12s %-40s %6zu %5s %8.1fms %8.1fms %8.1fms %8.1fms %7.1f%s\n", n,
                   row.r.variables, row.r.factors, row.r.auxiliaryVariables, row.r.method.c_str(),
                   row.r.solver.c_str(), row.r.iterations, row.r.converged ? "yes" : "no", 1e3 * row.perceive,
                   1e3 * row.ground, 1e3 * row.infer, 1e3 * row.total, row.total / base,
                   row.r.feasible ? "" : "  INFEASIBLE");
     }
+    std::printf("30 objects: %.1f ms in all, %.1f x the 3-object scene; issue 4 target (< 1 s): %s\n", 1e3 * last,
+                last / base, last < 1.0 ? "met" : "NOT met");
   }
 }
 
