@@ -1,8 +1,10 @@
 #include "dsl/grounder.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <set>
@@ -15,22 +17,35 @@ namespace loci::dsl {
 namespace {
 
 // Bound variable -> instance name; both point into the model and the instance tables,
-// which outlive a grounding run, so bindings copy no strings.
-using Env = std::vector<std::pair<const std::string*, const std::string*>>;
+// which outlive a grounding run, so bindings copy no strings. A binding made by a
+// quantifier also knows the instance list it ranges over and the instance's position
+// there, so ground variables are found by index instead of by name.
+struct Bound {
+  const std::string* var;
+  const std::string* name;
+  const std::vector<std::string>* list = nullptr;
+  std::size_t index = 0;  // *name == (*list)[index] when list is set
+};
+using Env = std::vector<Bound>;
+
+const Bound* lookupBound(const Env& env, const std::string& var) {
+  for (auto it = env.rbegin(); it != env.rend(); ++it)
+    if (*it->var == var) return &*it;
+  return nullptr;
+}
 
 const std::string* lookupEnv(const Env& env, const std::string& var) {
-  for (auto it = env.rbegin(); it != env.rend(); ++it)
-    if (*it->first == var) return it->second;
-  return nullptr;
+  const Bound* b = lookupBound(env, var);
+  return b ? b->name : nullptr;
 }
 
 std::string describe(const Env& env) {
   std::string s;
   for (std::size_t i = 0; i < env.size(); ++i) {
     if (i) s += ", ";
-    s += *env[i].first;
+    s += *env[i].var;
     s += '=';
-    s += *env[i].second;
+    s += *env[i].name;
   }
   return s;
 }
@@ -79,9 +94,13 @@ class Run {
     double p;
     std::string bindings;
   };
+  // Directed structure of a factor for the chain components. Undirected factors (the
+  // most numerous: formulas, auxiliaries) have children = their scope, read from the
+  // graph instead of copied.
   struct FactorLinks {
     std::vector<VarId> children, parents;
     bool selfNormalised = false;
+    bool childrenAreScope = false;
   };
 
   [[noreturn]] void fail(const SourcePos& pos, const std::string& msg) const {
@@ -147,8 +166,9 @@ class Run {
         if (!cond || condition(*cond, env)) fn();
         return;
       }
-      for (const auto& name : instancesOf(binders[i].type)) {
-        env.emplace_back(&binders[i].var, &name);
+      const auto& list = instancesOf(binders[i].type);
+      for (std::size_t k = 0; k < list.size(); ++k) {
+        env.push_back(Bound{&binders[i].var, &list[k], &list, k});
         rec(i + 1);
         env.pop_back();
       }
@@ -172,6 +192,12 @@ class Run {
       k += '\x1f';
     }
     return k;
+  }
+
+  bool isRelation(const Atom& a) const {
+    auto it = atomIsRelation_.find(&a);
+    if (it == atomIsRelation_.end()) it = atomIsRelation_.emplace(&a, m_.relations.count(a.name) > 0).first;
+    return it->second;
   }
 
   std::vector<std::string> args(const Atom& a, const Env& env) const {
@@ -218,14 +244,27 @@ class Run {
   void groundVariables(const VarDecl& v) {
     auto& rowRef = row(v.name, "var");
     const auto& domain = m_.domains.at(v.domain);
+    VarTable& table = tables_[v.name];
+    double size = 1.0;
+    for (const Binder& b : v.params) {
+      table.lists.push_back(&instancesOf(b.type));
+      table.strides.push_back(static_cast<std::size_t>(size));
+      size *= static_cast<double>(table.lists.back()->size());
+    }
+    if (size <= kMaxDenseTable) table.ids.assign(static_cast<std::size_t>(size), kNoVar);
     Env env;
     forEachBinding(v.params, env, v.condition ? &*v.condition : nullptr, [&] {
       std::vector<std::string> a;
-      for (const auto& [var, name] : env) a.push_back(*name);
+      std::size_t index = 0;
+      for (std::size_t k = 0; k < env.size(); ++k) {
+        a.push_back(*env[k].name);
+        index += env[k].index * table.strides[k];
+      }
       const VarId id = g_.graph.addVariable(Variable(groundName(v.name, a), domain.states));
       g_.auxiliary.push_back(false);
       g_.variableTemplate.push_back(v.name);
       vars_[v.name][key(a)] = id;
+      if (!table.ids.empty()) table.ids[index] = id;
       rowRef.variables++;
     });
   }
@@ -239,6 +278,32 @@ class Run {
     auto it = t->second.find(k);
     if (it == t->second.end()) return std::nullopt;
     return it->second;
+  }
+
+  // The ground variable of a template atom under env: by instance positions in the
+  // template's dense table when every argument is bound by a quantifier over the
+  // parameter's type, else by name.
+  std::optional<VarId> atomVar(const Atom& a, const Env& env) const {
+    auto cached = atomTable_.find(&a);
+    if (cached == atomTable_.end()) {
+      auto t = tables_.find(a.name);
+      cached = atomTable_.emplace(&a, t == tables_.end() ? nullptr : &t->second).first;
+    }
+    const VarTable* table = cached->second;
+    if (table && !table->ids.empty() && table->lists.size() == a.args.size()) {
+      std::size_t index = 0;
+      bool indexed = true;
+      for (std::size_t k = 0; k < a.args.size() && indexed; ++k) {
+        const Bound* b = lookupBound(env, a.args[k]);
+        indexed = b->list == table->lists[k];
+        index += b->index * table->strides[k];
+      }
+      if (indexed) {
+        const VarId id = table->ids[index];
+        return id == kNoVar ? std::nullopt : std::optional<VarId>(id);
+      }
+    }
+    return groundVarByKey(a.name, atomKey(a, env));
   }
 
   VarId requireVar(const Atom& atom, const Env& env, const std::string& decl) const {
@@ -265,7 +330,7 @@ class Run {
         Env env;
         for (std::size_t k = 0; k < o.args.size(); ++k) {
           checkInstance(o.args[k], e.params[k].type, path + "/args/" + std::to_string(k));
-          env.emplace_back(&e.params[k].var, &o.args[k]);
+          env.push_back(Bound{&e.params[k].var, &o.args[k]});
         }
         const auto a = args(e.target, env);
         auto v = groundVar(e.target.name, a);
@@ -328,8 +393,19 @@ class Run {
                         bool selfNormalised) {
     const std::size_t i = g_.graph.addFactor(std::move(f));
     g_.provenance.push_back(std::move(prov));
-    links_.push_back(FactorLinks{std::move(children), std::move(parents), selfNormalised});
+    anyParents_ = anyParents_ || !parents.empty();
+    links_.push_back(FactorLinks{std::move(children), std::move(parents), selfNormalised, false});
     return i;
+  }
+  // An undirected factor: its scope is its children.
+  std::size_t addUndirected(Factor f, Provenance prov) {
+    const std::size_t i = g_.graph.addFactor(std::move(f));
+    g_.provenance.push_back(std::move(prov));
+    links_.push_back(FactorLinks{{}, {}, false, true});
+    return i;
+  }
+  const std::vector<VarId>& childrenOf(std::size_t fi) const {
+    return links_[fi].childrenAreScope ? g_.graph.factor(fi).vars() : links_[fi].children;
   }
 
   // Enumerates the configurations of `vars` (first fastest) and returns the state names.
@@ -459,8 +535,8 @@ class Run {
       case K::True: return Prop::constant(true);
       case K::False: return Prop::constant(false);
       case K::Atom: {
-        if (m_.relations.count(f.atom.name)) return Prop::constant(condition(f, env));
-        auto v = groundVarByKey(f.atom.name, atomKey(f.atom, env));
+        if (isRelation(f.atom)) return Prop::constant(condition(f, env));
+        auto v = atomVar(f.atom, env);
         return v ? Prop::literal(*v, 1) : Prop::constant(false);
       }
       case K::Equal:
@@ -469,7 +545,7 @@ class Run {
         if (!f.lhsVar.empty()) {
           p = Prop::constant(*lookupEnv(env, f.lhsVar) == *lookupEnv(env, f.rhsName));
         } else {
-          auto v = groundVar(f.atom.name, args(f.atom, env));
+          auto v = atomVar(f.atom, env);
           if (!v) {
             p = Prop::constant(false);
           } else {
@@ -483,11 +559,18 @@ class Run {
       case K::And:
       case K::Or: {
         std::vector<Prop> kids;
+        kids.reserve(f.children.size());
         for (const auto& c : f.children) kids.push_back(prop(c, env));
         return f.kind == K::And ? Prop::conjunction(std::move(kids)) : Prop::disjunction(std::move(kids));
       }
-      case K::Implies:
-        return Prop::disjunction({Prop::negation(prop(f.children[0], env)), prop(f.children[1], env)});
+      case K::Implies: {
+        // Moved in: an initializer list would copy both subtrees.
+        std::vector<Prop> kids;
+        kids.reserve(2);
+        kids.push_back(Prop::negation(prop(f.children[0], env)));
+        kids.push_back(prop(f.children[1], env));
+        return Prop::disjunction(std::move(kids));
+      }
       case K::Iff: return Prop::equivalence(prop(f.children[0], env), prop(f.children[1], env));
       case K::Forall:
       case K::Exists: {
@@ -521,6 +604,8 @@ class Run {
     }
     Env env;
     const auto decl = declaration(f.name, f.pos);
+    const bool dedupe = params_.dropDuplicateHardFactors && f.mode == FormulaDecl::Mode::Hard;
+    TableIndex seen;
     std::string bindings;
     std::size_t auxCount = 0;
     FormulaCompiler compiler(
@@ -534,8 +619,7 @@ class Run {
           return id;
         },
         [&](Factor aux) {
-          std::vector<VarId> scope = aux.vars();
-          addFactor(std::move(aux), Provenance{decl, bindings, FactorRole::Auxiliary}, scope, {}, false);
+          addUndirected(std::move(aux), Provenance{decl, bindings, FactorRole::Auxiliary});
           rowRef.auxFactors++;
         },
         [&](VarId v) { return g_.graph.variable(v).card(); });
@@ -559,11 +643,46 @@ class Run {
       }
       Prop reduced = compiler.reduce(std::move(p));
       Factor t = compiler.table(reduced, whenTrue, whenFalse);
-      std::vector<VarId> scope = t.vars();
-      addFactor(std::move(t), Provenance{decl, bindings, FactorRole::Model}, scope, {}, false);
+      if (dedupe && isDuplicate(t, seen)) return;
+      addUndirected(std::move(t), Provenance{decl, std::move(bindings), FactorRole::Model});
       rowRef.factors++;
     };
     rec(0);
+  }
+
+  // Factor indices by table hash: open addressing, linear probing, at most half full.
+  struct TableIndex {
+    std::vector<std::pair<std::uint64_t, std::size_t>> slots;  // (hash, factor index + 1); 0: empty
+    std::size_t used = 0;
+  };
+
+  // A hard table equal (scope and entries) to one this formula already gave: f * f = f
+  // for a 0/1 table, so dropping it leaves the distribution unchanged. Records t
+  // otherwise, under the factor index it will get.
+  bool isDuplicate(const Factor& t, TableIndex& seen) const {
+    std::uint64_t h = 1469598103934665603ull;
+    auto mix = [&h](std::uint64_t x) { h = (h ^ x) * 1099511628211ull; };
+    for (VarId v : t.vars()) mix(v);
+    for (double x : t.values()) mix(x != 0.0 ? 1 : 2);
+    if (2 * (seen.used + 1) > seen.slots.size()) {
+      std::vector<std::pair<std::uint64_t, std::size_t>> old(std::max<std::size_t>(64, 2 * seen.slots.size()));
+      old.swap(seen.slots);
+      for (const auto& e : old)
+        if (e.second) {
+          std::size_t i = e.first & (seen.slots.size() - 1);
+          while (seen.slots[i].second) i = (i + 1) & (seen.slots.size() - 1);
+          seen.slots[i] = e;
+        }
+    }
+    std::size_t i = h & (seen.slots.size() - 1);
+    for (; seen.slots[i].second; i = (i + 1) & (seen.slots.size() - 1)) {
+      if (seen.slots[i].first != h) continue;
+      const Factor& other = g_.graph.factor(seen.slots[i].second - 1);
+      if (other.vars() == t.vars() && other.values() == t.values()) return true;
+    }
+    seen.slots[i] = {h, g_.graph.numFactors() + 1};
+    ++seen.used;
+    return false;
   }
 
   VarId find(std::vector<VarId>& parent, VarId v) const {
@@ -575,22 +694,27 @@ class Run {
   }
 
   void normaliseComponents() {
+    // Without directed edges no component has parents: nothing to normalise or check.
+    if (!anyParents_) return;
     const std::size_t n = g_.graph.numVariables();
     std::vector<VarId> parent(n);
     std::iota(parent.begin(), parent.end(), VarId{0});
-    for (const auto& l : links_)
-      for (std::size_t i = 1; i < l.children.size(); ++i) parent[find(parent, l.children[i])] = find(parent, l.children[0]);
+    for (std::size_t fi = 0; fi < links_.size(); ++fi) {
+      const auto& children = childrenOf(fi);
+      for (std::size_t i = 1; i < children.size(); ++i) parent[find(parent, children[i])] = find(parent, children[0]);
+    }
     std::map<VarId, std::vector<std::size_t>> factorsOf;  // component root -> factors
     std::map<VarId, std::set<VarId>> parentsOf;
     for (std::size_t fi = 0; fi < links_.size(); ++fi) {
       const auto& l = links_[fi];
-      if (l.children.empty()) continue;
-      const VarId c = find(parent, l.children[0]);
+      const auto& children = childrenOf(fi);
+      if (children.empty()) continue;
+      const VarId c = find(parent, children[0]);
       factorsOf[c].push_back(fi);
       for (VarId p : l.parents) {
         if (find(parent, p) == c)
           fail(g_.provenance[fi].pos(), "directed edge " + g_.graph.variable(p).name() + " -> " +
-                                          g_.graph.variable(l.children[0]).name() +
+                                          g_.graph.variable(children[0]).name() +
                                           " inside one chain component (undirected factors also join them)");
         parentsOf[c].insert(p);
       }
@@ -652,7 +776,20 @@ class Run {
   std::map<std::string, std::vector<std::string>> inst_;
   std::map<std::string, std::set<std::vector<std::string>>> rels_;
   std::map<std::string, std::unordered_map<std::string, VarId>> vars_;  // template -> key -> id
+  // Per template: its variables by instance positions, first parameter fastest
+  // (kNoVar: excluded by the condition); ids empty when the table would be too large.
+  struct VarTable {
+    std::vector<const std::vector<std::string>*> lists;
+    std::vector<std::size_t> strides;
+    std::vector<VarId> ids;
+  };
+  static constexpr VarId kNoVar = std::numeric_limits<VarId>::max();
+  static constexpr double kMaxDenseTable = double(std::size_t{1} << 22);
+  std::map<std::string, VarTable> tables_;
+  mutable std::unordered_map<const Atom*, const VarTable*> atomTable_;
+  mutable std::unordered_map<const Atom*, bool> atomIsRelation_;
   std::vector<FactorLinks> links_;
+  bool anyParents_ = false;
   std::map<std::string, std::shared_ptr<const Declaration>> declarations_;
 };
 

@@ -1,10 +1,12 @@
 #include "models/scene_reasoner.h"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "engine/arc_consistency.h"
+#include "engine/clamped_graph.h"
 #include "engine/error.h"
 #include "engine/junction_tree.h"
 #include "kb/scene/scene_description.h"
@@ -38,6 +40,116 @@ RelationValues safeWorld(const Scene& scene) {
       w.set(SpatialRelation::OnT, x, b);
     }
   return w;
+}
+
+// A support forest: every non-base object directly on one object, base objects the
+// roots, On_t the transitive closure of On, no In. Such a world satisfies all twelve
+// axioms. Each object is attached, breadth-first from the base objects, to the
+// already attached object with the largest perceived On value that is not exactly 0
+// (unperceived counts as 0.5), so certain zeros (far pairs) are respected. nullopt
+// when some object cannot be attached or some In value is certain (p = 1).
+std::optional<RelationValues> supportForest(const Scene& scene, const SceneGrounding& grounding) {
+  const std::size_t n = scene.objects.size();
+  std::vector<std::vector<double>> pOn(n, std::vector<double>(n, 0.5));
+  for (const GroundedRelation& r : grounding.relations()) {
+    if (!r.perceived) continue;
+    if (r.relation == SpatialRelation::In && *r.perceived >= 1.0) return std::nullopt;
+    if (r.relation == SpatialRelation::On) pOn[r.trajector][r.landmark] = *r.perceived;
+  }
+  std::vector<std::optional<std::size_t>> parent(n);
+  std::vector<bool> attached(n, false);
+  std::size_t left = 0;
+  for (std::size_t x = 0; x < n; ++x) {
+    attached[x] = scene.objects[x].base;
+    if (!attached[x]) ++left;
+  }
+  while (left > 0) {
+    // Attach one object: the best (object, support) pair with the support attached.
+    double best = 0.0;
+    std::size_t bx = n, by = n;
+    for (std::size_t x = 0; x < n; ++x) {
+      if (attached[x]) continue;
+      for (std::size_t y = 0; y < n; ++y)
+        if (attached[y] && y != x && pOn[x][y] > best) {
+          best = pOn[x][y];
+          bx = x;
+          by = y;
+        }
+    }
+    if (bx == n) return std::nullopt;
+    parent[bx] = by;
+    attached[bx] = true;
+    --left;
+  }
+  RelationValues w(n);
+  for (std::size_t x = 0; x < n; ++x) {
+    if (!parent[x]) continue;
+    w.set(SpatialRelation::On, x, *parent[x]);
+    for (std::optional<std::size_t> y = parent[x]; y; y = parent[*y]) w.set(SpatialRelation::OnT, x, *y);
+  }
+  return w;
+}
+
+// Marginals over the set S of worlds that differ from the MAP world m only in the
+// relations of one trajector x, computed on the clamped graph `free`: for each
+// non-base x, every free relation variable of another trajector is clamped at m, and
+// the constrained enumeration sums x's relations and the auxiliaries (determined by
+// the rest) exactly. The sets S_x meet only in m, so with weights relative to w(m),
+//   Z_S = sum_x Z_x - (k - 1),   Z_S p_S(v = s) = sum_x Z_x p_x(v = s) - (k - 1) [m_v = s]
+// (k trajectors with free relations). Every world of S satisfies the axioms, so these
+// marginals respect them (P(On) <= P(On_t), ...), which loopy BP's need not; they are
+// exact when S holds all the mass. nullopt when an enumeration exceeds `maxNodes`.
+// logZ gets log Z_S of `free`.
+std::optional<std::vector<std::vector<double>>> neighbourhoodMarginals(const FactorGraph& free,
+                                                                      const ClampedGraph& clamped,
+                                                                      const SceneGrounding& grounding,
+                                                                      const std::vector<std::size_t>& map,
+                                                                      double maxNodes, double& logZ) {
+  const std::size_t n = free.numVariables();
+  const double mapScore = free.logScore(map);
+  std::vector<std::vector<double>> acc(n);
+  for (VarId v = 0; v < n; ++v) acc[v].assign(free.variable(v).card(), 0.0);
+  std::vector<std::vector<VarId>> rowOf(grounding.objectCount());
+  std::vector<bool> isRelation(n, false);
+  for (const GroundedRelation& r : grounding.relations())
+    if (const auto v = clamped.reducedId(r.var)) {
+      rowOf[r.trajector].push_back(*v);
+      isRelation[*v] = true;
+    }
+  double total = 0.0;
+  std::size_t k = 0;
+  for (const auto& row : rowOf) {
+    if (row.empty()) continue;
+    ++k;
+    std::vector<bool> isFree(n, false);
+    for (VarId v : row) isFree[v] = true;
+    Evidence e;
+    for (VarId v = 0; v < n; ++v)
+      if (isRelation[v] && !isFree[v]) e.clamp(v, map[v]);
+    const ClampedGraph c(free, e);
+    ConstrainedEnumeration::Params ep;
+    ep.maxNodes = maxNodes;
+    InferenceResult r;
+    try {
+      r = ConstrainedEnumeration(ep).run(c.graph());
+    } catch (const ModelTooLarge&) {
+      return std::nullopt;
+    }
+    const double zx = std::exp(*r.logZ + c.logConstant() - mapScore);
+    const auto mx = c.expandMarginals(r.marginals);
+    for (VarId v = 0; v < n; ++v)
+      for (std::size_t st = 0; st < mx[v].size(); ++st) acc[v][st] += zx * mx[v][st];
+    total += zx;
+  }
+  if (k == 0) return std::nullopt;
+  const double overlap = static_cast<double>(k - 1);
+  total -= overlap;
+  for (VarId v = 0; v < n; ++v) {
+    acc[v][map[v]] -= overlap;
+    for (double& x : acc[v]) x = std::clamp(x / total, 0.0, 1.0);
+  }
+  logZ = mapScore + std::log(total);
+  return acc;
 }
 
 [[noreturn]] void contradiction(const InconsistentEvidence& e) {
@@ -93,6 +205,39 @@ SceneReasoning SceneReasoner::run(const Scene& scene, const std::vector<Perceive
   SceneReasoning out = infer(scene, grounding);
   out.groundingSeconds = groundingSeconds;
   return out;
+}
+
+bool SceneReasoner::exactOnResidual(const FactorGraph& free, const ClampedGraph& clamped, InferenceResult& r,
+                                    MapResult& best, SceneReasoning& out) const {
+  try {
+    JunctionTree::Params jp;
+    jp.map = true;
+    jp.factorMarginals = false;
+    const JunctionTree jt(jp);
+    const double clique = jt.plan(free).cost().maxCliqueEntries;
+    std::string how;
+    if (clique <= params_.jtMaxCliqueEntries) {
+      r = jt.run(free);
+      out.solver = "arc-consistency+junction-tree";
+      how = "junction tree";
+    } else {
+      ConstrainedEnumeration::Params ep;
+      ep.maxNodes = params_.residualEnumerationMaxNodes;
+      ConstrainedEnumeration::Stats stats;
+      r = ConstrainedEnumeration(ep).run(free, {}, &stats);
+      out.iterations = static_cast<std::size_t>(stats.nodes);
+      out.solver = "arc-consistency+constrained-enumeration";
+      how = "constrained enumeration";
+    }
+    r.marginals = clamped.expandMarginals(r.marginals);
+    if (r.logZ) r.logZ = *r.logZ + clamped.logConstant();
+    best.assignment = clamped.expand(r.map->assignment);
+    out.reason += "; exact on the " + std::to_string(free.numVariables()) +
+                  " variables arc consistency left free (" + how + ")";
+    return true;
+  } catch (const ModelTooLarge&) {
+    return false;  // too large even after clamping: approximate
+  }
 }
 
 SceneReasoning SceneReasoner::infer(const Scene& scene, const SceneGrounding& grounding) const {
@@ -154,24 +299,66 @@ SceneReasoning SceneReasoner::infer(const Scene& scene, const SceneGrounding& gr
       // States in no world of nonzero probability are pruned by arc consistency over
       // the hard zeros (certain perceived values, p = 0 or 1, start it: geometry gives
       // exactly 0 for far pairs), and the variables left with one state are clamped.
-      // The conditioned graph has the same distribution and far smaller factors.
+      // They leave the graph (engine/clamped_graph.h): BP and the search see only the
+      // free variables, under the same conditional distribution.
       const std::optional<Evidence> forced = ArcConsistency::forcedStates(g);
       if (!forced) throw InconsistentEvidence("arc consistency emptied a domain");
-      const FactorGraph conditioned = forced->empty() ? g : condition(g, *forced);
-      r = runBP(conditioned, params_.sumProduct, params_.dampingIfNeeded, out.iterations);
-      out.converged = r.converged();
-      BPParams mp = params_.maxProduct;
-      mp.semiring = BPSemiring::MaxProduct;
-      const InferenceResult m = runBP(conditioned, mp, params_.dampingIfNeeded, out.iterations);
-      const LocalSearchMap search(params_.search);
-      // When arc consistency determined every variable, the decoded world is the only
-      // one with nonzero probability: nothing to search.
-      const bool determined = forced->hard().size() == g.numVariables() && m.map->feasible;
-      MapResult best = determined ? *m.map : search.run(conditioned, m.map->assignment);
-      if (!best.feasible) {
-        const MapResult fromSafe = search.run(conditioned, grounding.assignment(safeWorld(scene)));
-        if (fromSafe.feasible) best = fromSafe;
+      const ClampedGraph clamped(g, *forced);
+      if (clamped.logConstant() == -std::numeric_limits<double>::infinity())
+        throw InconsistentEvidence("the forced states give a factor the value 0");
+      const FactorGraph& free = clamped.graph();
+      MapResult best;
+      const bool residualExact = params_.method == SceneMethod::Auto && params_.residualEnumerationMaxNodes > 0;
+      if (free.numVariables() == 0) {
+        // Arc consistency determined every variable: the one world of nonzero
+        // probability, nothing to propagate or search.
+        r.marginals = clamped.expandMarginals({});
+        r.logZ = clamped.logConstant();
+        best.assignment = clamped.expand({});
+        if (residualExact) {
+          exact = true;
+          out.solver = "arc-consistency";
+          out.reason += "; arc consistency determined every variable";
+        }
+      } else if (residualExact && exactOnResidual(free, clamped, r, best, out)) {
+        exact = true;
+      } else {
+        r = runBP(free, params_.sumProduct, params_.dampingIfNeeded, out.iterations);
+        out.converged = r.converged();
+        r.marginals = clamped.expandMarginals(r.marginals);
+        if (r.logZ) r.logZ = *r.logZ + clamped.logConstant();
+        BPParams mp = params_.maxProduct;
+        mp.semiring = BPSemiring::MaxProduct;
+        const InferenceResult m = runBP(free, mp, params_.dampingIfNeeded, out.iterations);
+        const LocalSearchMap search(params_.search);
+        MapResult reducedBest = search.run(free, m.map->assignment);
+        if (!reducedBest.feasible) {
+          // From a world known to satisfy the axioms: the search keeps it feasible.
+          const RelationValues start = supportForest(scene, grounding).value_or(safeWorld(scene));
+          const MapResult fromSafe = search.run(free, clamped.restrict(grounding.assignment(start)));
+          if (fromSafe.feasible) reducedBest = fromSafe;
+        }
+        best.assignment = clamped.expand(reducedBest.assignment);
+        if (params_.approximateMarginals != ApproximateMarginals::Bethe && reducedBest.feasible) {
+          double logZS = 0.0;
+          const auto nb =
+              neighbourhoodMarginals(free, clamped, grounding, reducedBest.assignment, params_.neighbourhoodMaxNodes, logZS);
+          if (nb) {
+            std::vector<std::vector<double>> mixed = clamped.expandMarginals(*nb);
+            if (params_.approximateMarginals == ApproximateMarginals::Blend && r.logZ) {
+              // The worlds of S count exactly (Z_S); BP accounts for the rest of its
+              // Bethe mass Z_B, if any: weights Z_S and max(0, Z_B - Z_S).
+              const double rest = std::max(0.0, std::exp(*r.logZ - clamped.logConstant() - logZS) - 1.0);
+              for (VarId v = 0; v < mixed.size(); ++v)
+                for (std::size_t st = 0; st < mixed[v].size(); ++st)
+                  mixed[v][st] = (mixed[v][st] + rest * r.marginals[v][st]) / (1.0 + rest);
+            }
+            r.marginals = std::move(mixed);
+          }
+        }
       }
+      // Scored on g itself below.
+      best.feasible = true;
       map = best;
     } catch (const InconsistentEvidence& e) {
       contradiction(e);
@@ -180,12 +367,13 @@ SceneReasoning SceneReasoner::infer(const Scene& scene, const SceneGrounding& gr
 
   // The MAP must satisfy every hard factor: checked here on the graph itself.
   out.method = exact ? "exact" : "approximate";
-  out.feasible = map && map->feasible && g.logScore(map->assignment) > -std::numeric_limits<double>::infinity();
+  const double mapScore = map ? g.logScore(map->assignment) : -std::numeric_limits<double>::infinity();
+  out.feasible = map && map->feasible && mapScore > -std::numeric_limits<double>::infinity();
   out.logZ = r.logZ;
   out.mapWorld = RelationValues(scene.objects.size());
   if (out.feasible) {
     out.mapWorld = grounding.truth(map->assignment);
-    out.mapLogScore = g.logScore(map->assignment);
+    out.mapLogScore = mapScore;
     if (r.logZ) out.mapLogProbability = *out.mapLogScore - *r.logZ;
     out.description = describeSceneText(out.objectIds, out.mapWorld);
   }

@@ -9,18 +9,31 @@
 //     satisfy the hard axioms, within enumerationMaxNodes search nodes.
 //   approximate: arc consistency over the hard zeros (engine/arc_consistency.h; the
 //     certain perceived values p = 0 or 1 seed it) clamps every variable left with one
-//     state (condition(): same distribution, smaller factors); then sum-product
+//     state and removes it (ClampedGraph: the same conditional distribution over the
+//     free variables, log Z shifted by the dropped factors' constant); then sum-product
 //     loopy BP in the log domain for the marginals (undamped first; if it does not
 //     converge, continued with damping `dampingIfNeeded`), max-product BP decoded for a
 //     MAP start, then LocalSearchMap from that start (repair of violated axioms, then
-//     ICM improvement). If that is still infeasible, local search runs again from the
-//     world "every non-base object directly on the first base object", which satisfies
-//     all twelve axioms. The result is checked (log score > -inf); an infeasible one is
+//     ICM improvement). If that is still infeasible, local search runs again from a
+//     support forest (every non-base object directly on one object, attached from the
+//     base objects along the largest perceived On values that are not exactly 0; On_t
+//     its closure, no In), which satisfies all twelve axioms and respects certain zeros,
+//     with the auxiliaries completed exactly (SceneGrounding::assignment); failing
+//     that, from "every non-base object on the first base object". The result is checked (log score > -inf); an infeasible one is
 //     reported with feasible = false, never silently. log P(MAP) uses the Bethe log Z.
+//     Marginals (approximateMarginals, default Blend): the worlds S that differ from the
+//     MAP world in one trajector's relations are summed exactly (one constrained
+//     enumeration per trajector on the clamped graph; the sets meet only in the MAP
+//     world), and BP's marginals cover the Bethe mass beyond Z_S:
+//       p = (Z_S p_S + max(0, Z_Bethe - Z_S) p_BP) / (Z_S + max(0, Z_Bethe - Z_S)).
+//     Measured by bench_scene_accuracy; Bethe alone and MapNeighbourhood alone remain.
 // Automatic rule (SceneMethod::Auto): exact when the scene has at most
 // maxExactNonBase non-base objects and the chosen exact solver finishes within its
 // budget (a ModelTooLarge from the enumeration falls back to approximate, and
-// SceneReasoning::reason says so); approximate otherwise. Forcing Exact throws
+// SceneReasoning::reason says so). Otherwise arc consistency first, and exact on the
+// variables it leaves free when they are few (solver "arc-consistency" when it
+// determined all, else "arc-consistency+junction-tree" or "+constrained-enumeration",
+// within residualEnumerationMaxNodes); approximate when that is too large. Forcing Exact throws
 // ModelTooLarge when the budget is exceeded.
 //
 // A scene with non-base objects but no base object has no world satisfying the axioms
@@ -34,6 +47,7 @@
 #include <string>
 
 #include "dsl/grounder.h"
+#include "engine/clamped_graph.h"
 #include "engine/constrained_enumeration.h"
 #include "engine/local_search_map.h"
 #include "engine/loopy_bp.h"
@@ -49,19 +63,31 @@ std::string toString(SceneMethod m);
 // "auto", "exact", "approximate"; nullopt otherwise.
 std::optional<SceneMethod> parseSceneMethod(const std::string& s);
 
+// Approximate marginals: Bethe (sum-product BP); MapNeighbourhood (exact over the
+// worlds differing from the MAP world in one trajector's relations); Blend (those
+// worlds exactly, plus BP for the Bethe mass beyond them).
+enum class ApproximateMarginals { Bethe, MapNeighbourhood, Blend };
+
 struct SceneReasonerParams {
   SceneMethod method = SceneMethod::Auto;
   PerceptionParams perception;
-  dsl::Grounder::Params grounding;
+  dsl::Grounder::Params grounding = SceneGrounding::defaultParams();
   // Automatic rule.
   std::size_t maxExactNonBase = 5;
   // Exact solvers.
   double jtMaxCliqueEntries = double(std::size_t{1} << 22);
   double enumerationMaxNodes = 5e8;  // 5 non-base + 2 base objects with uninformative values: 3e8
+  // Auto beyond maxExactNonBase: after arc consistency, exact inference on the free
+  // variables when they are few enough (junction tree within jtMaxCliqueEntries, else
+  // constrained enumeration within this many nodes; 0: never, straight to
+  // approximate). Forced Approximate never takes this step.
+  double residualEnumerationMaxNodes = 1e6;
   // Approximate.
   BPParams sumProduct = defaultBP(BPSemiring::SumProduct);
   BPParams maxProduct = defaultBP(BPSemiring::MaxProduct);
   double dampingIfNeeded = 0.5;
+  ApproximateMarginals approximateMarginals = ApproximateMarginals::Blend;
+  double neighbourhoodMaxNodes = 1e6;  // per trajector
   LocalSearchMap::Params search = defaultSearch();
 
   static BPParams defaultBP(BPSemiring s) {
@@ -99,6 +125,10 @@ class SceneReasoner {
   const SceneReasonerParams& params() const { return params_; }
 
  private:
+  // Exact marginals and MAP on the clamped graph; false when it is too large.
+  bool exactOnResidual(const FactorGraph& free, const ClampedGraph& clamped, InferenceResult& r, MapResult& best,
+                       SceneReasoning& out) const;
+
   SceneReasonerParams params_;
 };
 

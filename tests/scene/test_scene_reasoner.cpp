@@ -5,13 +5,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "engine/arc_consistency.h"
 #include "engine/brute_force.h"
+#include "engine/constrained_enumeration.h"
 #include "engine/error.h"
 #include "kb/scene/perception_json.h"
 #include "models/scene_reasoner.h"
@@ -318,6 +321,122 @@ TEST(SceneReasoner, ApproximateAgreesWithExactOnSmallScenes) {
     EXPECT_LE(err / static_cast<double>(ex.relations.size()), 0.45) << "trial " << trial;
   }
   EXPECT_GE(2 * equalMaps, scenes) << equalMaps << " of " << scenes;
+}
+
+// SceneGrounding::assignment completes the auxiliaries: a world satisfying the axioms
+// (checked by the independent evaluator), here a tower on the first base object, gets
+// an assignment of nonzero probability when no perceived value is certain; changing
+// one auxiliary makes it impossible (each is determined).
+TEST(SceneReasoner, AssignmentOfAnAxiomWorldHasNonzeroProbability) {
+  std::mt19937_64 rng(5);
+  for (std::size_t n : {4, 6, 8}) {
+    const Scene s = randomScene(n, 2, 0.7, rng);
+    const SceneGrounding grounding(s, perceiveRelations(s), spatialAxiomModel());
+    RelationValues w(n);
+    const std::size_t base = n - 2;
+    for (std::size_t x = 0; x < base; ++x) {  // x on x + 1, the top of the tower on the base
+      const std::size_t below = x + 1 < base ? x + 1 : base;
+      w.set(SpatialRelation::On, x, below);
+      for (std::size_t y = x + 1; y < base; ++y) w.set(SpatialRelation::OnT, x, y);
+      w.set(SpatialRelation::OnT, x, base);
+    }
+    ASSERT_TRUE(testing::satisfiesSpatialAxioms(toWorld(s, w))) << n;
+    auto a = grounding.assignment(w);
+    EXPECT_GT(grounding.graph().logScore(a), -std::numeric_limits<double>::infinity()) << n;
+    std::size_t aux = 0;
+    for (VarId v = 0; v < a.size(); ++v)
+      if (grounding.ground().auxiliary[v]) {
+        ++aux;
+        a[v] = 1 - a[v];
+        EXPECT_EQ(grounding.graph().logScore(a), -std::numeric_limits<double>::infinity()) << n << " aux " << v;
+        a[v] = 1 - a[v];
+      }
+    if (n == 8) {
+      EXPECT_GT(aux, 0u);
+    }
+  }
+}
+
+// Beyond the exact limit, Auto runs arc consistency and then exact inference on the
+// variables it leaves free when they are few: on seeded scenes of 7-9 objects with
+// many certain zeros (as geometry gives), its marginals, log Z and MAP score equal
+// the constrained enumeration of the whole grounding conditioned on the forced states
+// with condition() (every variable kept, delta unaries), i.e. without the clamping
+// (ArcConsistency and ClampedGraph have their own tests against brute force).
+TEST(SceneReasoner, AutoIsExactOnWhatArcConsistencyLeavesFree) {
+  std::mt19937_64 rng(17);
+  int compared = 0;
+  for (std::size_t n : {7, 8, 9}) {
+    for (int trial = 0; trial < 3; ++trial) {
+      Scene s = randomScene(n, 1, 0.6, rng, 0.85);  // 6-8 non-base objects
+      // Every object may rest on the base (no certain zero there): a feasible world.
+      std::erase_if(s.observations, [&](const Observation& o) {
+        return o.relation == SpatialRelation::On && s.objects[o.landmark].base && o.p == 0.0;
+      });
+      const std::string what = "n=" + std::to_string(n) + " trial " + std::to_string(trial);
+      const SceneReasoning a = reason(s, SceneMethod::Auto);
+      if (a.method != "exact") continue;  // the residual was too large: approximate
+      EXPECT_NE(a.solver.find("arc-consistency"), std::string::npos) << what;
+      expectAxioms(s, a, what);
+      const SceneGrounding grounding(s, perceiveRelations(s), spatialAxiomModel());
+      const auto forced = ArcConsistency::forcedStates(grounding.graph());
+      ASSERT_TRUE(forced.has_value());
+      ConstrainedEnumeration::Params ep;
+      ep.maxNodes = 5e7;
+      const InferenceResult e = ConstrainedEnumeration(ep).run(condition(grounding.graph(), *forced));
+      ++compared;
+      for (const SceneRelation& rel : a.relations) {
+        VarId v = 0;
+        for (const GroundedRelation& g : grounding.relations())
+          if (g.relation == rel.relation && g.trajector == rel.trajector && g.landmark == rel.landmark) v = g.var;
+        EXPECT_NEAR(rel.marginal, e.marginals[v][1], 1e-9) << what;
+      }
+      EXPECT_NEAR(*a.logZ, *e.logZ, 1e-9) << what;
+      EXPECT_NEAR(*a.mapLogScore, e.map->logScore, 1e-9) << what;
+    }
+  }
+  EXPECT_GE(compared, 3);
+}
+
+// Approximate marginals on seeded random scenes of 4 and 5 objects (every On/In pair
+// perceived with probability 0.9): Blend (the default: worlds one trajector away from
+// the MAP counted exactly, BP for the Bethe mass beyond) against exact. Stated bounds:
+// the mean over scenes of the per-scene mean |error| is at most 0.17 (0.145 measured;
+// BP alone 0.149), and at most
+// Bethe's (BP alone) on the same scenes. MapNeighbourhood marginals come from worlds
+// that satisfy the axioms, so they respect (5): P(On(x,y)) <= P(On_t(x,y)).
+TEST(SceneReasoner, BlendedMarginalsAreWithinTheStatedBound) {
+  std::mt19937_64 rng(4242);
+  double blendSum = 0, betheSum = 0;
+  int scenes = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    const std::size_t n = 4 + trial % 2, b = 1 + (trial / 2) % 2;
+    const Scene s = randomScene(n, b, 0.9, rng);
+    SceneReasonerParams p;
+    p.method = SceneMethod::Approximate;
+    const SceneReasoning ex = reason(s, SceneMethod::Exact), blend = SceneReasoner(p).run(s);
+    p.approximateMarginals = ApproximateMarginals::Bethe;
+    const SceneReasoning bethe = SceneReasoner(p).run(s);
+    p.approximateMarginals = ApproximateMarginals::MapNeighbourhood;
+    const SceneReasoning nb = SceneReasoner(p).run(s);
+    double eb = 0, et = 0;
+    for (std::size_t i = 0; i < ex.relations.size(); ++i) {
+      eb += std::abs(blend.relations[i].marginal - ex.relations[i].marginal);
+      et += std::abs(bethe.relations[i].marginal - ex.relations[i].marginal);
+    }
+    blendSum += eb / static_cast<double>(ex.relations.size());
+    betheSum += et / static_cast<double>(ex.relations.size());
+    ++scenes;
+    for (std::size_t i = 0; i + 2 < nb.relations.size(); i += 3) {  // On, In, On_t of one pair
+      ASSERT_EQ(nb.relations[i].relation, SpatialRelation::On);
+      ASSERT_EQ(nb.relations[i + 2].relation, SpatialRelation::OnT);
+      EXPECT_LE(nb.relations[i].marginal, nb.relations[i + 2].marginal + 1e-12) << "trial " << trial;
+    }
+  }
+  const double blendMean = blendSum / scenes, betheMean = betheSum / scenes;
+  std::printf("mean |error|: blend %.4f, bethe %.4f over %d scenes\n", blendMean, betheMean, scenes);
+  EXPECT_LE(blendMean, 0.17);
+  EXPECT_LE(blendMean, betheMean + 1e-12);
 }
 
 TEST(SceneReasoner, RejectsASceneWithoutBaseObjects) {
