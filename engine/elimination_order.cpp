@@ -204,6 +204,15 @@ std::vector<VarId> greedyOrder(const InteractionGraph& g, const std::vector<std:
   return order;
 }
 
+// Bits set in x, inline: without -mpopcnt (the portable Debian baseline) GCC makes
+// __builtin_popcountll a libgcc call, which measured 17% of a scene run.
+inline std::size_t bitCount(std::uint64_t x) {
+  x = x - ((x >> 1) & 0x5555555555555555ULL);
+  x = (x & 0x3333333333333333ULL) + ((x >> 2) & 0x3333333333333333ULL);
+  x = (x + (x >> 4)) & 0x0f0f0f0f0f0f0f0fULL;
+  return static_cast<std::size_t>((x * 0x0101010101010101ULL) >> 56);
+}
+
 // The same greedy elimination on dense bitsets (n <= a few thousand): fill counts are
 // popcounts, so min-fill costs O(n * degree * n/64) instead of O(n * degree^3).
 std::vector<VarId> greedyOrderBitset(const InteractionGraph& g, const std::vector<std::size_t>& cards, Ordering how,
@@ -236,7 +245,7 @@ std::vector<VarId> greedyOrderBitset(const InteractionGraph& g, const std::vecto
     std::size_t missing = 0;
     forEachNeighbor(u, [&](VarId a) {
       const std::uint64_t* ra = row(a);
-      for (std::size_t w = 0; w < words; ++w) missing += static_cast<std::size_t>(__builtin_popcountll(ru[w] & ~ra[w]));
+      for (std::size_t w = 0; w < words; ++w) missing += bitCount(ru[w] & ~ra[w]);
       missing -= 1;  // a itself is in N(u) but not in N(a)
     });
     return static_cast<double>(missing) / 2;
@@ -278,7 +287,7 @@ std::vector<VarId> greedyOrderBitset(const InteractionGraph& g, const std::vecto
     std::fill(row(v), row(v) + words, 0);
     for (VarId a : nv) {
       std::size_t d = 0;
-      for (std::size_t w = 0; w < words; ++w) d += static_cast<std::size_t>(__builtin_popcountll(row(a)[w]));
+      for (std::size_t w = 0; w < words; ++w) d += bitCount(row(a)[w]);
       degree[a] = d;
     }
     touched.clear();

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "engine/arc_consistency.h"
 #include "engine/clamped_graph.h"
@@ -11,6 +12,7 @@
 #include "engine/junction_tree.h"
 #include "kb/scene/scene_description.h"
 #include "models/spatial_axiom_model.h"
+#include "models/spatial_world_enumeration.h"
 
 namespace loci {
 
@@ -152,6 +154,45 @@ std::optional<std::vector<std::vector<double>>> neighbourhoodMarginals(const Fac
   return acc;
 }
 
+// The forest enumeration of the axioms' worlds on the grounding's perceived values;
+// nullopt past maxNodes. Throws InconsistentEvidence when no world has weight.
+std::optional<SpatialWorlds> enumerateWorlds(const Scene& scene, const SceneGrounding& grounding,
+                                             const SpatialWorldEnumerationParams& p) {
+  std::vector<bool> base;
+  for (const SceneObject& o : scene.objects) base.push_back(o.base);
+  std::vector<PerceivedRelation> perceived;
+  for (const GroundedRelation& r : grounding.relations())
+    if (r.perceived) perceived.push_back(PerceivedRelation{r.relation, r.trajector, r.landmark, r.perceived, r.source});
+  try {
+    return SpatialWorldEnumeration::run(base, perceived, p);
+  } catch (const ModelTooLarge&) {
+    return std::nullopt;
+  }
+}
+
+// The enumeration's answer in the grounding's terms: marginals per relation variable
+// (auxiliaries, which the output does not show, get [1, 0]), log Z, the MAP world with
+// its auxiliaries completed.
+void fromWorlds(const SpatialWorlds& w, const SceneGrounding& grounding, InferenceResult& r,
+                std::optional<MapResult>& map) {
+  r.marginals.assign(grounding.graph().numVariables(), {1.0, 0.0});
+  for (const GroundedRelation& g : grounding.relations()) {
+    const double p = std::clamp(w.marginal(g.relation, g.trajector, g.landmark), 0.0, 1.0);
+    r.marginals[g.var] = {1.0 - p, p};
+  }
+  r.logZ = w.logZ;
+  MapResult m;
+  m.assignment = grounding.assignment(w.map);
+  m.feasible = true;
+  map = m;
+}
+
+std::string placements(double n) {
+  std::ostringstream os;
+  os << n;
+  return os.str();
+}
+
 [[noreturn]] void contradiction(const InconsistentEvidence& e) {
   throw InconsistentEvidence(
       "scene: no world satisfying the spatial axioms has nonzero probability under the perceived values (perceived "
@@ -254,7 +295,29 @@ SceneReasoning SceneReasoner::infer(const Scene& scene, const SceneGrounding& gr
   std::optional<MapResult> map;
   bool exact = false;
   const bool small = grounding.nonBaseCount() <= params_.maxExactNonBase;
-  if (params_.method == SceneMethod::Exact || (params_.method == SceneMethod::Auto && small)) {
+  const bool forests = params_.exactSolver == SceneExactSolver::WorldForests;
+  if (forests && (params_.method == SceneMethod::Exact || (params_.method == SceneMethod::Auto && small))) {
+    try {
+      SpatialWorldEnumerationParams wp;
+      wp.maxNodes = params_.enumerationMaxNodes;
+      if (const auto w = enumerateWorlds(scene, grounding, wp)) {
+        fromWorlds(*w, grounding, r, map);
+        out.solver = "forest-enumeration";
+        out.reason = "the axioms' worlds enumerated as support and containment forests (" + placements(w->worlds) +
+                     " worlds, " + placements(w->nodes) + " placements)";
+        out.iterations = static_cast<std::size_t>(w->nodes);
+        exact = true;
+      } else if (params_.method == SceneMethod::Exact) {
+        throw ModelTooLarge("scene: the forest enumeration needs more than " + placements(params_.enumerationMaxNodes) +
+                            " placements");
+      } else {
+        out.reason = "exact refused (more than " + placements(params_.enumerationMaxNodes) +
+                     " placements); approximate";
+      }
+    } catch (const InconsistentEvidence& e) {
+      contradiction(e);
+    }
+  } else if (params_.method == SceneMethod::Exact || (params_.method == SceneMethod::Auto && small)) {
     try {
       JunctionTree::Params jp;
       jp.map = true;
@@ -288,6 +351,24 @@ SceneReasoning SceneReasoner::infer(const Scene& scene, const SceneGrounding& gr
   } else if (params_.method == SceneMethod::Auto) {
     out.reason = std::to_string(grounding.nonBaseCount()) + " non-base objects > " +
                  std::to_string(params_.maxExactNonBase) + " (exact limit)";
+    if (forests && params_.largeSceneWorldMaxNodes > 0) {
+      try {
+        SpatialWorldEnumerationParams wp;
+        wp.maxNodes = params_.largeSceneWorldMaxNodes;
+        if (const auto w = enumerateWorlds(scene, grounding, wp)) {
+          fromWorlds(*w, grounding, r, map);
+          out.solver = "forest-enumeration";
+          out.reason += ", but the forest enumeration finished within its budget (" + placements(w->worlds) +
+                        " worlds, " + placements(w->nodes) + " placements)";
+          out.iterations = static_cast<std::size_t>(w->nodes);
+          exact = true;
+        } else {
+          out.reason += "; forest enumeration over " + placements(params_.largeSceneWorldMaxNodes) + " placements";
+        }
+      } catch (const InconsistentEvidence& e) {
+        contradiction(e);
+      }
+    }
   } else {
     out.reason = "approximate requested";
   }
@@ -360,6 +441,27 @@ SceneReasoning SceneReasoner::infer(const Scene& scene, const SceneGrounding& gr
       // Scored on g itself below.
       best.feasible = true;
       map = best;
+      // With a feasible MAP known, the forest enumeration pruned around it bounds every
+      // marginal's error (and finds the exact MAP: no world at least as good as the
+      // known one can be pruned).
+      const double known = g.logScore(best.assignment);
+      if (params_.method == SceneMethod::Auto && forests && params_.largeSceneWorldMaxNodes > 0 &&
+          params_.certifiedPruneBelow > 0 && known > -std::numeric_limits<double>::infinity()) {
+        SpatialWorldEnumerationParams wp;
+        wp.maxNodes = params_.largeSceneWorldMaxNodes;
+        wp.pruneBelow = params_.certifiedPruneBelow;
+        wp.knownLogWeight = known;
+        const auto w = enumerateWorlds(scene, grounding, wp);
+        if (w && w->droppedMass <= params_.certifiedMaxError) {
+          fromWorlds(*w, grounding, r, map);
+          out.marginalErrorBound = w->droppedMass;
+          out.solver += "+certified-forest-enumeration";
+          out.reason += "; marginals certified by the forest enumeration pruned below " +
+                        placements(params_.certifiedPruneBelow) + " of the MAP (" + placements(w->nodes) +
+                        " placements)";
+          exact = w->exact();
+        }
+      }
     } catch (const InconsistentEvidence& e) {
       contradiction(e);
     }
@@ -367,6 +469,7 @@ SceneReasoning SceneReasoner::infer(const Scene& scene, const SceneGrounding& gr
 
   // The MAP must satisfy every hard factor: checked here on the graph itself.
   out.method = exact ? "exact" : "approximate";
+  if (exact) out.marginalErrorBound = 0.0;
   const double mapScore = map ? g.logScore(map->assignment) : -std::numeric_limits<double>::infinity();
   out.feasible = map && map->feasible && mapScore > -std::numeric_limits<double>::infinity();
   out.logZ = r.logZ;

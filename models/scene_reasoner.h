@@ -3,7 +3,12 @@
 // qualitative description.
 //
 // Methods:
-//   exact: the junction tree when its plan (JunctionTree::plan, no tables built) has
+//   exact (exactSolver = WorldForests, the default): the worlds of the axioms
+//     enumerated as support and containment forests (models/spatial_world_enumeration.h,
+//     solver "forest-enumeration"), within enumerationMaxNodes placements. This is
+//     exact for the shipped axiom model and needs no search over the grounded
+//     variables. exactSolver = GroundModel runs a generic solver on the grounding
+//     instead: the junction tree when its plan (JunctionTree::plan, no tables built) has
 //     a largest clique of at most jtMaxCliqueEntries entries; otherwise the constrained
 //     enumeration (engine/constrained_enumeration.h), which visits only worlds that
 //     satisfy the hard axioms, within enumerationMaxNodes search nodes.
@@ -30,7 +35,12 @@
 // Automatic rule (SceneMethod::Auto): exact when the scene has at most
 // maxExactNonBase non-base objects and the chosen exact solver finishes within its
 // budget (a ModelTooLarge from the enumeration falls back to approximate, and
-// SceneReasoning::reason says so). Otherwise arc consistency first, and exact on the
+// SceneReasoning::reason says so). Larger scenes first try the forest enumeration
+// within largeSceneWorldMaxNodes placements (geometry rules out most pairs exactly,
+// so a 30-object table scene takes ~1e5); then, with the approximate MAP known, the
+// same enumeration pruned to worlds within certifiedPruneBelow of it, whose dropped
+// mass bounds every marginal's error (SceneReasoning::marginalErrorBound; used when
+// the bound is at most certifiedMaxError). Otherwise arc consistency first, and exact on the
 // variables it leaves free when they are few (solver "arc-consistency" when it
 // determined all, else "arc-consistency+junction-tree" or "+constrained-enumeration",
 // within residualEnumerationMaxNodes); approximate when that is too large. Forcing Exact throws
@@ -68,6 +78,10 @@ std::optional<SceneMethod> parseSceneMethod(const std::string& s);
 // worlds exactly, plus BP for the Bethe mass beyond them).
 enum class ApproximateMarginals { Bethe, MapNeighbourhood, Blend };
 
+// The exact solver: the shipped axioms' worlds as forests, or a generic solver on the
+// grounded model (junction tree, else constrained enumeration).
+enum class SceneExactSolver { WorldForests, GroundModel };
+
 struct SceneReasonerParams {
   SceneMethod method = SceneMethod::Auto;
   PerceptionParams perception;
@@ -75,8 +89,16 @@ struct SceneReasonerParams {
   // Automatic rule.
   std::size_t maxExactNonBase = 5;
   // Exact solvers.
+  SceneExactSolver exactSolver = SceneExactSolver::WorldForests;
   double jtMaxCliqueEntries = double(std::size_t{1} << 22);
-  double enumerationMaxNodes = 5e8;  // 5 non-base + 2 base objects with uninformative values: 3e8
+  // Forests: 5 non-base + 3 base objects with uninformative values take 1e8 (3.5 s);
+  // the generic enumeration needs 4e8 for 5 + 2.
+  double enumerationMaxNodes = 5e8;
+  // Auto beyond maxExactNonBase: the forest enumeration within this many placements
+  // (0: skip), and the certified pruned one after the approximate MAP.
+  double largeSceneWorldMaxNodes = 2e6;
+  double certifiedPruneBelow = 1e-12;
+  double certifiedMaxError = 1e-6;
   // Auto beyond maxExactNonBase: after arc consistency, exact inference on the free
   // variables when they are few enough (junction tree within jtMaxCliqueEntries, else
   // constrained enumeration within this many nodes; 0: never, straight to

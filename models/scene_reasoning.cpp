@@ -32,6 +32,7 @@ nlohmann::ordered_json SceneReasoning::toJson() const {
   j["map_log_probability"] = optionalNumber(mapLogProbability);
   j["feasible"] = feasible;
   j["converged"] = converged;
+  j["marginal_error_bound"] = optionalNumber(marginalErrorBound);
   j["solver"] = solver;
   j["reason"] = reason;
   j["iterations"] = iterations;
@@ -52,11 +53,15 @@ void SceneReasoning::print(std::ostream& os) const {
   os << "\nmethod: " << method << " (" << solver << "; " << reason << ")";
   if (method == "approximate") os << (converged ? ", converged" : ", NOT converged");
   os << "\n";
+  if (method == "approximate") {
+    if (marginalErrorBound) os << "marginals: each within " << *marginalErrorBound << " of exact\n";
+    else os << "marginals: approximate, no error bound\n";
+  }
   if (mapLogProbability) {
     // Six decimals: a certain MAP shows 0, not the rounding residue of log-sum-exp.
     const double lp = std::abs(*mapLogProbability) < 5e-7 ? 0.0 : *mapLogProbability;
-    os << "MAP log probability: " << std::fixed << std::setprecision(6) << lp << " (P = " << std::setprecision(4)
-       << std::exp(lp) << ")\n" << std::defaultfloat;
+    os << "MAP log probability: " << std::fixed << std::setprecision(6) << lp << std::defaultfloat
+       << std::setprecision(4) << " (P = " << std::exp(lp) << ")\n" << std::setprecision(6);
   }
   os << "grounding: " << variables << " variables (" << auxiliaryVariables << " auxiliary), " << factors
      << " factors\n\n";

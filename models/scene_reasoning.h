@@ -41,12 +41,15 @@ struct SceneReasoning {
   std::optional<double> mapLogScore;        // sum_a log f_a at the MAP
   std::optional<double> logZ;               // exact, or the Bethe approximation
   bool converged = true;                    // sum-product BP reached its tolerance (exact: true)
+  // Largest possible error of any marginal: 0 when exact, the dropped mass of a
+  // certified (pruned) enumeration, none when unknown (loopy BP).
+  std::optional<double> marginalErrorBound;
   std::size_t iterations = 0;               // BP passes (both runs), or search nodes (enumeration)
   std::size_t variables = 0, factors = 0, auxiliaryVariables = 0;  // the grounding
   double groundingSeconds = 0.0, inferenceSeconds = 0.0;
 
   // The JSON of `loci scene --json` (issue 4), plus converged, solver, feasible,
-  // map_log_score, log_z and grounding counts.
+  // marginal_error_bound, map_log_score, log_z and grounding counts.
   nlohmann::ordered_json toJson() const;
   // The description and a readable table.
   void print(std::ostream& os) const;

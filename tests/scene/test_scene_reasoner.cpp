@@ -210,20 +210,22 @@ TEST(SceneReasoner, ExactEqualsDirectEnumerationOnRandomScenes) {
   }
 }
 
-TEST(SceneReasoner, BothExactSolversMatchBruteForceOnTheGroundModel) {
+TEST(SceneReasoner, EveryExactSolverMatchesBruteForceOnTheGroundModel) {
   std::mt19937_64 rng(7);
   for (int trial = 0; trial < 4; ++trial) {
     const Scene s = randomScene(3, 1 + trial % 2, 0.8, rng);
     const SceneGrounding grounding(s, perceiveRelations(s), spatialAxiomModel());
     if (grounding.graph().numVariables() > 22) continue;  // brute force only when tiny
     const InferenceResult bf = BruteForce().run(grounding.graph());
-    // Force each exact solver through the limits of the rule.
-    for (bool jt : {true, false}) {
+    // Force each exact solver: the forests, then on the ground model the junction tree
+    // and the constrained enumeration (through the limits of the rule).
+    for (const std::string solver : {"forest-enumeration", "junction-tree", "constrained-enumeration"}) {
       SceneReasonerParams p;
       p.method = SceneMethod::Exact;
-      p.jtMaxCliqueEntries = jt ? 1e18 : 0.0;
+      p.exactSolver = solver == "forest-enumeration" ? SceneExactSolver::WorldForests : SceneExactSolver::GroundModel;
+      p.jtMaxCliqueEntries = solver == "junction-tree" ? 1e18 : 0.0;
       const SceneReasoning r = SceneReasoner(p).infer(s, grounding);
-      EXPECT_EQ(r.solver, jt ? "junction-tree" : "constrained-enumeration");
+      EXPECT_EQ(r.solver, solver);
       for (const SceneRelation& rel : r.relations) {
         VarId v = 0;
         for (const GroundedRelation& g : grounding.relations())
@@ -374,10 +376,18 @@ TEST(SceneReasoner, AutoIsExactOnWhatArcConsistencyLeavesFree) {
         return o.relation == SpatialRelation::On && s.objects[o.landmark].base && o.p == 0.0;
       });
       const std::string what = "n=" + std::to_string(n) + " trial " + std::to_string(trial);
-      const SceneReasoning a = reason(s, SceneMethod::Auto);
+      // Without the forest enumeration, which Auto tries first (and which must agree).
+      SceneReasonerParams noForests;
+      noForests.largeSceneWorldMaxNodes = 0;
+      const SceneReasoning a = SceneReasoner(noForests).run(s);
       if (a.method != "exact") continue;  // the residual was too large: approximate
       EXPECT_NE(a.solver.find("arc-consistency"), std::string::npos) << what;
       expectAxioms(s, a, what);
+      const SceneReasoning f = reason(s, SceneMethod::Auto);
+      EXPECT_EQ(f.solver, "forest-enumeration") << what;
+      EXPECT_NEAR(*f.logZ, *a.logZ, 1e-9) << what;
+      for (std::size_t i = 0; i < a.relations.size(); ++i)
+        EXPECT_NEAR(f.relations[i].marginal, a.relations[i].marginal, 1e-9) << what;
       const SceneGrounding grounding(s, perceiveRelations(s), spatialAxiomModel());
       const auto forced = ArcConsistency::forcedStates(grounding.graph());
       ASSERT_TRUE(forced.has_value());
