@@ -9,14 +9,15 @@
 #include <string>
 
 #include "engine/error.h"
+#include "models/spatial_forest.h"
 
 namespace loci {
 namespace {
 
 constexpr double kNegInf = -std::numeric_limits<double>::infinity();
-using Mask = std::uint64_t;
+using Mask = SpatialForest::Mask;
 
-Mask bit(int i) { return Mask{1} << i; }
+Mask bit(int i) { return SpatialForest::bit(i); }
 
 template <class F>
 void forEach(Mask m, F&& f) {
@@ -31,60 +32,25 @@ class Enumerator {
  public:
   Enumerator(const std::vector<bool>& base, const std::vector<PerceivedRelation>& perceived,
              const SpatialWorldEnumerationParams& params)
-      : n_(static_cast<int>(base.size())), base_(base), maxNodes_(params.maxNodes) {
+      : forest_(base, perceived), n_(forest_.size()), m_(forest_.nonBase()), base_(base), maxNodes_(params.maxNodes) {
     const std::size_t nn = base.size() * base.size();
-    // Unaries: log weight of the atom true / false (no perception: 0 / 0).
-    onTrue_.assign(nn, 0.0), onFalse_.assign(nn, 0.0), inTrue_.assign(nn, 0.0), inFalse_.assign(nn, 0.0);
-    for (const PerceivedRelation& r : perceived) {
-      if (!r.p || r.relation == SpatialRelation::OnT) continue;
-      LOCI_REQUIRE(r.trajector < base.size() && r.landmark < base.size() && r.trajector != r.landmark,
-                   "spatial worlds: a perceived relation names a bad object pair");
-      LOCI_REQUIRE(!base[r.trajector], "spatial worlds: a base object is never a first argument");
-      const double p = *r.p;
-      LOCI_REQUIRE(p >= 0.0 && p <= 1.0, "spatial worlds: a perceived value lies outside [0, 1]");
-      const std::size_t i = r.trajector * base.size() + r.landmark;
-      auto& t = r.relation == SpatialRelation::On ? onTrue_ : inTrue_;
-      auto& f = r.relation == SpatialRelation::On ? onFalse_ : inFalse_;
-      t[i] = p > 0.0 ? std::log(p) : kNegInf;
-      f[i] = p < 1.0 ? std::log1p(-p) : kNegInf;
-    }
     p_.assign(base.size(), -1);
     q_.assign(base.size(), -1);
     in_.assign(base.size(), 0);
     l_.assign(base.size(), 0);
     bestP_ = p_, bestQ_ = q_;
+    targets_.resize(base.size());
     for (int i = 0; i < n_; ++i) {
-      if (base[i]) placed_ |= bit(i);
-      else ++m_;
+      if (base[static_cast<std::size_t>(i)]) {
+        placed_ |= bit(i);
+        continue;
+      }
+      ubLeft_ += forest_.upperBound(i);
+      for (int p : forest_.supports(i))
+        for (int q : forest_.containers(i))
+          if (p >= 0 || q >= 0) targets_[static_cast<std::size_t>(i)].push_back((p >= 0 ? bit(p) : 0) | (q >= 0 ? bit(q) : 0));
     }
     on_.assign(nn, 0.0), in0_.assign(nn, 0.0), onT_.assign(nn, 0.0);
-    // Candidate supports and containers: those the perception does not rule out.
-    choicesP_.resize(base.size()), choicesQ_.resize(base.size()), targets_.resize(base.size());
-    ub_.assign(base.size(), 0.0);
-    for (int y = 0; y < n_; ++y) {
-      if (base[static_cast<std::size_t>(y)]) continue;
-      choicesP_[static_cast<std::size_t>(y)].push_back(-1);
-      choicesQ_[static_cast<std::size_t>(y)].push_back(-1);
-      double bestOn = kNegInf, in = 0.0;
-      for (int p = -1; p < n_; ++p) {
-        if (p == y) continue;
-        if (p >= 0 && onTrue_[at(y, p)] > kNegInf) choicesP_[static_cast<std::size_t>(y)].push_back(p);
-        double row = 0.0;
-        for (int z = 0; z < n_; ++z)
-          if (z != y) row += z == p ? onTrue_[at(y, z)] : onFalse_[at(y, z)];
-        bestOn = std::max(bestOn, row);
-      }
-      for (int q = 0; q < n_; ++q) {
-        if (q == y) continue;
-        if (inTrue_[at(y, q)] > kNegInf) choicesQ_[static_cast<std::size_t>(y)].push_back(q);
-        in += std::max(inTrue_[at(y, q)], inFalse_[at(y, q)]);
-      }
-      ub_[static_cast<std::size_t>(y)] = bestOn + in;
-      for (int p : choicesP_[static_cast<std::size_t>(y)])
-        for (int q : choicesQ_[static_cast<std::size_t>(y)])
-          if (p >= 0 || q >= 0) targets_[static_cast<std::size_t>(y)].push_back((p >= 0 ? bit(p) : 0) | (q >= 0 ? bit(q) : 0));
-      ubLeft_ += ub_[static_cast<std::size_t>(y)];
-    }
     if (params.pruneBelow > 0.0) {
       logPrune_ = std::log(params.pruneBelow);
       pruneRef_ = params.knownLogWeight;
@@ -110,24 +76,20 @@ class Enumerator {
       out.in[i] = in0_[i] / z_;
       out.onT[i] = onT_[i] / z_;
     }
-    // The MAP world from its forests.
-    out.map = RelationValues(n);
+    // The MAP world from its forests, objects placed once their targets are.
     std::vector<Mask> in(n, 0), l(n, 0);
-    std::vector<bool> done(n, false);
-    for (std::size_t i = 0; i < n; ++i) done[i] = base_[i];
-    for (std::size_t round = 0; round < n; ++round)
-      for (std::size_t x = 0; x < n; ++x) {
-        if (done[x]) continue;
-        const int p = bestP_[x], q = bestQ_[x];
-        if ((p >= 0 && !done[static_cast<std::size_t>(p)]) || (q >= 0 && !done[static_cast<std::size_t>(q)])) continue;
-        in[x] = q < 0 ? 0 : (bit(q) | in[static_cast<std::size_t>(q)]);
-        l[x] = p < 0 ? 0 : (bit(p) | l[static_cast<std::size_t>(p)]);
-        forEach(in[x], [&](int c) { l[x] |= l[static_cast<std::size_t>(c)]; });
-        done[x] = true;
-        if (p >= 0) out.map.set(SpatialRelation::On, x, static_cast<std::size_t>(p));
-        forEach(in[x], [&](int c) { out.map.set(SpatialRelation::In, x, static_cast<std::size_t>(c)); });
-        forEach(l[x], [&](int z) { out.map.set(SpatialRelation::OnT, x, static_cast<std::size_t>(z)); });
+    Mask done = 0;
+    for (int i = 0; i < n_; ++i)
+      if (base_[static_cast<std::size_t>(i)]) done |= bit(i);
+    for (int round = 0; round < n_; ++round)
+      for (int x = 0; x < n_; ++x) {
+        if (done & bit(x)) continue;
+        const int p = bestP_[static_cast<std::size_t>(x)], q = bestQ_[static_cast<std::size_t>(x)];
+        if ((p >= 0 && !(done & bit(p))) || (q >= 0 && !(done & bit(q)))) continue;
+        forest_.place(x, p, q, in, l, in[static_cast<std::size_t>(x)], l[static_cast<std::size_t>(x)]);
+        done |= bit(x);
       }
+    out.map = forest_.world(bestP_, in, l);
     return out;
   }
 
@@ -156,10 +118,9 @@ class Enumerator {
           waited = steps_[static_cast<std::size_t>(t)].before;
           break;
         }
-      const std::size_t yi = static_cast<std::size_t>(y);
-      for (int p : choicesP_[yi]) {
+      for (int p : forest_.supports(y)) {
         if (p >= 0 && !(placed_ & bit(p))) continue;
-        for (int q : choicesQ_[yi]) {
+        for (int q : forest_.containers(y)) {
           if (q >= 0 && !(placed_ & bit(q))) continue;
           if (p < 0 && q < 0) continue;  // (11)
           const Mask targets = (p >= 0 ? bit(p) : 0) | (q >= 0 ? bit(q) : 0);
@@ -172,26 +133,9 @@ class Enumerator {
   }
 
   void place(int depth, int y, int p, int q, double w) {
-    const Mask in = q < 0 ? 0 : (bit(q) | in_[static_cast<std::size_t>(q)]);
-    Mask l = p < 0 ? 0 : (bit(p) | l_[static_cast<std::size_t>(p)]);
-    forEach(in, [&](int c) { l |= l_[static_cast<std::size_t>(c)]; });
-    // (8): whatever contains something y rests on contains y.
-    bool ok = true;
-    forEach(l, [&](int z) { ok = ok && (in_[static_cast<std::size_t>(z)] & ~in) == 0; });
-    if (!ok) return;
-    // (13): L(y) is a chain: of two members, one rests on the other.
-    forEach(l, [&](int a) {
-      if (!ok) return;
-      const Mask others = l & ~bit(a) & ~l_[static_cast<std::size_t>(a)];
-      forEach(others, [&](int b) { ok = ok && (l_[static_cast<std::size_t>(b)] & bit(a)) != 0; });
-    });
-    if (!ok) return;
-    double wy = 0.0;
-    for (int z = 0; z < n_; ++z) {
-      if (z == y) continue;
-      const std::size_t i = at(y, z);
-      wy += (z == p ? onTrue_[i] : onFalse_[i]) + ((in & bit(z)) ? inTrue_[i] : inFalse_[i]);
-    }
+    Mask in = 0, l = 0;
+    if (!forest_.place(y, p, q, in_, l_, in, l)) return;
+    const double wy = forest_.rowWeight(y, p, in);
     if (wy == kNegInf) return;
     const std::size_t yi = static_cast<std::size_t>(y);
     // Canonical order, looking ahead: every smaller object still waiting must keep a
@@ -206,7 +150,7 @@ class Enumerator {
         }
       if (!later) return;
     }
-    const double ubRest = ubLeft_ - ub_[yi];
+    const double ubRest = ubLeft_ - forest_.upperBound(y);
     if (logPrune_ > kNegInf) {
       const double ref = std::max(pruneRef_, bestW_);
       const double bound = w + wy + ubRest + static_cast<double>(m_ - depth - 1) * logChoices_;
@@ -220,7 +164,7 @@ class Enumerator {
     placed_ |= bit(y);
     ubLeft_ = ubRest;
     dfs(depth + 1, w + wy);
-    ubLeft_ += ub_[yi];
+    ubLeft_ += forest_.upperBound(y);
     placed_ &= ~bit(y);
     steps_.pop_back();
     in_[yi] = 0, l_[yi] = 0;
@@ -256,19 +200,17 @@ class Enumerator {
     throw ModelTooLarge(os.str());
   }
 
+  SpatialForest forest_;
   int n_ = 0, m_ = 0;
   const std::vector<bool>& base_;
   double maxNodes_;
-  std::vector<double> onTrue_, onFalse_, inTrue_, inFalse_;
   std::vector<int> p_, q_, bestP_, bestQ_;
   std::vector<Mask> in_, l_;
   std::vector<Step> steps_;
   Mask placed_ = 0;
   std::vector<double> on_, in0_, onT_;
-  std::vector<std::vector<int>> choicesP_, choicesQ_;
   std::vector<std::vector<Mask>> targets_;  // the target sets of each object's choices
-  std::vector<double> ub_;  // upper bound of each object's log weight
-  double ubLeft_ = 0.0;     // sum of ub_ over the unplaced objects
+  double ubLeft_ = 0.0;  // sum of the upper bounds of the unplaced objects' weights
   double logPrune_ = kNegInf, pruneRef_ = kNegInf, logChoices_ = 0.0, dropped_ = kNegInf;
   double z_ = 0.0, offset_ = kNegInf, bestW_ = kNegInf;
   double worlds_ = 0, nodes_ = 0;
@@ -288,7 +230,6 @@ double SpatialWorlds::marginal(SpatialRelation r, std::size_t x, std::size_t y) 
 
 SpatialWorlds SpatialWorldEnumeration::run(const std::vector<bool>& base, const std::vector<PerceivedRelation>& perceived,
                                            const Params& p) {
-  LOCI_REQUIRE(base.size() <= 64, "spatial worlds: at most 64 objects");
   LOCI_REQUIRE(p.pruneBelow >= 0.0 && p.pruneBelow < 1.0, "spatial worlds: pruneBelow must be in [0, 1)");
   Enumerator e(base, perceived, p);
   e.run();
