@@ -8,6 +8,9 @@
 //   bp+dup    forced approximate BP with every ground table kept (as before duplicate
 //             hard tables were dropped: the baseline)
 //   bp        forced approximate BP on the grounding the reasoner uses now
+//   nbhd      the worlds one trajector away from the MAP, exactly
+//   blend     nbhd plus BP for the Bethe mass beyond them
+//   gibbs     Gibbs sampling of forest-form worlds from the MAP (the default), 4000 sweeps
 //   auto      the automatic rule with the exact limit lowered to 0 non-base objects, so
 //             these small scenes take the large-scene path (arc consistency, exact on
 //             what it leaves free when small enough, else BP)
@@ -64,7 +67,12 @@ std::vector<Variant> variants() {
   nb.approximateMarginals = ApproximateMarginals::MapNeighbourhood;
   SceneReasonerParams blend = bp;
   blend.approximateMarginals = ApproximateMarginals::Blend;
-  return {{"bp+dup", dup}, {"bp", bp}, {"nbhd", nb}, {"blend", blend}, {"auto", autoLarge}};
+  SceneReasonerParams gibbs = bp;
+  gibbs.approximateMarginals = ApproximateMarginals::Sampling;
+  gibbs.sampler.maxSeconds = 1e9;  // the same work on a loaded machine
+  bp.approximateMarginals = ApproximateMarginals::Bethe;
+  dup.approximateMarginals = ApproximateMarginals::Bethe;
+  return {{"bp+dup", dup}, {"bp", bp}, {"nbhd", nb}, {"blend", blend}, {"gibbs", gibbs}, {"auto", autoLarge}};
 }
 
 struct Errors {

@@ -420,7 +420,24 @@ SceneReasoning SceneReasoner::infer(const Scene& scene, const SceneGrounding& gr
           if (fromSafe.feasible) reducedBest = fromSafe;
         }
         best.assignment = clamped.expand(reducedBest.assignment);
-        if (params_.approximateMarginals != ApproximateMarginals::Bethe && reducedBest.feasible) {
+        if (params_.approximateMarginals == ApproximateMarginals::Sampling && reducedBest.feasible) {
+          std::vector<bool> base;
+          for (const SceneObject& o : scene.objects) base.push_back(o.base);
+          std::vector<PerceivedRelation> perceived;
+          for (const GroundedRelation& gr : grounding.relations())
+            if (gr.perceived) perceived.push_back(PerceivedRelation{gr.relation, gr.trajector, gr.landmark, gr.perceived, gr.source});
+          const RelationValues start = grounding.truth(best.assignment);
+          const SpatialSamples est = SpatialWorldSampler::run(base, perceived, start, params_.sampler);
+          for (const GroundedRelation& gr : grounding.relations()) {
+            const double pr = std::clamp(est.marginal(gr.relation, gr.trajector, gr.landmark), 0.0, 1.0);
+            r.marginals[gr.var] = {1.0 - pr, pr};
+          }
+          out.solver += "+forest-sampling";
+          out.reason += "; marginals from " + std::to_string(est.sweeps) + " Gibbs sweeps over forest-form worlds" +
+                        (est.timeLimited ? " (time limit)" : "");
+          const std::vector<std::size_t> better = grounding.assignment(est.best);
+          if (g.logScore(better) > g.logScore(best.assignment)) best.assignment = better;
+        } else if (params_.approximateMarginals != ApproximateMarginals::Bethe && reducedBest.feasible) {
           double logZS = 0.0;
           const auto nb =
               neighbourhoodMarginals(free, clamped, grounding, reducedBest.assignment, params_.neighbourhoodMaxNodes, logZS);

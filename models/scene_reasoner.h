@@ -32,6 +32,9 @@
 //     world), and BP's marginals cover the Bethe mass beyond Z_S:
 //       p = (Z_S p_S + max(0, Z_Bethe - Z_S) p_BP) / (Z_S + max(0, Z_Bethe - Z_S)).
 //     Measured by bench_scene_accuracy; Bethe alone and MapNeighbourhood alone remain.
+//     The default, Sampling, instead runs the Gibbs sampler over forest-form worlds
+//     from the MAP world (models/spatial_world_sampler.h): every state satisfies the
+//     axioms, and the best world it visits replaces the MAP when it weighs more.
 // Automatic rule (SceneMethod::Auto): exact when the scene has at most
 // maxExactNonBase non-base objects and the chosen exact solver finishes within its
 // budget (a ModelTooLarge from the enumeration falls back to approximate, and
@@ -65,6 +68,7 @@
 #include "kb/scene/scene.h"
 #include "models/scene_grounding.h"
 #include "models/scene_reasoning.h"
+#include "models/spatial_world_sampler.h"
 
 namespace loci {
 
@@ -75,8 +79,10 @@ std::optional<SceneMethod> parseSceneMethod(const std::string& s);
 
 // Approximate marginals: Bethe (sum-product BP); MapNeighbourhood (exact over the
 // worlds differing from the MAP world in one trajector's relations); Blend (those
-// worlds exactly, plus BP for the Bethe mass beyond them).
-enum class ApproximateMarginals { Bethe, MapNeighbourhood, Blend };
+// worlds exactly, plus BP for the Bethe mass beyond them); Sampling (Gibbs sampling
+// of the axioms' worlds in forest form from the MAP, models/spatial_world_sampler.h;
+// the default: an order of magnitude closer to exact than the others).
+enum class ApproximateMarginals { Bethe, MapNeighbourhood, Blend, Sampling };
 
 // The exact solver: the shipped axioms' worlds as forests, or a generic solver on the
 // grounded model (junction tree, else constrained enumeration).
@@ -108,7 +114,8 @@ struct SceneReasonerParams {
   BPParams sumProduct = defaultBP(BPSemiring::SumProduct);
   BPParams maxProduct = defaultBP(BPSemiring::MaxProduct);
   double dampingIfNeeded = 0.5;
-  ApproximateMarginals approximateMarginals = ApproximateMarginals::Blend;
+  ApproximateMarginals approximateMarginals = ApproximateMarginals::Sampling;
+  SpatialWorldSamplerParams sampler;
   double neighbourhoodMaxNodes = 1e6;  // per trajector
   LocalSearchMap::Params search = defaultSearch();
 

@@ -415,27 +415,37 @@ TEST(SceneReasoner, AutoIsExactOnWhatArcConsistencyLeavesFree) {
 // BP alone 0.149), and at most
 // Bethe's (BP alone) on the same scenes. MapNeighbourhood marginals come from worlds
 // that satisfy the axioms, so they respect (5): P(On(x,y)) <= P(On_t(x,y)).
-TEST(SceneReasoner, BlendedMarginalsAreWithinTheStatedBound) {
+TEST(SceneReasoner, ApproximateMarginalsAreWithinTheirStatedBounds) {
+  // Forced approximate on seeded random scenes, against exact: Blend within 0.17 and
+  // no worse than BP (Bethe) alone; the default, Sampling, within 0.01 (measured 0.0035;
+  // BP ~0.15, bench_scene_accuracy).
   std::mt19937_64 rng(4242);
-  double blendSum = 0, betheSum = 0;
+  double blendSum = 0, betheSum = 0, gibbsSum = 0;
   int scenes = 0;
   for (int trial = 0; trial < 12; ++trial) {
     const std::size_t n = 4 + trial % 2, b = 1 + (trial / 2) % 2;
     const Scene s = randomScene(n, b, 0.9, rng);
     SceneReasonerParams p;
     p.method = SceneMethod::Approximate;
-    const SceneReasoning ex = reason(s, SceneMethod::Exact), blend = SceneReasoner(p).run(s);
+    p.sampler.maxSeconds = 1e9;  // the same work whatever the load
+    const SceneReasoning ex = reason(s, SceneMethod::Exact), gibbs = SceneReasoner(p).run(s);
+    EXPECT_NE(gibbs.solver.find("forest-sampling"), std::string::npos) << gibbs.solver;
+    expectAxioms(s, gibbs, "sampling, trial " + std::to_string(trial));
+    p.approximateMarginals = ApproximateMarginals::Blend;
+    const SceneReasoning blend = SceneReasoner(p).run(s);
     p.approximateMarginals = ApproximateMarginals::Bethe;
     const SceneReasoning bethe = SceneReasoner(p).run(s);
     p.approximateMarginals = ApproximateMarginals::MapNeighbourhood;
     const SceneReasoning nb = SceneReasoner(p).run(s);
-    double eb = 0, et = 0;
+    double eb = 0, et = 0, eg = 0;
     for (std::size_t i = 0; i < ex.relations.size(); ++i) {
       eb += std::abs(blend.relations[i].marginal - ex.relations[i].marginal);
       et += std::abs(bethe.relations[i].marginal - ex.relations[i].marginal);
+      eg += std::abs(gibbs.relations[i].marginal - ex.relations[i].marginal);
     }
     blendSum += eb / static_cast<double>(ex.relations.size());
     betheSum += et / static_cast<double>(ex.relations.size());
+    gibbsSum += eg / static_cast<double>(ex.relations.size());
     ++scenes;
     for (std::size_t i = 0; i + 2 < nb.relations.size(); i += 3) {  // On, In, On_t of one pair
       ASSERT_EQ(nb.relations[i].relation, SpatialRelation::On);
@@ -443,8 +453,10 @@ TEST(SceneReasoner, BlendedMarginalsAreWithinTheStatedBound) {
       EXPECT_LE(nb.relations[i].marginal, nb.relations[i + 2].marginal + 1e-12) << "trial " << trial;
     }
   }
-  const double blendMean = blendSum / scenes, betheMean = betheSum / scenes;
-  std::printf("mean |error|: blend %.4f, bethe %.4f over %d scenes\n", blendMean, betheMean, scenes);
+  const double blendMean = blendSum / scenes, betheMean = betheSum / scenes, gibbsMean = gibbsSum / scenes;
+  std::printf("mean |error|: sampling %.4f, blend %.4f, bethe %.4f over %d scenes\n", gibbsMean, blendMean, betheMean,
+              scenes);
+  EXPECT_LE(gibbsMean, 0.01);
   EXPECT_LE(blendMean, 0.17);
   EXPECT_LE(blendMean, betheMean + 1e-12);
 }

@@ -17,51 +17,13 @@
 #include "models/spatial_axiom_model.h"
 #include "models/spatial_world_enumeration.h"
 #include "tests/support/synthetic_scenes.h"
+#include "tests/scene/spatial_world_fixtures.h"
 #include "tests/support/spatial_axioms_checker.h"
 
 namespace loci {
 namespace {
 
-// n objects, the last `bases` of them base objects; each On/In pair perceived with
-// probability `observed` (p ~ U(0.02, 0.98)), or exactly 0 / 1 with probability `certain`.
-Scene randomScene(std::size_t n, std::size_t bases, double observed, double certain, std::mt19937_64& rng) {
-  Scene s;
-  for (std::size_t i = 0; i < n; ++i) {
-    SceneObject o;
-    o.id = std::string(1, static_cast<char>('A' + i));
-    o.base = i >= n - bases;
-    s.objects.push_back(o);
-  }
-  std::uniform_real_distribution<double> u(0.02, 0.98), coin(0.0, 1.0);
-  for (std::size_t x = 0; x < n; ++x)
-    for (std::size_t y = 0; y < n; ++y) {
-      if (x == y || s.objects[x].base) continue;
-      for (SpatialRelation r : {SpatialRelation::On, SpatialRelation::In}) {
-        if (coin(rng) < certain) s.observations.push_back(Observation{r, x, y, coin(rng) < 0.8 ? 0.0 : 1.0});
-        else if (coin(rng) < observed) s.observations.push_back(Observation{r, x, y, u(rng)});
-      }
-    }
-  return s;
-}
-
-std::vector<bool> bases(const Scene& s) {
-  std::vector<bool> b;
-  for (const auto& o : s.objects) b.push_back(o.base);
-  return b;
-}
-
-testing::AxiomWorld toWorld(const Scene& s, const RelationValues& v) {
-  testing::AxiomWorld w(s.objects.size());
-  for (std::size_t x = 0; x < w.size(); ++x) {
-    w.base[x] = s.objects[x].base;
-    for (std::size_t y = 0; y < w.size(); ++y) {
-      w.on[x][y] = v.get(SpatialRelation::On, x, y);
-      w.in[x][y] = v.get(SpatialRelation::In, x, y);
-      w.ont[x][y] = v.get(SpatialRelation::OnT, x, y);
-    }
-  }
-  return w;
-}
+using namespace spatialtest;
 
 void expectSameAsGeneric(const Scene& s, const std::string& what) {
   const auto perceived = perceiveRelations(s);
