@@ -26,28 +26,11 @@
 #include "engine/error.h"
 #include "kb/scene/perception_json.h"
 #include "models/scene_reasoner.h"
+#include "tests/support/random_scenes.h"
 
 namespace {
 
 using namespace loci;
-
-Scene randomScene(std::size_t n, std::size_t bases, std::mt19937_64& rng) {
-  Scene s;
-  for (std::size_t i = 0; i < n; ++i) {
-    SceneObject o;
-    o.id = std::string(1, static_cast<char>('A' + i));
-    o.base = i >= n - bases;
-    s.objects.push_back(o);
-  }
-  std::uniform_real_distribution<double> u(0.02, 0.98), coin(0.0, 1.0);
-  for (std::size_t x = 0; x < n; ++x)
-    for (std::size_t y = 0; y < n; ++y) {
-      if (x == y || s.objects[x].base) continue;
-      for (SpatialRelation r : {SpatialRelation::On, SpatialRelation::In})
-        if (coin(rng) < 0.9) s.observations.push_back(Observation{r, x, y, u(rng)});
-    }
-  return s;
-}
 
 struct Variant {
   const char* name;
@@ -140,7 +123,7 @@ int main() {
   for (auto [n, b] : {std::pair<std::size_t, std::size_t>{4, 1}, {4, 2}, {5, 2}}) {
     std::vector<Errors> acc(variants().size());
     std::mt19937_64 rng(1000 + 10 * n + b);
-    for (int seed = 0; seed < 8; ++seed) measure(randomScene(n, b, rng), acc);
+    for (int seed = 0; seed < 8; ++seed) measure(testing::randomScene(n, b, 0.9, rng), acc);
     report("random n=" + std::to_string(n) + " bases=" + std::to_string(b) + " (8 seeds)", acc);
   }
   return 0;

@@ -154,17 +154,35 @@ std::optional<std::vector<std::vector<double>>> neighbourhoodMarginals(const Fac
   return acc;
 }
 
+std::vector<bool> baseFlags(const Scene& scene) {
+  std::vector<bool> base;
+  for (const SceneObject& o : scene.objects) base.push_back(o.base);
+  return base;
+}
+
+// The perceived values the grounding holds, as the forest solvers read them.
+std::vector<PerceivedRelation> perceivedOf(const SceneGrounding& grounding) {
+  std::vector<PerceivedRelation> perceived;
+  for (const GroundedRelation& r : grounding.relations())
+    if (r.perceived) perceived.push_back(PerceivedRelation{r.relation, r.trajector, r.landmark, r.perceived, r.source});
+  return perceived;
+}
+
+// Marginals of the relation variables from the forest solvers' atoms (auxiliaries,
+// which the output does not show, keep what they had).
+void setMarginals(const SpatialMarginals& m, const SceneGrounding& grounding, InferenceResult& r) {
+  for (const GroundedRelation& g : grounding.relations()) {
+    const double p = std::clamp(m.marginal(g.relation, g.trajector, g.landmark), 0.0, 1.0);
+    r.marginals[g.var] = {1.0 - p, p};
+  }
+}
+
 // The forest enumeration of the axioms' worlds on the grounding's perceived values;
 // nullopt past maxNodes. Throws InconsistentEvidence when no world has weight.
 std::optional<SpatialWorlds> enumerateWorlds(const Scene& scene, const SceneGrounding& grounding,
                                              const SpatialWorldEnumerationParams& p) {
-  std::vector<bool> base;
-  for (const SceneObject& o : scene.objects) base.push_back(o.base);
-  std::vector<PerceivedRelation> perceived;
-  for (const GroundedRelation& r : grounding.relations())
-    if (r.perceived) perceived.push_back(PerceivedRelation{r.relation, r.trajector, r.landmark, r.perceived, r.source});
   try {
-    return SpatialWorldEnumeration::run(base, perceived, p);
+    return SpatialWorldEnumeration::run(baseFlags(scene), perceivedOf(grounding), p);
   } catch (const ModelTooLarge&) {
     return std::nullopt;
   }
@@ -176,10 +194,7 @@ std::optional<SpatialWorlds> enumerateWorlds(const Scene& scene, const SceneGrou
 void fromWorlds(const SpatialWorlds& w, const SceneGrounding& grounding, InferenceResult& r,
                 std::optional<MapResult>& map) {
   r.marginals.assign(grounding.graph().numVariables(), {1.0, 0.0});
-  for (const GroundedRelation& g : grounding.relations()) {
-    const double p = std::clamp(w.marginal(g.relation, g.trajector, g.landmark), 0.0, 1.0);
-    r.marginals[g.var] = {1.0 - p, p};
-  }
+  setMarginals(w, grounding, r);
   r.logZ = w.logZ;
   MapResult m;
   m.assignment = grounding.assignment(w.map);
@@ -421,17 +436,9 @@ SceneReasoning SceneReasoner::infer(const Scene& scene, const SceneGrounding& gr
         }
         best.assignment = clamped.expand(reducedBest.assignment);
         if (params_.approximateMarginals == ApproximateMarginals::Sampling && reducedBest.feasible) {
-          std::vector<bool> base;
-          for (const SceneObject& o : scene.objects) base.push_back(o.base);
-          std::vector<PerceivedRelation> perceived;
-          for (const GroundedRelation& gr : grounding.relations())
-            if (gr.perceived) perceived.push_back(PerceivedRelation{gr.relation, gr.trajector, gr.landmark, gr.perceived, gr.source});
-          const RelationValues start = grounding.truth(best.assignment);
-          const SpatialSamples est = SpatialWorldSampler::run(base, perceived, start, params_.sampler);
-          for (const GroundedRelation& gr : grounding.relations()) {
-            const double pr = std::clamp(est.marginal(gr.relation, gr.trajector, gr.landmark), 0.0, 1.0);
-            r.marginals[gr.var] = {1.0 - pr, pr};
-          }
+          const SpatialSamples est = SpatialWorldSampler::run(baseFlags(scene), perceivedOf(grounding),
+                                                              grounding.truth(best.assignment), params_.sampler);
+          setMarginals(est, grounding, r);
           out.solver += "+forest-sampling";
           out.reason += "; marginals from " + std::to_string(est.sweeps) + " Gibbs sweeps over forest-form worlds" +
                         (est.timeLimited ? " (time limit)" : "");

@@ -22,6 +22,16 @@ void forEach(SpatialForest::Mask m, F&& f) {
 
 }  // namespace
 
+double SpatialMarginals::marginal(SpatialRelation r, std::size_t x, std::size_t y) const {
+  const std::size_t i = x * n + y;
+  switch (r) {
+    case SpatialRelation::On: return on.at(i);
+    case SpatialRelation::In: return in.at(i);
+    case SpatialRelation::OnT: return onT.at(i);
+  }
+  return 0.0;
+}
+
 SpatialForest::SpatialForest(const std::vector<bool>& base, const std::vector<PerceivedRelation>& perceived)
     : n_(static_cast<int>(base.size())), base_(base) {
   LOCI_REQUIRE(base.size() <= 64, "spatial worlds: at most 64 objects");

@@ -19,6 +19,15 @@
 
 namespace loci {
 
+// P(true) of every On, In and On_t atom of n objects, at [x * n + y] (0 where the atom
+// does not exist): what the enumeration computes and the sampler estimates.
+struct SpatialMarginals {
+  std::size_t n = 0;
+  std::vector<double> on, in, onT;
+
+  double marginal(SpatialRelation r, std::size_t x, std::size_t y) const;
+};
+
 class SpatialForest {
  public:
   using Mask = std::uint64_t;

@@ -40,6 +40,7 @@
 
 #include "kb/scene/perceive_relations.h"
 #include "kb/scene/relation_values.h"
+#include "models/spatial_forest.h"
 
 namespace loci {
 
@@ -54,10 +55,7 @@ struct SpatialWorldEnumerationParams {
   double knownLogWeight = -std::numeric_limits<double>::infinity();
 };
 
-struct SpatialWorlds {
-  std::size_t n = 0;
-  // P(relation true) at [x * n + y] (0 where the variable does not exist).
-  std::vector<double> on, in, onT;
+struct SpatialWorlds : SpatialMarginals {
   RelationValues map;        // a most probable world (ties: the first found)
   double logZ = 0.0;         // log of the sum of the world weights
   double mapLogScore = 0.0;  // log weight of the MAP world
@@ -67,8 +65,6 @@ struct SpatialWorlds {
   // every marginal and exp(logZ) is within this fraction of the exact value.
   double droppedMass = 0.0;
   bool exact() const { return droppedMass == 0.0; }
-
-  double marginal(SpatialRelation r, std::size_t x, std::size_t y) const;
 };
 
 class SpatialWorldEnumeration {

@@ -71,15 +71,6 @@ class State {
 
 }  // namespace
 
-double SpatialSamples::marginal(SpatialRelation r, std::size_t x, std::size_t y) const {
-  const std::size_t i = x * n + y;
-  switch (r) {
-    case SpatialRelation::On: return on.at(i);
-    case SpatialRelation::In: return in.at(i);
-    case SpatialRelation::OnT: return onT.at(i);
-  }
-  return 0.0;
-}
 
 SpatialSamples SpatialWorldSampler::run(const std::vector<bool>& base, const std::vector<PerceivedRelation>& perceived,
                                         const RelationValues& start, const Params& params) {

@@ -22,6 +22,7 @@
 
 #include "kb/scene/perceive_relations.h"
 #include "kb/scene/relation_values.h"
+#include "models/spatial_forest.h"
 
 namespace loci {
 
@@ -32,15 +33,11 @@ struct SpatialWorldSamplerParams {
   std::uint64_t seed = 1;
 };
 
-struct SpatialSamples {
-  std::size_t n = 0;
-  std::vector<double> on, in, onT;  // estimated P(true) at [x * n + y]
+struct SpatialSamples : SpatialMarginals {  // estimated
   RelationValues best;              // the most probable world visited
   double bestLogWeight = 0.0;
   std::size_t sweeps = 0;           // counted sweeps done
   bool timeLimited = false;         // stopped by maxSeconds before `sweeps`
-
-  double marginal(SpatialRelation r, std::size_t x, std::size_t y) const;
 };
 
 class SpatialWorldSampler {

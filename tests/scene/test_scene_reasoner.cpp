@@ -19,6 +19,8 @@
 #include "kb/scene/perception_json.h"
 #include "models/scene_reasoner.h"
 #include "models/spatial_axiom_model.h"
+#include "tests/scene/spatial_world_fixtures.h"
+#include "tests/support/random_scenes.h"
 #include "tests/support/spatial_axioms_checker.h"
 #include "tests/support/synthetic_scenes.h"
 
@@ -27,40 +29,9 @@ namespace {
 
 using testing::AxiomWorld;
 
-// n objects named A, B, ...; the last `bases` are base objects. Each On/In pair gets a
-// perceived value p ~ U(0.02, 0.98) with probability `observed`, else none; with
-// probability `certainZero` it is exactly 0 instead (as geometry gives for far pairs).
-Scene randomScene(std::size_t n, std::size_t bases, double observed, std::mt19937_64& rng, double certainZero = 0.0) {
-  Scene s;
-  for (std::size_t i = 0; i < n; ++i) {
-    SceneObject o;
-    o.id = std::string(1, static_cast<char>('A' + i));
-    o.base = i >= n - bases;
-    s.objects.push_back(o);
-  }
-  std::uniform_real_distribution<double> u(0.02, 0.98), coin(0.0, 1.0);
-  for (std::size_t x = 0; x < n; ++x)
-    for (std::size_t y = 0; y < n; ++y) {
-      if (x == y || s.objects[x].base) continue;
-      for (SpatialRelation r : {SpatialRelation::On, SpatialRelation::In})
-        if (coin(rng) < certainZero) s.observations.push_back(Observation{r, x, y, 0.0});
-        else if (coin(rng) < observed) s.observations.push_back(Observation{r, x, y, u(rng)});
-    }
-  return s;
-}
+using testing::randomScene;
 
-AxiomWorld toWorld(const Scene& s, const RelationValues& v) {
-  AxiomWorld w(s.objects.size());
-  for (std::size_t x = 0; x < w.size(); ++x) {
-    w.base[x] = s.objects[x].base;
-    for (std::size_t y = 0; y < w.size(); ++y) {
-      w.on[x][y] = v.get(SpatialRelation::On, x, y);
-      w.in[x][y] = v.get(SpatialRelation::In, x, y);
-      w.ont[x][y] = v.get(SpatialRelation::OnT, x, y);
-    }
-  }
-  return w;
-}
+using spatialtest::toWorld;
 
 void expectAxioms(const Scene& s, const SceneReasoning& r, const std::string& what) {
   ASSERT_TRUE(r.feasible) << what;

@@ -18,6 +18,7 @@
 #include "models/spatial_world_enumeration.h"
 #include "tests/support/synthetic_scenes.h"
 #include "tests/scene/spatial_world_fixtures.h"
+#include "tests/support/random_scenes.h"
 #include "tests/support/spatial_axioms_checker.h"
 
 namespace loci {
@@ -66,7 +67,7 @@ TEST(SpatialWorldEnumeration, CountsTheWorldsOfTheGroundedAxioms) {
   // No perception: every world weighs 1, so Z is the number of worlds.
   for (auto [n, b] : {std::pair<std::size_t, std::size_t>{2, 1}, {3, 1}, {3, 2}, {4, 1}, {4, 2}, {4, 3}, {5, 1}}) {
     std::mt19937_64 rng(1);
-    const Scene s = randomScene(n, b, 0.0, 0.0, rng);
+    const Scene s = testing::randomScene(n, b, 0.0, rng, 0.0, 0.2);
     expectSameAsGeneric(s, "n=" + std::to_string(n) + " b=" + std::to_string(b));
     const SpatialWorlds w = SpatialWorldEnumeration::run(bases(s), {});
     EXPECT_NEAR(std::exp(w.logZ), w.worlds, 1e-6 * w.worlds);
@@ -78,7 +79,7 @@ TEST(SpatialWorldEnumeration, EqualsTheGenericSolverOnRandomScenes) {
   for (auto [n, b] : {std::pair<std::size_t, std::size_t>{3, 1}, {3, 2}, {4, 1}, {4, 2}, {5, 1}, {5, 2}}) {
     for (int trial = 0; trial < 4; ++trial) {
       const double certain = trial == 3 ? 0.15 : 0.0;
-      const Scene s = randomScene(n, b, trial == 0 ? 1.0 : 0.6, certain, rng);
+      const Scene s = testing::randomScene(n, b, trial == 0 ? 1.0 : 0.6, rng, certain, 0.2);
       expectSameAsGeneric(s, "n=" + std::to_string(n) + " b=" + std::to_string(b) + " trial " + std::to_string(trial));
     }
   }
@@ -97,7 +98,7 @@ TEST(SpatialWorldEnumeration, PruningStaysWithinTheReportedBound) {
   std::size_t pruned = 0;
   for (auto [n, b] : {std::pair<std::size_t, std::size_t>{4, 1}, {5, 1}, {5, 2}}) {
     for (int trial = 0; trial < 4; ++trial) {
-      const Scene s = randomScene(n, b, 1.0, 0.3, rng);
+      const Scene s = testing::randomScene(n, b, 1.0, rng, 0.3, 0.2);
       const auto perceived = perceiveRelations(s);
       SpatialWorlds exact;
       try {
@@ -125,7 +126,7 @@ TEST(SpatialWorldEnumeration, PruningStaysWithinTheReportedBound) {
 
 TEST(SpatialWorldEnumeration, RefusesImpossibleEvidenceAndBadInput) {
   std::mt19937_64 rng(3);
-  Scene s = randomScene(3, 1, 0.0, 0.0, rng);
+  Scene s = testing::randomScene(3, 1, 0.0, rng, 0.0, 0.2);
   // A on B and A on C, both certain: (12) allows one direct support only.
   s.observations = {Observation{SpatialRelation::On, 0, 1, 1.0}, Observation{SpatialRelation::On, 0, 2, 1.0}};
   EXPECT_THROW(SpatialWorldEnumeration::run(bases(s), perceiveRelations(s)), InconsistentEvidence);
@@ -137,7 +138,7 @@ TEST(SpatialWorldEnumeration, RefusesImpossibleEvidenceAndBadInput) {
   EXPECT_THROW(SpatialWorldEnumeration::run(bases(s), {bad}), InvalidArgument);
   SpatialWorldEnumeration::Params p;
   p.maxNodes = 10;
-  EXPECT_THROW(SpatialWorldEnumeration::run(bases(randomScene(5, 1, 0.0, 0.0, rng)), {}, p), ModelTooLarge);
+  EXPECT_THROW(SpatialWorldEnumeration::run(bases(testing::randomScene(5, 1, 0.0, rng, 0.0, 0.2)), {}, p), ModelTooLarge);
 }
 
 }  // namespace

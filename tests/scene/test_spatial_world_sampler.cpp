@@ -13,6 +13,7 @@
 #include "models/spatial_world_enumeration.h"
 #include "models/spatial_world_sampler.h"
 #include "tests/scene/spatial_world_fixtures.h"
+#include "tests/support/random_scenes.h"
 #include "tests/support/spatial_axioms_checker.h"
 
 namespace loci {
@@ -35,7 +36,7 @@ TEST(SpatialWorldSampler, MarginalsApproachTheExactOnes) {
   std::size_t atoms = 0;
   for (auto [n, b] : {std::pair<std::size_t, std::size_t>{4, 1}, {4, 2}, {5, 1}, {5, 2}}) {
     for (int trial = 0; trial < 3; ++trial) {
-      const Scene s = randomScene(n, b, trial == 0 ? 0.0 : 0.8, 0.0, rng);
+      const Scene s = testing::randomScene(n, b, trial == 0 ? 0.0 : 0.8, rng, 0.0, 0.2);
       const auto perceived = perceiveRelations(s);
       const SpatialWorlds exact = SpatialWorldEnumeration::run(bases(s), perceived);
       SpatialWorldSampler::Params p;
@@ -68,7 +69,7 @@ TEST(SpatialWorldSampler, MarginalsApproachTheExactOnes) {
 
 TEST(SpatialWorldSampler, RefusesAStartThatIsNoWorld) {
   std::mt19937_64 rng(5);
-  const Scene s = randomScene(4, 1, 0.0, 0.0, rng);
+  const Scene s = testing::randomScene(4, 1, 0.0, rng, 0.0, 0.2);
   RelationValues bad(s.objects.size());  // nothing supported: (11) fails
   EXPECT_THROW(SpatialWorldSampler::run(bases(s), {}, bad), InvalidArgument);
 }
