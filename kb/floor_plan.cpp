@@ -65,19 +65,9 @@ FloorPlan FloorPlan::fromJson(const nlohmann::json& j, const DefaultKnowledge* k
     fp.places_.push_back(pl);
   }
   std::set<std::pair<PlaceId, PlaceId>> edgeSet;
-  if (const Json* es = optionalMember(j, "edges")) {
-    requireArray(*es, "/edges");
-    for (std::size_t i = 0; i < es->size(); ++i) {
-      const std::string p = at("/edges", i);
-      const Json& e = (*es)[i];
-      if (!e.is_array() || e.size() != 2) throw DataError(p, "an edge is a pair of place ids [a, b]");
-      const PlaceId a = id(e[0], at(p, 0)), b = id(e[1], at(p, 1));
-      if (!fp.index_.count(a)) throw DataError(at(p, 0), "unknown place " + std::to_string(a));
-      if (!fp.index_.count(b)) throw DataError(at(p, 1), "unknown place " + std::to_string(b));
-      if (a == b) throw DataError(p, "an edge needs two different places");
-      fp.edges_.emplace_back(a, b);
-      edgeSet.insert({std::min(a, b), std::max(a, b)});
-    }
+  for (const auto& [a, b] : placeEdges(j, [&](PlaceId id) { return fp.index_.count(id) > 0; })) {
+    fp.edges_.emplace_back(a, b);
+    edgeSet.insert({std::min(a, b), std::max(a, b)});
   }
   const Json& ex = member(j, "", "exploration");
   requireArray(ex, "/exploration");

@@ -108,19 +108,7 @@ std::vector<InstanceUpdate> readInstanceUpdates(const Json& j, const DefaultKnow
     if (const Json* d = optionalMember(ps[i], "door")) pl.door = boolean(*d, at(p, "door"));
     out.emplace_back(AddPlace{pl, std::nullopt});
   }
-  if (const Json* es = optionalMember(j, "edges")) {
-    requireArray(*es, "/edges");
-    for (std::size_t i = 0; i < es->size(); ++i) {
-      const std::string p = at("/edges", i);
-      const Json& e = (*es)[i];
-      if (!e.is_array() || e.size() != 2) throw DataError(p, "an edge is a pair of place ids [a, b]");
-      const PlaceId a = id(e[0], at(p, 0)), b = id(e[1], at(p, 1));
-      if (!places.count(a)) throw DataError(at(p, 0), "unknown place " + std::to_string(a));
-      if (!places.count(b)) throw DataError(at(p, 1), "unknown place " + std::to_string(b));
-      if (a == b) throw DataError(p, "an edge needs two different places");
-      out.emplace_back(AddEdge{a, b});
-    }
-  }
+  for (const auto& [a, b] : placeEdges(j, [&](PlaceId id) { return places.count(id) > 0; })) out.emplace_back(AddEdge{a, b});
   if (const Json* os = optionalMember(j, "observations")) {
     requireArray(*os, "/observations");
     for (std::size_t i = 0; i < os->size(); ++i)
