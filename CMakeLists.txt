@@ -41,7 +41,7 @@ add_library(loci_suitesparse INTERFACE)
 target_include_directories(loci_suitesparse SYSTEM INTERFACE ${SUITESPARSE_INCLUDE_DIR})
 target_link_libraries(loci_suitesparse INTERFACE ${SUITESPARSE_AMD_LIB} ${SUITESPARSE_CAMD_LIB} ${SUITESPARSE_CONFIG_LIB})
 
-# Every library target includes from the project root: #include "engine/factor.h".
+# Every library target includes from the project root: #include "engine/graph/factor.h".
 set(LOCI_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 set(LOCI_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "Shared benchmarks and reference (optional)")
 
@@ -54,11 +54,16 @@ function(loci_library name dir)
   target_link_libraries(${name} ${ARGN})
 endfunction()
 
+# The rooms, lowest first; a room includes only from rooms above it in this list.
 add_subdirectory(engine)
 add_subdirectory(dsl)
 add_subdirectory(kb)
+add_subdirectory(geometry)
+add_subdirectory(perception)
+add_subdirectory(scene)
+add_subdirectory(map)
 add_subdirectory(viz)
-add_subdirectory(models)
+add_subdirectory(sim)
 add_subdirectory(cli)
 if(LOCI_BUILD_PYTHON)
   add_subdirectory(bindings)

@@ -23,9 +23,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/factor_graph.h"
+#include "engine/graph/factor_graph.h"
 #include "engine/io/fg_format.h"
-#include "engine/loopy_bp.h"
+#include "engine/approx/loopy_bp.h"
 
 namespace {
 

@@ -26,11 +26,11 @@
 #include <string>
 #include <vector>
 
-#include "engine/loopy_bp.h"
-#include "kb/seeded_random.h"
-#include "models/conceptual_map.h"
-#include "models/conceptual_map_grounding.h"
-#include "models/map_demo.h"
+#include "engine/approx/loopy_bp.h"
+#include "engine/base/seeded_random.h"
+#include "map/conceptual_map.h"
+#include "map/conceptual_map_grounding.h"
+#include "sim/map_demo.h"
 
 namespace loci {
 namespace {

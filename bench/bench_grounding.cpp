@@ -4,9 +4,9 @@
 // pass) runs in the same command as a baseline for the ratio.
 #include <benchmark/benchmark.h>
 
-#include "dsl/grounder.h"
-#include "dsl/parse.h"
-#include "dsl/semantic.h"
+#include "dsl/ground/grounder.h"
+#include "dsl/parser/parse.h"
+#include "dsl/semantic/semantic.h"
 
 namespace {
 

@@ -27,13 +27,13 @@
 #include <string>
 #include <vector>
 
-#include "engine/elimination_order.h"
-#include "engine/error.h"
-#include "engine/evidence.h"
-#include "engine/interaction_graph.h"
+#include "engine/exact/elimination_order.h"
+#include "engine/base/error.h"
+#include "engine/graph/evidence.h"
+#include "engine/graph/interaction_graph.h"
 #include "engine/io/uai_answers.h"
 #include "engine/io/uai_format.h"
-#include "engine/junction_tree.h"
+#include "engine/exact/junction_tree.h"
 
 namespace {
 

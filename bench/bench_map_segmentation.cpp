@@ -7,8 +7,8 @@
 // and read the ratio of the two times.
 #include <benchmark/benchmark.h>
 
-#include "kb/map_segmenter.h"
-#include "kb/map_state.h"
+#include "kb/instance/map_segmenter.h"
+#include "kb/instance/map_state.h"
 
 namespace {
 

@@ -5,9 +5,9 @@
 // Also the inverse densities over 10^3 and 20^3 grids.
 #include <benchmark/benchmark.h>
 
-#include "kb/geometry/world_shape.h"
-#include "kb/scene/perceive_relations.h"
-#include "kb/scene/relation_density.h"
+#include "geometry/world_shape.h"
+#include "perception/perceive_relations.h"
+#include "perception/relation_density.h"
 
 namespace {
 

@@ -1,5 +1,5 @@
 // Scene reasoning time for synthetic scenes of 3, 5, 10, 20 and 30 objects
-// (tests/support/synthetic_scenes.h: n / 10 base tables with stacks of books and open
+// (sim/synthetic_scenes.h: n / 10 base tables with stacks of books and open
 // boxes holding books), through the whole pipeline: perception JSON -> perceived
 // values (geometry) -> grounding of the spatial axioms -> inference (auto: exact up to
 // 5 non-base objects, else approximate; plus forced approximate for every size).
@@ -19,10 +19,10 @@
 #include <string>
 #include <vector>
 
-#include "kb/scene/perception_json.h"
-#include "models/scene_reasoner.h"
-#include "models/spatial_axiom_model.h"
-#include "tests/support/synthetic_scenes.h"
+#include "perception/perception_json.h"
+#include "scene/scene_reasoner.h"
+#include "scene/spatial_axiom_model.h"
+#include "sim/synthetic_scenes.h"
 
 namespace {
 

@@ -23,10 +23,10 @@
 #include <string>
 #include <vector>
 
-#include "engine/error.h"
-#include "kb/scene/perception_json.h"
-#include "models/scene_reasoner.h"
-#include "tests/support/random_scenes.h"
+#include "engine/base/error.h"
+#include "perception/perception_json.h"
+#include "scene/scene_reasoner.h"
+#include "sim/random_scenes.h"
 
 namespace {
 

@@ -1,6 +1,6 @@
 // `loci density SCENE.json --relation On|In --trajector ID --landmark ID`: where the
 // trajector would stand in the relation to the landmark, as a density over a 3-D grid
-// of its positions (kb/scene/relation_density.h), for object search: the most likely
+// of its positions (perception/relation_density.h), for object search: the most likely
 // position (or the centre of the cells that share it), the mean position, the top
 // cells, and with --png a picture seen from above and from the front.
 // The trajector keeps its perceived orientation; the grid covers the landmark's bounding
@@ -20,10 +20,10 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command_registry.h"
-#include "engine/error.h"
-#include "kb/geometry/world_shape.h"
-#include "kb/scene/perception_json.h"
-#include "kb/scene/relation_density.h"
+#include "engine/base/error.h"
+#include "geometry/world_shape.h"
+#include "perception/perception_json.h"
+#include "perception/relation_density.h"
 #include "viz/heatmap_plot.h"
 
 namespace loci::cli {

@@ -6,7 +6,7 @@
 
 #include "cli/command_registry.h"
 #include "cli/model_inputs.h"
-#include "engine/error.h"
+#include "engine/base/error.h"
 #include "engine/io/model_file.h"
 
 namespace loci::cli {

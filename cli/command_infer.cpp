@@ -4,7 +4,7 @@
 #include <map>
 
 #include "cli/command_registry.h"
-#include "engine/error.h"
+#include "engine/base/error.h"
 #include "engine/inference.h"
 #include "engine/io/model_file.h"
 #include "engine/io/result_json.h"

@@ -12,7 +12,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "cli/command_registry.h"
-#include "kb/knowledge_base.h"
+#include "kb/default/knowledge_base.h"
 
 namespace loci::cli {
 namespace {

@@ -1,23 +1,23 @@
 // `loci map demo [--seed N] [--out DIR] [--json]`: the exploration demo on the shipped
-// floor plan (models/map_demo.h): per room the ground truth, the MAP category with its
+// floor plan (sim/map_demo.h): per room the ground truth, the MAP category with its
 // probability and the accuracy; writes beliefs.png, areas.dot (and areas.png with
 // Graphviz) into DIR.
 // `loci map run --kb FILE.yaml... --instances FILE.json [--json]`: loads a layered
 // knowledge base and an instance file (docs/map-instances-json.md), updates the
 // conceptual map once with all of it and prints the beliefs.
-// JSON form: models/map_report.h.
+// JSON form: map/map_report.h.
 #include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "cli/command_registry.h"
-#include "engine/error.h"
-#include "kb/instance_json.h"
-#include "kb/knowledge_base.h"
-#include "models/conceptual_map.h"
-#include "models/map_demo.h"
-#include "models/map_report.h"
+#include "engine/base/error.h"
+#include "kb/instance/instance_json.h"
+#include "kb/default/knowledge_base.h"
+#include "map/conceptual_map.h"
+#include "sim/map_demo.h"
+#include "map/map_report.h"
 
 namespace loci::cli {
 namespace {

@@ -10,8 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command_registry.h"
-#include "kb/scene/perceive_relations.h"
-#include "kb/scene/perception_json.h"
+#include "perception/perceive_relations.h"
+#include "perception/perception_json.h"
 
 namespace loci::cli {
 namespace {

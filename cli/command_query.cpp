@@ -7,7 +7,7 @@
 
 #include "cli/command_registry.h"
 #include "cli/model_inputs.h"
-#include "engine/error.h"
+#include "engine/base/error.h"
 #include "engine/inference.h"
 #include "engine/io/result_json.h"
 

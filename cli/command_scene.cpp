@@ -9,8 +9,8 @@
 #include <string>
 
 #include "cli/command_registry.h"
-#include "kb/scene/perception_json.h"
-#include "models/scene_reasoner.h"
+#include "perception/perception_json.h"
+#include "scene/scene_reasoner.h"
 
 namespace loci::cli {
 namespace {

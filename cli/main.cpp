@@ -6,7 +6,7 @@
 #include <iostream>
 
 #include "cli/command_registry.h"
-#include "engine/error.h"
+#include "engine/base/error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"loci: probabilistic inference for spatial knowledge"};

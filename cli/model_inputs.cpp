@@ -2,10 +2,10 @@
 
 #include <iostream>
 
-#include "dsl/grounder.h"
-#include "dsl/instances.h"
-#include "dsl/parse.h"
-#include "dsl/semantic.h"
+#include "dsl/ground/grounder.h"
+#include "dsl/ground/instances.h"
+#include "dsl/parser/parse.h"
+#include "dsl/semantic/semantic.h"
 
 namespace loci::cli {
 

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "dsl/ground_model.h"
-#include "dsl/model.h"
-#include "dsl/parameter_set.h"
+#include "dsl/ground/ground_model.h"
+#include "dsl/semantic/model.h"
+#include "dsl/ground/parameter_set.h"
 
 namespace loci::cli {
 

@@ -1,7 +1,7 @@
 #include "engine/inference.h"
 
-#include "engine/brute_force.h"
-#include "engine/error.h"
+#include "engine/exact/brute_force.h"
+#include "engine/base/error.h"
 
 namespace loci {
 

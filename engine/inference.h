@@ -5,12 +5,12 @@
 
 #include <cstddef>
 
-#include "engine/evidence.h"
-#include "engine/factor_graph.h"
-#include "engine/inference_result.h"
-#include "engine/junction_tree.h"
-#include "engine/local_search_map.h"
-#include "engine/loopy_bp.h"
+#include "engine/graph/evidence.h"
+#include "engine/graph/factor_graph.h"
+#include "engine/graph/inference_result.h"
+#include "engine/exact/junction_tree.h"
+#include "engine/approx/local_search_map.h"
+#include "engine/approx/loopy_bp.h"
 
 namespace loci {
 

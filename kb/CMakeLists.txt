@@ -1,7 +1,3 @@
-file(GLOB_RECURSE kb_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(kb_srcs)
-  loci_library(loci_kb . PUBLIC loci_engine Eigen3::Eigen nlohmann_json::nlohmann_json yaml-cpp PRIVATE Qhull::qhullcpp Qhull::qhull_r NLopt::nlopt)
-else()
-  add_library(loci_kb INTERFACE)
-  target_link_libraries(loci_kb INTERFACE loci_engine)
-endif()
+# The knowledge base: layered YAML (yaml/), the default knowledge (default/) and the
+# instance knowledge of one building (instance/).
+loci_library(loci_kb . PUBLIC loci_engine nlohmann_json::nlohmann_json yaml-cpp)

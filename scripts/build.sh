@@ -3,5 +3,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 type="${BUILD_TYPE:-Release}"
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE="$type" -DLOCI_WERROR="${LOCI_WERROR:-ON}" >/dev/null
+launcher=()
+# ccache, when installed, makes rebuilds in several checkouts cheap; it is optional.
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE="$type" -DLOCI_WERROR="${LOCI_WERROR:-ON}" "${launcher[@]}" >/dev/null
 cmake --build build -j "$(nproc)" "$@"

@@ -5,7 +5,7 @@
 #include <set>
 #include <sstream>
 
-#include "engine/error.h"
+#include "engine/base/error.h"
 #include "viz/category_palette.h"
 
 namespace loci::viz {

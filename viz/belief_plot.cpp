@@ -8,7 +8,7 @@
 #include <numbers>
 #include <tuple>
 
-#include "engine/error.h"
+#include "engine/base/error.h"
 #include "viz/cairo_canvas.h"
 #include "viz/category_palette.h"
 

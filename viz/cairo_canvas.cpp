@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <numbers>
 
-#include "engine/error.h"
+#include "engine/base/error.h"
 
 namespace loci::viz {
 

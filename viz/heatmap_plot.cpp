@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "engine/error.h"
+#include "engine/base/error.h"
 #include "viz/cairo_canvas.h"
 
 namespace loci::viz {

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "bindings/c/loci.h"
-#include "engine/error.h"
+#include "engine/base/error.h"
 
 namespace loci::capi {
 

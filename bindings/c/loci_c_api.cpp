@@ -7,8 +7,8 @@
 #include <memory>
 #include <string>
 
-#include "engine/error.h"
-#include "engine/factor_graph.h"
+#include "engine/base/error.h"
+#include "engine/graph/factor_graph.h"
 #include "engine/inference.h"
 
 using loci::capi::guarded;

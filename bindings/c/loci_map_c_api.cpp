@@ -5,10 +5,10 @@
 
 #include "bindings/c/c_api_guard.h"
 #include "bindings/c/loci.h"
-#include "engine/io/json_file.h"
-#include "kb/instance_json.h"
-#include "kb/knowledge_base.h"
-#include "models/conceptual_map.h"
+#include "engine/base/json_file.h"
+#include "kb/instance/instance_json.h"
+#include "kb/default/knowledge_base.h"
+#include "map/conceptual_map.h"
 
 struct loci_map {
   explicit loci_map(loci::KnowledgeBase k) : kb(std::move(k)), map(kb.knowledge()) {}

@@ -5,8 +5,8 @@
 #include <sstream>
 
 #include "bindings/python/bindings.h"
-#include "engine/error.h"
-#include "engine/factor_graph.h"
+#include "engine/base/error.h"
+#include "engine/graph/factor_graph.h"
 #include "engine/inference.h"
 
 namespace py = pybind11;

@@ -9,13 +9,13 @@
 #include <vector>
 
 #include "bindings/python/bindings.h"
-#include "engine/error.h"
-#include "engine/io/json_file.h"
-#include "kb/instance_json.h"
-#include "kb/knowledge_base.h"
-#include "models/conceptual_map.h"
-#include "models/map_demo.h"
-#include "models/map_report.h"
+#include "engine/base/error.h"
+#include "engine/base/json_file.h"
+#include "kb/instance/instance_json.h"
+#include "kb/default/knowledge_base.h"
+#include "map/conceptual_map.h"
+#include "sim/map_demo.h"
+#include "map/map_report.h"
 
 namespace py = pybind11;
 

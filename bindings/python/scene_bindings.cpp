@@ -6,9 +6,9 @@
 #include <string>
 
 #include "bindings/python/bindings.h"
-#include "engine/error.h"
-#include "kb/scene/perception_json.h"
-#include "models/scene_reasoner.h"
+#include "engine/base/error.h"
+#include "perception/perception_json.h"
+#include "scene/scene_reasoner.h"
 
 namespace py = pybind11;
 

@@ -12,7 +12,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "engine/error.h"
+#include "engine/base/error.h"
 
 namespace loci {
 

@@ -26,7 +26,7 @@
 #include <iosfwd>
 #include <string>
 
-#include "engine/factor_graph.h"
+#include "engine/graph/factor_graph.h"
 
 namespace loci {
 

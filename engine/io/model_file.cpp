@@ -3,8 +3,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "engine/error.h"
-#include "engine/io/json_file.h"
+#include "engine/base/error.h"
+#include "engine/base/json_file.h"
 #include "engine/io/fg_format.h"
 #include "engine/io/uai_format.h"
 

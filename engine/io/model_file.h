@@ -7,8 +7,8 @@
 
 #include <string>
 
-#include "engine/evidence.h"
-#include "engine/factor_graph.h"
+#include "engine/graph/evidence.h"
+#include "engine/graph/factor_graph.h"
 
 namespace loci {
 

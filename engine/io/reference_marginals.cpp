@@ -6,7 +6,7 @@
 #include <ostream>
 #include <sstream>
 
-#include "engine/error.h"
+#include "engine/base/error.h"
 
 namespace loci {
 

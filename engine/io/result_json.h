@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/factor_graph.h"
-#include "engine/inference_result.h"
+#include "engine/graph/factor_graph.h"
+#include "engine/graph/inference_result.h"
 
 namespace loci {
 

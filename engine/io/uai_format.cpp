@@ -8,7 +8,7 @@
 #include <ostream>
 #include <sstream>
 
-#include "engine/error.h"
+#include "engine/base/error.h"
 #include "engine/io/uai_tokens.h"
 
 namespace loci {

@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/evidence.h"
-#include "engine/factor_graph.h"
+#include "engine/graph/evidence.h"
+#include "engine/graph/factor_graph.h"
 
 namespace loci {
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include "engine/brute_force.h"
+#include "engine/exact/brute_force.h"
 #include "tests/support/random_models.h"
 
 namespace {

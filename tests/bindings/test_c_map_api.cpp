@@ -7,10 +7,10 @@
 #include <vector>
 
 #include "bindings/c/loci.h"
-#include "engine/io/json_file.h"
-#include "kb/instance_json.h"
-#include "kb/knowledge_base.h"
-#include "models/conceptual_map.h"
+#include "engine/base/json_file.h"
+#include "kb/instance/instance_json.h"
+#include "kb/default/knowledge_base.h"
+#include "map/conceptual_map.h"
 
 namespace {
 

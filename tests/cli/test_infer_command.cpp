@@ -6,7 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "engine/brute_force.h"
+#include "engine/exact/brute_force.h"
 #include "engine/io/fg_format.h"
 #include "engine/io/uai_format.h"
 #include "tests/support/random_models.h"

@@ -8,10 +8,10 @@
 #include <random>
 #include <sstream>
 
-#include "dsl/grounder.h"
-#include "dsl/parse.h"
-#include "dsl/semantic.h"
-#include "engine/brute_force.h"
+#include "dsl/ground/grounder.h"
+#include "dsl/parser/parse.h"
+#include "dsl/semantic/semantic.h"
+#include "engine/exact/brute_force.h"
 
 namespace loci::dsl {
 namespace {

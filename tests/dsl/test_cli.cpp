@@ -10,10 +10,10 @@
 #include <string>
 #include <unistd.h>
 
-#include "dsl/grounder.h"
-#include "dsl/parse.h"
-#include "dsl/semantic.h"
-#include "engine/brute_force.h"
+#include "dsl/ground/grounder.h"
+#include "dsl/parser/parse.h"
+#include "dsl/semantic/semantic.h"
+#include "engine/exact/brute_force.h"
 #include "engine/io/uai_format.h"
 
 namespace {

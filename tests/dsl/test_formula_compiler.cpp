@@ -3,7 +3,7 @@
 // path, scopes with a ternary variable the entry-wise one), and reduce() with
 // auxiliaries keeps the formula's models: summing the auxiliaries out of the product
 // of the emitted tables gives back the direct table.
-#include "dsl/formula_compiler.h"
+#include "dsl/ground/formula_compiler.h"
 
 #include <gtest/gtest.h>
 

@@ -7,8 +7,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "dsl/parse.h"
-#include "dsl/semantic.h"
+#include "dsl/parser/parse.h"
+#include "dsl/semantic/semantic.h"
 
 namespace loci::dsl {
 namespace {

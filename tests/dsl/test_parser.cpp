@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "dsl/parse.h"
+#include "dsl/parser/parse.h"
 
 namespace loci::dsl {
 namespace {

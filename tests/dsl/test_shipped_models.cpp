@@ -7,11 +7,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "dsl/grounder.h"
-#include "dsl/parse.h"
-#include "dsl/semantic.h"
-#include "engine/brute_force.h"
-#include "engine/evidence.h"
+#include "dsl/ground/grounder.h"
+#include "dsl/parser/parse.h"
+#include "dsl/semantic/semantic.h"
+#include "engine/exact/brute_force.h"
+#include "engine/graph/evidence.h"
 
 namespace loci::dsl {
 namespace {

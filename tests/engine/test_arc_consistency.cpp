@@ -1,11 +1,11 @@
-#include "engine/arc_consistency.h"
+#include "engine/graph/arc_consistency.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
-#include "engine/brute_force.h"
-#include "engine/error.h"
+#include "engine/exact/brute_force.h"
+#include "engine/base/error.h"
 #include "tests/support/random_models.h"
 
 namespace loci {

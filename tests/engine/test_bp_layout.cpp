@@ -1,4 +1,4 @@
-#include "engine/bp_layout.h"
+#include "engine/approx/bp_layout.h"
 
 #include <gtest/gtest.h>
 

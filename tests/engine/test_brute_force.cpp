@@ -1,10 +1,10 @@
-#include "engine/brute_force.h"
+#include "engine/exact/brute_force.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "engine/error.h"
+#include "engine/base/error.h"
 #include "tests/support/random_models.h"
 
 namespace loci {

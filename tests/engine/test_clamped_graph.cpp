@@ -1,12 +1,12 @@
-#include "engine/clamped_graph.h"
+#include "engine/graph/clamped_graph.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
-#include "engine/brute_force.h"
-#include "engine/error.h"
+#include "engine/exact/brute_force.h"
+#include "engine/base/error.h"
 #include "tests/support/random_models.h"
 
 namespace loci {

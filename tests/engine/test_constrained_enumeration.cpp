@@ -1,4 +1,4 @@
-#include "engine/constrained_enumeration.h"
+#include "engine/exact/constrained_enumeration.h"
 
 #include <gtest/gtest.h>
 
@@ -6,8 +6,8 @@
 #include <cmath>
 #include <limits>
 
-#include "engine/brute_force.h"
-#include "engine/error.h"
+#include "engine/exact/brute_force.h"
+#include "engine/base/error.h"
 #include "tests/support/random_models.h"
 
 namespace loci {

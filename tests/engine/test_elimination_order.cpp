@@ -1,4 +1,4 @@
-#include "engine/elimination_order.h"
+#include "engine/exact/elimination_order.h"
 
 #include <gtest/gtest.h>
 
@@ -7,9 +7,9 @@
 #include <numeric>
 #include <set>
 
-#include "engine/clique_tree.h"
-#include "engine/error.h"
-#include "engine/interaction_graph.h"
+#include "engine/exact/clique_tree.h"
+#include "engine/base/error.h"
+#include "engine/graph/interaction_graph.h"
 #include "tests/support/random_models.h"
 
 namespace loci {

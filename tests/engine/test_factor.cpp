@@ -1,4 +1,4 @@
-#include "engine/factor.h"
+#include "engine/graph/factor.h"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <limits>
 #include <sstream>
 
-#include "engine/error.h"
+#include "engine/base/error.h"
 
 namespace loci {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <sstream>
 
-#include "engine/error.h"
+#include "engine/base/error.h"
 #include "engine/io/reference_marginals.h"
 #include "tests/support/random_models.h"
 

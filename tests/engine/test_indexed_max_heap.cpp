@@ -1,4 +1,4 @@
-#include "engine/indexed_max_heap.h"
+#include "engine/approx/indexed_max_heap.h"
 
 #include <gtest/gtest.h>
 

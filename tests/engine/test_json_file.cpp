@@ -1,4 +1,4 @@
-#include "engine/io/json_file.h"
+#include "engine/base/json_file.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <fstream>
 
-#include "engine/error.h"
+#include "engine/base/error.h"
 
 namespace loci {
 namespace {

@@ -1,11 +1,11 @@
-#include "engine/local_search_map.h"
+#include "engine/approx/local_search_map.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "engine/brute_force.h"
-#include "engine/error.h"
+#include "engine/exact/brute_force.h"
+#include "engine/base/error.h"
 #include "tests/support/random_models.h"
 
 namespace loci {

@@ -1,12 +1,12 @@
-#include "engine/loopy_bp.h"
+#include "engine/approx/loopy_bp.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <sstream>
 
-#include "engine/brute_force.h"
-#include "engine/error.h"
+#include "engine/exact/brute_force.h"
+#include "engine/base/error.h"
 #include "tests/support/random_models.h"
 
 namespace loci {

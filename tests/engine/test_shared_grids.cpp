@@ -7,8 +7,8 @@
 
 #include "engine/io/fg_format.h"
 #include "engine/io/reference_marginals.h"
-#include "engine/junction_tree.h"
-#include "engine/loopy_bp.h"
+#include "engine/exact/junction_tree.h"
+#include "engine/approx/loopy_bp.h"
 
 namespace loci {
 namespace {

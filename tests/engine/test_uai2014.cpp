@@ -9,10 +9,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "engine/error.h"
+#include "engine/base/error.h"
 #include "engine/io/uai_answers.h"
 #include "engine/io/uai_format.h"
-#include "engine/junction_tree.h"
+#include "engine/exact/junction_tree.h"
 
 namespace loci {
 namespace {

@@ -7,8 +7,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "engine/brute_force.h"
-#include "engine/error.h"
+#include "engine/exact/brute_force.h"
+#include "engine/base/error.h"
 #include "engine/io/uai_answers.h"
 #include "tests/support/random_models.h"
 

@@ -1,4 +1,4 @@
-#include "kb/detector_model.h"
+#include "kb/default/detector_model.h"
 
 #include <gtest/gtest.h>
 

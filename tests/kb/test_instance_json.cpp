@@ -1,10 +1,10 @@
-#include "kb/instance_json.h"
+#include "kb/instance/instance_json.h"
 
 #include <gtest/gtest.h>
 
-#include "engine/error.h"
-#include "kb/knowledge_base.h"
-#include "kb/map_state.h"
+#include "engine/base/error.h"
+#include "kb/default/knowledge_base.h"
+#include "kb/instance/map_state.h"
 
 namespace loci {
 namespace {

@@ -1,4 +1,4 @@
-#include "kb/knowledge_base.h"
+#include "kb/default/knowledge_base.h"
 
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <string>
 
-#include "engine/error.h"
-#include "kb/knowledge_error.h"
+#include "engine/base/error.h"
+#include "kb/yaml/knowledge_error.h"
 
 namespace loci {
 namespace {

@@ -1,4 +1,4 @@
-#include "kb/map_state.h"
+#include "kb/instance/map_state.h"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@
 #include <random>
 #include <set>
 
-#include "engine/error.h"
+#include "engine/base/error.h"
 
 namespace loci {
 namespace {

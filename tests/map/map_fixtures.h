@@ -10,9 +10,9 @@
 #include <utility>
 #include <vector>
 
-#include "kb/instance_update.h"
-#include "kb/knowledge_base.h"
-#include "models/conceptual_map.h"
+#include "kb/instance/instance_update.h"
+#include "kb/default/knowledge_base.h"
+#include "map/conceptual_map.h"
 
 namespace loci::maptest {
 

@@ -1,4 +1,4 @@
-// The conceptual map infers on the category graph (leaves summed out, models/area_leaves.h):
+// The conceptual map infers on the category graph (leaves summed out, map/area_leaves.h):
 // its beliefs and log Z must be those of BP on the full graph, exact on forests, and
 // impossible evidence is refused with the variable's name.
 #include <gtest/gtest.h>
@@ -6,11 +6,11 @@
 #include <cmath>
 #include <map>
 
-#include "engine/error.h"
-#include "engine/junction_tree.h"
-#include "engine/loopy_bp.h"
-#include "models/conceptual_map.h"
-#include "models/map_demo.h"
+#include "engine/base/error.h"
+#include "engine/exact/junction_tree.h"
+#include "engine/approx/loopy_bp.h"
+#include "map/conceptual_map.h"
+#include "sim/map_demo.h"
 #include "tests/map/map_fixtures.h"
 
 namespace loci {

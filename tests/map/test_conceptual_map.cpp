@@ -5,10 +5,10 @@
 
 #include <cmath>
 
-#include "engine/junction_tree.h"
-#include "models/conceptual_map.h"
-#include "models/conceptual_map_graph.h"
-#include "models/conceptual_map_grounding.h"
+#include "engine/exact/junction_tree.h"
+#include "map/conceptual_map.h"
+#include "map/conceptual_map_graph.h"
+#include "map/conceptual_map_grounding.h"
 #include "tests/map/map_fixtures.h"
 
 namespace loci {

@@ -7,10 +7,10 @@
 #include <numeric>
 #include <random>
 
-#include "engine/error.h"
-#include "engine/junction_tree.h"
-#include "models/conceptual_map.h"
-#include "models/map_demo.h"
+#include "engine/base/error.h"
+#include "engine/exact/junction_tree.h"
+#include "map/conceptual_map.h"
+#include "sim/map_demo.h"
 #include "tests/map/map_fixtures.h"
 #include "tests/support/random_models.h"
 

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "kb/scene/relation_values.h"
-#include "kb/scene/scene.h"
+#include "scene/relation_values.h"
+#include "perception/scene.h"
 #include "tests/support/spatial_axioms_checker.h"
 
 namespace loci::spatialtest {

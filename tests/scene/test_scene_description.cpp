@@ -1,7 +1,7 @@
 // The qualitative description: direct relations only, "in" before "on" when both hold.
 #include <gtest/gtest.h>
 
-#include "kb/scene/scene_description.h"
+#include "scene/scene_description.h"
 #include "tests/support/spatial_axioms_checker.h"
 
 namespace loci {

@@ -12,17 +12,17 @@
 #include <string>
 #include <vector>
 
-#include "engine/arc_consistency.h"
-#include "engine/brute_force.h"
-#include "engine/constrained_enumeration.h"
-#include "engine/error.h"
-#include "kb/scene/perception_json.h"
-#include "models/scene_reasoner.h"
-#include "models/spatial_axiom_model.h"
+#include "engine/graph/arc_consistency.h"
+#include "engine/exact/brute_force.h"
+#include "engine/exact/constrained_enumeration.h"
+#include "engine/base/error.h"
+#include "perception/perception_json.h"
+#include "scene/scene_reasoner.h"
+#include "scene/spatial_axiom_model.h"
 #include "tests/scene/spatial_world_fixtures.h"
-#include "tests/support/random_scenes.h"
+#include "sim/random_scenes.h"
 #include "tests/support/spatial_axioms_checker.h"
-#include "tests/support/synthetic_scenes.h"
+#include "sim/synthetic_scenes.h"
 
 namespace loci {
 namespace {
@@ -56,7 +56,7 @@ SceneReasoning reason(const Scene& s, SceneMethod m) {
 // (checker), else 0. This equals the ground model's distribution over On/In/On_t:
 // the model's factors are the hard axioms, the unaries [1-p, p], and auxiliary
 // variables that are each a deterministic function of the relation variables (their
-// only factors are hard equivalences, dsl/formula_compiler.h), so summing them out
+// only factors are hard equivalences, dsl/ground/formula_compiler.h), so summing them out
 // leaves exactly one completion of weight 1 per feasible world.
 //
 // When the full space is too large, On and In are enumerated and On_t is taken as the

@@ -1,4 +1,4 @@
-// The forest enumeration of the spatial-axiom worlds (models/spatial_world_enumeration.h)
+// The forest enumeration of the spatial-axiom worlds (scene/spatial_world_enumeration.h)
 // against the generic exact solver (ConstrainedEnumeration) on the grounded shipped
 // model: the same worlds, log Z, marginals of every On/In/On_t atom and MAP score; and
 // every MAP world satisfies the axioms by the independent checker.
@@ -9,16 +9,16 @@
 #include <string>
 #include <vector>
 
-#include "engine/constrained_enumeration.h"
-#include "engine/error.h"
-#include "kb/scene/perceive_relations.h"
-#include "kb/scene/perception_json.h"
-#include "models/scene_grounding.h"
-#include "models/spatial_axiom_model.h"
-#include "models/spatial_world_enumeration.h"
-#include "tests/support/synthetic_scenes.h"
+#include "engine/exact/constrained_enumeration.h"
+#include "engine/base/error.h"
+#include "perception/perceive_relations.h"
+#include "perception/perception_json.h"
+#include "scene/scene_grounding.h"
+#include "scene/spatial_axiom_model.h"
+#include "scene/spatial_world_enumeration.h"
+#include "sim/synthetic_scenes.h"
 #include "tests/scene/spatial_world_fixtures.h"
-#include "tests/support/random_scenes.h"
+#include "sim/random_scenes.h"
 #include "tests/support/spatial_axioms_checker.h"
 
 namespace loci {

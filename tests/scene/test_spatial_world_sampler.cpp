@@ -1,4 +1,4 @@
-// The Gibbs sampler over forest-form worlds (models/spatial_world_sampler.h) against
+// The Gibbs sampler over forest-form worlds (scene/spatial_world_sampler.h) against
 // the exact forest enumeration: marginals within a stated error on seeded random scenes
 // (uninformative and informative), every visited best world satisfies the axioms, and
 // bad starts are refused.
@@ -8,12 +8,12 @@
 #include <random>
 #include <string>
 
-#include "engine/error.h"
-#include "kb/scene/perceive_relations.h"
-#include "models/spatial_world_enumeration.h"
-#include "models/spatial_world_sampler.h"
+#include "engine/base/error.h"
+#include "perception/perceive_relations.h"
+#include "scene/spatial_world_enumeration.h"
+#include "scene/spatial_world_sampler.h"
 #include "tests/scene/spatial_world_fixtures.h"
-#include "tests/support/random_scenes.h"
+#include "sim/random_scenes.h"
 #include "tests/support/spatial_axioms_checker.h"
 
 namespace loci {

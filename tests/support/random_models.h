@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/factor_graph.h"
+#include "engine/graph/factor_graph.h"
 
 namespace loci::testing {
 

@@ -8,7 +8,7 @@
 #include <regex>
 #include <set>
 
-#include "engine/error.h"
+#include "engine/base/error.h"
 #include "viz/area_graph_dot.h"
 #include "viz/belief_plot.h"
 #include "viz/graphviz_renderer.h"

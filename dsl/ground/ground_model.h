@@ -1,0 +1,69 @@
+// The result of grounding: a factor graph plus, for every factor, where it came from
+// (template, bindings, source line), which variables are auxiliary, and a report
+// counting variables and factors per template.
+#pragma once
+
+#include <iosfwd>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "dsl/parser/source_pos.h"
+#include "engine/graph/factor_graph.h"
+
+namespace loci::dsl {
+
+enum class FactorRole {
+  Model,       // a cpt, poisson, function, potential or formula table
+  Auxiliary,   // the hard equivalence defining an auxiliary variable
+  Normaliser,  // 1 / Z(x_pa(tau)) of a chain component
+  Evidence,    // a soft-evidence unary [1-p, p]
+};
+std::string toString(FactorRole r);
+
+// The declaration a factor comes from, shared by all its ground factors.
+struct Declaration {
+  std::string name;
+  SourcePos pos;
+};
+
+struct Provenance {
+  std::shared_ptr<const Declaration> declaration;
+  std::string bindings;  // "x=A, y=B"
+  FactorRole role = FactorRole::Model;
+
+  const std::string& templateName() const { return declaration->name; }
+  const SourcePos& pos() const { return declaration->pos; }
+};
+
+struct GroundingReport {
+  struct Row {
+    std::string templateName;
+    std::string kind;  // var, cpt, poisson, function, potential, formula, evidence, chain
+    std::size_t variables = 0;
+    std::size_t factors = 0;
+    std::size_t auxVariables = 0;
+    std::size_t auxFactors = 0;
+  };
+  std::vector<Row> rows;  // in declaration order
+  std::size_t totalVariables = 0;
+  std::size_t totalFactors = 0;
+
+  const Row* find(const std::string& templateName) const;
+  void print(std::ostream& os) const;
+  nlohmann::ordered_json toJson() const;
+};
+
+struct GroundModel {
+  FactorGraph graph;
+  std::vector<Provenance> provenance;  // per factor
+  std::vector<bool> auxiliary;         // per variable
+  std::vector<std::string> variableTemplate;  // per variable: template (or formula, for aux)
+  GroundingReport report;
+
+  // Ids of the non-auxiliary variables.
+  std::vector<VarId> modelVariables() const;
+};
+
+}  // namespace loci::dsl

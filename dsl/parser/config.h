@@ -1,0 +1,26 @@
+// X3 parser configuration: iterator, skipper (white space and comments) and context
+// types, shared by the grammar instantiation (grammar.cpp) and its caller (parse.cpp).
+#pragma once
+
+#include <boost/spirit/home/x3.hpp>
+#include <string>
+
+#include "dsl/parser/error_handler.h"
+
+namespace loci::dsl::parser {
+
+namespace x3 = boost::spirit::x3;
+
+using iterator_type = std::string::const_iterator;
+
+// White space, `# ...` and `// ...` comments to the end of the line.
+const auto skipper = x3::space | x3::lexeme['#' >> *(x3::char_ - x3::eol)] |
+                     x3::lexeme["//" >> *(x3::char_ - x3::eol)];
+using skipper_type = std::remove_cv_t<decltype(skipper)>;
+
+using phrase_context_type = x3::phrase_parse_context<skipper_type>::type;
+using error_handler_type = x3::error_handler<iterator_type>;
+using context_type =
+    x3::context<x3::error_handler_tag, std::reference_wrapper<error_handler_type>, phrase_context_type>;
+
+}  // namespace loci::dsl::parser

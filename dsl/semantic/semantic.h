@@ -1,0 +1,16 @@
+// The semantic pass: checks a parsed Program and builds its Model. Each problem is a
+// SemanticError (dsl/parser/diagnostic.h) naming file:line:column with the line and a caret:
+// unknown name, wrong arity, type mismatch, wrong table shape, unnormalised CPT row,
+// unknown state, directed cycle, quantifier over an undeclared type, duplicate
+// definition, bad weight. Parameter references are checked only when a
+// ParameterSet is given (values in it are then also range-checked).
+#pragma once
+
+#include "dsl/semantic/model.h"
+#include "dsl/ground/parameter_set.h"
+
+namespace loci::dsl {
+
+Model checkModel(Program program, const ParameterSet* parameters = nullptr);
+
+}  // namespace loci::dsl

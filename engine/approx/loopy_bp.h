@@ -1,0 +1,201 @@
+// Loopy belief propagation on a factor graph, sum-product and max-product.
+//
+// Update equations (factor a, variable i, psi_i = product of i's unary factors and
+// evidence, N(i) = message factors of i):
+//   cavity    q_{i\a}(x_i) = psi_i(x_i) * prod_{b in N(i), b != a} m_{b->i}(x_i)
+//   message   m_{a->i}(x_i) ∝ SUM_{x_a \ x_i} f_a(x_a) * prod_{j in a, j != i} q_{j\a}(x_j)
+//             (SUM is a sum for sum-product, a max for max-product)
+//   belief    b_i(x_i) ∝ psi_i(x_i) * prod_{a in N(i)} m_{a->i}(x_i)
+//             b_a(x_a) ∝ f_a(x_a) * prod_{i in a} q_{i\a}(x_i)
+// Only factor->variable messages are stored (one contiguous array, see BPLayout);
+// variable->factor messages are the cavities, recomputed from the stored messages.
+// Messages are always normalised to sum 1 (log domain: log-sum-exp 0). Unary factors
+// fold into psi (their message is the factor itself), which leaves the fixed points
+// and the Bethe energy unchanged.
+//
+// Speed: each variable also keeps its belief product P_i = psi_i prod_a m_{a->i}. For a
+// binary pairwise factor the cavity is then q_{j\a} ∝ (P_j(0) m_{a->j}(1), P_j(1) m_{a->j}(0))
+// (P_j / m_{a->j} without a division), so a message costs O(1) instead of O(degree);
+// a zero or a product near underflow takes the general path (explicit cavities with
+// rescaling, then log arithmetic), so results do not depend on the shortcut.
+//
+// Damping with weight d is geometric (a mixture in the log domain) in both modes,
+//   m <- normalise(m_old^d * m_new^(1-d)),
+// so linear and log-domain runs follow the same iterates, and a zero stays sound.
+// The change of a message is the largest absolute difference of its (linear,
+// normalised) entries; a run has converged when no message changed by more than the
+// tolerance during a pass.
+//
+// Schedules. A pass updates every message once:
+//   Parallel    all messages from the previous pass's messages (flooding);
+//   Sequential  in place, variable by variable in VarId order, each variable's incoming
+//               messages in factor order (Gauss-Seidel);
+//   Random      like Sequential, with the variable order reshuffled each pass from an
+//               RNG seeded by Params::seed;
+//   Residual    always the message whose recomputation changes most (an indexed
+//               max-heap of residuals); a pass is as many updates as there are edges
+//               (edges: variable-factor pairs of factors of arity >= 2).
+// The time limit is checked between passes (Residual: every 1024 updates), and
+// Params::progress, when set, is called after each pass.
+//
+// log Z is the Bethe approximation -F_Bethe (exact on trees):
+//   log Z ≈ sum_a sum_x b_a log(f_a / b_a) + sum_i [ sum_x b_i log psi_i
+//                                                   + (d_i - 1) sum_x b_i log b_i ]
+// with d_i = |N(i)|, 0 log 0 = 0; given for sum-product only. Factor tables are kept
+// scaled to a largest entry of 1 and the scales added back, so large potentials
+// neither overflow nor lose log Z. For max-product the beliefs are normalised
+// max-marginals.
+//
+// MAP (max-product): variables are decoded one at a time in breadth-first order of
+// the graph (components in VarId order). Each takes the state maximising
+//   psi_i(x_i) * prod_{a in N(i)} max_{x_a \ x_i, decoded ones fixed} f_a(x_a) prod q_{j\a}(x_j)
+// (its max-marginal given the variables decoded so far); ties (within a relative 1e-12)
+// go to the lowest state index. On trees this is an exact MAP assignment. The result's
+// logScore is FactorGraph::logScore plus the evidence, and feasible says whether it is
+// > -inf; an impossible assignment is reported with feasible = false, never silently.
+//
+// Zeros: an all-zero message, cavity or belief means the evidence (or the model)
+// has probability zero (BP only removes states that are in no solution), and throws
+// InconsistentEvidence naming the evidence. (By induction: a solution's states keep
+// positive support in every message, damped or not; warm starts reset zeros.) In
+// linear mode a product that runs towards underflow is rescaled or redone with log
+// arithmetic, so no NaN arises; only an entry below ~1e-308 of its own normalised
+// message can still round to zero there, and logDomain avoids even that.
+//
+// Incremental use: the object keeps its messages. After setFactor (same scope),
+// setEvidence or setParams, run() starts from the previous messages (warm start);
+// messages holding a zero are reset to uniform first, since a zero derived from the
+// old model need not hold in the new one. reset() forces a cold start.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <iosfwd>
+#include <limits>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "engine/approx/bp_layout.h"
+#include "engine/graph/evidence.h"
+#include "engine/graph/factor_graph.h"
+#include "engine/graph/inference_result.h"
+
+namespace loci {
+
+enum class BPSchedule { Parallel, Sequential, Random, Residual };
+enum class BPSemiring { SumProduct, MaxProduct };
+
+std::string toString(BPSchedule s);
+// "parallel", "sequential", "random", "residual"; nullopt otherwise.
+std::optional<BPSchedule> parseBPSchedule(const std::string& name);
+
+// What a run reports between passes (BPParams::progress).
+struct BPProgress {
+  std::size_t passes = 0;  // completed (Residual: updates / edges)
+  double maxDiff = 0.0;    // largest message change of the last pass (Residual: largest residual)
+  double seconds = 0.0;    // since run() started
+};
+
+struct BPParams {
+  BPSemiring semiring = BPSemiring::SumProduct;
+  BPSchedule schedule = BPSchedule::Sequential;
+  bool logDomain = false;    // messages and tables as logarithms (slower, no underflow)
+  double damping = 0.0;      // weight of the old message, in [0, 1)
+  double tolerance = 1e-9;   // on the largest message change in a pass
+  std::size_t maxIterations = 10000;                            // passes
+  double maxSeconds = std::numeric_limits<double>::infinity();  // wall-time limit of run()
+  std::uint64_t seed = 1;     // for the Random schedule
+  bool factorBeliefs = true;  // fill InferenceResult::factorMarginals
+  // Called after every pass (Residual: every pass-worth of updates), e.g. to show
+  // progress; empty: not called.
+  std::function<void(const BPProgress&)> progress;
+};
+
+class LoopyBP {
+ public:
+  using Params = BPParams;
+
+  // The object keeps its own copy of the graph (setFactor changes it); pass an rvalue
+  // to move a large graph in instead of copying it.
+  explicit LoopyBP(FactorGraph g, Params p = {});
+  LoopyBP(FactorGraph g, const Evidence& e, Params p = {});
+
+  // Runs to convergence or a limit, from the current messages. Throws
+  // InconsistentEvidence when the evidence has probability zero.
+  InferenceResult run();
+
+  // Replaces factor i (same scope); the next run() warm-starts.
+  void setFactor(std::size_t i, Factor f);
+  // Replaces the evidence; the next run() warm-starts.
+  void setEvidence(const Evidence& e);
+  void setParams(const Params& p);
+  // Uniform messages: the next run() starts cold.
+  void reset();
+
+  const FactorGraph& graph() const { return g_; }
+  const Evidence& evidence() const { return e_; }
+  const Params& params() const { return p_; }
+  const BPLayout& layout() const { return L_; }
+  // Normalised linear copy of the message from factor a to variable v (a must be a
+  // factor of arity >= 2 holding v): for tests and diagnostics.
+  std::vector<double> message(std::size_t a, VarId v) const;
+  // Seeds the message from factor a to variable v (linear, any positive scale; it is
+  // normalised), so that a rebuilt graph can start from the messages of a previous run
+  // matched by name. Messages not seeded start uniform; the next run() warm-starts.
+  void setMessage(std::size_t a, VarId v, const std::vector<double>& m);
+
+  void print(std::ostream& os) const;
+
+ private:
+  struct PairEdge {  // binary pairwise fast path: edge into i from the other variable j
+    double t[4];     // f(x_i, x_j) at t[2 * x_i + x_j], working domain
+    std::uint32_t rev, prodJ;  // offsets of the message m_{a->j} and of j's belief product
+  };
+
+  void loadAll();
+  void loadFactor(std::size_t a);
+  void loadPsi(VarId v);
+  void initMessages();
+  void resetZeroMessages();
+  [[noreturn]] void inconsistent(const std::string& where) const;
+
+  template <bool Log, bool Max> InferenceResult runImpl();
+  template <bool Log> bool cavity(std::uint32_t j, std::uint32_t exclude, const double* M, double* out) const;
+  template <bool Log, bool Max> bool computeGeneric(std::uint32_t e, const double* M, double* out);
+  template <bool Log> void refreshProd(std::uint32_t v, const double* M, double* P) const;
+  template <bool Log, bool Max>
+  double sweepVariable(std::uint32_t v, const double* Min, const double* Pin, double* Mout, double* Pout);
+  template <bool Log> double finish(std::uint32_t e, double* out, const double* old);
+  template <bool Log, bool Max>
+  double update(std::uint32_t e, const double* M, const double* P, double* dst, const double* old);
+  template <bool Log, bool Max>
+  double updateGeneric(std::uint32_t e, const double* M, double* dst, const double* old);
+  template <bool Log, bool Max>
+  bool pairMessage(const PairEdge& pe, const double* M, const double* P, double& o0, double& o1) const;
+  template <bool Log, bool Max> void beliefs(InferenceResult& r);
+  template <bool Log> void decodeMap(InferenceResult& r);
+
+  FactorGraph g_;
+  Evidence e_;
+  Params p_;
+  BPLayout L_;
+  // Working tables, scaled to a largest entry of 1 (log: 0); the scales go to log Z.
+  std::vector<double> table_, logScale_;
+  std::vector<double> psi_, psiLogScale_;
+  std::vector<double> prod_, prodNext_;  // psi_v * prod of the messages into v (unnormalised belief)
+  std::vector<PairEdge> pair_;
+  std::vector<std::uint8_t> fast_;     // edge uses pair_
+  std::vector<std::uint8_t> fastVar_;  // binary variable whose edges are all fast
+  std::vector<double> msg_, next_;
+  std::vector<double> scratch_;            // cavities: maxArity * maxCard
+  std::vector<double> out_, acc_;          // one message
+  std::vector<std::uint32_t> states_;      // odometer
+  std::vector<std::uint32_t> order_;       // Random schedule
+  std::mt19937_64 rng_;
+  bool warm_ = false;
+};
+
+}  // namespace loci

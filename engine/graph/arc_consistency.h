@@ -1,0 +1,33 @@
+// Generalised arc consistency over the hard zeros of a factor graph: the states each
+// variable can take in some assignment of nonzero probability, over-approximated.
+//
+// A state s of variable v is removed when some factor a holding v has no entry with
+// x_v = s that is nonzero and whose other states are all still in their domains:
+//   D_v <- { s in D_v : for all a in N(v), exists x_a with x_v = s, f_a(x_a) > 0,
+//                       x_u in D_u for u in a }.
+// Revisions run from a queue of factors (AC-3 style) until nothing changes. Only states
+// in no solution are removed, so conditioning on the variables left with one state
+// (or dropping the removed states) leaves the distribution unchanged; an empty domain
+// proves Z = 0.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "engine/graph/evidence.h"
+#include "engine/graph/factor_graph.h"
+
+namespace loci {
+
+class ArcConsistency {
+ public:
+  using Domains = std::vector<std::vector<bool>>;  // [VarId][state]
+
+  // The domains after propagation, or nullopt when one becomes empty.
+  static std::optional<Domains> run(const FactorGraph& g);
+  // Clamps for every variable whose domain is a single state (nullopt: Z = 0).
+  static std::optional<Evidence> forcedStates(const FactorGraph& g);
+};
+
+}  // namespace loci

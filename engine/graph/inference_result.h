@@ -1,0 +1,53 @@
+// What an inference run returns: marginals, log Z, MAP, and how the run ended.
+#pragma once
+
+#include <cstddef>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/graph/factor.h"
+
+namespace loci {
+
+class FactorGraph;
+
+enum class StopReason {
+  Exact,           // an exact method finished
+  Converged,       // largest message change fell below the tolerance
+  IterationLimit,  // ran out of iterations first
+  TimeLimit,       // ran out of time first
+};
+std::string toString(StopReason r);
+
+struct MapResult {
+  std::vector<std::size_t> assignment;  // indexed by VarId
+  double logScore = 0.0;                // sum_a log f_a(x*); -inf when infeasible
+  std::optional<double> logProbability;  // logScore - log Z, when Z is known
+  bool feasible = false;                 // the assignment has nonzero probability
+  bool exact = false;                    // proven optimal (exact method)
+};
+
+struct InferenceResult {
+  std::string method;
+  std::vector<std::vector<double>> marginals;  // per VarId, normalised
+  std::vector<Factor> factorMarginals;         // per factor (when the method gives them)
+  std::optional<double> logZ;                  // natural log of the partition function
+  std::optional<MapResult> map;
+  StopReason stop = StopReason::Exact;
+  std::size_t iterations = 0;
+  double maxDiff = 0.0;  // final largest message change (0 for exact methods)
+  double seconds = 0.0;
+
+  bool converged() const { return stop == StopReason::Exact || stop == StopReason::Converged; }
+  // A readable table; names come from g when given.
+  void print(std::ostream& os, const FactorGraph* g = nullptr) const;
+  // Marginals within tol (and log Z within tol when both have it).
+  bool equals(const InferenceResult& other, double tol = 1e-9) const;
+};
+
+// Largest absolute difference between two sets of marginals (same shapes required).
+double maxMarginalDiff(const std::vector<std::vector<double>>& a, const std::vector<std::vector<double>>& b);
+
+}  // namespace loci

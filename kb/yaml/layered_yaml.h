@@ -1,0 +1,72 @@
+// Stacks YAML files value by value, remembering where each value came from.
+//
+// Files are merged in order: mappings merge key by key (recursively), a later scalar or
+// sequence replaces an earlier one, and the replaced value's origin is forgotten. Two
+// kinds of paths follow other rules, given as patterns ("*" matches one path segment):
+//  - atomic paths hold one value even when written as a mapping (a distribution row
+//    written {mode: office, p: 0.88}): a later file replaces it whole;
+//  - name-list paths hold sequences of names: a later file appends the names that are
+//    new, keeping the earlier ones and their origins.
+// Paths are the mapping keys joined by '/', without a leading slash: "connectivity/default".
+// This class knows no schema; kb/default/default_knowledge_reader.h gives it meaning.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "kb/yaml/value_origin.h"
+
+namespace loci {
+
+class LayeredYaml {
+ public:
+  struct Rules {
+    std::vector<std::string> atomic;
+    std::vector<std::string> nameLists;
+  };
+
+  enum class Kind { Map, Leaf, NameList };
+
+  struct Node {
+    Kind kind = Kind::Map;
+    std::string key;            // last path segment ("" for the root)
+    std::vector<Node> children;  // Map: entries in first-written order; NameList: one leaf per name
+    YAML::Node value;            // Leaf: the value as written
+    ValueOrigin origin;          // where this node was (last) written
+
+    const Node* child(std::string_view k) const;
+    Node* child(std::string_view k);
+    // Line of a value inside a Leaf (a sequence element, a sub-key), for error messages.
+    static std::size_t lineOf(const YAML::Node& n);
+  };
+
+  explicit LayeredYaml(Rules rules = {});
+
+  // Throws FormatError naming the file (and line) when it cannot be read or parsed, or
+  // when its top level is not a mapping.
+  void addFile(const std::string& path);
+  // As addFile, from text; `name` stands for the file name in origins and errors.
+  void addText(const std::string& text, const std::string& name);
+
+  const Node& root() const { return root_; }
+  // The node at a '/'-joined path, or nullptr.
+  const Node* find(std::string_view path) const;
+  const std::vector<std::string>& files() const { return files_; }
+
+  static bool matches(std::string_view pattern, std::string_view path);
+
+ private:
+  void addDocument(const YAML::Node& doc, const std::string& name);
+  void merge(Node& into, const YAML::Node& y, const std::string& path, const ValueOrigin& base);
+  bool isAtomic(const std::string& path) const;
+  bool isNameList(const std::string& path) const;
+
+  Rules rules_;
+  Node root_;
+  std::vector<std::string> files_;
+};
+
+}  // namespace loci

@@ -1,0 +1,255 @@
+#include "map/conceptual_map.h"
+
+#include <chrono>
+#include <algorithm>
+#include <cmath>
+
+#include "engine/base/error.h"
+#include "engine/exact/junction_tree.h"
+
+namespace loci {
+namespace {
+
+double nowMs() {
+  using namespace std::chrono;
+  return duration<double, std::milli>(steady_clock::now().time_since_epoch()).count();
+}
+
+bool structural(const MapChange& c) {
+  return !c.created.empty() || !c.removed.empty() || !c.linksAdded.empty() || !c.linksRemoved.empty();
+}
+
+}  // namespace
+
+std::string toString(UpdateReport::Kind k) {
+  switch (k) {
+    case UpdateReport::Kind::None: return "none";
+    case UpdateReport::Kind::Evidence: return "evidence";
+    case UpdateReport::Kind::Structural: return "structural";
+    case UpdateReport::Kind::Rebuild: return "rebuild";
+  }
+  return "?";
+}
+
+ConceptualMap::ConceptualMap(const DefaultKnowledge& knowledge, Params p)
+    : knowledge_(knowledge), params_(std::move(p)), tables_(knowledge, params_.graph.maxCount), state_(&knowledge) {}
+
+UpdateReport ConceptualMap::apply(const InstanceUpdate& u) {
+  const double t0 = nowMs();
+  const MapChange change = state_.apply(u);
+  return update(change, t0);
+}
+
+UpdateReport ConceptualMap::applyAll(const std::vector<InstanceUpdate>& us) {
+  const double t0 = nowMs();
+  const MapChange change = state_.applyAll(us);
+  return update(change, t0);
+}
+
+void ConceptualMap::sumOut(AreaId a) { leaves_.insert_or_assign(a, AreaLeaves::compute(knowledge_, state_, tables_, a)); }
+
+UpdateReport ConceptualMap::rebuild() {
+  const double t0 = nowMs();
+  UpdateReport r;
+  r.kind = UpdateReport::Kind::Rebuild;
+  full_.reset();
+  fullResult_.reset();
+  bp_.reset();  // if summing out throws, the next update rebuilds again
+  leaves_.clear();
+  for (const MapArea& area : state_.segmentation().areas()) sumOut(area.id);
+  r.areasSummedOut = leaves_.size();
+  cat_ = CategoryGraph::build(knowledge_, tables_, leaves_, state_.segmentation().links());
+  bp_ = std::make_unique<LoopyBP>(cat_.graph(), params_.bp);
+  runBP(r);
+  r.milliseconds = nowMs() - t0;
+  return r;
+}
+
+UpdateReport ConceptualMap::update(const MapChange& change, double startedMs) {
+  if (!params_.incremental || !bp_) {
+    UpdateReport r = rebuild();
+    r.milliseconds = nowMs() - startedMs;
+    return r;
+  }
+  UpdateReport r;
+  full_.reset();
+  fullResult_.reset();
+  try {
+    if (structural(change))
+      updateStructure(change, r);
+    else
+      updateEvidence(change, r);
+  } catch (...) {
+    bp_.reset();  // the leaves or messages may be half-updated: the next update rebuilds
+    throw;
+  }
+  if (r.kind != UpdateReport::Kind::None) runBP(r);
+  r.areas = cat_.areas().size();
+  r.milliseconds = nowMs() - startedMs;
+  return r;
+}
+
+void ConceptualMap::updateStructure(const MapChange& change, UpdateReport& r) {
+  r.kind = UpdateReport::Kind::Structural;
+  // The leaves must match the new segmentation: dirty areas are summed out again, gone
+  // ones dropped (the check against the segmentation also covers merges and splits).
+  for (AreaId a : change.removed) leaves_.erase(a);
+  for (AreaId a : change.dirtyAreas()) sumOut(a), ++r.areasSummedOut;
+  const std::vector<MapArea>& areas = state_.segmentation().areas();
+  if (areas.size() != leaves_.size() ||
+      std::any_of(areas.begin(), areas.end(), [&](const MapArea& m) { return leaves_.count(m.id) == 0; })) {
+    std::map<AreaId, AreaLeaves> kept;
+    for (const MapArea& m : areas) {
+      auto it = leaves_.find(m.id);
+      if (it != leaves_.end()) {
+        kept.emplace(m.id, std::move(it->second));
+      } else {
+        kept.emplace(m.id, AreaLeaves::compute(knowledge_, state_, tables_, m.id));
+        ++r.areasSummedOut;
+      }
+    }
+    leaves_ = std::move(kept);
+  }
+  CategoryGraph next = CategoryGraph::build(knowledge_, tables_, leaves_, state_.segmentation().links());
+  auto bp = std::make_unique<LoopyBP>(next.graph(), params_.bp);
+  // Carry every link message over whose link existed before.
+  for (const CategoryGraph::Link& l : next.links()) {
+    const auto old = cat_.linkFactor(l.a, l.b);
+    if (!old) continue;
+    for (AreaId a : {l.a, l.b}) {
+      bp->setMessage(l.factor, next.var(a), bp_->message(*old, cat_.var(a)));
+      ++r.seededMessages;
+    }
+  }
+  cat_ = std::move(next);
+  bp_ = std::move(bp);
+}
+
+void ConceptualMap::updateEvidence(const MapChange& change, UpdateReport& r) {
+  const std::vector<AreaId> dirty = change.dirtyAreas();
+  if (dirty.empty()) {
+    r.kind = UpdateReport::Kind::None;
+    return;
+  }
+  r.kind = UpdateReport::Kind::Evidence;
+  for (AreaId a : dirty) {
+    if (!cat_.hasArea(a)) continue;
+    sumOut(a);
+    ++r.areasSummedOut;
+    const std::vector<double>& u = leaves_.at(a).unary;
+    // The category graph keeps the current unary too (the MAP labelling reads it).
+    const std::size_t i = cat_.setUnary(a, u);
+    bp_->setFactor(i, cat_.graph().factor(i));
+  }
+}
+
+void ConceptualMap::runBP(UpdateReport& r) {
+  const double t0 = nowMs();
+  catResult_ = bp_->run();
+  r.bpMilliseconds = nowMs() - t0;
+  r.iterations = catResult_.iterations;
+  r.converged = catResult_.converged();
+  r.areas = cat_.areas().size();
+}
+
+const ConceptualMapGraph& ConceptualMap::graph() const {
+  if (!full_) full_ = ConceptualMapGraph::build(knowledge_, state_, params_.graph);
+  return *full_;
+}
+
+const InferenceResult& ConceptualMap::result() const {
+  if (fullResult_) return *fullResult_;
+  const ConceptualMapGraph& g = graph();
+  InferenceResult r = catResult_;  // how the run ended; the beliefs follow per variable
+  r.factorMarginals.clear();
+  r.marginals.assign(g.graph().numVariables(), {});
+  const std::size_t np = knowledge_.properties().size();
+  for (AreaId a : cat_.areas()) {
+    r.marginals[g.categoryVar(a)] = categoryBelief(a);
+    for (std::size_t l = 0; l < tables_.numLeaves(); ++l)
+      r.marginals[l < np ? g.propertyVar(a, l) : g.countVar(a, l - np)] = leafBelief(a, l);
+  }
+  if (catResult_.logZ) {
+    double lz = *catResult_.logZ;
+    for (const auto& entry : leaves_) lz += entry.second.logScale;
+    r.logZ = lz;
+  }
+  fullResult_ = std::move(r);
+  return *fullResult_;
+}
+
+std::vector<double> ConceptualMap::categoryBelief(AreaId a) const {
+  const VarId v = cat_.var(a);
+  LOCI_REQUIRE(v < catResult_.marginals.size(), "conceptual map: no beliefs yet");
+  return catResult_.marginals[v];
+}
+
+std::vector<double> ConceptualMap::linkProduct(AreaId a) const {
+  LOCI_REQUIRE(bp_ != nullptr, "conceptual map: no beliefs yet");
+  const VarId v = cat_.var(a);
+  std::vector<double> L(tables_.numCategories, 1.0);
+  for (std::size_t f : cat_.linksOf(a)) {
+    const std::vector<double> m = bp_->message(f, v);
+    for (std::size_t c = 0; c < L.size(); ++c) L[c] *= m[c];
+  }
+  return L;
+}
+
+std::vector<double> ConceptualMap::leafBelief(AreaId a, std::size_t leaf) const {
+  const std::vector<double> L = linkProduct(a);  // throws InvalidArgument for an unknown area
+  return leaves_.at(a).leafBelief(tables_, leaf, L);
+}
+
+std::size_t ConceptualMap::propertyIndex(const std::string& property) const {
+  for (std::size_t p = 0; p < knowledge_.properties().size(); ++p)
+    if (knowledge_.properties()[p].name() == property) return p;
+  throw InvalidArgument("conceptual map: unknown property '" + property + "'");
+}
+
+std::vector<double> ConceptualMap::propertyBelief(AreaId a, const std::string& property) const {
+  return leafBelief(a, propertyIndex(property));
+}
+
+std::size_t ConceptualMap::classIndex(const std::string& objectClass) const {
+  for (std::size_t k = 0; k < knowledge_.objectClasses().size(); ++k)
+    if (knowledge_.objectClasses()[k].name() == objectClass) return k;
+  throw InvalidArgument("conceptual map: unknown object class '" + objectClass + "'");
+}
+
+std::vector<double> ConceptualMap::countBelief(AreaId a, const std::string& objectClass) const {
+  return leafBelief(a, knowledge_.properties().size() + classIndex(objectClass));
+}
+
+double ConceptualMap::presence(AreaId a, const std::string& objectClass) const {
+  return 1.0 - countBelief(a, objectClass).at(0);
+}
+
+double ConceptualMap::presenceGivenCategory(const std::string& objectClass, const std::string& category) const {
+  return knowledge_.objectClass(objectClass).presence(knowledge_.categoryIndexOrThrow(category));
+}
+
+MapLabelling ConceptualMap::mapLabelling() const {
+  // The category graph is the marginal-MAP problem itself: the leaves are summed out.
+  const FactorGraph& cg = cat_.graph();
+  MapLabelling out;
+  std::vector<std::size_t> assignment;
+  try {
+    JunctionTree::Params jp;
+    jp.marginals = false;
+    jp.factorMarginals = false;
+    jp.map = true;
+    jp.maxCliqueEntries = params_.exactMapMaxCliqueEntries;
+    const InferenceResult r = JunctionTree(jp).run(cg);
+    assignment = r.map.value().assignment;
+    out.exact = true;
+  } catch (const ModelTooLarge&) {
+    BPParams bp = params_.bp;
+    bp.semiring = BPSemiring::MaxProduct;
+    const InferenceResult r = LoopyBP(cg, bp).run();
+    assignment = r.map.value().assignment;
+  }
+  for (AreaId a : cat_.areas()) out.category[a] = assignment.at(cat_.var(a));
+  return out;
+}
+
+}  // namespace loci

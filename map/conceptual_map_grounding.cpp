@@ -1,0 +1,121 @@
+#include <memory>
+#include "map/conceptual_map_grounding.h"
+
+#include <cctype>
+#include <iomanip>
+#include <sstream>
+#include <variant>
+
+#include "dsl/ground/grounder.h"
+#include "dsl/parser/parse.h"
+#include "dsl/semantic/semantic.h"
+#include "engine/base/error.h"
+#include "map/conceptual_map_graph.h"
+
+namespace loci {
+namespace {
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+}  // namespace
+
+std::string ConceptualMapGrounding::modelsDir() { return LOCI_MODELS_DIR; }
+
+std::string ConceptualMapGrounding::parameterYaml(const DefaultKnowledge& k) {
+  std::ostringstream y;
+  y << std::setprecision(17);
+  const auto& cats = k.categories();
+  y << "connectivity:\n";
+  for (std::size_t a = 0; a < cats.size(); ++a) {
+    y << "  " << quoted(cats[a]) << ":\n";
+    for (std::size_t b = 0; b < cats.size(); ++b) y << "    " << quoted(cats[b]) << ": " << k.connectivity(a, b) << "\n";
+  }
+  for (const PropertyModel& p : k.properties()) {
+    y << quoted(p.name()) << ":\n  given_category:\n";
+    for (std::size_t c = 0; c < cats.size(); ++c) {
+      y << "    " << quoted(cats[c]) << ": [";
+      for (std::size_t v = 0; v < p.numValues(); ++v) y << (v ? ", " : "") << p.p(v, c);
+      y << "]\n";
+    }
+  }
+  y << "objects:\n  lambda:\n";
+  for (std::size_t c = 0; c < cats.size(); ++c) {
+    y << "    " << quoted(cats[c]) << ":\n";
+    for (const ObjectClassModel& o : k.objectClasses()) y << "      " << quoted(o.name()) << ": " << o.lambda(c) << "\n";
+  }
+  return y.str();
+}
+
+dsl::ParameterSet ConceptualMapGrounding::parameters(const DefaultKnowledge& k) {
+  return dsl::ParameterSet::fromText(parameterYaml(k), "<knowledge base>");
+}
+
+dsl::Model ConceptualMapGrounding::loadModel(const DefaultKnowledge& k, const std::string& dir) {
+  dsl::Program program = dsl::loadModels({dir + "/object_properties.loci"});
+  for (dsl::Statement& st : program.statements) {
+    auto* d = std::get_if<dsl::DomainDecl>(&st);
+    if (!d || d->isRange) continue;
+    if (d->name == "Category") {
+      d->states = k.categories();
+      continue;
+    }
+    const PropertyModel* p = k.findProperty(lower(d->name));
+    if (!p) continue;
+    if (p->numValues() != d->states.size())
+      throw InvalidArgument(d->pos.str() + ": domain " + d->name + " has " + std::to_string(d->states.size()) +
+                            " states but the knowledge's property '" + p->name() + "' has " +
+                            std::to_string(p->numValues()) + " values");
+    d->states = p->values();
+  }
+  const dsl::ParameterSet params = parameters(k);
+  return dsl::checkModel(std::move(program), &params);
+}
+
+dsl::Instances ConceptualMapGrounding::instances(const DefaultKnowledge& k, const MapSegmentation& s) {
+  dsl::Instances in;
+  for (const MapArea& a : s.areas()) in.addInstance("Area", ConceptualMapGraph::areaName(a.id));
+  for (const ObjectClassModel& o : k.objectClasses()) in.addInstance("ObjectClass", o.name());
+  for (const AreaLink& l : s.links())
+    in.addRelation("adjacent", {ConceptualMapGraph::areaName(l.a), ConceptualMapGraph::areaName(l.b)});
+  return in;
+}
+
+dsl::GroundModel ConceptualMapGrounding::ground(const DefaultKnowledge& k, const MapState& m, const std::string& dir) {
+  const dsl::Model model = loadModel(k, dir);
+  const dsl::ParameterSet params = parameters(k);
+  dsl::GroundModel gm = dsl::Grounder().ground(model, instances(k, m.segmentation()), &params);
+  std::size_t maxCount = 0;
+  for (const auto& [name, d] : model.domains)
+    if (name == "Count") maxCount = static_cast<std::size_t>(d.hi);
+  // Place evidence comes from the map, not from a model line.
+  const auto evidenceDecl = std::make_shared<const dsl::Declaration>(dsl::Declaration{"evidence", {}});
+  for (const MapArea& area : m.segmentation().areas()) {
+    auto add = [&](Factor f, const std::string& var) {
+      gm.graph.addFactor(std::move(f));
+      gm.provenance.push_back({evidenceDecl, var, dsl::FactorRole::Evidence});
+    };
+    for (std::size_t p = 0; p < k.properties().size(); ++p) {
+      const std::string var = ConceptualMapGraph::propertyName(k.properties()[p].name(), area.id);
+      add(ConceptualMapGraph::propertyEvidence(k, m, area.id, p, gm.graph.id(var)), var);
+    }
+    for (std::size_t c = 0; c < k.objectClasses().size(); ++c) {
+      const std::string var = ConceptualMapGraph::countName(k.objectClasses()[c].name(), area.id);
+      add(ConceptualMapGraph::detectionEvidence(k, m, area.id, c, gm.graph.id(var), maxCount), var);
+    }
+  }
+  return gm;
+}
+
+}  // namespace loci

@@ -1,0 +1,70 @@
+// A perceived scene grounded against the spatial-axioms model: Object instances for
+// the scene objects, base(x) for base objects, and the perceived values of On/In
+// (perception/perceive_relations.h: observation, else geometry, else none) as the soft
+// evidence perceived_On / perceived_In, i.e. unary factors [1-p, p]. Keeps, for every
+// grounded relation variable On/In/On_t(x, y), its VarId and perceived value, so a
+// solver's assignment reads back as RelationValues.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "dsl/ground/ground_model.h"
+#include "dsl/ground/grounder.h"
+#include "dsl/semantic/model.h"
+#include "perception/perceive_relations.h"
+#include "scene/relation_values.h"
+#include "perception/scene.h"
+
+namespace loci {
+
+struct GroundedRelation {
+  SpatialRelation relation = SpatialRelation::On;
+  std::size_t trajector = 0;  // indices into Scene::objects
+  std::size_t landmark = 0;
+  VarId var = 0;
+  std::optional<double> perceived;  // none for On_t and for unperceived On/In
+  PerceptionSource source = PerceptionSource::None;
+};
+
+class SceneGrounding {
+ public:
+  // Grounds `model` (the spatial axioms, or a model declaring the same names) for the
+  // scene with the given perceived values. Throws loci::Error from the grounder.
+  SceneGrounding(const Scene& scene, const std::vector<PerceivedRelation>& perceived, const dsl::Model& model,
+                 const dsl::Grounder::Params& params = defaultParams());
+  // The grounder's defaults, with duplicate hard tables dropped: axioms (12)-(14) are
+  // symmetric in y <-> z, so every binding's table appears twice.
+  static dsl::Grounder::Params defaultParams() {
+    dsl::Grounder::Params p;
+    p.dropDuplicateHardFactors = true;
+    return p;
+  }
+
+  const dsl::GroundModel& ground() const { return ground_; }
+  const FactorGraph& graph() const { return ground_.graph; }
+  // One entry per grounded relation variable: by trajector, then landmark (scene
+  // order), On, In, On_t.
+  const std::vector<GroundedRelation>& relations() const { return relations_; }
+  std::size_t objectCount() const { return objects_; }
+  std::size_t nonBaseCount() const { return nonBase_; }
+  std::size_t baseCount() const { return objects_ - nonBase_; }
+
+  // The relation values of an assignment (indexed by VarId).
+  RelationValues truth(const std::vector<std::size_t>& assignment) const;
+  // An assignment from relation truth values, the auxiliary variables completed: each
+  // is defined by one hard equivalence over variables created before it (dsl/
+  // formula_compiler.h), so one pass in creation order sets each to the only value
+  // its definition allows. A world satisfying the axioms thus gets a full assignment
+  // of nonzero probability (if its perceived values allow it).
+  std::vector<std::size_t> assignment(const RelationValues& truth) const;
+
+ private:
+  dsl::GroundModel ground_;
+  std::vector<GroundedRelation> relations_;
+  std::size_t objects_ = 0;
+  std::size_t nonBase_ = 0;
+};
+
+}  // namespace loci

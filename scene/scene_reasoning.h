@@ -1,0 +1,58 @@
+// What scene reasoning returns: per grounded relation its perceived value, marginal
+// P(true) and MAP value; the MAP world, its description and log probability; which
+// method ran and how it ended. Prints as a table and as the JSON of `loci scene`.
+#pragma once
+
+#include <cstddef>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "perception/perceive_relations.h"
+#include "scene/relation_values.h"
+
+namespace loci {
+
+struct SceneRelation {
+  SpatialRelation relation = SpatialRelation::On;
+  std::size_t trajector = 0;  // indices into objectIds
+  std::size_t landmark = 0;
+  std::optional<double> perceived;
+  PerceptionSource source = PerceptionSource::None;
+  double marginal = 0.0;  // P(true), exact or approximate as SceneReasoning::method says
+  bool map = false;       // value in the MAP world
+};
+
+struct SceneReasoning {
+  std::string method;  // "exact" | "approximate"
+  std::string solver;  // "junction-tree" | "constrained-enumeration" | "loopy-bp+local-search"
+  std::string reason;  // why this method (the automatic rule's decision)
+  std::vector<std::string> objectIds;
+  std::vector<SceneRelation> relations;  // one per grounded relation variable
+  RelationValues mapWorld;
+  // The MAP world has nonzero probability (satisfies every hard axiom). When false, no
+  // feasible world was found: mapWorld, description and the log values are not given.
+  bool feasible = false;
+  std::vector<std::string> description;
+  std::optional<double> mapLogProbability;  // log P(MAP); with an approximate log Z when approximate
+  std::optional<double> mapLogScore;        // sum_a log f_a at the MAP
+  std::optional<double> logZ;               // exact, or the Bethe approximation
+  bool converged = true;                    // sum-product BP reached its tolerance (exact: true)
+  // Largest possible error of any marginal: 0 when exact, the dropped mass of a
+  // certified (pruned) enumeration, none when unknown (loopy BP).
+  std::optional<double> marginalErrorBound;
+  std::size_t iterations = 0;               // BP passes (both runs), or search nodes (enumeration)
+  std::size_t variables = 0, factors = 0, auxiliaryVariables = 0;  // the grounding
+  double groundingSeconds = 0.0, inferenceSeconds = 0.0;
+
+  // The JSON of `loci scene --json` (issue 4), plus converged, solver, feasible,
+  // marginal_error_bound, map_log_score, log_z and grounding counts.
+  nlohmann::ordered_json toJson() const;
+  // The description and a readable table.
+  void print(std::ostream& os) const;
+};
+
+}  // namespace loci
