@@ -14,7 +14,6 @@
 #include <time.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -24,15 +23,13 @@
 #include <vector>
 
 #include "engine/graph/factor_graph.h"
+#include "engine/base/stopwatch.h"
 #include "engine/io/fg_format.h"
 #include "engine/approx/loopy_bp.h"
 
 namespace {
 
 using namespace loci;
-using Clock = std::chrono::steady_clock;
-
-double seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // CPU time of this thread: less disturbed than wall time when the machine is shared.
 double cpuSeconds() {
@@ -51,7 +48,7 @@ double peakMB() {
 // sumMarginal, as a straightforward implementation would. Sequential schedule over the
 // factors' edges; returns (passes, seconds).
 std::pair<std::size_t, double> baselineBP(const FactorGraph& g, double tol, std::size_t maxPasses) {
-  const auto t0 = Clock::now();
+  const Stopwatch t0;
   const std::size_t nf = g.numFactors();
   std::vector<std::vector<Factor>> toVar(nf);  // toVar[a][k]: message a -> k-th variable of a
   for (std::size_t a = 0; a < nf; ++a)
@@ -84,7 +81,7 @@ std::pair<std::size_t, double> baselineBP(const FactorGraph& g, double tol, std:
     ++passes;
     if (md <= tol) break;
   }
-  return {passes, seconds(t0)};
+  return {passes, t0.seconds()};
 }
 
 struct Row {
@@ -130,22 +127,22 @@ int main(int argc, char** argv) {
       std::printf("%s is absent: skipped\n", path.c_str());
       continue;
     }
-    const auto t0 = Clock::now();
+    const Stopwatch t0;
     const FactorGraph g = readFgFile(path);
     std::printf("%s: %zu variables, %zu factors, read in %.2f s\n", gr.name.c_str(), g.numVariables(),
-                g.numFactors(), seconds(t0));
+                g.numFactors(), t0.seconds());
     for (int s = 0; s < 4; ++s) {
-      BPParams p;
+      LoopyBPParams p;
       p.schedule = schedules[s];
       p.tolerance = 1e-9;
       double best = 1e300, bestCpu = 1e300;
       InferenceResult r;
       for (int k = 0; k < gr.runs; ++k) {
         LoopyBP bp(g, p);  // construction (flattening) is not timed: it is done once per model
-        const auto t1 = Clock::now();
+        const Stopwatch t1;
         const double c1 = cpuSeconds();
         r = bp.run();
-        best = std::min(best, seconds(t1));
+        best = std::min(best, t1.seconds());
         bestCpu = std::min(bestCpu, cpuSeconds() - c1);
       }
       rows.push_back({gr.name, toString(p.schedule), best, bestCpu, gr.libdai[s], r.iterations, toString(r.stop),

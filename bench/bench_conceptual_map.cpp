@@ -180,7 +180,7 @@ void BM_GroundShippedModelsAndRunBP(benchmark::State& state) {
   ConceptualMap& m = builtMap();
   for (auto _ : state) {
     const dsl::GroundModel g = ConceptualMapGrounding::ground(kb().knowledge(), m.state());
-    BPParams p = m.params().bp;
+    LoopyBPParams p = m.params().bp;
     benchmark::DoNotOptimize(LoopyBP(g.graph, p).run());
   }
 }

@@ -15,7 +15,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -28,6 +27,7 @@
 #include <vector>
 
 #include "engine/exact/elimination_order.h"
+#include "engine/base/stopwatch.h"
 #include "engine/base/error.h"
 #include "engine/graph/evidence.h"
 #include "engine/graph/interaction_graph.h"
@@ -38,9 +38,7 @@
 namespace {
 
 using namespace loci;
-using Clock = std::chrono::steady_clock;
 
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // CPU time (user + system) of this process: on a shared machine wall time also counts
 // the time other processes hold the cores.
@@ -162,11 +160,11 @@ int main(int argc, char** argv) {
     const FactorGraph gc = ev.empty() ? model.graph : condition(model.graph, ev);
     const InteractionGraph ig(gc);
     for (Ordering o : {Ordering::Amd, Ordering::Camd, Ordering::MinFill, Ordering::MinWeight, Ordering::MinDegree}) {
-      EliminationOrder::Params p;
+      EliminationOrderParams p;
       p.method = o;
-      const auto t0 = Clock::now();
+      const Stopwatch t0;
       const EliminationOrder eo = EliminationOrder::compute(ig, gc.cards(), p);
-      const double t = since(t0);
+      const double t = t0.seconds();
       std::cout << std::left << std::setw(20) << name << std::setw(12) << toString(o) << std::right << std::setw(7)
                 << eo.cost().width << std::setw(14) << std::setprecision(4) << eo.cost().maxCliqueEntries
                 << std::setw(14) << eo.cost().totalEntries << std::setw(11) << std::setprecision(3) << t << "\n";
@@ -184,11 +182,11 @@ int main(int argc, char** argv) {
           double bestT = 1e300, bestCpu = 1e300;
           InferenceResult res;
           for (int k = 0; k < repeat; ++k) {
-            const auto t0 = Clock::now();
+            const Stopwatch t0;
             const double c0 = cpuNow();
             res = JunctionTree().run(model.graph, ev);
             bestCpu = std::min(bestCpu, cpuNow() - c0);
-            bestT = std::min(bestT, since(t0));
+            bestT = std::min(bestT, t0.seconds());
           }
           r.seconds = bestT;
           r.cpu = bestCpu;
@@ -214,11 +212,11 @@ int main(int argc, char** argv) {
       const ChildReport b = inChild(
           [&]() {
             ChildReport r;
-            const auto t0 = Clock::now();
+            const Stopwatch t0;
             const double c0 = cpuNow();
             r.logZ = variableEliminationLogZ(gc, best.order());
             r.cpu = cpuNow() - c0;
-            r.seconds = since(t0);
+            r.seconds = t0.seconds();
             return r;
           },
           dummy);

@@ -12,7 +12,6 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -20,6 +19,7 @@
 #include <vector>
 
 #include "perception/perception_json.h"
+#include "engine/base/stopwatch.h"
 #include "scene/scene_reasoner.h"
 #include "scene/spatial_axiom_model.h"
 #include "sim/synthetic_scenes.h"
@@ -73,10 +73,6 @@ void registerAll() {
   }
 }
 
-double seconds(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 struct Row {
   std::size_t n = 0;
   loci::SceneReasoning r;
@@ -88,17 +84,17 @@ Row measure(std::size_t n, SceneMethod m, int repeat) {
   for (int k = 0; k < repeat; ++k) {
     Row row;
     row.n = n;
-    const auto t0 = std::chrono::steady_clock::now();
+    const loci::Stopwatch t0;
     const loci::Scene s = loci::parsePerception(loci::testing::syntheticScene(n));
     const auto perceived = loci::perceiveRelations(s);
-    row.perceive = seconds(t0);
-    const auto t1 = std::chrono::steady_clock::now();
+    row.perceive = t0.seconds();
+    const loci::Stopwatch t1;
     const loci::SceneGrounding g(s, perceived, loci::spatialAxiomModel());
-    row.ground = seconds(t1);
-    const auto t2 = std::chrono::steady_clock::now();
+    row.ground = t1.seconds();
+    const loci::Stopwatch t2;
     row.r = loci::SceneReasoner(paramsFor(m)).infer(s, g);
-    row.infer = seconds(t2);
-    row.total = seconds(t0);
+    row.infer = t2.seconds();
+    row.total = t0.seconds();
     runs.push_back(std::move(row));
   }
   std::sort(runs.begin(), runs.end(), [](const Row& a, const Row& b) { return a.total < b.total; });

@@ -8,11 +8,11 @@ namespace loci {
 namespace {
 
 InferenceResult runLoopyBP(const FactorGraph& g, const Evidence& e, const InferOptions& o) {
-  BPParams sum = o.bp;
+  LoopyBPParams sum = o.bp;
   sum.semiring = BPSemiring::SumProduct;
   InferenceResult r = LoopyBP(g, e, sum).run();
   if (!o.map) return r;
-  BPParams max = o.bp;
+  LoopyBPParams max = o.bp;
   max.semiring = BPSemiring::MaxProduct;
   max.factorBeliefs = false;
   const InferenceResult m = LoopyBP(g, e, max).run();
@@ -37,7 +37,7 @@ InferenceResult infer(const FactorGraph& g, const Evidence& e, const InferOption
       return r;
     }
     case Method::JunctionTree: {
-      JunctionTree::Params p = options.jt;
+      JunctionTreeParams p = options.jt;
       p.map = options.map;
       return JunctionTree(p).run(g, e);
     }

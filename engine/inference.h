@@ -23,10 +23,10 @@ enum class Method {
 struct InferOptions {
   Method method = Method::JunctionTree;
   bool map = false;              // also compute a MAP assignment
-  JunctionTree::Params jt;       // for Method::JunctionTree (its `map` field is set from `map`)
-  BPParams bp;                   // for Method::LoopyBP (sum-product marginals)
+  JunctionTreeParams jt;       // for Method::JunctionTree (its `map` field is set from `map`)
+  LoopyBPParams bp;                   // for Method::LoopyBP (sum-product marginals)
   bool repairMap = true;         // LoopyBP: repair an infeasible decoded MAP by local search
-  LocalSearchMap::Params search;  // for that repair
+  LocalSearchMapParams search;  // for that repair
 };
 
 // Marginals and log Z (and MAP with options.map) of g given e. With LoopyBP and map,

@@ -1,6 +1,6 @@
 #include "map/conceptual_map.h"
+#include "engine/base/stopwatch.h"
 
-#include <chrono>
 #include <algorithm>
 #include <cmath>
 
@@ -9,11 +9,6 @@
 
 namespace loci {
 namespace {
-
-double nowMs() {
-  using namespace std::chrono;
-  return duration<double, std::milli>(steady_clock::now().time_since_epoch()).count();
-}
 
 bool structural(const MapChange& c) {
   return !c.created.empty() || !c.removed.empty() || !c.linksAdded.empty() || !c.linksRemoved.empty();
@@ -35,21 +30,21 @@ ConceptualMap::ConceptualMap(const DefaultKnowledge& knowledge, Params p)
     : knowledge_(knowledge), params_(std::move(p)), tables_(knowledge, params_.graph.maxCount), state_(&knowledge) {}
 
 UpdateReport ConceptualMap::apply(const InstanceUpdate& u) {
-  const double t0 = nowMs();
+  const Stopwatch clock;
   const MapChange change = state_.apply(u);
-  return update(change, t0);
+  return update(change, clock);
 }
 
 UpdateReport ConceptualMap::applyAll(const std::vector<InstanceUpdate>& us) {
-  const double t0 = nowMs();
+  const Stopwatch clock;
   const MapChange change = state_.applyAll(us);
-  return update(change, t0);
+  return update(change, clock);
 }
 
 void ConceptualMap::sumOut(AreaId a) { leaves_.insert_or_assign(a, AreaLeaves::compute(knowledge_, state_, tables_, a)); }
 
 UpdateReport ConceptualMap::rebuild() {
-  const double t0 = nowMs();
+  const Stopwatch clock;
   UpdateReport r;
   r.kind = UpdateReport::Kind::Rebuild;
   full_.reset();
@@ -61,14 +56,14 @@ UpdateReport ConceptualMap::rebuild() {
   cat_ = CategoryGraph::build(knowledge_, tables_, leaves_, state_.segmentation().links());
   bp_ = std::make_unique<LoopyBP>(cat_.graph(), params_.bp);
   runBP(r);
-  r.milliseconds = nowMs() - t0;
+  r.milliseconds = clock.milliseconds();
   return r;
 }
 
-UpdateReport ConceptualMap::update(const MapChange& change, double startedMs) {
+UpdateReport ConceptualMap::update(const MapChange& change, const Stopwatch& clock) {
   if (!params_.incremental || !bp_) {
     UpdateReport r = rebuild();
-    r.milliseconds = nowMs() - startedMs;
+    r.milliseconds = clock.milliseconds();
     return r;
   }
   UpdateReport r;
@@ -85,7 +80,7 @@ UpdateReport ConceptualMap::update(const MapChange& change, double startedMs) {
   }
   if (r.kind != UpdateReport::Kind::None) runBP(r);
   r.areas = cat_.areas().size();
-  r.milliseconds = nowMs() - startedMs;
+  r.milliseconds = clock.milliseconds();
   return r;
 }
 
@@ -144,9 +139,9 @@ void ConceptualMap::updateEvidence(const MapChange& change, UpdateReport& r) {
 }
 
 void ConceptualMap::runBP(UpdateReport& r) {
-  const double t0 = nowMs();
+  const Stopwatch clock;
   catResult_ = bp_->run();
-  r.bpMilliseconds = nowMs() - t0;
+  r.bpMilliseconds = clock.milliseconds();
   r.iterations = catResult_.iterations;
   r.converged = catResult_.converged();
   r.areas = cat_.areas().size();
@@ -234,7 +229,7 @@ MapLabelling ConceptualMap::mapLabelling() const {
   MapLabelling out;
   std::vector<std::size_t> assignment;
   try {
-    JunctionTree::Params jp;
+    JunctionTreeParams jp;
     jp.marginals = false;
     jp.factorMarginals = false;
     jp.map = true;
@@ -243,7 +238,7 @@ MapLabelling ConceptualMap::mapLabelling() const {
     assignment = r.map.value().assignment;
     out.exact = true;
   } catch (const ModelTooLarge&) {
-    BPParams bp = params_.bp;
+    LoopyBPParams bp = params_.bp;
     bp.semiring = BPSemiring::MaxProduct;
     const InferenceResult r = LoopyBP(cg, bp).run();
     assignment = r.map.value().assignment;

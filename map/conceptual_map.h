@@ -41,6 +41,7 @@
 
 #include "engine/graph/inference_result.h"
 #include "engine/approx/loopy_bp.h"
+#include "engine/base/stopwatch.h"
 #include "kb/default/default_knowledge.h"
 #include "kb/instance/map_state.h"
 #include "map/area_leaves.h"
@@ -52,8 +53,8 @@ namespace loci {
 
 struct ConceptualMapParams {
   ConceptualMapGraphParams graph;
-  BPParams bp = [] {
-    BPParams p;
+  LoopyBPParams bp = [] {
+    LoopyBPParams p;
     p.tolerance = 1e-9;
     // After a local change only the messages near it move: the residual schedule
     // recomputes those first (measured 2-3x faster per update than sequential sweeps).
@@ -123,7 +124,7 @@ class ConceptualMap {
   MapLabelling mapLabelling() const;
 
  private:
-  UpdateReport update(const MapChange& change, double startedMs);
+  UpdateReport update(const MapChange& change, const Stopwatch& clock);
   void updateStructure(const MapChange& change, UpdateReport& r);
   void updateEvidence(const MapChange& change, UpdateReport& r);
   void sumOut(AreaId a);

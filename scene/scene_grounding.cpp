@@ -17,7 +17,7 @@ std::string atomName(SpatialRelation r, const std::string& x, const std::string&
 }  // namespace
 
 SceneGrounding::SceneGrounding(const Scene& scene, const std::vector<PerceivedRelation>& perceived,
-                               const dsl::Model& model, const dsl::Grounder::Params& params)
+                               const dsl::Model& model, const dsl::GrounderParams& params)
     : objects_(scene.objects.size()) {
   dsl::Instances in;
   for (const SceneObject& o : scene.objects) {

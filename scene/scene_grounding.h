@@ -33,11 +33,11 @@ class SceneGrounding {
   // Grounds `model` (the spatial axioms, or a model declaring the same names) for the
   // scene with the given perceived values. Throws loci::Error from the grounder.
   SceneGrounding(const Scene& scene, const std::vector<PerceivedRelation>& perceived, const dsl::Model& model,
-                 const dsl::Grounder::Params& params = defaultParams());
+                 const dsl::GrounderParams& params = defaultParams());
   // The grounder's defaults, with duplicate hard tables dropped: axioms (12)-(14) are
   // symmetric in y <-> z, so every binding's table appears twice.
-  static dsl::Grounder::Params defaultParams() {
-    dsl::Grounder::Params p;
+  static dsl::GrounderParams defaultParams() {
+    dsl::GrounderParams p;
     p.dropDuplicateHardFactors = true;
     return p;
   }

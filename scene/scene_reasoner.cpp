@@ -1,6 +1,6 @@
 #include "scene/scene_reasoner.h"
+#include "engine/base/stopwatch.h"
 
-#include <chrono>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -17,10 +17,6 @@
 namespace loci {
 
 namespace {
-
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 void requireBaseObject(const Scene& scene) {
   bool base = false, nonBase = false;
@@ -129,7 +125,7 @@ std::optional<std::vector<std::vector<double>>> neighbourhoodMarginals(const Fac
     for (VarId v = 0; v < n; ++v)
       if (isRelation[v] && !isFree[v]) e.clamp(v, map[v]);
     const ClampedGraph c(free, e);
-    ConstrainedEnumeration::Params ep;
+    ConstrainedEnumerationParams ep;
     ep.maxNodes = maxNodes;
     InferenceResult r;
     try {
@@ -217,12 +213,12 @@ std::string placements(double n) {
 
 // Sum-product or max-product BP, continued with damping when the undamped run does
 // not converge (warm start from its messages).
-InferenceResult runBP(const FactorGraph& g, const BPParams& p, double damping, std::size_t& iterations) {
+InferenceResult runBP(const FactorGraph& g, const LoopyBPParams& p, double damping, std::size_t& iterations) {
   LoopyBP bp(g, p);
   InferenceResult r = bp.run();
   iterations += r.iterations;
   if (!r.converged() && damping > 0.0 && p.damping < damping) {
-    BPParams q = p;
+    LoopyBPParams q = p;
     q.damping = damping;
     bp.setParams(q);
     r = bp.run();
@@ -255,9 +251,9 @@ SceneReasoning SceneReasoner::run(const Scene& scene) const {
 
 SceneReasoning SceneReasoner::run(const Scene& scene, const std::vector<PerceivedRelation>& perceived) const {
   requireBaseObject(scene);
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch clock;
   const SceneGrounding grounding(scene, perceived, spatialAxiomModel(), params_.grounding);
-  const double groundingSeconds = secondsSince(t0);
+  const double groundingSeconds = clock.seconds();
   SceneReasoning out = infer(scene, grounding);
   out.groundingSeconds = groundingSeconds;
   return out;
@@ -266,7 +262,7 @@ SceneReasoning SceneReasoner::run(const Scene& scene, const std::vector<Perceive
 bool SceneReasoner::exactOnResidual(const FactorGraph& free, const ClampedGraph& clamped, InferenceResult& r,
                                     MapResult& best, SceneReasoning& out) const {
   try {
-    JunctionTree::Params jp;
+    JunctionTreeParams jp;
     jp.map = true;
     jp.factorMarginals = false;
     const JunctionTree jt(jp);
@@ -277,7 +273,7 @@ bool SceneReasoner::exactOnResidual(const FactorGraph& free, const ClampedGraph&
       out.solver = "arc-consistency+junction-tree";
       how = "junction tree";
     } else {
-      ConstrainedEnumeration::Params ep;
+      ConstrainedEnumerationParams ep;
       ep.maxNodes = params_.residualEnumerationMaxNodes;
       ConstrainedEnumeration::Stats stats;
       r = ConstrainedEnumeration(ep).run(free, {}, &stats);
@@ -298,7 +294,7 @@ bool SceneReasoner::exactOnResidual(const FactorGraph& free, const ClampedGraph&
 
 SceneReasoning SceneReasoner::infer(const Scene& scene, const SceneGrounding& grounding) const {
   requireBaseObject(scene);
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch clock;
   const FactorGraph& g = grounding.graph();
   SceneReasoning out;
   for (const SceneObject& o : scene.objects) out.objectIds.push_back(o.id);
@@ -334,7 +330,7 @@ SceneReasoning SceneReasoner::infer(const Scene& scene, const SceneGrounding& gr
     }
   } else if (params_.method == SceneMethod::Exact || (params_.method == SceneMethod::Auto && small)) {
     try {
-      JunctionTree::Params jp;
+      JunctionTreeParams jp;
       jp.map = true;
       jp.factorMarginals = false;
       const JunctionTree jt(jp);
@@ -349,7 +345,7 @@ SceneReasoning SceneReasoner::infer(const Scene& scene, const SceneGrounding& gr
         out.reason = "junction tree too wide (largest clique 2^" +
                      std::to_string(static_cast<int>(std::lround(std::log2(clique)))) +
                      " entries); enumeration of the worlds satisfying the axioms";
-        ConstrainedEnumeration::Params ep;
+        ConstrainedEnumerationParams ep;
         ep.maxNodes = params_.enumerationMaxNodes;
         ConstrainedEnumeration::Stats stats;
         r = ConstrainedEnumeration(ep).run(g, {}, &stats);
@@ -423,7 +419,7 @@ SceneReasoning SceneReasoner::infer(const Scene& scene, const SceneGrounding& gr
         out.converged = r.converged();
         r.marginals = clamped.expandMarginals(r.marginals);
         if (r.logZ) r.logZ = *r.logZ + clamped.logConstant();
-        BPParams mp = params_.maxProduct;
+        LoopyBPParams mp = params_.maxProduct;
         mp.semiring = BPSemiring::MaxProduct;
         const InferenceResult m = runBP(free, mp, params_.dampingIfNeeded, out.iterations);
         const LocalSearchMap search(params_.search);
@@ -515,7 +511,7 @@ SceneReasoning SceneReasoner::infer(const Scene& scene, const SceneGrounding& gr
     s.map = out.feasible && out.mapWorld.get(gr.relation, gr.trajector, gr.landmark);
     out.relations.push_back(s);
   }
-  out.inferenceSeconds = secondsSince(t0);
+  out.inferenceSeconds = clock.seconds();
   return out;
 }
 

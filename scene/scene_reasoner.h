@@ -91,7 +91,7 @@ enum class SceneExactSolver { WorldForests, GroundModel };
 struct SceneReasonerParams {
   SceneMethod method = SceneMethod::Auto;
   PerceptionParams perception;
-  dsl::Grounder::Params grounding = SceneGrounding::defaultParams();
+  dsl::GrounderParams grounding = SceneGrounding::defaultParams();
   // Automatic rule.
   std::size_t maxExactNonBase = 5;
   // Exact solvers.
@@ -111,16 +111,16 @@ struct SceneReasonerParams {
   // approximate). Forced Approximate never takes this step.
   double residualEnumerationMaxNodes = 1e6;
   // Approximate.
-  BPParams sumProduct = defaultBP(BPSemiring::SumProduct);
-  BPParams maxProduct = defaultBP(BPSemiring::MaxProduct);
+  LoopyBPParams sumProduct = defaultBP(BPSemiring::SumProduct);
+  LoopyBPParams maxProduct = defaultBP(BPSemiring::MaxProduct);
   double dampingIfNeeded = 0.5;
   ApproximateMarginals approximateMarginals = ApproximateMarginals::Sampling;
   SpatialWorldSamplerParams sampler;
   double neighbourhoodMaxNodes = 1e6;  // per trajector
-  LocalSearchMap::Params search = defaultSearch();
+  LocalSearchMapParams search = defaultSearch();
 
-  static BPParams defaultBP(BPSemiring s) {
-    BPParams p;
+  static LoopyBPParams defaultBP(BPSemiring s) {
+    LoopyBPParams p;
     p.semiring = s;
     p.schedule = BPSchedule::Sequential;
     p.tolerance = 1e-4;  // marginals to 1e-4 suffice for a description
@@ -131,8 +131,8 @@ struct SceneReasonerParams {
     p.factorBeliefs = false;
     return p;
   }
-  static LocalSearchMap::Params defaultSearch() {
-    LocalSearchMap::Params p;
+  static LocalSearchMapParams defaultSearch() {
+    LocalSearchMapParams p;
     p.restarts = 10;
     p.timeLimitSeconds = 0.5;
     return p;

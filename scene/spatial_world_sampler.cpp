@@ -1,8 +1,8 @@
 #include "scene/spatial_world_sampler.h"
+#include "engine/base/stopwatch.h"
 
 #include <algorithm>
 #include <bit>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -118,10 +118,10 @@ SpatialSamples SpatialWorldSampler::run(const std::vector<bool>& base, const std
     Mask in, l;
   };
   std::vector<Option> options;
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch clock;
   const std::size_t total = params.burnIn + params.sweeps;
   for (std::size_t sweep = 0; sweep < total; ++sweep) {
-    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > params.maxSeconds) {
+    if (clock.seconds() > params.maxSeconds) {
       out.timeLimited = true;
       break;
     }

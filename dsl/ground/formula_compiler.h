@@ -24,11 +24,13 @@
 
 namespace loci::dsl {
 
+struct FormulaCompilerParams {
+  std::size_t maxVars = 8;  // widest table (in variables) built directly (aux tables: maxVars + 1)
+};
+
 class FormulaCompiler {
  public:
-  struct Params {
-    std::size_t maxVars = 8;  // widest table (in variables) built directly (aux tables: maxVars + 1)
-  };
+  using Params = FormulaCompilerParams;
 
   // `newAux(k)` adds a fresh boolean variable to the graph and returns its id;
   // `emitAux(f)` receives each auxiliary's hard equivalence factor.

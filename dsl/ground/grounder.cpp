@@ -65,7 +65,7 @@ std::string joinKey(const std::vector<std::string>& key) {
 
 class Run {
  public:
-  Run(const Model& m, const Instances& in, const ParameterSet* ps, const Grounder::Params& p)
+  Run(const Model& m, const Instances& in, const ParameterSet* ps, const GrounderParams& p)
       : m_(m), in_(in), ps_(ps), params_(p) {}
 
   GroundModel run() {
@@ -770,7 +770,7 @@ class Run {
   const Model& m_;
   const Instances& in_;
   const ParameterSet* ps_;
-  const Grounder::Params& params_;
+  const GrounderParams& params_;
   GroundModel g_;
   std::map<std::string, std::string> typeOf_;
   std::map<std::string, std::vector<std::string>> inst_;

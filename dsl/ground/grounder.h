@@ -33,17 +33,19 @@
 
 namespace loci::dsl {
 
+struct GrounderParams {
+  FormulaCompilerParams formulas;
+  std::size_t maxComponentStates = std::size_t{1} << 22;  // |tau u pa(tau)| joint states for Z
+  // A hard formula's ground table equal to one it already gave for another binding
+  // (e.g. the y <-> z swap of a symmetric axiom) is dropped: f * f = f for 0/1
+  // tables, so the distribution is the same, with fewer factors. The kept factor's
+  // provenance names the first binding; the report counts the factors kept.
+  bool dropDuplicateHardFactors = false;
+};
+
 class Grounder {
  public:
-  struct Params {
-    FormulaCompiler::Params formulas;
-    std::size_t maxComponentStates = std::size_t{1} << 22;  // |tau u pa(tau)| joint states for Z
-    // A hard formula's ground table equal to one it already gave for another binding
-    // (e.g. the y <-> z swap of a symmetric axiom) is dropped: f * f = f for 0/1
-    // tables, so the distribution is the same, with fewer factors. The kept factor's
-    // provenance names the first binding; the report counts the factors kept.
-    bool dropDuplicateHardFactors = false;
-  };
+  using Params = GrounderParams;
 
   Grounder() = default;
   explicit Grounder(Params p) : params_(p) {}

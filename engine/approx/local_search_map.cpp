@@ -1,6 +1,6 @@
 #include "engine/approx/local_search_map.h"
+#include "engine/base/stopwatch.h"
 
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -118,8 +118,8 @@ bool better(std::pair<long, double> a, std::pair<long, double> b) {
 }  // namespace
 
 MapResult LocalSearchMap::run(const FactorGraph& g, std::vector<std::size_t> initial) const {
-  const auto t0 = std::chrono::steady_clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  const Stopwatch clock;
+  auto elapsed = [&] { return clock.seconds(); };
   const std::size_t n = g.numVariables();
   if (initial.empty()) initial.assign(n, 0);
   LOCI_REQUIRE(initial.size() == n, "local search: initial assignment has the wrong size");

@@ -22,16 +22,18 @@
 
 namespace loci {
 
+struct LocalSearchMapParams {
+  std::size_t maxFlipsPerRestart = 20000;  // repair steps before giving up a restart
+  std::size_t restarts = 40;               // perturbation rounds after the first descent
+  double noise = 0.2;                      // chance of a random repair move
+  double perturbFraction = 0.3;            // at most this share of variables is randomised on restart
+  double timeLimitSeconds = 10.0;
+  std::uint64_t seed = 1;
+};
+
 class LocalSearchMap {
  public:
-  struct Params {
-    std::size_t maxFlipsPerRestart = 20000;  // repair steps before giving up a restart
-    std::size_t restarts = 40;               // perturbation rounds after the first descent
-    double noise = 0.2;                      // chance of a random repair move
-    double perturbFraction = 0.3;            // at most this share of variables is randomised on restart
-    double timeLimitSeconds = 10.0;
-    std::uint64_t seed = 1;
-  };
+  using Params = LocalSearchMapParams;
 
   LocalSearchMap() = default;
   explicit LocalSearchMap(Params p) : params_(p) {}

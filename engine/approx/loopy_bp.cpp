@@ -1,7 +1,7 @@
 #include "engine/approx/loopy_bp.h"
+#include "engine/base/stopwatch.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <ostream>
 #include <utility>
@@ -16,9 +16,6 @@ namespace {
 constexpr double kNegInf = -std::numeric_limits<double>::infinity();
 constexpr double kTiny = 1e-200;  // linear products below this are rescaled
 constexpr std::uint32_t kNoEdge = std::numeric_limits<std::uint32_t>::max();
-
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // Log of a working-domain value.
 template <bool Log> double toLogValue(double x) {
@@ -544,7 +541,7 @@ InferenceResult LoopyBP::run() {
 
 template <bool Log, bool Max>
 InferenceResult LoopyBP::runImpl() {
-  const auto t0 = Clock::now();
+  const Stopwatch clock;
   for (std::size_t a = 0; a < L_.numFactors(); ++a)
     if (logScale_[a] == kNegInf) inconsistent("factor " + std::to_string(a) + " is zero everywhere");
   for (VarId v = 0; v < L_.numVariables(); ++v)
@@ -583,7 +580,7 @@ InferenceResult LoopyBP::runImpl() {
         break;
       }
       if (updates >= limit) break;
-      if (updates % 1024 == 0 && since(t0) > p_.maxSeconds) {
+      if (updates % 1024 == 0 && clock.seconds() > p_.maxSeconds) {
         stop = StopReason::TimeLimit;
         break;
       }
@@ -591,7 +588,7 @@ InferenceResult LoopyBP::runImpl() {
       std::copy(&next_[L_.msgOff[e]], &next_[L_.msgOff[e + 1]], M + L_.msgOff[e]);
       heap.update(e, 0.0);
       ++updates;
-      if (p_.progress && updates % ne == 0) p_.progress({updates / ne, heap.topKey(), since(t0)});
+      if (p_.progress && updates % ne == 0) p_.progress({updates / ne, heap.topKey(), clock.seconds()});
       const std::uint32_t i = L_.edgeVar[e], a = L_.edgeFactor[e];
       refreshProd<Log>(i, M, prod_.data());
       for (std::uint32_t e2 = L_.varEdgeBegin[i]; e2 < L_.varEdgeBegin[i + 1]; ++e2) {
@@ -612,7 +609,7 @@ InferenceResult LoopyBP::runImpl() {
       prodNext_.resize(prod_.size());
     }
     while (passes < p_.maxIterations) {
-      if (since(t0) > p_.maxSeconds) {
+      if (clock.seconds() > p_.maxSeconds) {
         stop = StopReason::TimeLimit;
         break;
       }
@@ -637,7 +634,7 @@ InferenceResult LoopyBP::runImpl() {
       }
       ++passes;
       maxDiff = md;
-      if (p_.progress) p_.progress({passes, md, since(t0)});
+      if (p_.progress) p_.progress({passes, md, clock.seconds()});
       if (md <= tol) {
         stop = StopReason::Converged;
         break;
@@ -652,7 +649,7 @@ InferenceResult LoopyBP::runImpl() {
   r.maxDiff = maxDiff;
   beliefs<Log, Max>(r);
   if constexpr (Max) decodeMap<Log>(r);
-  r.seconds = since(t0);
+  r.seconds = clock.seconds();
   return r;
 }
 

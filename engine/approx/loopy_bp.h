@@ -92,14 +92,14 @@ std::string toString(BPSchedule s);
 // "parallel", "sequential", "random", "residual"; nullopt otherwise.
 std::optional<BPSchedule> parseBPSchedule(const std::string& name);
 
-// What a run reports between passes (BPParams::progress).
+// What a run reports between passes (LoopyBPParams::progress).
 struct BPProgress {
   std::size_t passes = 0;  // completed (Residual: updates / edges)
   double maxDiff = 0.0;    // largest message change of the last pass (Residual: largest residual)
   double seconds = 0.0;    // since run() started
 };
 
-struct BPParams {
+struct LoopyBPParams {
   BPSemiring semiring = BPSemiring::SumProduct;
   BPSchedule schedule = BPSchedule::Sequential;
   bool logDomain = false;    // messages and tables as logarithms (slower, no underflow)
@@ -116,7 +116,7 @@ struct BPParams {
 
 class LoopyBP {
  public:
-  using Params = BPParams;
+  using Params = LoopyBPParams;
 
   // The object keeps its own copy of the graph (setFactor changes it); pass an rvalue
   // to move a large graph in instead of copying it.

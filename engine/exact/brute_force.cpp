@@ -1,6 +1,6 @@
 #include "engine/exact/brute_force.h"
+#include "engine/base/stopwatch.h"
 
-#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -9,7 +9,7 @@
 namespace loci {
 
 InferenceResult BruteForce::run(const FactorGraph& g0, const Evidence& e) const {
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch clock;
   const FactorGraph g = e.empty() ? g0 : condition(g0, e);
   const auto cards = g.cards();
   const std::size_t total = tableSize(cards);
@@ -76,7 +76,7 @@ InferenceResult BruteForce::run(const FactorGraph& g0, const Evidence& e) const 
   map.exact = true;
   r.map = map;
   r.stop = StopReason::Exact;
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.seconds = clock.seconds();
   return r;
 }
 

@@ -14,11 +14,13 @@
 
 namespace loci {
 
+struct BruteForceParams {
+  std::size_t maxStates = std::size_t{1} << 24;  // refuse larger joint spaces
+};
+
 class BruteForce {
  public:
-  struct Params {
-    std::size_t maxStates = std::size_t{1} << 24;  // refuse larger joint spaces
-  };
+  using Params = BruteForceParams;
 
   BruteForce() = default;
   explicit BruteForce(Params p) : params_(p) {}

@@ -1,7 +1,7 @@
 #include "engine/exact/constrained_enumeration.h"
+#include "engine/base/stopwatch.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -26,7 +26,7 @@ bool hasZero(const Factor& f) {
 // One search over a fixed order; the state of the recursion lives here.
 class Search {
  public:
-  Search(const FactorGraph& g, const std::vector<VarId>& order, const ConstrainedEnumeration::Params& p)
+  Search(const FactorGraph& g, const std::vector<VarId>& order, const ConstrainedEnumerationParams& p)
       : g_(g), p_(p), order_(order), n_(g.numVariables()) {
     pos_.assign(n_, 0);
     for (std::size_t k = 0; k < n_; ++k) pos_[order_[k]] = k;
@@ -188,7 +188,7 @@ class Search {
   }
 
   const FactorGraph& g_;
-  const ConstrainedEnumeration::Params& p_;
+  const ConstrainedEnumerationParams& p_;
   const std::vector<VarId>& order_;
   std::size_t n_;
   std::vector<std::size_t> pos_, offset_;
@@ -262,7 +262,7 @@ std::vector<VarId> ConstrainedEnumeration::order(const FactorGraph& g) {
 }
 
 InferenceResult ConstrainedEnumeration::run(const FactorGraph& g0, const Evidence& e, Stats* stats) const {
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch clock;
   const FactorGraph g = e.empty() ? g0 : condition(g0, e);
   const std::vector<VarId> ord = order(g);
   Search search(g, ord, params_);
@@ -295,7 +295,7 @@ InferenceResult ConstrainedEnumeration::run(const FactorGraph& g0, const Evidenc
   r.map = map;
   r.stop = StopReason::Exact;
   r.iterations = static_cast<std::size_t>(search.stats.nodes);
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.seconds = clock.seconds();
   return r;
 }
 

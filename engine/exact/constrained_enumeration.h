@@ -36,13 +36,15 @@
 
 namespace loci {
 
+struct ConstrainedEnumerationParams {
+  double maxNodes = 5e7;       // search nodes before giving up (ModelTooLarge); <= 0: no limit
+  bool forwardChecking = true;  // ban states of a factor's last free variable
+  bool marginals = true;        // per-variable marginals (log Z and MAP are always computed)
+};
+
 class ConstrainedEnumeration {
  public:
-  struct Params {
-    double maxNodes = 5e7;       // search nodes before giving up (ModelTooLarge); <= 0: no limit
-    bool forwardChecking = true;  // ban states of a factor's last free variable
-    bool marginals = true;        // per-variable marginals (log Z and MAP are always computed)
-  };
+  using Params = ConstrainedEnumerationParams;
 
   struct Stats {
     double nodes = 0;      // search nodes visited (assignments of one variable)

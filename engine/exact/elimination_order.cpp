@@ -311,7 +311,7 @@ std::vector<VarId> greedyOrderBitset(const InteractionGraph& g, const std::vecto
 
 // An empty result means a greedy heuristic gave up (a clique above giveUpLog, in nats).
 std::vector<VarId> orderBy(const InteractionGraph& g, const std::vector<std::size_t>& cards, Ordering how,
-                           const EliminationOrder::Params& p, double giveUpLog = std::numeric_limits<double>::infinity()) {
+                           const EliminationOrderParams& p, double giveUpLog = std::numeric_limits<double>::infinity()) {
   switch (how) {
     case Ordering::Amd: return amdOrder(g);
     case Ordering::Camd: return camdOrder(g, cards, p.camdGroups);

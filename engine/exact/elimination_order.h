@@ -35,25 +35,27 @@ struct EliminationCost {
   bool equals(const EliminationCost& other) const;
 };
 
+struct EliminationOrderParams {
+  Ordering method = Ordering::Best;
+  // CAMD constraint group per variable (lower groups are eliminated first). Empty:
+  // grouped by cardinality, fewer states first.
+  std::vector<int> camdGroups;
+  // The greedy heuristics cost O(n * degree^3); Best skips them on larger graphs and
+  // an explicit request throws ModelTooLarge.
+  std::size_t greedyMaxVariables = 20000;
+  // Up to this many variables the greedy heuristics keep the graph as bitsets
+  // (n^2 / 8 bytes); above, as sorted neighbour lists. Both give the same order.
+  std::size_t bitsetMaxVariables = 4096;
+  // Best: orders whose largest clique exceeds this are used only when no candidate
+  // fits, and a greedy candidate stops at its first such clique (or one above the best
+  // total so far). The junction tree sets its table limit here, so a model far too
+  // wide for exact inference is refused quickly.
+  double giveUpAboveEntries = std::numeric_limits<double>::infinity();
+};
+
 class EliminationOrder {
  public:
-  struct Params {
-    Ordering method = Ordering::Best;
-    // CAMD constraint group per variable (lower groups are eliminated first). Empty:
-    // grouped by cardinality, fewer states first.
-    std::vector<int> camdGroups;
-    // The greedy heuristics cost O(n * degree^3); Best skips them on larger graphs and
-    // an explicit request throws ModelTooLarge.
-    std::size_t greedyMaxVariables = 20000;
-    // Up to this many variables the greedy heuristics keep the graph as bitsets
-    // (n^2 / 8 bytes); above, as sorted neighbour lists. Both give the same order.
-    std::size_t bitsetMaxVariables = 4096;
-    // Best: orders whose largest clique exceeds this are used only when no candidate
-    // fits, and a greedy candidate stops at its first such clique (or one above the best
-    // total so far). The junction tree sets its table limit here, so a model far too
-    // wide for exact inference is refused quickly.
-    double giveUpAboveEntries = std::numeric_limits<double>::infinity();
-  };
+  using Params = EliminationOrderParams;
 
   EliminationOrder() = default;
   // An order given by the caller (a permutation of 0..n-1), costed on g.

@@ -1,7 +1,7 @@
 #include "engine/exact/junction_tree.h"
+#include "engine/base/stopwatch.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <iomanip>
 #include <limits>
@@ -541,18 +541,18 @@ std::string sci(double x) {
 EliminationOrder JunctionTree::plan(const FactorGraph& g, const Evidence& e) const {
   const FactorGraph gc = e.empty() ? FactorGraph() : condition(g, e);
   const FactorGraph& model = e.empty() ? g : gc;
-  EliminationOrder::Params op = params_.ordering;
+  EliminationOrderParams op = params_.ordering;
   op.giveUpAboveEntries = std::min(op.giveUpAboveEntries, params_.maxCliqueEntries);
   return EliminationOrder::compute(InteractionGraph(model), model.cards(), op);
 }
 
 InferenceResult JunctionTree::run(const FactorGraph& g, const Evidence& e) const {
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch clock;
   std::optional<FactorGraph> conditioned;
   if (!e.empty()) conditioned = condition(g, e);
   const FactorGraph& gc = conditioned ? *conditioned : g;
 
-  EliminationOrder::Params op = params_.ordering;
+  EliminationOrderParams op = params_.ordering;
   op.giveUpAboveEntries = std::min(op.giveUpAboveEntries, params_.maxCliqueEntries);
   const EliminationOrder order = EliminationOrder::compute(InteractionGraph(gc), gc.cards(), op);
   const EliminationCost& cost = order.cost();
@@ -624,7 +624,7 @@ InferenceResult JunctionTree::run(const FactorGraph& g, const Evidence& e) const
     if (r.logZ) map.logProbability = map.logScore - *r.logZ;
     r.map = std::move(map);
   }
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.seconds = clock.seconds();
   return r;
 }
 

@@ -37,16 +37,18 @@
 
 namespace loci {
 
+struct JunctionTreeParams {
+  EliminationOrderParams ordering;                     // heuristic (Best by default)
+  double maxCliqueEntries = double(std::size_t{1} << 27);  // largest table allowed (1 GiB of doubles)
+  double maxTotalEntries = double(std::size_t{1} << 28);   // all tables together (2 GiB)
+  bool marginals = true;         // sum-product: variable marginals and log Z
+  bool factorMarginals = true;   // marginal over each factor's scope (needs marginals)
+  bool map = false;              // max-product MAP assignment
+};
+
 class JunctionTree {
  public:
-  struct Params {
-    EliminationOrder::Params ordering;                     // heuristic (Best by default)
-    double maxCliqueEntries = double(std::size_t{1} << 27);  // largest table allowed (1 GiB of doubles)
-    double maxTotalEntries = double(std::size_t{1} << 28);   // all tables together (2 GiB)
-    bool marginals = true;         // sum-product: variable marginals and log Z
-    bool factorMarginals = true;   // marginal over each factor's scope (needs marginals)
-    bool map = false;              // max-product MAP assignment
-  };
+  using Params = JunctionTreeParams;
 
   JunctionTree() = default;
   explicit JunctionTree(Params p) : params_(std::move(p)) {}

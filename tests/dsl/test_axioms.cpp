@@ -130,7 +130,7 @@ void checkAgainstDirect(std::size_t n, std::size_t b, std::size_t maxVars, unsig
     in.addObservation("perceived_On", {objectName(pairs[k].first), objectName(pairs[k].second)}, perOn[k]);
     in.addObservation("perceived_In", {objectName(pairs[k].first), objectName(pairs[k].second)}, perIn[k]);
   }
-  Grounder::Params gp;
+  GrounderParams gp;
   gp.formulas.maxVars = maxVars;
   gp.dropDuplicateHardFactors = dedupe;
   GroundModel g = Grounder(gp).ground(model, in);
@@ -197,7 +197,7 @@ TEST(AxiomModel, AuxiliaryChainsKeepMarginalsExact) {
 // The marginals stay exact.
 TEST(AxiomModel, DuplicateHardTablesDroppedKeepMarginalsExact) {
   const Model model = axiomModel();
-  Grounder::Params gp;
+  GrounderParams gp;
   gp.dropDuplicateHardFactors = true;
   for (std::size_t n = 3; n <= 6; ++n) {
     const std::size_t b = 1 + n % 2, m = n - b;

@@ -62,7 +62,7 @@ TEST(FormulaCompiler, AuxiliariesKeepTheModels) {
     for (int i = 0; i < 4; ++i) kids.push_back(randomProp(rng, cards, 2));
     const Prop f = Prop::disjunction(std::move(kids));
     if (f.isConst()) continue;
-    FormulaCompiler::Params p;
+    FormulaCompilerParams p;
     p.maxVars = 3;
     std::vector<Factor> emitted;
     FormulaCompiler c(

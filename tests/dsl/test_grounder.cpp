@@ -103,7 +103,7 @@ TEST(ChainGraph, InfeasibleNormalisationIsRefused) {
       "potential xx: x(s), x(t) for s: T, t: T where s != t { default: 1 }\n";
   Instances in;
   for (int i = 0; i < 8; ++i) in.addInstance("T", "t" + std::to_string(i));
-  Grounder::Params gp;
+  GrounderParams gp;
   gp.maxComponentStates = 1000;
   EXPECT_THROW(Grounder(gp).ground(compile(text), in), ModelTooLarge);
 }
@@ -183,7 +183,7 @@ TEST(Formulas, WeightedExistentialThroughAuxiliariesMatchesDirectSemantics) {
           rel[i][j] = 1;
           in.addRelation("r", {"t" + std::to_string(i), "t" + std::to_string(j)});
         }
-    Grounder::Params gp;
+    GrounderParams gp;
     gp.formulas.maxVars = 3;
     GroundModel g = Grounder(gp).ground(model, in);
     InferenceResult res = BruteForce().run(g.graph);

@@ -19,12 +19,12 @@ void expectMatchesBruteForce(const FactorGraph& g, const Evidence& e, bool forwa
   try {
     exact = BruteForce().run(g, e);
   } catch (const InconsistentEvidence&) {
-    ConstrainedEnumeration::Params p;
+    ConstrainedEnumerationParams p;
     p.forwardChecking = forwardChecking;
     EXPECT_THROW(ConstrainedEnumeration(p).run(g, e), InconsistentEvidence) << "seed " << seed;
     return;
   }
-  ConstrainedEnumeration::Params p;
+  ConstrainedEnumerationParams p;
   p.forwardChecking = forwardChecking;
   ConstrainedEnumeration::Stats stats;
   const InferenceResult r = ConstrainedEnumeration(p).run(g, e, &stats);
@@ -139,7 +139,7 @@ TEST(ConstrainedEnumeration, SaysWhenNothingIsFeasibleAndWhenTooLarge) {
 
   FactorGraph free;
   for (int i = 0; i < 16; ++i) free.addVariable(Variable("v" + std::to_string(i), 2));
-  ConstrainedEnumeration::Params p;
+  ConstrainedEnumerationParams p;
   p.maxNodes = 1000;
   EXPECT_THROW(ConstrainedEnumeration(p).run(free), ModelTooLarge);
 }

@@ -66,7 +66,7 @@ TEST(EliminationOrder, PermutationsWithCorrectCostAndBestIsBest) {
     const auto cards = g.cards();
     double bestOfAll = 1e300;
     for (Ordering h : kHeuristics) {
-      EliminationOrder::Params p;
+      EliminationOrderParams p;
       p.method = h;
       const EliminationOrder eo = EliminationOrder::compute(ig, cards, p);
       std::vector<VarId> sorted = eo.order();
@@ -90,7 +90,7 @@ TEST(EliminationOrder, BitsetAndListGreedyAgree) {
     const FactorGraph g = seed % 2 ? rm.grid(6, 7) : rm.dense(70, 60, 3);  // 70 nodes: two bitset words
     const InteractionGraph ig(g);
     for (Ordering h : {Ordering::MinFill, Ordering::MinDegree, Ordering::MinWeight}) {
-      EliminationOrder::Params bitset, lists;
+      EliminationOrderParams bitset, lists;
       bitset.method = lists.method = h;
       lists.bitsetMaxVariables = 0;
       EXPECT_EQ(EliminationOrder::compute(ig, g.cards(), bitset).order(),
@@ -104,7 +104,7 @@ TEST(EliminationOrder, TreesHaveWidthOne) {
   testing::RandomModels rm(5);
   const FactorGraph g = rm.tree(30);
   for (Ordering h : kHeuristics) {
-    EliminationOrder::Params p;
+    EliminationOrderParams p;
     p.method = h;
     p.camdGroups.assign(g.numVariables(), 0);  // unconstrained: by default CAMD orders by cardinality
     EXPECT_EQ(EliminationOrder::compute(InteractionGraph(g), g.cards(), p).cost().width, 1u) << toString(h);
@@ -120,7 +120,7 @@ TEST(EliminationOrder, RejectsNonPermutations) {
 TEST(EliminationOrder, CamdHonoursGroups) {
   testing::RandomModels rm(8);
   const FactorGraph g = rm.grid(4, 4);
-  EliminationOrder::Params p;
+  EliminationOrderParams p;
   p.method = Ordering::Camd;
   p.camdGroups.assign(16, 1);
   for (VarId v : {0u, 5u, 10u, 15u}) p.camdGroups[v] = 0;  // these first

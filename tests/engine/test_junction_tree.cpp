@@ -26,7 +26,7 @@ void expectSameFactorMarginals(const InferenceResult& a, const InferenceResult& 
 // JT sum-product and max-product against enumeration on one model.
 void crossCheck(const FactorGraph& g, const Evidence& e, const std::string& what) {
   SCOPED_TRACE(what);
-  JunctionTree::Params p;
+  JunctionTreeParams p;
   p.map = true;
   const InferenceResult jt = JunctionTree(p).run(g, e);
   const InferenceResult bf = BruteForce().run(g, e);
@@ -88,7 +88,7 @@ TEST(JunctionTree, EveryOrderingGivesTheSameAnswer) {
   const InferenceResult bf = BruteForce().run(g);
   for (Ordering ord : {Ordering::Amd, Ordering::Camd, Ordering::MinFill, Ordering::MinDegree, Ordering::MinWeight,
                        Ordering::Best}) {
-    JunctionTree::Params p;
+    JunctionTreeParams p;
     p.ordering.method = ord;
     const InferenceResult jt = JunctionTree(p).run(g);
     EXPECT_NEAR(*jt.logZ, *bf.logZ, 1e-10) << toString(ord);
@@ -122,7 +122,7 @@ TEST(JunctionTree, ClampedVariablesDoNotWidenCliques) {
   const FactorGraph g = rm.grid(4, 4);
   Evidence e;
   for (VarId v = 4; v < 8; ++v) e.clamp(v, 0);  // a whole row: cuts the grid in two
-  JunctionTree::Params p;
+  JunctionTreeParams p;
   p.ordering.method = Ordering::MinFill;
   const JunctionTree jt(p);
   EXPECT_LT(jt.plan(g, e).cost().width, jt.plan(g).cost().width);
@@ -145,7 +145,7 @@ TEST(JunctionTree, InconsistentEvidenceNamesIt) {
     EXPECT_NE(msg.find("door=open"), std::string::npos) << msg;
     EXPECT_NE(msg.find("light=off"), std::string::npos) << msg;
   }
-  JunctionTree::Params mapOnly;
+  JunctionTreeParams mapOnly;
   mapOnly.marginals = false;
   mapOnly.map = true;
   EXPECT_THROW(JunctionTree(mapOnly).run(g, e), InconsistentEvidence);
@@ -164,7 +164,7 @@ TEST(JunctionTree, RefusesTooLargeModelsWithSizeAndWidth) {
   o.minCard = o.maxCard = 2;
   RandomModels rm(3, o);
   const FactorGraph g = rm.grid(5, 5);
-  JunctionTree::Params p;
+  JunctionTreeParams p;
   p.ordering.method = Ordering::MinFill;
   p.maxCliqueEntries = 16;
   const EliminationCost cost = JunctionTree(p).plan(g).cost();

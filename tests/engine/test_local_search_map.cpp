@@ -24,7 +24,7 @@ TEST(LocalSearchMap, ReachesTheExactOptimumOnSmallModels) {
     } catch (const InconsistentEvidence&) {
       continue;  // no feasible assignment: covered by SaysWhenNothingIsFeasible
     }
-    LocalSearchMap::Params p;
+    LocalSearchMapParams p;
     p.seed = seed;
     const MapResult ls = LocalSearchMap(p).run(g);
     ASSERT_TRUE(ls.feasible) << "seed " << seed;

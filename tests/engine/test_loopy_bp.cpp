@@ -15,8 +15,8 @@ namespace {
 constexpr BPSchedule kSchedules[] = {BPSchedule::Parallel, BPSchedule::Sequential, BPSchedule::Random,
                                      BPSchedule::Residual};
 
-BPParams params(BPSchedule s, bool log = false, BPSemiring sr = BPSemiring::SumProduct) {
-  BPParams p;
+LoopyBPParams params(BPSchedule s, bool log = false, BPSemiring sr = BPSemiring::SumProduct) {
+  LoopyBPParams p;
   p.schedule = s;
   p.logDomain = log;
   p.semiring = sr;
@@ -165,7 +165,7 @@ TEST(LoopyBP, EvidenceEqualsBPOnTheConditionedGraph) {
     std::vector<double> w(g.variable(3).card(), 0.5);
     w[0] = 3.0;
     e.likelihood(3, w);
-    BPParams p;
+    LoopyBPParams p;
     p.tolerance = 1e-13;
     const InferenceResult a = LoopyBP(g, e, p).run();
     const InferenceResult b = LoopyBP(condition(g, e), p).run();
@@ -223,7 +223,7 @@ TEST(LoopyBP, MaxProductReportsAnInfeasibleDecodeOnALoop) {
   g.addFactor(Factor({0, 1}, {2, 2}, neq));
   g.addFactor(Factor({1, 2}, {2, 2}, neq));
   g.addFactor(Factor({0, 2}, {2, 2}, neq));
-  BPParams p = params(BPSchedule::Sequential, false, BPSemiring::MaxProduct);
+  LoopyBPParams p = params(BPSchedule::Sequential, false, BPSemiring::MaxProduct);
   p.maxIterations = 50;
   const InferenceResult r = LoopyBP(g, p).run();
   ASSERT_TRUE(r.map.has_value());
@@ -244,7 +244,7 @@ TEST(LoopyBP, WeakLoopyGraphsConvergeNearExact) {
     testing::RandomModels rm(400 + seed, o);
     const FactorGraph g = seed % 2 ? rm.grid(3, 3) : rm.dense(7, 8, 3);
     const InferenceResult ex = BruteForce().run(g);
-    BPParams p;
+    LoopyBPParams p;
     p.tolerance = 1e-12;
     LoopyBP bp(g, p);
     const InferenceResult r = bp.run();
@@ -266,7 +266,7 @@ TEST(LoopyBP, AllSchedulesAndDomainsReachTheSameFixedPoint) {
   o.logScale = 0.5;
   testing::RandomModels rm(500, o);
   const FactorGraph g = rm.grid(6, 6);
-  BPParams p;
+  LoopyBPParams p;
   p.tolerance = 1e-13;
   const InferenceResult ref = LoopyBP(g, p).run();
   ASSERT_EQ(ref.stop, StopReason::Converged);
@@ -307,7 +307,7 @@ FactorGraph spinGlass(std::uint64_t seed) {
 
 TEST(LoopyBP, DampingConvergesWhereUndampedBPCycles) {
   const FactorGraph g = spinGlass(2);
-  BPParams p;
+  LoopyBPParams p;
   p.maxIterations = 2000;
   for (BPSchedule s : {BPSchedule::Parallel, BPSchedule::Sequential}) {
     p.schedule = s;
@@ -337,7 +337,7 @@ TEST(LoopyBP, HardZerosNeverGiveNaNAndZeroDetectionIsSound) {
     testing::RandomModels rm(600 + seed, o);
     const FactorGraph g = seed % 2 ? rm.grid(3, 3) : rm.dense(7, 9, 3);
     for (bool log : {false, true}) {
-      BPParams p;
+      LoopyBPParams p;
       p.logDomain = log;
       p.maxIterations = 200;
       p.schedule = seed % 4 < 2 ? BPSchedule::Sequential : BPSchedule::Residual;
@@ -426,7 +426,7 @@ TEST(LoopyBP, LimitsSetTheStopReason) {
   testing::RandomModels rm(700);
   const FactorGraph g = rm.grid(5, 5);
   for (BPSchedule s : kSchedules) {
-    BPParams p;
+    LoopyBPParams p;
     p.schedule = s;
     p.tolerance = 0.0;
     p.maxIterations = 3;
@@ -448,7 +448,7 @@ TEST(LoopyBP, ProgressIsReportedAfterEveryPass) {
   testing::RandomModels rm(701);
   const FactorGraph g = rm.grid(4, 4);
   for (BPSchedule s : kSchedules) {
-    BPParams p;
+    LoopyBPParams p;
     p.schedule = s;
     p.tolerance = 1e-10;
     std::vector<BPProgress> seen;
@@ -478,7 +478,7 @@ TEST(LoopyBP, WarmStartReachesTheColdFixedPoint) {
   testing::RandomModels rm(800, o);
   FactorGraph g = rm.grid(6, 6);
   for (BPSchedule s : kSchedules) {
-    BPParams p;
+    LoopyBPParams p;
     p.schedule = s;
     p.tolerance = 1e-12;
     LoopyBP bp(g, p);
@@ -531,7 +531,7 @@ TEST(LoopyBP, WarmStartForgetsZerosOfTheOldModel) {
   f[0] = 1.0;
   FactorGraph z = g;
   z.setFactor(0, f);
-  BPParams p;
+  LoopyBPParams p;
   p.tolerance = 1e-12;
   LoopyBP bp(z, p);
   bp.run();
@@ -544,7 +544,7 @@ TEST(LoopyBP, WarmStartForgetsZerosOfTheOldModel) {
 TEST(LoopyBP, RejectsBadParametersAndPrints) {
   testing::RandomModels rm(1000);
   const FactorGraph g = rm.chain(3);
-  BPParams p;
+  LoopyBPParams p;
   p.damping = 1.0;
   EXPECT_THROW(LoopyBP(g, p), InvalidArgument);
   p.damping = 0.0;

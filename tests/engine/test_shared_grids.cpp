@@ -42,7 +42,7 @@ TEST(SharedGrids, ConceptualSampleMatchesLibdaiJunctionTree) {
   const ReferenceMarginals jt = readReferenceMarginalsFile(ref);
   for (BPSchedule s : {BPSchedule::Parallel, BPSchedule::Sequential, BPSchedule::Random, BPSchedule::Residual})
     for (bool log : {false, true}) {
-      BPParams p;
+      LoopyBPParams p;
       p.schedule = s;
       p.logDomain = log;
       const InferenceResult r = LoopyBP(g, p).run();
@@ -76,7 +76,7 @@ TEST(SharedGrids, Grid100MatchesLibdaiBPFixedPoint) {
   ASSERT_EQ(g.numVariables(), 10000u);
   ASSERT_EQ(g.numFactors(), 29800u);
   const ReferenceMarginals bp = readReferenceMarginalsFile(ref);
-  BPParams p;  // sequential, tol 1e-9: the fastest schedule here (bench/bench_bp)
+  LoopyBPParams p;  // sequential, tol 1e-9: the fastest schedule here (bench/bench_bp)
   const InferenceResult r = LoopyBP(g, p).run();
   ASSERT_EQ(r.stop, StopReason::Converged);
   EXPECT_LE(worstDiff(g, r, bp), 1e-6);

@@ -51,7 +51,7 @@ TEST(Uai2014, JunctionTreeMatchesTheReferenceAnswers) {
     const UaiModel model = UaiFormat::read(path);
     Evidence ev;
     if (fs::exists(path + ".evid")) ev = UaiFormat::readEvidence(path + ".evid", model.graph);
-    JunctionTree::Params params;
+    JunctionTreeParams params;
     params.map = fs::exists(path + ".MAP");
     const JunctionTree jt(params);
     const EliminationCost cost = jt.plan(model.graph, ev).cost();

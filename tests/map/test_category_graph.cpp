@@ -18,8 +18,8 @@ namespace {
 
 using namespace maptest;
 
-BPParams tightBP() {
-  BPParams p;
+LoopyBPParams tightBP() {
+  LoopyBPParams p;
   p.tolerance = 1e-12;
   p.maxIterations = 5000;
   return p;

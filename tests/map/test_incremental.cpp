@@ -111,7 +111,7 @@ TEST(LoopyBPSetMessage, SeedingConvergedMessagesGivesTheSameFixedPointAtOnce) {
     testing::RandomModelOptions o;
     o.logScale = 0.5;
     const FactorGraph g = testing::RandomModels(seed, o).grid(3, 3);
-    BPParams p;
+    LoopyBPParams p;
     p.tolerance = 1e-12;
     LoopyBP a(g, p);
     const InferenceResult ra = a.run();

@@ -362,7 +362,7 @@ TEST(SceneReasoner, AutoIsExactOnWhatArcConsistencyLeavesFree) {
       const SceneGrounding grounding(s, perceiveRelations(s), spatialAxiomModel());
       const auto forced = ArcConsistency::forcedStates(grounding.graph());
       ASSERT_TRUE(forced.has_value());
-      ConstrainedEnumeration::Params ep;
+      ConstrainedEnumerationParams ep;
       ep.maxNodes = 5e7;
       const InferenceResult e = ConstrainedEnumeration(ep).run(condition(grounding.graph(), *forced));
       ++compared;

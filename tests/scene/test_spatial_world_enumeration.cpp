@@ -29,7 +29,7 @@ using namespace spatialtest;
 void expectSameAsGeneric(const Scene& s, const std::string& what) {
   const auto perceived = perceiveRelations(s);
   const SceneGrounding grounding(s, perceived, spatialAxiomModel());
-  ConstrainedEnumeration::Params gp;
+  ConstrainedEnumerationParams gp;
   gp.maxNodes = 0;
   ConstrainedEnumeration::Stats stats;
   InferenceResult generic;
@@ -106,7 +106,7 @@ TEST(SpatialWorldEnumeration, PruningStaysWithinTheReportedBound) {
       } catch (const InconsistentEvidence&) {
         continue;
       }
-      SpatialWorldEnumeration::Params p;
+      SpatialWorldEnumerationParams p;
       p.pruneBelow = 1e-4;
       const SpatialWorlds w = SpatialWorldEnumeration::run(bases(s), perceived, p);
       pruned += w.droppedMass > 0 ? 1 : 0;
@@ -136,7 +136,7 @@ TEST(SpatialWorldEnumeration, RefusesImpossibleEvidenceAndBadInput) {
   bad.landmark = 0;
   bad.p = 0.5;
   EXPECT_THROW(SpatialWorldEnumeration::run(bases(s), {bad}), InvalidArgument);
-  SpatialWorldEnumeration::Params p;
+  SpatialWorldEnumerationParams p;
   p.maxNodes = 10;
   EXPECT_THROW(SpatialWorldEnumeration::run(bases(testing::randomScene(5, 1, 0.0, rng, 0.0, 0.2)), {}, p), ModelTooLarge);
 }

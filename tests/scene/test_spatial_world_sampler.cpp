@@ -39,7 +39,7 @@ TEST(SpatialWorldSampler, MarginalsApproachTheExactOnes) {
       const Scene s = testing::randomScene(n, b, trial == 0 ? 0.0 : 0.8, rng, 0.0, 0.2);
       const auto perceived = perceiveRelations(s);
       const SpatialWorlds exact = SpatialWorldEnumeration::run(bases(s), perceived);
-      SpatialWorldSampler::Params p;
+      SpatialWorldSamplerParams p;
       p.sweeps = 3000;
       p.maxSeconds = 1e9;  // a fixed amount of work, whatever the machine's load
       p.seed = 7 + static_cast<std::uint64_t>(trial);
