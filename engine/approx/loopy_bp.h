@@ -85,6 +85,8 @@
 
 namespace loci {
 
+class Stopwatch;
+
 enum class BPSchedule { Parallel, Sequential, Random, Residual };
 enum class BPSemiring { SumProduct, MaxProduct };
 
@@ -162,7 +164,25 @@ class LoopyBP {
   void resetZeroMessages();
   [[noreturn]] void inconsistent(const std::string& where) const;
 
+  // How a schedule's run ended.
+  struct ScheduleRun {
+    std::size_t passes = 0;
+    double maxDiff = 0.0;
+    StopReason stop = StopReason::IterationLimit;
+  };
+
   template <bool Log, bool Max> InferenceResult runImpl();
+  // The schedules, one unit each (bp_schedule_<name>.cpp): each runs from the current
+  // messages to convergence or a limit, keeping prod_ up to date.
+  template <bool Log, bool Max> ScheduleRun runParallel(const Stopwatch& clock);
+  template <bool Log, bool Max> ScheduleRun runSequential(const Stopwatch& clock);
+  template <bool Log, bool Max> ScheduleRun runRandom(const Stopwatch& clock);
+  template <bool Log, bool Max> ScheduleRun runResidual(const Stopwatch& clock);
+  // The loop of the schedules that work in passes (pass() updates every message once
+  // and returns the largest change): time limit, progress, convergence.
+  ScheduleRun passLoop(const Stopwatch& clock, const std::function<double()>& pass);
+
+  // Kernels (bp_kernels.h).
   template <bool Log> bool cavity(std::uint32_t j, std::uint32_t exclude, const double* M, double* out) const;
   template <bool Log, bool Max> bool computeGeneric(std::uint32_t e, const double* M, double* out);
   template <bool Log> void refreshProd(std::uint32_t v, const double* M, double* P) const;
@@ -175,6 +195,7 @@ class LoopyBP {
   double updateGeneric(std::uint32_t e, const double* M, double* dst, const double* old);
   template <bool Log, bool Max>
   bool pairMessage(const PairEdge& pe, const double* M, const double* P, double& o0, double& o1) const;
+  // Results (bp_beliefs.cpp, bp_map_decoding.cpp).
   template <bool Log, bool Max> void beliefs(InferenceResult& r);
   template <bool Log> void decodeMap(InferenceResult& r);
 

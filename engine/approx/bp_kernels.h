@@ -1,0 +1,306 @@
+// Internal to LoopyBP, not a public header: the message-update kernels (linear and log
+// domain) that every schedule runs, and the working-domain helpers they share.
+//
+// Included by the units of loopy BP (loopy_bp.cpp, bp_schedule_*.cpp, bp_beliefs.cpp,
+// bp_map_decoding.cpp) so that the schedules' inner loops inline the kernels. The
+// equations they implement are documented in loopy_bp.h.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "engine/approx/loopy_bp.h"
+
+namespace loci {
+
+namespace bp {
+
+constexpr double kNegInf = -std::numeric_limits<double>::infinity();
+constexpr double kTiny = 1e-200;  // linear products below this are rescaled
+constexpr std::uint32_t kNoEdge = std::numeric_limits<std::uint32_t>::max();
+
+// Log, and linear value, of a working-domain value.
+template <bool Log> double toLogValue(double x) {
+  if constexpr (Log) return x;
+  else return x > 0.0 ? std::log(x) : kNegInf;
+}
+template <bool Log> double toLinValue(double x) {
+  if constexpr (Log) return std::exp(x);
+  else return x;
+}
+
+// Normalises a working-domain vector to sum 1 (log: log-sum-exp 0); false when all zero.
+template <bool Log> bool normalise(double* v, std::uint32_t c) {
+  if constexpr (Log) {
+    double mx = kNegInf;
+    for (std::uint32_t s = 0; s < c; ++s) mx = std::max(mx, v[s]);
+    if (mx == kNegInf) return false;
+    double acc = 0.0;
+    for (std::uint32_t s = 0; s < c; ++s) acc += std::exp(v[s] - mx);
+    const double lse = mx + std::log(acc);
+    for (std::uint32_t s = 0; s < c; ++s) v[s] -= lse;
+  } else {
+    double sum = 0.0;
+    for (std::uint32_t s = 0; s < c; ++s) sum += v[s];
+    if (!(sum > 0.0)) return false;
+    const double inv = 1.0 / sum;
+    for (std::uint32_t s = 0; s < c; ++s) v[s] *= inv;
+  }
+  return true;
+}
+
+}  // namespace bp
+
+template <bool Log>
+bool LoopyBP::cavity(std::uint32_t j, std::uint32_t exclude, const double* M, double* out) const {
+  const std::uint32_t c = L_.card[j];
+  const double* p = &psi_[L_.psiOff[j]];
+  std::copy(p, p + c, out);
+  for (std::uint32_t e = L_.varEdgeBegin[j]; e < L_.varEdgeBegin[j + 1]; ++e) {
+    if (e == exclude) continue;
+    const double* m = M + L_.msgOff[e];
+    if constexpr (Log) {
+      for (std::uint32_t s = 0; s < c; ++s) out[s] += m[s];
+    } else {
+      double mx = 0.0;
+      for (std::uint32_t s = 0; s < c; ++s) mx = std::max(mx, out[s] *= m[s]);
+      if (mx < bp::kTiny) {
+        if (mx == 0.0) return false;
+        const double inv = 1.0 / mx;
+        for (std::uint32_t s = 0; s < c; ++s) out[s] *= inv;
+      }
+    }
+  }
+  if constexpr (Log) return *std::max_element(out, out + c) > bp::kNegInf;
+  else return true;
+}
+
+// Generic message for any arity and cardinality, with explicit (rescaled) cavities. In
+// linear mode a result near underflow is recomputed with log arithmetic. False when
+// the message is zero.
+template <bool Log, bool Max>
+bool LoopyBP::computeGeneric(std::uint32_t e, const double* M, double* out) {
+  const std::uint32_t a = L_.edgeFactor[e], k = L_.edgePos[e], fb = L_.factorEdgeBegin[a], ar = L_.arity(a);
+  const std::size_t mc = L_.maxCard;
+  const double* T = &table_[L_.tableOff[a]];
+  const std::size_t size = L_.tableOff[a + 1] - L_.tableOff[a];
+  double* cav = scratch_.data();
+  std::uint32_t* st = states_.data();
+  for (std::uint32_t p = 0; p < ar; ++p) {
+    st[p] = 0;
+    if (p == k) continue;
+    const std::uint32_t e2 = L_.factorEdges[fb + p];
+    if (!cavity<Log>(L_.edgeVar[e2], e2, M, cav + p * mc)) return false;
+  }
+  const std::uint32_t ci = L_.card[L_.edgeVar[e]];
+  auto cardAt = [&](std::uint32_t p) { return L_.card[L_.edgeVar[L_.factorEdges[fb + p]]]; };
+  auto advance = [&]() {
+    for (std::uint32_t p = 0; p < ar; ++p) {
+      if (++st[p] < cardAt(p)) return;
+      st[p] = 0;
+    }
+  };
+  auto logSum = [&](auto&& logTerm) {  // out[x] = log sum exp, or max, of logTerm over the table
+    double* acc = acc_.data();
+    std::fill(out, out + ci, bp::kNegInf);
+    std::fill(acc, acc + ci, 0.0);
+    for (std::size_t idx = 0; idx < size; ++idx, advance()) {
+      const double v = logTerm(idx);
+      if (v == bp::kNegInf) continue;
+      double& m = out[st[k]];
+      if constexpr (Max) {
+        m = std::max(m, v);
+      } else if (v > m) {
+        acc[st[k]] = acc[st[k]] * std::exp(m - v) + 1.0;
+        m = v;
+      } else {
+        acc[st[k]] += std::exp(v - m);
+      }
+    }
+    if constexpr (!Max)
+      for (std::uint32_t s = 0; s < ci; ++s)
+        if (out[s] != bp::kNegInf) out[s] += std::log(acc[s]);
+  };
+  if constexpr (Log) {
+    logSum([&](std::size_t idx) {
+      double v = T[idx];
+      if (v == bp::kNegInf) return v;
+      for (std::uint32_t p = 0; p < ar; ++p)
+        if (p != k) v += cav[p * mc + st[p]];
+      return v;
+    });
+    return true;
+  } else {
+    std::fill(out, out + ci, 0.0);
+    double total = 0.0;
+    for (std::size_t idx = 0; idx < size; ++idx, advance()) {
+      double v = T[idx];
+      if (v == 0.0) continue;
+      for (std::uint32_t p = 0; p < ar; ++p)
+        if (p != k) v *= cav[p * mc + st[p]];
+      if constexpr (Max) out[st[k]] = std::max(out[st[k]], v);
+      else out[st[k]] += v;
+      total += v;
+    }
+    if (total > bp::kTiny) return true;
+    // Products this small may have underflowed: redo them with log arithmetic.
+    for (std::uint32_t p = 0; p < ar; ++p) st[p] = 0;
+    logSum([&](std::size_t idx) {
+      double v = bp::toLogValue<false>(T[idx]);
+      if (v == bp::kNegInf) return v;
+      for (std::uint32_t p = 0; p < ar; ++p)
+        if (p != k) v += bp::toLogValue<false>(cav[p * mc + st[p]]);
+      return v;
+    });
+    const double mx = *std::max_element(out, out + ci);
+    if (mx == bp::kNegInf) return false;
+    for (std::uint32_t s = 0; s < ci; ++s) out[s] = std::exp(out[s] - mx);
+    return true;
+  }
+}
+
+template <bool Log>
+inline void LoopyBP::refreshProd(std::uint32_t v, const double* M, double* P) const {
+  const std::uint32_t c = L_.card[v], off = L_.psiOff[v];
+  double* p = P + off;
+  const double* psi = &psi_[off];
+  std::copy(psi, psi + c, p);
+  for (std::uint32_t e = L_.varEdgeBegin[v]; e < L_.varEdgeBegin[v + 1]; ++e) {
+    const double* m = M + L_.msgOff[e];
+    for (std::uint32_t s = 0; s < c; ++s) p[s] = Log ? p[s] + m[s] : p[s] * m[s];
+  }
+}
+
+// Normalises and damps out (working domain) against old; returns the change.
+template <bool Log>
+inline double LoopyBP::finish(std::uint32_t e, double* out, const double* old) {
+  const std::uint32_t c = L_.card[L_.edgeVar[e]];
+  if (!bp::normalise<Log>(out, c)) inconsistent("the message to '" + g_.variable(L_.edgeVar[e]).name() + "' is zero");
+  if (p_.damping > 0.0) {
+    const double d = p_.damping;
+    for (std::uint32_t s = 0; s < c; ++s) {
+      if constexpr (Log) out[s] = (out[s] == bp::kNegInf || old[s] == bp::kNegInf) ? bp::kNegInf : d * old[s] + (1 - d) * out[s];
+      else out[s] = std::pow(old[s], d) * std::pow(out[s], 1 - d);
+    }
+    if (!bp::normalise<Log>(out, c))
+      inconsistent("the damped message to '" + g_.variable(L_.edgeVar[e]).name() + "' is zero");
+  }
+  double diff = 0.0;
+  for (std::uint32_t s = 0; s < c; ++s) diff = std::max(diff, std::abs(bp::toLinValue<Log>(out[s]) - bp::toLinValue<Log>(old[s])));
+  return diff;
+}
+
+// Binary pairwise message into i from j, undamped, in registers. False when the
+// careful path is needed (a tiny or zero product).
+template <bool Log, bool Max>
+[[gnu::always_inline]] inline bool LoopyBP::pairMessage(const PairEdge& pe, const double* M, const double* P,
+                                                        double& o0, double& o1) const {
+  // Cavity of j: its belief product without this factor's message m = (m0, m1). In
+  // linear space P / m ∝ (P0 * m1, P1 * m0), with no division. A zero m0 makes P0 = 0
+  // too, so both entries vanish and the sum test below sends it to the careful path.
+  const double p0 = P[pe.prodJ], p1 = P[pe.prodJ + 1], m0 = M[pe.rev], m1 = M[pe.rev + 1];
+  double c0, c1;
+  if constexpr (Log) {
+    if (m0 == bp::kNegInf || m1 == bp::kNegInf) return false;
+    c0 = p0 - m0;
+    c1 = p1 - m1;
+  } else {
+    c0 = p0 * m1;
+    c1 = p1 * m0;
+  }
+  if constexpr (Log) {
+    if constexpr (Max) {
+      o0 = std::max(pe.t[0] + c0, pe.t[1] + c1);
+      o1 = std::max(pe.t[2] + c0, pe.t[3] + c1);
+    } else {
+      o0 = logAdd(pe.t[0] + c0, pe.t[1] + c1);
+      o1 = logAdd(pe.t[2] + c0, pe.t[3] + c1);
+    }
+    const double lse = logAdd(o0, o1);
+    if (lse == bp::kNegInf) return false;
+    o0 -= lse;
+    o1 -= lse;
+  } else {
+    if constexpr (Max) {
+      o0 = std::max(pe.t[0] * c0, pe.t[1] * c1);
+      o1 = std::max(pe.t[2] * c0, pe.t[3] * c1);
+    } else {
+      o0 = pe.t[0] * c0 + pe.t[1] * c1;
+      o1 = pe.t[2] * c0 + pe.t[3] * c1;
+    }
+    const double sum = o0 + o1;
+    if (!(sum > bp::kTiny)) return false;  // zero, or small enough to need rescaling
+    const double inv = 1.0 / sum;
+    o0 *= inv;
+    o1 *= inv;
+  }
+  return true;
+}
+
+template <bool Log, bool Max>
+inline double LoopyBP::update(std::uint32_t e, const double* M, const double* P, double* dst, const double* old) {
+  double o0, o1;
+  if (fast_[e] && p_.damping == 0.0 && pairMessage<Log, Max>(pair_[e], M, P, o0, o1)) {
+    const double diff = std::max(std::abs(bp::toLinValue<Log>(o0) - bp::toLinValue<Log>(old[0])),
+                                 std::abs(bp::toLinValue<Log>(o1) - bp::toLinValue<Log>(old[1])));
+    dst[0] = o0;
+    dst[1] = o1;
+    return diff;
+  }
+  return updateGeneric<Log, Max>(e, M, dst, old);
+}
+
+// Updates every message into v from (Min, Pin), writing (Mout, Pout); in place for the
+// sequential schedules. Returns the largest change.
+template <bool Log, bool Max>
+inline double LoopyBP::sweepVariable(std::uint32_t v, const double* Min, const double* Pin, double* Mout, double* Pout) {
+  const std::uint32_t eb = L_.varEdgeBegin[v], ee = L_.varEdgeBegin[v + 1], po = L_.psiOff[v];
+  double md = 0.0;
+  if (fastVar_[v] && p_.damping == 0.0) {
+    // Binary variable with binary pairwise factors only: its new belief product is
+    // accumulated on the way.
+    double q0 = psi_[po], q1 = psi_[po + 1];
+    for (std::uint32_t e = eb; e < ee; ++e) {
+      const std::uint32_t off = L_.msgOff[e];
+      double o0, o1;
+      if (pairMessage<Log, Max>(pair_[e], Min, Pin, o0, o1)) {
+        // Both messages sum to 1, so their two entries change by the same amount.
+        md = std::max(md, std::abs(bp::toLinValue<Log>(o0) - bp::toLinValue<Log>(Min[off])));
+        Mout[off] = o0;
+        Mout[off + 1] = o1;
+      } else {
+        md = std::max(md, updateGeneric<Log, Max>(e, Min, Mout + off, Min + off));
+        o0 = Mout[off];
+        o1 = Mout[off + 1];
+      }
+      if constexpr (Log) {
+        q0 += o0;
+        q1 += o1;
+      } else {
+        q0 *= o0;
+        q1 *= o1;
+      }
+    }
+    Pout[po] = q0;
+    Pout[po + 1] = q1;
+    return md;
+  }
+  for (std::uint32_t e = eb; e < ee; ++e)
+    md = std::max(md, update<Log, Max>(e, Min, Pin, Mout + L_.msgOff[e], Min + L_.msgOff[e]));
+  refreshProd<Log>(v, Mout, Pout);
+  return md;
+}
+
+template <bool Log, bool Max>
+[[gnu::noinline]] double LoopyBP::updateGeneric(std::uint32_t e, const double* M, double* dst, const double* old) {
+  double* out = out_.data();
+  if (!computeGeneric<Log, Max>(e, M, out))
+    inconsistent("the message to '" + g_.variable(L_.edgeVar[e]).name() + "' is zero");
+  const double diff = finish<Log>(e, out, old);
+  std::copy(out, out + L_.card[L_.edgeVar[e]], dst);
+  return diff;
+}
+
+}  // namespace loci
