@@ -16,7 +16,7 @@
 // precomputed TableWalk index maps. A clique's factors are multiplied into a few small
 // tables first, and so are the messages of its children, so a clique with dozens of
 // factors or hundreds of children is touched once per group. Marginals of variables
-// and factors are served per clique with few passes (see serve() in the .cpp).
+// and factors are served per clique with few passes (see MarginalServer).
 //
 // Max-product: the same collect pass in log space with max for sum,
 //   m_{C->P}(s) = max_{x_C \ s} log psi_C(x_C),   log psi_P <- log psi_P + m_{C->P},

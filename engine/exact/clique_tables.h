@@ -1,0 +1,76 @@
+// Internal to the junction tree, not a public header: the clique tables of a clique tree
+// in one pool of memory, with everything precomputed to fill them (factor pieces, child
+// groups, walks, fused products), and the passes over them. The algorithm is described
+// in junction_tree.h.
+//
+// Units: clique_tables.cpp (the plan of tables and memory, marginals),
+// clique_tables_sum_product.cpp (collect and distribute), clique_tables_max_product.cpp
+// (max-product collect and traceback).
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "engine/exact/clique_groups.h"
+#include "engine/exact/clique_tree.h"
+#include "engine/exact/fused_product.h"
+#include "engine/exact/huge_buffer.h"
+#include "engine/exact/marginal_server.h"
+#include "engine/exact/table_walk.h"
+#include "engine/graph/factor_graph.h"
+
+namespace loci::jt {
+
+class CliqueTables {
+ public:
+  // Plans every table of tree for g and allocates their memory (not initialised).
+  CliqueTables(const FactorGraph& g, const CliqueTree& tree);
+
+  // Sum-product: after it every table is its clique's normalised joint marginal. Returns
+  // false when Z = 0.
+  bool sumProduct(double& logZ);
+  // Max-product collect and traceback. Returns false when every assignment is impossible.
+  bool maxProduct(std::vector<std::size_t>& assignment);
+  // Marginals over each target's scope (after sumProduct), clique by clique in table
+  // order: the tables of the cliques already served become scratch space. Destroys the
+  // tables.
+  void marginals(std::vector<std::vector<MarginalTarget*>>& perNode);
+
+ private:
+  double* table(std::size_t c) { return pool_.data() + offset_[c]; }
+  double* separator(std::size_t c) { return seps_.data() + sepOffset_[c]; }
+
+  // Sum-product steps (clique_tables_sum_product.cpp).
+  bool collect(double& logZ, std::vector<double>& rootTotal, std::vector<double>& box);
+  void distribute(const std::vector<double>& rootTotal, std::vector<double>& box);
+  bool fusable(std::size_t c) const;
+  bool initFused(std::size_t c);
+  bool initSum(std::size_t c);
+  bool absorbChildren(std::size_t c, std::vector<double>& box);
+  bool sendUp(std::size_t c);
+  void update(std::size_t c, const double* fresh);
+  void rescale(std::size_t c, double mx);
+  // Max-product steps (clique_tables_max_product.cpp).
+  bool maxCollect();
+  bool traceback(std::vector<std::size_t>& assignment);
+
+  const FactorGraph& g_;
+  const std::vector<CliqueTree::Node>& nodes_;
+  std::vector<std::size_t> offset_;
+  HugeBuffer pool_;                         // all clique tables
+  std::vector<std::size_t> sepOffset_;
+  HugeBuffer seps_;                         // collect messages (normalised)
+  std::vector<TableWalk> up_;               // parent table -> this node's separator
+  std::vector<std::vector<Piece>> pieces_;  // each node's factors, grouped
+  std::vector<std::vector<Inbox>> inbox_;   // each node's children, grouped
+  std::vector<std::vector<std::size_t>> children_;
+  std::vector<FusedProduct> fused_;         // pieces and children in one pass (large cliques)
+  std::vector<double> sepRange_;            // log(max / smallest nonzero) of each message
+  std::size_t maxInbox_ = 0;
+  double constantsLog_ = 0.0;               // empty-scope factors
+  bool constantsZero_ = false;
+  std::vector<double> scale_;               // log of each table's removed scale
+  std::vector<double> sepMax_;              // their removed scale
+};
+
+}  // namespace loci::jt
