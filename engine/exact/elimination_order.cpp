@@ -123,87 +123,6 @@ std::vector<VarId> camdOrder(const InteractionGraph& g, const std::vector<std::s
   return std::vector<VarId>(p.begin(), p.end());
 }
 
-// Greedy elimination: repeatedly eliminate the node with the smallest (score, weight),
-// updating only the nodes whose score can change.
-std::vector<VarId> greedyOrder(const InteractionGraph& g, const std::vector<std::size_t>& cards, Ordering how,
-                               double giveUpLog) {
-  const std::size_t n = g.numNodes();
-  std::vector<std::vector<VarId>> adj(n);
-  for (VarId v = 0; v < n; ++v) adj[v] = g.neighbors(v);
-  std::vector<double> logCard(n);
-  for (std::size_t v = 0; v < n; ++v) logCard[v] = std::log(static_cast<double>(cards[v]));
-
-  auto weight = [&](VarId u) {
-    double w = logCard[u];
-    for (VarId a : adj[u]) w += logCard[a];
-    return w;
-  };
-  auto fill = [&](VarId u) {
-    const auto& nu = adj[u];
-    std::size_t adjacentPairs = 0;  // counted twice
-    for (VarId a : nu) {
-      const auto& na = adj[a];
-      std::size_t i = 0, j = 0;
-      while (i < nu.size() && j < na.size()) {
-        if (nu[i] < na[j]) ++i;
-        else if (na[j] < nu[i]) ++j;
-        else { ++adjacentPairs; ++i; ++j; }
-      }
-    }
-    const double d = static_cast<double>(nu.size());
-    return d * (d - 1) / 2 - static_cast<double>(adjacentPairs) / 2;
-  };
-  using Key = std::tuple<double, double, VarId>;
-  auto key = [&](VarId u) -> Key {
-    const double w = weight(u);
-    switch (how) {
-      case Ordering::MinFill: return {fill(u), w, u};
-      case Ordering::MinDegree: return {static_cast<double>(adj[u].size()), w, u};
-      default: return {w, 0.0, u};
-    }
-  };
-  std::set<Key> queue;
-  std::vector<Key> current(n);
-  for (VarId v = 0; v < n; ++v) {
-    current[v] = key(v);
-    queue.insert(current[v]);
-  }
-  std::vector<char> done(n, 0);
-  std::vector<VarId> order;
-  order.reserve(n);
-  std::vector<VarId> merged, touched;
-  while (!queue.empty()) {
-    const VarId v = std::get<2>(*queue.begin());
-    queue.erase(queue.begin());
-    done[v] = 1;
-    order.push_back(v);
-    if (weight(v) > giveUpLog) return {};  // this clique alone is over the caller's limit
-    const std::vector<VarId> nv = adj[v];
-    for (VarId a : nv) {
-      // adj[a] := adj[a] ∪ nv \ {a, v}
-      merged.clear();
-      std::set_union(adj[a].begin(), adj[a].end(), nv.begin(), nv.end(), std::back_inserter(merged));
-      merged.erase(std::remove_if(merged.begin(), merged.end(), [&](VarId x) { return x == a || x == v; }),
-                   merged.end());
-      adj[a].swap(merged);
-    }
-    std::vector<VarId>().swap(adj[v]);
-    // Scores that may change: the neighbours, and for min-fill their neighbours too.
-    touched.assign(nv.begin(), nv.end());
-    if (how == Ordering::MinFill)
-      for (VarId a : nv) touched.insert(touched.end(), adj[a].begin(), adj[a].end());
-    std::sort(touched.begin(), touched.end());
-    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
-    for (VarId u : touched) {
-      if (done[u]) continue;
-      queue.erase(current[u]);
-      current[u] = key(u);
-      queue.insert(current[u]);
-    }
-  }
-  return order;
-}
-
 // Bits set in x, inline: without -mpopcnt (the portable Debian baseline) GCC makes
 // __builtin_popcountll a libgcc call, which measured 17% of a scene run.
 inline std::size_t bitCount(std::uint64_t x) {
@@ -213,49 +132,134 @@ inline std::size_t bitCount(std::uint64_t x) {
   return static_cast<std::size_t>((x * 0x0101010101010101ULL) >> 56);
 }
 
-// The same greedy elimination on dense bitsets (n <= a few thousand): fill counts are
-// popcounts, so min-fill costs O(n * degree * n/64) instead of O(n * degree^3).
-std::vector<VarId> greedyOrderBitset(const InteractionGraph& g, const std::vector<std::size_t>& cards, Ordering how,
-                                     double giveUpLog) {
-  const std::size_t n = g.numNodes(), words = (n + 63) / 64;
-  std::vector<std::uint64_t> bits(n * words, 0);
-  auto row = [&](VarId v) { return bits.data() + static_cast<std::size_t>(v) * words; };
-  auto set = [&](VarId v, VarId u) { row(v)[u / 64] |= std::uint64_t{1} << (u % 64); };
-  auto clear = [&](VarId v, VarId u) { row(v)[u / 64] &= ~(std::uint64_t{1} << (u % 64)); };
-  std::vector<std::size_t> degree(n, 0);
-  for (VarId v = 0; v < n; ++v) {
-    for (VarId u : g.neighbors(v)) set(v, u);
-    degree[v] = g.neighbors(v).size();
+// The graph being eliminated, in the two forms greedyOrder() runs on. Each gives
+//   degree(v), forEachNeighbor(v, f) (ascending), fill(v) (pairs of v's neighbours
+//   that are not adjacent) and eliminate(v, nv) (nv := v's neighbours, ascending; they
+//   become pairwise adjacent and v leaves the graph).
+// Both list neighbours in the same order, so they give the same orders.
+
+// Sorted neighbour lists: fill costs O(degree^2) merges.
+class NeighborLists {
+ public:
+  explicit NeighborLists(const InteractionGraph& g) : adj_(g.numNodes()) {
+    for (VarId v = 0; v < g.numNodes(); ++v) adj_[v] = g.neighbors(v);
   }
-  std::vector<double> logCard(n);
-  for (std::size_t v = 0; v < n; ++v) logCard[v] = std::log(static_cast<double>(cards[v]));
-  auto forEachNeighbor = [&](VarId v, auto&& f) {
+
+  std::size_t degree(VarId v) const { return adj_[v].size(); }
+  template <class F>
+  void forEachNeighbor(VarId v, F&& f) const {
+    for (VarId a : adj_[v]) f(a);
+  }
+  double fill(VarId u) const {
+    const auto& nu = adj_[u];
+    std::size_t adjacentPairs = 0;  // counted twice
+    for (VarId a : nu) {
+      const auto& na = adj_[a];
+      std::size_t i = 0, j = 0;
+      while (i < nu.size() && j < na.size()) {
+        if (nu[i] < na[j]) ++i;
+        else if (na[j] < nu[i]) ++j;
+        else { ++adjacentPairs; ++i; ++j; }
+      }
+    }
+    const double d = static_cast<double>(nu.size());
+    return d * (d - 1) / 2 - static_cast<double>(adjacentPairs) / 2;
+  }
+  void eliminate(VarId v, std::vector<VarId>& nv) {
+    nv.assign(adj_[v].begin(), adj_[v].end());
+    for (VarId a : nv) {
+      // adj[a] := adj[a] ∪ nv \ {a, v}
+      merged_.clear();
+      std::set_union(adj_[a].begin(), adj_[a].end(), nv.begin(), nv.end(), std::back_inserter(merged_));
+      merged_.erase(std::remove_if(merged_.begin(), merged_.end(), [&](VarId x) { return x == a || x == v; }),
+                    merged_.end());
+      adj_[a].swap(merged_);
+    }
+    std::vector<VarId>().swap(adj_[v]);
+  }
+
+ private:
+  std::vector<std::vector<VarId>> adj_;
+  std::vector<VarId> merged_;
+};
+
+// Dense bitsets (n <= a few thousand): fill counts are popcounts, so min-fill costs
+// O(n * degree * n/64) instead of O(n * degree^3).
+class NeighborBitsets {
+ public:
+  explicit NeighborBitsets(const InteractionGraph& g)
+      : words_((g.numNodes() + 63) / 64), bits_(g.numNodes() * words_, 0), degree_(g.numNodes(), 0) {
+    for (VarId v = 0; v < g.numNodes(); ++v) {
+      for (VarId u : g.neighbors(v)) row(v)[u / 64] |= std::uint64_t{1} << (u % 64);
+      degree_[v] = g.neighbors(v).size();
+    }
+  }
+
+  std::size_t degree(VarId v) const { return degree_[v]; }
+  template <class F>
+  void forEachNeighbor(VarId v, F&& f) const {
     const std::uint64_t* r = row(v);
-    for (std::size_t w = 0; w < words; ++w)
+    for (std::size_t w = 0; w < words_; ++w)
       for (std::uint64_t x = r[w]; x; x &= x - 1) f(static_cast<VarId>(w * 64 + static_cast<std::size_t>(__builtin_ctzll(x))));
-  };
-  auto weight = [&](VarId u) {
-    double w = logCard[u];
-    forEachNeighbor(u, [&](VarId a) { w += logCard[a]; });
-    return w;
-  };
-  auto fill = [&](VarId u) {
+  }
+  double fill(VarId u) const {
     // Pairs of neighbours that are not adjacent: sum over a of |N(u) \ N(a) \ {a}|, halved.
     const std::uint64_t* ru = row(u);
     std::size_t missing = 0;
     forEachNeighbor(u, [&](VarId a) {
       const std::uint64_t* ra = row(a);
-      for (std::size_t w = 0; w < words; ++w) missing += bitCount(ru[w] & ~ra[w]);
+      for (std::size_t w = 0; w < words_; ++w) missing += bitCount(ru[w] & ~ra[w]);
       missing -= 1;  // a itself is in N(u) but not in N(a)
     });
     return static_cast<double>(missing) / 2;
+  }
+  void eliminate(VarId v, std::vector<VarId>& nv) {
+    nv.clear();
+    forEachNeighbor(v, [&](VarId a) { nv.push_back(a); });
+    const std::uint64_t* rv = row(v);
+    for (VarId a : nv) {
+      std::uint64_t* ra = row(a);
+      for (std::size_t w = 0; w < words_; ++w) ra[w] |= rv[w];
+      clear(a, a);
+      clear(a, v);
+    }
+    std::fill(row(v), row(v) + words_, 0);
+    for (VarId a : nv) {
+      std::size_t d = 0;
+      for (std::size_t w = 0; w < words_; ++w) d += bitCount(row(a)[w]);
+      degree_[a] = d;
+    }
+  }
+
+ private:
+  std::uint64_t* row(VarId v) { return bits_.data() + static_cast<std::size_t>(v) * words_; }
+  const std::uint64_t* row(VarId v) const { return bits_.data() + static_cast<std::size_t>(v) * words_; }
+  void clear(VarId v, VarId u) { row(v)[u / 64] &= ~(std::uint64_t{1} << (u % 64)); }
+
+  std::size_t words_;
+  std::vector<std::uint64_t> bits_;
+  std::vector<std::size_t> degree_;
+};
+
+// Greedy elimination on either graph form: repeatedly eliminate the node with the
+// smallest (score, weight), updating only the nodes whose score can change. Empty when a
+// clique's log table size is above giveUpLog.
+template <class Graph>
+std::vector<VarId> greedyOrder(Graph& graph, const std::vector<std::size_t>& cards, Ordering how, double giveUpLog) {
+  const std::size_t n = cards.size();
+  std::vector<double> logCard(n);
+  for (std::size_t v = 0; v < n; ++v) logCard[v] = std::log(static_cast<double>(cards[v]));
+  auto weight = [&](VarId u) {
+    double w = logCard[u];
+    graph.forEachNeighbor(u, [&](VarId a) { w += logCard[a]; });
+    return w;
   };
   using Key = std::tuple<double, double, VarId>;
   auto key = [&](VarId u) -> Key {
     const double w = weight(u);
     switch (how) {
-      case Ordering::MinFill: return {fill(u), w, u};
-      case Ordering::MinDegree: return {static_cast<double>(degree[u]), w, u};
+      case Ordering::MinFill: return {graph.fill(u), w, u};
+      case Ordering::MinDegree: return {static_cast<double>(graph.degree(u)), w, u};
       default: return {w, 0.0, u};
     }
   };
@@ -265,38 +269,24 @@ std::vector<VarId> greedyOrderBitset(const InteractionGraph& g, const std::vecto
     current[v] = key(v);
     queue.insert(current[v]);
   }
-  std::vector<char> done(n, 0);
+  std::vector<char> done(n, 0), mark(n, 0);
   std::vector<VarId> order, nv, touched;
   order.reserve(n);
-  std::vector<char> mark(n, 0);
+  auto touch = [&](VarId u) {
+    if (!mark[u]) { mark[u] = 1; touched.push_back(u); }
+  };
   while (!queue.empty()) {
     const VarId v = std::get<2>(*queue.begin());
     queue.erase(queue.begin());
     done[v] = 1;
     order.push_back(v);
     if (weight(v) > giveUpLog) return {};  // this clique alone is over the caller's limit
-    nv.clear();
-    forEachNeighbor(v, [&](VarId a) { nv.push_back(a); });
-    for (VarId a : nv) {
-      std::uint64_t* ra = row(a);
-      const std::uint64_t* rv = row(v);
-      for (std::size_t w = 0; w < words; ++w) ra[w] |= rv[w];
-      clear(a, a);
-      clear(a, v);
-    }
-    std::fill(row(v), row(v) + words, 0);
-    for (VarId a : nv) {
-      std::size_t d = 0;
-      for (std::size_t w = 0; w < words; ++w) d += bitCount(row(a)[w]);
-      degree[a] = d;
-    }
+    graph.eliminate(v, nv);
+    // Scores that may change: the neighbours, and for min-fill their neighbours too.
     touched.clear();
     for (VarId a : nv) {
-      if (!mark[a]) { mark[a] = 1; touched.push_back(a); }
-      if (how == Ordering::MinFill)
-        forEachNeighbor(a, [&](VarId b) {
-          if (!mark[b]) { mark[b] = 1; touched.push_back(b); }
-        });
+      touch(a);
+      if (how == Ordering::MinFill) graph.forEachNeighbor(a, touch);
     }
     for (VarId u : touched) {
       mark[u] = 0;
@@ -317,13 +307,18 @@ std::vector<VarId> orderBy(const InteractionGraph& g, const std::vector<std::siz
     case Ordering::Camd: return camdOrder(g, cards, p.camdGroups);
     case Ordering::MinFill:
     case Ordering::MinDegree:
-    case Ordering::MinWeight:
+    case Ordering::MinWeight: {
       if (g.numNodes() > p.greedyMaxVariables)
         throw ModelTooLarge("elimination order: " + toString(how) + " is limited to " +
                             std::to_string(p.greedyMaxVariables) + " variables, the graph has " +
                             std::to_string(g.numNodes()));
-      return g.numNodes() <= p.bitsetMaxVariables ? greedyOrderBitset(g, cards, how, giveUpLog)
-                                                  : greedyOrder(g, cards, how, giveUpLog);
+      if (g.numNodes() <= p.bitsetMaxVariables) {
+        NeighborBitsets graph(g);
+        return greedyOrder(graph, cards, how, giveUpLog);
+      }
+      NeighborLists graph(g);
+      return greedyOrder(graph, cards, how, giveUpLog);
+    }
     case Ordering::Best: break;
   }
   throw InvalidArgument("elimination order: Best is not a single heuristic");
