@@ -22,10 +22,10 @@ enum class Method {
 
 struct InferOptions {
   Method method = Method::JunctionTree;
-  bool map = false;              // also compute a MAP assignment
-  JunctionTreeParams jt;       // for Method::JunctionTree (its `map` field is set from `map`)
-  LoopyBPParams bp;                   // for Method::LoopyBP (sum-product marginals)
-  bool repairMap = true;         // LoopyBP: repair an infeasible decoded MAP by local search
+  bool map = false;             // also compute a MAP assignment
+  JunctionTreeParams jt;        // for Method::JunctionTree (its `map` field is set from `map`)
+  LoopyBPParams bp;             // for Method::LoopyBP (sum-product marginals)
+  bool repairMap = true;        // LoopyBP: repair an infeasible decoded MAP by local search
   LocalSearchMapParams search;  // for that repair
 };
 

@@ -1,6 +1,6 @@
-// A large, uninitialised array of doubles for the junction tree's tables. On Linux it is
-// mapped directly and marked for transparent huge pages: first touching hundreds of MB
-// in 4 KiB pages costs more than the inference itself on a virtual machine.
+// A large, uninitialised array of doubles for the junction tree's tables. On Linux one of
+// 1 MiB or more is mapped directly and marked for transparent huge pages: first touching
+// hundreds of MB in 4 KiB pages costs more than the inference itself on a virtual machine.
 #pragma once
 
 #include <cstddef>
