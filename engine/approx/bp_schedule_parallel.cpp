@@ -15,9 +15,9 @@ LoopyBP::ScheduleRun LoopyBP::runParallel(const Stopwatch& clock) {
   const std::uint32_t n = static_cast<std::uint32_t>(L_.numVariables());
   return passLoop(clock, [&] {
     double md = 0.0;
-    const double* M = msg_.data();
-    for (std::uint32_t v = 0; v < n; ++v)
-      md = std::max(md, sweepVariable<Log, Max>(v, M, prod_.data(), next_.data(), prodNext_.data()));
+    const double *M = msg_.data(), *P = prod_.data();
+    double *Mnext = next_.data(), *Pnext = prodNext_.data();
+    for (std::uint32_t v = 0; v < n; ++v) md = std::max(md, sweepVariable<Log, Max>(v, M, P, Mnext, Pnext));
     msg_.swap(next_);
     prod_.swap(prodNext_);
     return md;

@@ -13,9 +13,9 @@ template <bool Log, bool Max>
 LoopyBP::ScheduleRun LoopyBP::runRandom(const Stopwatch& clock) {
   return passLoop(clock, [&] {
     double md = 0.0;
-    double* M = msg_.data();
+    double *M = msg_.data(), *P = prod_.data();
     std::shuffle(order_.begin(), order_.end(), rng_);
-    for (std::uint32_t v : order_) md = std::max(md, sweepVariable<Log, Max>(v, M, prod_.data(), M, prod_.data()));
+    for (std::uint32_t v : order_) md = std::max(md, sweepVariable<Log, Max>(v, M, P, M, P));
     return md;
   });
 }

@@ -15,9 +15,9 @@ LoopyBP::ScheduleRun LoopyBP::runSequential(const Stopwatch& clock) {
   // In place: the messages into v change only while v is swept, which keeps prod_ valid.
   return passLoop(clock, [&] {
     double md = 0.0;
-    double* M = msg_.data();
+    double *M = msg_.data(), *P = prod_.data();
     for (std::uint32_t v = 0; v < n; ++v)
-      md = std::max(md, sweepVariable<Log, Max>(v, M, prod_.data(), M, prod_.data()));
+      md = std::max(md, sweepVariable<Log, Max>(v, M, P, M, P));
     return md;
   });
 }
