@@ -22,6 +22,19 @@ double InModel::containment(const WorldShape& trajector, const WorldShape& conta
   return std::clamp(inside / trajector.volume(), 0.0, 1.0);
 }
 
+double InModel::penetrationTerm(double d) const {
+  return d >= 0.0 ? 1.0 : std::exp(d / params_.penetrationFalloff);
+}
+
+double InModel::averagedPenetrationTerm(double lo, double hi) const {
+  LOCI_REQUIRE(lo <= hi, "InModel::averagedPenetrationTerm: needs lo <= hi");
+  const double f = params_.penetrationFalloff;
+  if (hi - lo <= 1e-12 * f) return penetrationTerm(lo);
+  double total = std::max(hi, 0.0) - std::max(lo, 0.0);  // IN_pen = 1 where d >= 0
+  if (lo < 0.0) total += f * (std::exp(std::min(hi, 0.0) / f) - std::exp(lo / f));
+  return total / (hi - lo);
+}
+
 InTerms InModel::evaluate(const WorldShape& trajector, const WorldShape& container) const {
   return evaluate(trajector, container, shapeDistance(trajector, container));
 }
@@ -29,7 +42,7 @@ InTerms InModel::evaluate(const WorldShape& trajector, const WorldShape& contain
 InTerms InModel::evaluate(const WorldShape& trajector, const WorldShape& container, const SignedDistance& sd) const {
   InTerms t;
   t.signedDistance = sd.distance;
-  t.penetration = sd.distance >= 0.0 ? 1.0 : std::exp(sd.distance / params_.penetrationFalloff);
+  t.penetration = penetrationTerm(sd.distance);
   t.containment = containment(trajector, container);
   t.value = std::clamp(t.containment * t.penetration, 0.0, 1.0);
   return t;

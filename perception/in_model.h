@@ -42,6 +42,10 @@ class InModel {
   }
   // IN_con alone.
   double containment(const WorldShape& trajector, const WorldShape& container) const;
+  // IN_pen of one signed distance, and its mean over distances uniform in [lo, hi]
+  // (closed form; the value at lo when lo == hi).
+  double penetrationTerm(double signedDistance) const;
+  double averagedPenetrationTerm(double lo, double hi) const;
 
   const InParams& params() const { return params_; }
 

@@ -25,6 +25,31 @@ double OnModel::distanceTerm(double d) const {
   return d >= 0.0 ? std::exp(-d / params_.separationFalloff) : std::exp(d / params_.penetrationFalloff);
 }
 
+namespace {
+
+// Integral of exp(-|d| / f) over the part of [lo, hi] on one side of 0: f on the side
+// d >= 0 is the separation falloff, on d < 0 the penetration falloff.
+double twoSidedExponentialIntegral(double lo, double hi, double separation, double penetration) {
+  double total = 0.0;
+  if (hi > 0.0) {
+    const double a = std::max(lo, 0.0);
+    total += separation * (std::exp(-a / separation) - std::exp(-hi / separation));
+  }
+  if (lo < 0.0) {
+    const double b = std::min(hi, 0.0);
+    total += penetration * (std::exp(b / penetration) - std::exp(lo / penetration));
+  }
+  return total;
+}
+
+}  // namespace
+
+double OnModel::averagedDistanceTerm(double lo, double hi) const {
+  LOCI_REQUIRE(lo <= hi, "OnModel::averagedDistanceTerm: needs lo <= hi");
+  if (hi - lo <= 1e-12 * std::max(params_.separationFalloff, params_.penetrationFalloff)) return distanceTerm(lo);
+  return twoSidedExponentialIntegral(lo, hi, params_.separationFalloff, params_.penetrationFalloff) / (hi - lo);
+}
+
 double OnModel::verticalityTerm(const Eigen::Vector3d& n) const {
   const double cosTilt = std::clamp(n.dot(params_.up.normalized()), -1.0, 1.0);
   return std::exp(-(1.0 - cosTilt) / params_.verticalityFalloff);

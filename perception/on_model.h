@@ -73,6 +73,9 @@ class OnModel {
 
   // D and V alone (cheap: no contact computation).
   double distanceTerm(double signedDistance) const;
+  // The mean of D over signed distances uniform in [lo, hi] (closed form; D(lo) when
+  // lo == hi): D integrated over a cell across which the distance varies.
+  double averagedDistanceTerm(double lo, double hi) const;
   double verticalityTerm(const Eigen::Vector3d& contactNormal) const;
 
   const OnParams& params() const { return params_; }

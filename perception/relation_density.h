@@ -35,8 +35,10 @@ struct DensityGrid {
   std::size_t index(std::size_t i, std::size_t j, std::size_t k) const {
     return i + resolution[0] * (j + resolution[1] * k);
   }
+  Eigen::Vector3d cellSize() const;  // (upper - lower) / resolution, per axis
   Eigen::Vector3d cellCentre(std::size_t i, std::size_t j, std::size_t k) const;
   Eigen::Vector3d cellCentre(std::size_t flat) const;
+  bool equals(const DensityGrid& other, double tol = 1e-9) const;
 };
 
 class RelationDensity {
@@ -56,10 +58,23 @@ class RelationDensity {
   std::vector<double> values_;
 };
 
+// How a cell's value is taken. CellCentre: the model at the centre, as above.
+// CellAverage: the distance terms (ON's D, IN's IN_pen), whose 5 mm falloffs are far
+// sharper than a search grid's cells, are averaged over the cell, the signed distance
+// taken as linear across it along the contact normal n:
+//   d in [d_c - w, d_c + w],  w = (|n_x| h_x + |n_y| h_y + |n_z| h_z) / 2,
+// h the cell size (closed forms: OnModel::averagedDistanceTerm,
+// InModel::averagedPenetrationTerm); the other terms stay at the centre. Without it a
+// cell whose centre lies 5 cm above a table top scores e^-10 while the cell does hold
+// resting positions, and side contacts (penalised only by verticality) can outweigh
+// the top. ON's `negligible` gate applies to the averaged D times V.
+enum class DensitySampling { CellCentre, CellAverage };
+
 // relation: On or In. Throws InvalidArgument for On_t or an empty grid, and ZeroMass when
 // the model is 0 at every cell (the relation cannot hold anywhere in the grid).
 RelationDensity relationDensity(SpatialRelation relation, const GeometrySpec& trajectorGeometry,
                                 const Eigen::Quaterniond& trajectorOrientation, const WorldShape& landmark,
-                                const DensityGrid& grid, const PerceptionParams& params = {});
+                                const DensityGrid& grid, const PerceptionParams& params = {},
+                                DensitySampling sampling = DensitySampling::CellCentre);
 
 }  // namespace loci

@@ -77,5 +77,57 @@ TEST(RelationDensity, RejectsBadRequests) {
   EXPECT_THROW(relationDensity(SpatialRelation::On, cube, Eigen::Quaterniond::Identity(), table, inverted), InvalidArgument);
 }
 
+// The averaged distance terms against a fine midpoint rule of the point terms.
+TEST(RelationDensity, AveragedDistanceTermsMatchNumericalIntegration) {
+  const OnModel on;
+  const InModel in;
+  for (const auto& [lo, hi] : {std::pair{-0.05, 0.05}, {0.01, 0.06}, {-0.08, -0.02}, {-0.003, 0.2}, {0.0, 0.0}}) {
+    const int n = 200000;
+    double d = 0, p = 0;
+    for (int i = 0; i < n; ++i) {
+      const double x = lo + (hi - lo) * (i + 0.5) / n;
+      d += on.distanceTerm(x);
+      p += in.penetrationTerm(x);
+    }
+    EXPECT_NEAR(on.averagedDistanceTerm(lo, hi), d / n, 1e-6) << lo << " " << hi;
+    EXPECT_NEAR(in.averagedPenetrationTerm(lo, hi), p / n, 1e-6) << lo << " " << hi;
+  }
+  EXPECT_THROW(on.averagedDistanceTerm(0.1, 0.0), InvalidArgument);
+  EXPECT_THROW(in.averagedPenetrationTerm(0.1, 0.0), InvalidArgument);
+}
+
+// Cell averaging on a coarse grid gives each cell about the mass a fine grid gives it
+// (the fine grid's cells summed), where centre samples on the coarse grid do not.
+TEST(RelationDensity, CellAverageOnACoarseGridFollowsAFineGrid) {
+  const WorldShape table = boxAt({1.0, 0.6, 0.05}, {0, 0, 0.7});  // top at 0.725
+  const GeometrySpec cube = GeometrySpec::box({0.1, 0.1, 0.1});    // rests at 0.775
+  DensityGrid coarse;
+  coarse.lower = {-0.6, -0.4, 0.6};
+  coarse.upper = {0.6, 0.4, 1.0};
+  coarse.resolution = {6, 4, 4};  // 10 cm in z: the resting height is 2.5 cm from a centre
+  DensityGrid fine = coarse;
+  fine.resolution = {6, 4, 80};  // 5 mm in z
+  const auto q = Eigen::Quaterniond::Identity();
+  const RelationDensity f = relationDensity(SpatialRelation::On, cube, q, table, fine);
+  const RelationDensity a = relationDensity(SpatialRelation::On, cube, q, table, coarse, {}, DensitySampling::CellAverage);
+  const RelationDensity c = relationDensity(SpatialRelation::On, cube, q, table, coarse);
+  std::vector<double> summed(coarse.size(), 0.0);
+  for (std::size_t k = 0; k < 80; ++k)
+    for (std::size_t j = 0; j < 4; ++j)
+      for (std::size_t i = 0; i < 6; ++i) summed[coarse.index(i, j, k / 20)] += f.at(i, j, k);
+  double tvAverage = 0, tvCentre = 0, layer = 0;
+  for (std::size_t x = 0; x < coarse.size(); ++x) {
+    tvAverage += std::abs(a.values()[x] - summed[x]);
+    tvCentre += std::abs(c.values()[x] - summed[x]);
+  }
+  for (std::size_t j = 0; j < 4; ++j)
+    for (std::size_t i = 0; i < 6; ++i) layer += summed[coarse.index(i, j, 1)];
+  // The cube rests in the layer [0.7, 0.8), where the fine grid puts nearly everything;
+  // averaging follows the fine grid cell by cell far more closely than centre samples.
+  EXPECT_GT(layer, 0.99);
+  EXPECT_LT(tvAverage, 1e-3);
+  EXPECT_GT(tvCentre, 10 * tvAverage);
+}
+
 }  // namespace
 }  // namespace loci
