@@ -68,7 +68,7 @@ struct StrategyEvaluation {
   double costSuccess = 0.0;
   double costFailure = 0.0;
   std::vector<FoundLandmark> foundOnFailure;  // one per landmark step
-  std::vector<std::uint8_t> targetCovered;    // the target step's covered cells
+  std::vector<std::uint8_t> targetCovered;    // every grid cell the target step's views cover
 
   // Fills detection, the costs and foundOnFailure from the steps (formulas above).
   void summarise();

@@ -17,7 +17,7 @@ StrategyEvaluator::StrategyEvaluator(SearchRegion region, DensityGrid grid, std:
 }
 
 StepEvaluation StrategyEvaluator::evaluateStep(const std::string& object, StepDensity density,
-                                               const Eigen::Vector2d& start, std::vector<std::uint8_t>* covered) const {
+                                               const Eigen::Vector2d& start) const {
   StepEvaluation s;
   s.object = object;
   s.start = start;
@@ -43,7 +43,6 @@ StepEvaluation StrategyEvaluator::evaluateStep(const std::string& object, StepDe
   s.cost = s.tour.cost();
   s.successCost = s.detection > 0 ? weighted / s.detection : s.cost;
   s.density = std::move(density);
-  if (covered) *covered = std::move(mask);
   return s;
 }
 
@@ -71,7 +70,8 @@ StrategyEvaluation StrategyEvaluator::evaluate(const SearchStrategy& strategy, c
     landmark.located = true;
   }
   const ChainObject& target = strategy.configuration.target;
-  e.steps.push_back(evaluateStep(target.id, densities_.chain(target, links, mass), at, &e.targetCovered));
+  e.steps.push_back(evaluateStep(target.id, densities_.chain(target, links, mass), at));
+  e.targetCovered = ViewCoverage::coveredMask(e.steps.back().views, densities_.lattice().grid());
   e.summarise();
   return e;
 }

@@ -46,8 +46,7 @@ class StrategyEvaluator {
   // density is empty.
   StrategyEvaluation evaluate(const SearchStrategy& strategy, const Eigen::Vector2d& start, double mass = 1.0) const;
   // One step: its views, tour, gains and costs.
-  StepEvaluation evaluateStep(const std::string& object, StepDensity density, const Eigen::Vector2d& start,
-                              std::vector<std::uint8_t>* covered = nullptr) const;
+  StepEvaluation evaluateStep(const std::string& object, StepDensity density, const Eigen::Vector2d& start) const;
   // detect(configuration) of an evaluated strategy, with the configuration's direct
   // density (its landmarks as the configuration says: located or marginalised).
   double detect(const StrategyEvaluation& evaluation, const SearchConfiguration& configuration) const;

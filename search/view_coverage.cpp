@@ -27,15 +27,14 @@ ViewCoverage::ViewCoverage(CellDensity density, std::vector<ViewCone> views)
   cells_.reserve(views_.size());
   for (const auto& v : views_) {
     v.check();
-    cells_.push_back(coveredCells(v, density_, support));
+    cells_.push_back(coveredCells(v, density_.grid(), support, &density_.values()));
   }
 }
 
-std::vector<std::uint32_t> ViewCoverage::coveredCells(const ViewCone& view, const CellDensity& density,
-                                                      const CellBox& support) {
+std::vector<std::uint32_t> ViewCoverage::coveredCells(const ViewCone& view, const DensityGrid& g, const CellBox& support,
+                                                      const std::vector<double>* p) {
   std::vector<std::uint32_t> out;
   if (support.empty()) return out;
-  const DensityGrid& g = density.grid();
   LOCI_REQUIRE(g.size() <= UINT32_MAX, "ViewCoverage: grid too large for 32-bit cell indices");
   Eigen::Vector3d lo, hi;
   view.bounds(lo, hi);
@@ -43,16 +42,26 @@ std::vector<std::uint32_t> ViewCoverage::coveredCells(const ViewCone& view, cons
   std::array<std::size_t, 3> first{}, last{};
   for (int a = 0; a < 3; ++a) cellRange(lo[a], hi[a], g.lower[a], step[a], support.lo[a], support.hi[a], first[a], last[a]);
   const ViewCone::Frame frame = view.frame();
-  const auto& p = density.values();
   for (std::size_t k = first[2]; k < last[2]; ++k)
     for (std::size_t j = first[1]; j < last[1]; ++j) {
       const std::size_t row = g.index(0, j, k);
       for (std::size_t i = first[0]; i < last[0]; ++i) {
-        if (!(p[row + i] > 0)) continue;
+        if (p && !((*p)[row + i] > 0)) continue;
         if (frame.covers(g.cellCentre(i, j, k))) out.push_back(static_cast<std::uint32_t>(row + i));
       }
     }
   return out;
+}
+
+std::vector<std::uint8_t> ViewCoverage::coveredMask(const std::vector<ViewCone>& views, const DensityGrid& grid) {
+  CellBox all;
+  all.hi = grid.resolution;
+  std::vector<std::uint8_t> mask(grid.size(), 0);
+  for (const auto& v : views) {
+    v.check();
+    for (std::uint32_t c : coveredCells(v, grid, all)) mask[c] = 1;
+  }
+  return mask;
 }
 
 double ViewCoverage::mass(std::size_t view) const {

@@ -29,9 +29,12 @@ class ViewCoverage {
   // Marks the view's cells and returns the mass they add.
   double cover(std::size_t view, std::vector<std::uint8_t>& covered) const;
 
-  // The covered cells with p > 0 of one view, in increasing index order.
-  static std::vector<std::uint32_t> coveredCells(const ViewCone& view, const CellDensity& density,
-                                                 const CellBox& support);
+  // The cells of `box` one view covers, in increasing index order; with `p`, only those
+  // with p > 0.
+  static std::vector<std::uint32_t> coveredCells(const ViewCone& view, const DensityGrid& grid, const CellBox& box,
+                                                 const std::vector<double>* p = nullptr);
+  // One flag per grid cell: covered by any of the views (whatever the density there).
+  static std::vector<std::uint8_t> coveredMask(const std::vector<ViewCone>& views, const DensityGrid& grid);
 
  private:
   CellDensity density_;
