@@ -47,9 +47,10 @@ namespace loci {
 class WorldShape;
 
 struct StepDensityParams {
-  std::array<std::size_t, 3> subdivision{2, 2, 2};  // lattice sub-cells per cell edge (x, y, z)
+  // Lattice sub-cells per cell edge (x, y, z); 1: the lattice is the grid.
+  std::array<std::size_t, 3> subdivision{1, 1, 1};
   // Relation densities average their distance terms over each lattice cell
-  // (perception/relation_density.h), so the sharp ON model survives a 5 cm lattice.
+  // (perception/relation_density.h), so the sharp ON model survives a 10 cm lattice.
   DensitySampling sampling = DensitySampling::CellAverage;
   double margin = 0.05;         // metres around each parent's box
   PerceptionParams perception;

@@ -133,7 +133,7 @@ TEST(StepDensity, OnLocatedTableIntegratesTheRelationDensityOverEachCell) {
   const ChainObject table = testing::located(object("table", GeometrySpec::box({0.5, 0.4, 0.7})), {0.5, 0.4, 0.35});
   const ChainObject book = object("book", GeometrySpec::box({0.2, 0.15, 0.04}));
   const WorldShape tableShape = WorldShape::place(table.geometry, *table.pose);
-  StepDensityParams wide;
+  StepDensityParams wide = lattice(2);
   wide.margin = 0.15;
   const StepDensity d = StepDensityBuilder(room, g, wide).chain(book, {{SpatialRelation::On, table}}, 0.4);
   EXPECT_NEAR(d.cells.mass(), 0.4, 1e-12);
@@ -151,7 +151,7 @@ TEST(StepDensity, OnLocatedTableIntegratesTheRelationDensityOverEachCell) {
   }
   EXPECT_LT(totalVariation(cells, d.cells), 1e-6);
   // The default 5 cm margin truncates the tails by about 1e-3 of the mass.
-  const StepDensity narrow = StepDensityBuilder(room, g).chain(book, {{SpatialRelation::On, table}}, 0.4);
+  const StepDensity narrow = StepDensityBuilder(room, g, lattice(2)).chain(book, {{SpatialRelation::On, table}}, 0.4);
   EXPECT_LT(totalVariation(cells, narrow.cells), 2e-3);
 
   // The book's centre rests at 0.72, in the cells [0.7, 0.8).

@@ -99,9 +99,7 @@ struct Room {
     ViewSamplerParams v;
     v.count = 150;
     v.seed = 3;
-    StrategyEvaluatorParams p;
-    p.density.subdivision = {1, 1, 1};
-    return StrategyEvaluator(region, grid, ViewSampler(v).sample(region), p);
+    return StrategyEvaluator(region, grid, ViewSampler(v).sample(region));
   }
   SearchConfiguration onTable() const {
     SearchConfiguration c;
