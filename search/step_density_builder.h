@@ -15,19 +15,23 @@
 //    ignored: the obstacles may be that landmark), at its own orientation. With A the
 //    anchor and O_1 .. O_k the unlocated objects between it and X,
 //        p(X) = sum_{o_k} ... sum_{o_1} p(o_k | A) p(o_{k-1} | o_k) ... p(X | o_1),
-//    each factor the relation density of the child around the parent (sum 1), with the
+//    each factor the relation density of the child around the parent, with the
 //    parents' reference points on the lattice (search/search_lattice.h), so every inner
 //    factor is one kernel shifted along the lattice and the sums are convolutions
-//    (search/lattice_density.h). A marginalised anchor is a uniform mixture over lattice
-//    positions (or the single allowed height, for Floor). The result is summed into
-//    the grid's cells; the part outside the room is dropped and the rest scaled to the
-//    mass.
+//    (search/lattice_density.h). A marginalised anchor is a uniform mixture over its
+//    lattice positions (on an axis with none, e.g. a floor-standing height, the single
+//    allowed value).
 //
-// Each relation density is evaluated on the lattice cells whose centre lies within the
-// parent's bounding box grown by the child's extent and `margin`. IN is exactly 0
-// beyond it (the child cannot meet the parent's hull); ON decays as exp(-d / 5 mm), so
-// the truncated tail is below exp(-margin / separationFalloff) = e^-10 of the peak by
-// default.
+// Each relation density is normalised over its parent's neighbourhood: the lattice
+// cells whose centre lies within the parent's bounding box grown by the child's extent
+// and `margin`, evaluated with DensitySampling::CellAverage by default (the sharp ON and
+// IN distance terms averaged over each lattice cell, perception/relation_density.h).
+// IN is exactly 0 beyond the neighbourhood (the child cannot meet the parent's hull);
+// ON's tail beyond it is about 1e-3 of the mass at the default 5 cm. The composed
+// density is then summed into the grid's cells, the part outside the room dropped and
+// the rest scaled to the mass: a parent position whose child density reaches past the
+// walls weighs in proportion to the part inside (one normalisation for the whole
+// mixture, which is what keeps it a convolution).
 #pragma once
 
 #include <array>
