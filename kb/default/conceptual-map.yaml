@@ -165,3 +165,24 @@ detectors:
     book: {true_positive: 0.9, true_negative: 0.7}
   on_table:
     book: {true_positive: 0.95, true_negative: 0.75}
+
+# Class-pair priors of object search: P(trajector ON / IN landmark class) = the
+# probability that an object of the trajector class, in a room that also holds an object
+# of the landmark class, is directly ON (supported by) or IN (contained in) one of them.
+# Not part of the original's default knowledge: seeded from the initial configuration
+# probabilities of the reference's robot experiment (object-search paper, Table I),
+# conditioned on the room. There the book is in room 1 with 0.55, always on or in
+# something: ON small_bookcase 0.30, IN small_bookcase 0.05, IN large_bookcase 0.05,
+# IN box 0.15 (of which ON table1 0.05: "book ON table1" 0.05 is all inside the box);
+# in room 2 with 0.40: ON table2 0.05, IN crate 0.30, IN shelves 0.05. So
+#   book ON bookcase 0.30 / 0.55, book IN bookcase (0.05 + 0.05) / 0.55,
+#   book IN box 0.15 / 0.55, book ON table 0.05 / 0.40 (room 2: room 1 has no direct
+#   ON table), book IN crate 0.30 / 0.40, book IN shelves 0.05 / 0.40,
+#   box ON table 0.05 / 0.15 (of the book-in-box mass, the share with the box on table1).
+relations:
+  default: {on: 0.0, in: 0.0}
+  book:
+    on: {bookcase: 0.545, table: 0.125}
+    in: {bookcase: 0.182, box: 0.273, crate: 0.75, shelves: 0.125}
+  box:
+    on: {table: 0.333}

@@ -10,14 +10,16 @@ namespace loci {
 DefaultKnowledge::DefaultKnowledge(std::vector<std::string> categories, std::vector<double> connectivity,
                                    double connectivityDefault, std::vector<PropertyModel> properties,
                                    std::vector<ObjectClassModel> objectClasses, DetectorModel defaultDetector,
-                                   std::map<std::string, std::map<std::string, DetectorModel>> detectorsByContext)
+                                   std::map<std::string, std::map<std::string, DetectorModel>> detectorsByContext,
+                                   RelationPriors relations)
     : categories_(std::move(categories)),
       connectivity_(std::move(connectivity)),
       connectivityDefault_(connectivityDefault),
       properties_(std::move(properties)),
       objectClasses_(std::move(objectClasses)),
       defaultDetector_(defaultDetector),
-      detectors_(std::move(detectorsByContext)) {
+      detectors_(std::move(detectorsByContext)),
+      relations_(std::move(relations)) {
   const std::size_t n = categories_.size();
   LOCI_REQUIRE(n > 0, "knowledge has no room categories");
   LOCI_REQUIRE(connectivity_.size() == n * n, "connectivity table has the wrong size");
@@ -107,6 +109,7 @@ void DefaultKnowledge::print(std::ostream& os) const {
       d.print(os);
       os << "\n";
     }
+  if (!relations_.empty()) relations_.print(os);
 }
 
 bool DefaultKnowledge::equals(const DefaultKnowledge& other, double tol) const {
@@ -120,7 +123,7 @@ bool DefaultKnowledge::equals(const DefaultKnowledge& other, double tol) const {
     if (!properties_[i].equals(other.properties_[i], tol)) return false;
   for (std::size_t i = 0; i < objectClasses_.size(); ++i)
     if (!objectClasses_[i].equals(other.objectClasses_[i], tol)) return false;
-  if (!defaultDetector_.equals(other.defaultDetector_, tol)) return false;
+  if (!defaultDetector_.equals(other.defaultDetector_, tol) || !relations_.equals(other.relations_, tol)) return false;
   for (const auto& [ctx, m] : detectors_) {
     const auto o = other.detectors_.find(ctx);
     if (o == other.detectors_.end() || o->second.size() != m.size()) return false;

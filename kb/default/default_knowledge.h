@@ -1,6 +1,7 @@
 // Long-term default knowledge of the conceptual map, validated and indexed: room
 // categories, symmetric connectivity potentials phi(c1, c2), p(property value | category)
-// for each property, a Poisson object-count model per object class, and detector models.
+// for each property, a Poisson object-count model per object class, detector models, and
+// the class-pair priors of ON and IN for object search.
 // Built by DefaultKnowledgeReader from layered YAML (docs/knowledge-base.md); held with
 // its provenance by KnowledgeBase.
 #pragma once
@@ -14,6 +15,7 @@
 #include "kb/default/detector_model.h"
 #include "kb/default/object_class_model.h"
 #include "kb/default/property_model.h"
+#include "kb/default/relation_priors.h"
 
 namespace loci {
 
@@ -27,7 +29,8 @@ class DefaultKnowledge {
   DefaultKnowledge(std::vector<std::string> categories, std::vector<double> connectivity, double connectivityDefault,
                    std::vector<PropertyModel> properties, std::vector<ObjectClassModel> objectClasses,
                    DetectorModel defaultDetector,
-                   std::map<std::string, std::map<std::string, DetectorModel>> detectorsByContext);
+                   std::map<std::string, std::map<std::string, DetectorModel>> detectorsByContext,
+                   RelationPriors relations = {});
 
   const std::vector<std::string>& categories() const { return categories_; }
   std::size_t numCategories() const { return categories_.size(); }
@@ -50,6 +53,9 @@ class DefaultKnowledge {
   const DetectorModel& detector(const std::string& objectClass, const std::string& context = kInRoom) const;
   const DetectorModel& defaultDetector() const { return defaultDetector_; }
 
+  // P(trajector ON / IN landmark class), for object search.
+  const RelationPriors& relations() const { return relations_; }
+
   void print(std::ostream& os) const;
   bool equals(const DefaultKnowledge& other, double tol = 1e-9) const;
 
@@ -61,6 +67,7 @@ class DefaultKnowledge {
   std::vector<ObjectClassModel> objectClasses_;
   DetectorModel defaultDetector_;
   std::map<std::string, std::map<std::string, DetectorModel>> detectors_;
+  RelationPriors relations_;
 };
 
 std::ostream& operator<<(std::ostream& os, const DefaultKnowledge& k);

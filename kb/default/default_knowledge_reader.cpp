@@ -16,8 +16,10 @@ using Kind = LayeredYaml::Kind;
   throw KnowledgeError(n.origin.file, n.origin.line, n.origin.yamlPath, what);
 }
 
+// `inner` is a part of the leaf's value (a row entry, a sub-key); for the value itself
+// (sub empty) the leaf's own line is the one to name.
 [[noreturn]] void failAt(const Node& n, const YAML::Node& inner, const std::string& sub, const std::string& what) {
-  const std::size_t line = inner ? Node::lineOf(inner) : n.origin.line;
+  const std::size_t line = inner && !sub.empty() ? Node::lineOf(inner) : n.origin.line;
   throw KnowledgeError(n.origin.file, line, n.origin.yamlPath + (sub.empty() ? "" : "/" + sub), what);
 }
 
@@ -250,6 +252,41 @@ DetectorModel readDetector(const Node& n, const DetectorModel& base) {
   return d;
 }
 
+// A class name under relations: a non-empty key without '/', not the reserved 'default'.
+void checkClassName(const Node& n) {
+  if (n.key.empty() || n.key.find('/') != std::string::npos) fail(n, "expected an object class name");
+  if (n.key == "default") fail(n, "'default' is reserved and cannot name an object class");
+}
+
+// relations: {default: {on: p, in: p}, TRAJECTOR: {on: {LANDMARK: p, ...}, in: {...}}}
+RelationPriors readRelations(const Node* rel) {
+  if (!rel) return {};
+  requireMap(*rel);
+  double dflt[2] = {0.0, 0.0};
+  const char* names[2] = {"on", "in"};
+  RelationPriors::Table tables[2];
+  for (const Node& t : rel->children) {
+    requireMap(t);
+    allowKeys(t, {"on", "in"});
+    if (t.key == "default") {
+      for (int r = 0; r < 2; ++r)
+        if (const Node* d = t.child(names[r])) dflt[r] = probability(*d, true);
+      continue;
+    }
+    checkClassName(t);
+    for (int r = 0; r < 2; ++r) {
+      const Node* landmarks = t.child(names[r]);
+      if (!landmarks) continue;
+      requireMap(*landmarks);
+      for (const Node& l : landmarks->children) {
+        checkClassName(l);
+        tables[r][{t.key, l.key}] = probability(l, true);
+      }
+    }
+  }
+  return RelationPriors(std::move(tables[0]), std::move(tables[1]), dflt[0], dflt[1]);
+}
+
 }  // namespace
 
 LayeredYaml::Rules DefaultKnowledgeReader::rules() {
@@ -261,7 +298,7 @@ LayeredYaml::Rules DefaultKnowledgeReader::rules() {
 
 DefaultKnowledge DefaultKnowledgeReader::read(const LayeredYaml& layers) {
   const Node& root = layers.root();
-  allowKeys(root, {"schema", "categories", "connectivity", "properties", "objects", "detectors"});
+  allowKeys(root, {"schema", "categories", "connectivity", "properties", "objects", "detectors", "relations"});
   if (const Node* s = root.child("schema"))
     if (s->kind != Kind::Leaf || !s->value.IsScalar() || s->value.Scalar() != kSchema)
       fail(*s, std::string("unsupported schema (expected ") + kSchema + ")");
@@ -310,7 +347,7 @@ DefaultKnowledge DefaultKnowledgeReader::read(const LayeredYaml& layers) {
     }
   }
   return DefaultKnowledge(cats, std::move(conn), connDefault, std::move(props), std::move(objects), dflt,
-                          std::move(byContext));
+                          std::move(byContext), readRelations(root.child("relations")));
 }
 
 }  // namespace loci

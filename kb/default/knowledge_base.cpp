@@ -88,9 +88,12 @@ ValueOrigin KnowledgeBase::provenance(const std::string& key) const {
   if (s.size() == 4 && s[0] == "detectors" && knowledge_.findObjectClass(s[2]) &&
       (s[3] == "true_positive" || s[3] == "true_negative"))
     return viaDefault("detectors/default/" + s[3]);
+  if (s.size() == 4 && s[0] == "relations" && s[1] != "default" && (s[2] == "on" || s[2] == "in"))
+    return viaDefault("relations/default/" + s[2]);
   throw InvalidArgument("no knowledge value at '" + key +
                         "' (keys are YAML paths such as connectivity/A/B, properties/P/given/C, "
-                        "objects/classes/K/given/C, detectors/CONTEXT/K/true_positive; docs/knowledge-base.md)");
+                        "objects/classes/K/given/C, detectors/CONTEXT/K/true_positive, relations/T/on/L; "
+                        "docs/knowledge-base.md)");
 }
 
 }  // namespace loci

@@ -12,6 +12,7 @@
 //   properties/P/given/C                                   -> properties/P/default
 //   objects/classes/K/given/C                              -> objects/default_presence
 //   detectors/CONTEXT/K/true_positive|true_negative        -> detectors/default/...
+//   relations/T/on|in/L                                    -> relations/default/on|in
 #pragma once
 
 #include <iosfwd>
