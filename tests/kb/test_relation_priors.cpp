@@ -103,23 +103,20 @@ TEST(RelationPriors, SiteOverridesValueByValueWithProvenance) {
 }
 
 TEST(RelationPriors, BadValuesNameTheFileLineAndPath) {
-  const auto has = [](const std::string& msg, const std::string& what) { return msg.find(what) != std::string::npos; };
-  std::string e = errorOf("  book:\n    on: {table: 1.5}\n");
-  EXPECT_TRUE(has(e, "g.yaml:4: relations/book/on/table: probability 1.500000 is outside [0, 1]")) << e;
-  e = errorOf("  book:\n    on: {table: -0.1}\n");
-  EXPECT_TRUE(has(e, "relations/book/on/table: probability")) << e;
-  e = errorOf("  book:\n    on: {table: often}\n");
-  EXPECT_TRUE(has(e, "g.yaml:4: relations/book/on/table: expected a number")) << e;
-  e = errorOf("  book:\n    under: {table: 0.2}\n");
-  EXPECT_TRUE(has(e, "relations/book/under: unknown key 'under'")) << e;
-  e = errorOf("  book:\n    on: 0.2\n");
-  EXPECT_TRUE(has(e, "relations/book/on: expected a mapping")) << e;
-  e = errorOf("  book:\n    on: {default: 0.2}\n");
-  EXPECT_TRUE(has(e, "relations/book/on/default: 'default' is reserved")) << e;
-  e = errorOf("  default: {on: 2}\n");
-  EXPECT_TRUE(has(e, "g.yaml:3: relations/default/on: probability")) << e;
-  e = errorOf("  book: 0.3\n");
-  EXPECT_TRUE(has(e, "relations/book: expected a mapping")) << e;
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"  book:\n    on: {table: 1.5}\n", "g.yaml:4: relations/book/on/table: probability 1.500000 is outside [0, 1]"},
+      {"  book:\n    on: {table: -0.1}\n", "relations/book/on/table: probability"},
+      {"  book:\n    on: {table: often}\n", "g.yaml:4: relations/book/on/table: expected a number"},
+      {"  book:\n    under: {table: 0.2}\n", "relations/book/under: unknown key 'under'"},
+      {"  book:\n    on: 0.2\n", "relations/book/on: expected a mapping"},
+      {"  book:\n    on: {default: 0.2}\n", "relations/book/on/default: 'default' is reserved"},
+      {"  default: {on: 2}\n", "g.yaml:3: relations/default/on: probability"},
+      {"  book: 0.3\n", "relations/book: expected a mapping"},
+  };
+  for (const auto& [yaml, expected] : cases) {
+    const std::string e = errorOf(yaml);
+    EXPECT_NE(e.find(expected), std::string::npos) << e;
+  }
   EXPECT_THROW(RelationPriors({{{"book", "table"}, 1.2}}, {}), InvalidArgument);
   EXPECT_THROW(RelationPriors({}, {}, 0.0, -0.5), InvalidArgument);
 }
