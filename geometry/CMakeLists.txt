@@ -1,2 +1,3 @@
-# 3-D geometry of objects: convex shapes, Qhull, signed distance, contact regions.
+# 3-D geometry of objects: convex shapes, Qhull, signed distance, contact regions and
+# patches and the attention vector sum.
 loci_library(loci_geometry . PUBLIC loci_engine Eigen3::Eigen PRIVATE Qhull::qhullcpp Qhull::qhull_r NLopt::nlopt)

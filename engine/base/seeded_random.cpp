@@ -1,6 +1,7 @@
 #include "engine/base/seeded_random.h"
 
 #include <cmath>
+#include <numbers>
 
 #include "engine/base/error.h"
 
@@ -14,6 +15,12 @@ std::uint64_t SeededRandom::next() {
 }
 
 double SeededRandom::uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+
+double SeededRandom::normal() {
+  const double u1 = 1.0 - uniform();  // in (0, 1]: the log is finite
+  const double u2 = uniform();
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+}
 
 bool SeededRandom::bernoulli(double p) { return uniform() < p; }
 

@@ -1,7 +1,7 @@
 // A small seeded random source with fully specified output (SplitMix64), so simulated
 // runs are identical on every platform and standard library; the sampling methods
-// (uniform, Bernoulli, categorical and Poisson by inversion) are written here for the
-// same reason (std::*_distribution differ between libraries).
+// (uniform, Bernoulli, categorical, Poisson by inversion, normal by Box-Muller) are
+// written here for the same reason (std::*_distribution differ between libraries).
 #pragma once
 
 #include <cstdint>
@@ -15,6 +15,10 @@ class SeededRandom {
 
   std::uint64_t next();
   double uniform();  // in [0, 1), 53 random bits
+  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+  // Standard normal: Box-Muller from two uniforms (the second variate is not kept, so
+  // the stream position depends on the calls only).
+  double normal();
   bool bernoulli(double p);
   std::size_t index(std::size_t n);  // uniform in [0, n); n > 0
   // Index drawn with probability weights[i] / sum (weights >= 0, sum > 0).

@@ -58,6 +58,25 @@ TEST(SeededRandom, CategoricalAndIndex) {
   EXPECT_THROW(r.index(0), InvalidArgument);
 }
 
+TEST(SeededRandom, NormalHasUnitMomentsAndGaussianTails) {
+  SeededRandom r(5);
+  const std::size_t n = 200000;
+  double mean = 0, var = 0, beyond2 = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = r.normal();
+    ASSERT_TRUE(std::isfinite(x));
+    mean += x / n;
+    var += x * x / n;
+    beyond2 += std::abs(x) > 2.0 ? 1.0 / n : 0.0;
+  }
+  EXPECT_NEAR(mean, 0.0, 5.0 / std::sqrt(double(n)));
+  EXPECT_NEAR(var, 1.0, 0.02);
+  EXPECT_NEAR(beyond2, std::erfc(2.0 / std::sqrt(2.0)), 0.003);  // P(|X| > 2) = 0.0455
+  const double u = r.uniform(-3.0, -1.0);
+  EXPECT_GE(u, -3.0);
+  EXPECT_LT(u, -1.0);
+}
+
 TEST(ConfusionMatrix, LikelihoodAndConfidence) {
   const ConfusionMatrix m("size", {"small", "large"}, {{0.9, 0.1}, {0.3, 0.7}});
   const auto l = m.likelihoodOf(0);  // observed small: P(small | t) over t, normalised

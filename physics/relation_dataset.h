@@ -1,0 +1,79 @@
+// The relation data set: one row per ordered pair (o, o') of a simulated scene, o an
+// object and o' another object or the table, with the 93 features of the noisy static
+// scene and the five measured ground truths. Stored as JSON Lines (docs/physics.md):
+//
+//   {"format": "loci-physics-relations", "version": 1, "features": 93, "seed": 7, ...}
+//   {"scene": 0, "settled": true, "objects": [...], "pairs": [{"o": 1, "o2": 0,
+//     "types": ["box", "table"], "truth": [1, 1, 1, 0, 0.05], "features": [...]}, ...]}
+//
+// one header line, then one line per scene in order. A truth not measured is null (NaN
+// in memory). Reading checks everything: a malformed file throws FormatError naming the
+// file, the line and the JSON path of the bad value, e.g.
+//   data.jsonl:3: /pairs/2/features/17: expected a number
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <fstream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include "physics/body_shape.h"
+#include "physics/functional_relation.h"
+
+namespace loci {
+
+struct RelationPair {
+  std::uint32_t scene = 0;
+  std::uint32_t o = 0, landmark = 0;  // body indices in the scene (0: the table)
+  BodyType typeO = BodyType::Box, typeLandmark = BodyType::Table;
+};
+
+struct RelationDatasetHeader {
+  std::uint64_t seed = 0;
+  std::size_t scenes = 0;  // as requested; the file holds one line for each
+  nlohmann::json settings = nlohmann::json::object();  // the simulation's parameters, for the record
+};
+
+class RelationDataset {
+ public:
+  RelationDatasetHeader header;
+  std::vector<RelationPair> pairs;
+  Eigen::MatrixXd features;  // pairs.size() x 93
+  Eigen::MatrixXd truths;    // pairs.size() x 5, columns in kFunctionalRelations order; NaN: not measured
+  std::size_t scenesRead = 0, scenesUnsettled = 0;
+
+  std::size_t size() const { return pairs.size(); }
+  // The ground truth of one relation, thresholded: 1 when >= threshold. Throws
+  // InvalidArgument when a pair has no measured value for it.
+  Eigen::VectorXd targets(FunctionalRelation r, double threshold = 0.5) const;
+  // The rows whose pair involves none of `types` (neither o nor o').
+  std::vector<std::size_t> rowsWithout(const std::vector<BodyType>& types) const;
+  // Appends rows of another data set (scene numbers are kept).
+  void append(const RelationDataset& other);
+
+  // Throws FormatError (file:line: /json/path: what) for a malformed file.
+  static RelationDataset load(const std::string& path);
+};
+
+// Writes a data set line by line (scenes arrive in order from the simulator).
+class RelationDataWriter {
+ public:
+  // Throws Error when the file cannot be opened.
+  RelationDataWriter(const std::string& path, const RelationDatasetHeader& header);
+  // One scene's line: objects (for the record) and pairs (row i of features/truths).
+  void writeScene(std::size_t scene, bool settled, const nlohmann::json& objects, const std::vector<RelationPair>& pairs,
+                  const Eigen::MatrixXd& features, const Eigen::MatrixXd& truths);
+  // Flushes; throws Error when the data did not reach the file.
+  void close();
+
+ private:
+  std::string path_;
+  std::ofstream out_;
+};
+
+}  // namespace loci
