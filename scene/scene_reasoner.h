@@ -1,6 +1,10 @@
-// Scene reasoning (issue 4): a perceived scene -> perceived On/In values -> the
-// spatial axioms grounded against the objects -> MAP world, marginals and a
-// qualitative description.
+// SceneReasoner and its parameters: scene reasoning (issue 4) from a perceived scene
+// to the MAP world, marginals and a qualitative description under the spatial axioms.
+//
+// Pipeline: perceived On/In values (perception/perceive_relations.h) -> the shipped
+// axioms grounded against the objects (scene/scene_grounding.h) -> an exact stage
+// (scene/scene_exact.h), else an approximate one (scene/scene_approximate.h) -> the
+// result (scene/scene_solution.h fills SceneReasoning).
 //
 // Methods:
 //   exact (exactSolver = WorldForests, the default): the worlds of the axioms
@@ -24,30 +28,36 @@
 //     base objects along the largest perceived On values that are not exactly 0; On_t
 //     its closure, no In), which satisfies all twelve axioms and respects certain zeros,
 //     with the auxiliaries completed exactly (SceneGrounding::assignment); failing
-//     that, from "every non-base object on the first base object". The result is checked (log score > -inf); an infeasible one is
-//     reported with feasible = false, never silently. log P(MAP) uses the Bethe log Z.
-//     Marginals (approximateMarginals, default Blend): the worlds S that differ from the
-//     MAP world in one trajector's relations are summed exactly (one constrained
-//     enumeration per trajector on the clamped graph; the sets meet only in the MAP
-//     world), and BP's marginals cover the Bethe mass beyond Z_S:
-//       p = (Z_S p_S + max(0, Z_Bethe - Z_S) p_BP) / (Z_S + max(0, Z_Bethe - Z_S)).
-//     Measured by bench_scene_accuracy; Bethe alone and MapNeighbourhood alone remain.
-//     The default, Sampling, instead runs the Gibbs sampler over forest-form worlds
-//     from the MAP world (scene/spatial_world_sampler.h): every state satisfies the
-//     axioms, and the best world it visits replaces the MAP when it weighs more.
+//     that, from "every non-base object on the first base object". The result is
+//     checked (log score > -inf); an infeasible one is reported with feasible = false,
+//     never silently. log P(MAP) uses the Bethe log Z.
+//     Marginals (approximateMarginals), from a feasible MAP:
+//       Sampling (the default): the Gibbs sampler over forest-form worlds from the MAP
+//         world (scene/spatial_world_sampler.h); every state satisfies the axioms, and
+//         the best world it visits replaces the MAP when it weighs more.
+//       Blend: the worlds S that differ from the MAP world in one trajector's relations
+//         are summed exactly (one constrained enumeration per trajector on the clamped
+//         graph, within neighbourhoodMaxNodes; the sets meet only in the MAP world),
+//         and BP's marginals cover the Bethe mass beyond Z_S:
+//           p = (Z_S p_S + max(0, Z_Bethe - Z_S) p_BP) / (Z_S + max(0, Z_Bethe - Z_S)).
+//       MapNeighbourhood: the worlds S alone. Bethe: BP's marginals alone.
+//     Measured against exact by bench_scene_accuracy.
 // Automatic rule (SceneMethod::Auto): exact when the scene has at most
 // maxExactNonBase non-base objects and the chosen exact solver finishes within its
-// budget (a ModelTooLarge from the enumeration falls back to approximate, and
-// SceneReasoning::reason says so). Larger scenes first try the forest enumeration
-// within largeSceneWorldMaxNodes placements (geometry rules out most pairs exactly,
-// so a 30-object table scene takes ~1e5); then, with the approximate MAP known, the
-// same enumeration pruned to worlds within certifiedPruneBelow of it, whose dropped
-// mass bounds every marginal's error (SceneReasoning::marginalErrorBound; used when
-// the bound is at most certifiedMaxError). Otherwise arc consistency first, and exact on the
-// variables it leaves free when they are few (solver "arc-consistency" when it
-// determined all, else "arc-consistency+junction-tree" or "+constrained-enumeration",
-// within residualEnumerationMaxNodes); approximate when that is too large. Forcing Exact throws
-// ModelTooLarge when the budget is exceeded.
+// budget (a ModelTooLarge from the enumeration falls back, and SceneReasoning::reason
+// says so). Larger scenes first try the forest enumeration (exactSolver =
+// WorldForests) within largeSceneWorldMaxNodes placements (geometry rules out most
+// pairs exactly, so a 30-object table scene takes ~1e5). A scene still without an
+// answer goes to arc consistency, then to exact inference on the variables it leaves
+// free when they are few (solver "arc-consistency" when it determined all, else
+// "arc-consistency+junction-tree" or "+constrained-enumeration", within
+// residualEnumerationMaxNodes), else to the approximate method. Last, with the MAP
+// known (and exactSolver = WorldForests), the forest enumeration within
+// largeSceneWorldMaxNodes pruned to worlds within certifiedPruneBelow of it: its
+// dropped mass bounds every marginal's error (SceneReasoning::marginalErrorBound), and
+// its answer replaces the one before when that bound is at most certifiedMaxError.
+// Forcing Exact throws ModelTooLarge when the budget is exceeded; forcing Approximate
+// skips every exact step (the residual one and the certification too).
 //
 // A scene with non-base objects but no base object has no world satisfying the axioms
 // (On_t u In is a strict partial order by (3)-(9), and by (11) every non-base object
@@ -58,10 +68,9 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "dsl/ground/grounder.h"
-#include "engine/graph/clamped_graph.h"
-#include "engine/exact/constrained_enumeration.h"
 #include "engine/approx/local_search_map.h"
 #include "engine/approx/loopy_bp.h"
 #include "perception/perception_params.h"
@@ -100,13 +109,13 @@ struct SceneReasonerParams {
   // Forests: 5 non-base + 3 base objects with uninformative values take 1e8 (3.5 s);
   // the generic enumeration needs 4e8 for 5 + 2.
   double enumerationMaxNodes = 5e8;
-  // Auto beyond maxExactNonBase: the forest enumeration within this many placements
-  // (0: skip), and the certified pruned one after the approximate MAP.
+  // Auto: beyond maxExactNonBase, the forest enumeration within this many placements;
+  // after the approximate stage, the certified pruned one within as many (0: neither).
   double largeSceneWorldMaxNodes = 2e6;
   double certifiedPruneBelow = 1e-12;
   double certifiedMaxError = 1e-6;
-  // Auto beyond maxExactNonBase: after arc consistency, exact inference on the free
-  // variables when they are few enough (junction tree within jtMaxCliqueEntries, else
+  // Auto, when the exact stage gave no answer: after arc consistency, exact inference
+  // on the free variables when they are few enough (junction tree within jtMaxCliqueEntries, else
   // constrained enumeration within this many nodes; 0: never, straight to
   // approximate). Forced Approximate never takes this step.
   double residualEnumerationMaxNodes = 1e6;
@@ -154,10 +163,6 @@ class SceneReasoner {
   const SceneReasonerParams& params() const { return params_; }
 
  private:
-  // Exact marginals and MAP on the clamped graph; false when it is too large.
-  bool exactOnResidual(const FactorGraph& free, const ClampedGraph& clamped, InferenceResult& r, MapResult& best,
-                       SceneReasoning& out) const;
-
   SceneReasonerParams params_;
 };
 
