@@ -1,7 +1,6 @@
 #include "scene/spatial_forest.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -11,14 +10,6 @@ namespace loci {
 namespace {
 
 constexpr double kNegInf = -std::numeric_limits<double>::infinity();
-
-template <class F>
-void forEach(SpatialForest::Mask m, F&& f) {
-  while (m) {
-    f(std::countr_zero(m));
-    m &= m - 1;
-  }
-}
 
 }  // namespace
 
@@ -82,16 +73,16 @@ bool SpatialForest::place(int y, int p, int q, const std::vector<Mask>& in, cons
   if (p < 0 && q < 0) return false;  // (11)
   inY = q < 0 ? 0 : (bit(q) | in[static_cast<std::size_t>(q)]);
   lY = p < 0 ? 0 : (bit(p) | l[static_cast<std::size_t>(p)]);
-  forEach(inY, [&](int c) { lY |= l[static_cast<std::size_t>(c)]; });
+  forEachBit(inY, [&](int c) { lY |= l[static_cast<std::size_t>(c)]; });
   bool ok = (inY | lY) & bit(y) ? false : true;  // a cycle through y
   // (8): whatever contains something y rests on contains y.
-  forEach(lY, [&](int z) { ok = ok && (in[static_cast<std::size_t>(z)] & ~inY) == 0; });
+  forEachBit(lY, [&](int z) { ok = ok && (in[static_cast<std::size_t>(z)] & ~inY) == 0; });
   if (!ok) return false;
   // (13): of two members of L(y), one rests on the other.
-  forEach(lY, [&](int a) {
+  forEachBit(lY, [&](int a) {
     if (!ok) return;
     const Mask others = lY & ~bit(a) & ~l[static_cast<std::size_t>(a)];
-    forEach(others, [&](int b) { ok = ok && (l[static_cast<std::size_t>(b)] & bit(a)) != 0; });
+    forEachBit(others, [&](int b) { ok = ok && (l[static_cast<std::size_t>(b)] & bit(a)) != 0; });
   });
   return ok;
 }
@@ -113,8 +104,8 @@ RelationValues SpatialForest::world(const std::vector<int>& p, const std::vector
     if (isBase(x)) continue;
     const std::size_t xi = static_cast<std::size_t>(x);
     if (p[xi] >= 0) w.set(SpatialRelation::On, xi, static_cast<std::size_t>(p[xi]));
-    forEach(in[xi], [&](int c) { w.set(SpatialRelation::In, xi, static_cast<std::size_t>(c)); });
-    forEach(l[xi], [&](int z) { w.set(SpatialRelation::OnT, xi, static_cast<std::size_t>(z)); });
+    forEachBit(in[xi], [&](int c) { w.set(SpatialRelation::In, xi, static_cast<std::size_t>(c)); });
+    forEachBit(l[xi], [&](int z) { w.set(SpatialRelation::OnT, xi, static_cast<std::size_t>(z)); });
   }
   return w;
 }

@@ -11,6 +11,7 @@
 // places bottom-up, the sampler checks the order.
 #pragma once
 
+#include <bit>
 #include <cstdint>
 #include <vector>
 
@@ -32,6 +33,14 @@ class SpatialForest {
  public:
   using Mask = std::uint64_t;
   static Mask bit(int i) { return Mask{1} << i; }
+  // f(i) for every i in m, lowest first.
+  template <class F>
+  static void forEachBit(Mask m, F&& f) {
+    while (m) {
+      f(std::countr_zero(m));
+      m &= m - 1;
+    }
+  }
 
   // Throws InvalidArgument for more than 64 objects or a bad perceived entry.
   SpatialForest(const std::vector<bool>& base, const std::vector<PerceivedRelation>& perceived);

@@ -1,7 +1,6 @@
 #include "scene/spatial_world_enumeration.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -18,15 +17,6 @@ constexpr double kNegInf = -std::numeric_limits<double>::infinity();
 using Mask = SpatialForest::Mask;
 
 Mask bit(int i) { return SpatialForest::bit(i); }
-
-template <class F>
-void forEach(Mask m, F&& f) {
-  while (m) {
-    const int i = std::countr_zero(m);
-    f(i);
-    m &= m - 1;
-  }
-}
 
 class Enumerator {
  public:
@@ -189,8 +179,8 @@ class Enumerator {
       if (base_[static_cast<std::size_t>(y)]) continue;
       const std::size_t yi = static_cast<std::size_t>(y);
       if (p_[yi] >= 0) on_[at(y, p_[yi])] += e;
-      forEach(in_[yi], [&](int c) { in0_[at(y, c)] += e; });
-      forEach(l_[yi], [&](int z) { onT_[at(y, z)] += e; });
+      SpatialForest::forEachBit(in_[yi], [&](int c) { in0_[at(y, c)] += e; });
+      SpatialForest::forEachBit(l_[yi], [&](int z) { onT_[at(y, z)] += e; });
     }
   }
 

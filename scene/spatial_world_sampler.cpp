@@ -2,7 +2,6 @@
 #include "engine/base/stopwatch.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -16,14 +15,6 @@ namespace {
 
 constexpr double kNegInf = -std::numeric_limits<double>::infinity();
 using Mask = SpatialForest::Mask;
-
-template <class F>
-void forEach(Mask m, F&& f) {
-  while (m) {
-    f(std::countr_zero(m));
-    m &= m - 1;
-  }
-}
 
 // One world in forest form, re-derived from (p, q).
 class State {
@@ -157,8 +148,8 @@ SpatialSamples SpatialWorldSampler::run(const std::vector<bool>& base, const std
           const double pr = o.w / z;
           const std::size_t row = xi * base.size();
           if (o.p >= 0) out.on[row + static_cast<std::size_t>(o.p)] += pr;
-          forEach(o.in, [&](int c) { out.in[row + static_cast<std::size_t>(c)] += pr; });
-          forEach(o.l, [&](int c) { out.onT[row + static_cast<std::size_t>(c)] += pr; });
+          SpatialForest::forEachBit(o.in, [&](int c) { out.in[row + static_cast<std::size_t>(c)] += pr; });
+          SpatialForest::forEachBit(o.l, [&](int c) { out.onT[row + static_cast<std::size_t>(c)] += pr; });
         }
       s.p[xi] = options[pick].p, s.q[xi] = options[pick].q;
       w = s.derive();
