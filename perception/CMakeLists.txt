@@ -1,2 +1,2 @@
-# Perceived scenes (perception JSON) and the ON/IN perceptual models over them.
+# Perceived scenes (perception JSON), the ON/IN perceptual models over them and relation densities.
 loci_library(loci_perception . PUBLIC loci_geometry loci_engine nlohmann_json::nlohmann_json)

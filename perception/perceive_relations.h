@@ -1,6 +1,8 @@
-// The perceived values a grounding of the spatial axioms needs: for every ordered pair
-// (x, y) of distinct objects whose first argument x is not a base object, and for On and
-// In, the perceived p:
+// perceiveRelations: the perceived On/In values a grounding of the spatial axioms needs
+// (PerceivedRelation), from observations, else geometry.
+//
+// For every ordered pair (x, y) of distinct objects whose first argument x is not a
+// base object, and for On and In, the perceived p:
 //   1. the observation from the perception JSON, if one was given;
 //   2. else the geometric value (ON or IN model) when both objects have geometry;
 //   3. else none (the relation gets no unary factor).

@@ -1,7 +1,9 @@
-// Inverse use of the perceptual models, for object search: given a relation, a landmark
-// and the trajector's geometry and orientation, the value of the model with the
-// trajector's reference point placed at each cell centre of a regular 3-D grid,
-// normalised to sum 1:
+// RelationDensity over a DensityGrid: the inverse use of the perceptual models, for
+// object search (where could the trajector be, given a relation to a landmark).
+//
+// Given a relation, a landmark and the trajector's geometry and orientation, the value
+// of the model with the trajector's reference point placed at each cell centre of a
+// regular 3-D grid, normalised to sum 1:
 //   density(c) = f(T + x_c, L) / sum_c' f(T + x_c', L),   f = ON or IN.
 // x_c = lower + (i + 1/2, j + 1/2, k + 1/2) * (upper - lower) / resolution.
 // The trajector only translates, so the signed distance of each part pair comes from one

@@ -1,6 +1,8 @@
-// A perceived scene, as read from the perception JSON (docs/perception-json.md):
-// objects with identity, class, base flag and optional geometry and pose, plus optional
-// direct observations of On/In with a perceived value p.
+// Scene, a perceived scene as read from the perception JSON (docs/perception-json.md):
+// objects (SceneObject) and optional direct observations of On/In (Observation).
+//
+// An object has identity, class, base flag and optional geometry and pose; an
+// observation a perceived value p.
 #pragma once
 
 #include <cstddef>

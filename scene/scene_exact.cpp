@@ -25,8 +25,8 @@ SceneSolution adoptWorlds(const SpatialWorlds& w, const SceneGrounding& groundin
 
 // Exact asked for, with the forests: within enumerationMaxNodes placements, else
 // ModelTooLarge when forced and the approximate stage under Auto.
-SceneSolution forestsWithinBudget(const Scene& scene, const SceneGrounding& grounding, const SceneReasonerParams& params,
-                                  SceneReasoning& out) {
+SceneSolution forestsWithinBudget(const Scene& scene, const SceneGrounding& grounding,
+                                  const SceneReasonerParams& params, SceneReasoning& out) {
   SpatialWorldEnumerationParams wp;
   wp.maxNodes = params.enumerationMaxNodes;
   if (const auto w = enumerateWorlds(scene, grounding, wp))

@@ -1,9 +1,10 @@
-// A perceived scene grounded against the spatial-axioms model: Object instances for
-// the scene objects, base(x) for base objects, and the perceived values of On/In
-// (perception/perceive_relations.h: observation, else geometry, else none) as the soft
-// evidence perceived_On / perceived_In, i.e. unary factors [1-p, p]. Keeps, for every
-// grounded relation variable On/In/On_t(x, y), its VarId and perceived value, so a
-// solver's assignment reads back as RelationValues.
+// SceneGrounding: a perceived scene grounded against the spatial-axioms model, with the
+// VarId and perceived value of every grounded relation variable On/In/On_t(x, y).
+//
+// The grounding has Object instances for the scene objects, base(x) for base objects,
+// and the perceived values of On/In (perception/perceive_relations.h: observation, else
+// geometry, else none) as the soft evidence perceived_On / perceived_In, i.e. unary
+// factors [1-p, p]; a solver's assignment reads back as RelationValues.
 #pragma once
 
 #include <cstddef>
@@ -54,10 +55,10 @@ class SceneGrounding {
   // The relation values of an assignment (indexed by VarId).
   RelationValues truth(const std::vector<std::size_t>& assignment) const;
   // An assignment from relation truth values, the auxiliary variables completed: each
-  // is defined by one hard equivalence over variables created before it (dsl/
-  // formula_compiler.h), so one pass in creation order sets each to the only value
-  // its definition allows. A world satisfying the axioms thus gets a full assignment
-  // of nonzero probability (if its perceived values allow it).
+  // is defined by one hard equivalence over variables created before it
+  // (dsl/ground/formula_compiler.h), so one pass in creation order sets each to the
+  // only value its definition allows. A world satisfying the axioms thus gets a full
+  // assignment of nonzero probability (if its perceived values allow it).
   std::vector<std::size_t> assignment(const RelationValues& truth) const;
 
  private:

@@ -1,6 +1,7 @@
-// What scene reasoning returns: per grounded relation its perceived value, marginal
-// P(true) and MAP value; the MAP world, its description and log probability; which
-// method ran and how it ended. Prints as a table and as the JSON of `loci scene`.
+// SceneReasoning, what scene reasoning returns: per grounded relation its perceived
+// value, marginal P(true) and MAP value; the MAP world and its description; how it ran.
+//
+// Prints as a table and as the JSON of `loci scene`.
 #pragma once
 
 #include <cstddef>
@@ -28,7 +29,12 @@ struct SceneRelation {
 
 struct SceneReasoning {
   std::string method;  // "exact" | "approximate"
-  std::string solver;  // "junction-tree" | "constrained-enumeration" | "loopy-bp+local-search"
+  // Which solver ran: "forest-enumeration", "junction-tree" or "constrained-enumeration"
+  // (the exact stage); else "arc-consistency", "arc-consistency+junction-tree",
+  // "arc-consistency+constrained-enumeration" or "loopy-bp+local-search" (with
+  // "+forest-sampling" when sampled), any of these four possibly followed by
+  // "+certified-forest-enumeration" (scene/scene_reasoner.h).
+  std::string solver;
   std::string reason;  // why this method (the automatic rule's decision)
   std::vector<std::string> objectIds;
   std::vector<SceneRelation> relations;  // one per grounded relation variable
@@ -44,12 +50,15 @@ struct SceneReasoning {
   // Largest possible error of any marginal: 0 when exact, the dropped mass of a
   // certified (pruned) enumeration, none when unknown (loopy BP).
   std::optional<double> marginalErrorBound;
-  std::size_t iterations = 0;               // BP passes (both runs), or search nodes (enumeration)
+  // BP passes (both runs), placements (forest enumeration) or search nodes (constrained
+  // enumeration); 0 for the junction tree.
+  std::size_t iterations = 0;
   std::size_t variables = 0, factors = 0, auxiliaryVariables = 0;  // the grounding
   double groundingSeconds = 0.0, inferenceSeconds = 0.0;
 
-  // The JSON of `loci scene --json` (issue 4), plus converged, solver, feasible,
-  // marginal_error_bound, map_log_score, log_z and grounding counts.
+  // The JSON of `loci scene --json` (issue 4), plus feasible, converged,
+  // marginal_error_bound, solver, reason, iterations, map_log_score, log_z and the
+  // grounding counts.
   nlohmann::ordered_json toJson() const;
   // The description and a readable table.
   void print(std::ostream& os) const;

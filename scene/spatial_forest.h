@@ -1,7 +1,9 @@
-// The forest form of the spatial axioms' worlds (scene/spatial_world_enumeration.h
-// explains why it is exact), shared by the exact enumeration and the sampler: the
-// perceived unaries, each object's candidate supports and containers, and the placement
-// of one object given the objects it rests on and is in.
+// SpatialForest, the forest form of the spatial axioms' worlds shared by the exact
+// enumeration and the sampler; SpatialMarginals, the atoms' P(true) they give.
+//
+// The forest holds the perceived unaries, each object's candidate supports and
+// containers, and places one object given the objects it rests on and is in
+// (scene/spatial_world_enumeration.h explains why the form is exact).
 //
 // For a non-base object y with direct support p and direct container q (-1: none),
 // given In and L (On_t) of every other object:

@@ -1,9 +1,11 @@
-// Exact inference for the shipped spatial-axiom model (models/spatial_axioms.loci) by
-// enumerating its worlds directly, as two forests, instead of searching over the
-// grounded variables: orders of magnitude fewer search nodes than the generic
-// ConstrainedEnumeration on the same scenes (bench/bench_scene.cpp), with the same
-// answers (tests/scene/test_spatial_world_enumeration.cpp checks log Z, every marginal
-// and the MAP against the generic solvers on the grounded model).
+// SpatialWorldEnumeration: exact inference for the shipped spatial-axiom model
+// (models/spatial_axioms.loci) by enumerating its worlds directly, as two forests.
+//
+// It searches no grounded variables: orders of magnitude fewer search nodes than the
+// generic ConstrainedEnumeration on the same scenes (docs/scene-reasoning.md, the
+// uninformative-perception table), with the same answers
+// (tests/scene/test_spatial_world_enumeration.cpp checks log Z, every marginal and the
+// MAP against the generic solvers on the grounded model).
 //
 // Why a world is two forests. For a non-base object x let p(x) be its direct support
 // (On(x, p), at most one by (12)) and q(x) its direct container (the innermost y with
