@@ -22,6 +22,13 @@ const GroundingReport::Row* GroundingReport::find(const std::string& templateNam
   return nullptr;
 }
 
+GroundingReport::Row& GroundingReport::row(const std::string& templateName, const std::string& kind) {
+  for (auto& r : rows)
+    if (r.templateName == templateName) return r;
+  rows.push_back(Row{templateName, kind, 0, 0, 0, 0});
+  return rows.back();
+}
+
 void GroundingReport::print(std::ostream& os) const {
   int w = 10;
   for (const auto& r : rows) w = std::max(w, static_cast<int>(r.templateName.size()) + 2);

@@ -51,6 +51,8 @@ struct GroundingReport {
   std::size_t totalFactors = 0;
 
   const Row* find(const std::string& templateName) const;
+  // The row of a template, appended on first use (so rows keep declaration order).
+  Row& row(const std::string& templateName, const std::string& kind);
   void print(std::ostream& os) const;
   nlohmann::ordered_json toJson() const;
 };

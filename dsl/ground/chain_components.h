@@ -1,0 +1,48 @@
+// The LWF chain-graph structure of a grounding (internal to the Grounder,
+// dsl/ground/grounder.h): which ground factors are directed and which undirected, and
+// the exact 1/Z(x_pa) factor of every chain component that has parents.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "dsl/ground/ground_model.h"
+#include "dsl/semantic/model.h"
+
+namespace loci::dsl {
+
+class ChainComponents {
+ public:
+  explicit ChainComponents(const Model& m) : m_(m) {}
+
+  // The structure of the next factor of the graph (one call per factor, in the graph's
+  // order): `children | parents`, selfNormalised when it is a cpt, poisson or function
+  // (Z = 1 when it is alone in its component). No children: no part in a component.
+  void add(std::vector<VarId> children, std::vector<VarId> parents, bool selfNormalised);
+  // An undirected factor (formulas, auxiliaries): its children are its scope, read from
+  // the graph instead of copied, as these are the most numerous.
+  void addUndirected();
+
+  // Checks that no directed edge lies inside a chain component and that the components
+  // form a DAG (GroundingError naming the factor's model line), then appends to g one
+  // factor 1/Z(x_pa) per component tau with parents, Z(x_pa) = sum over x_tau of the
+  // product of tau's factors, exactly (ModelTooLarge above maxStates joint states).
+  // Every factor of g must have been recorded. Returns the number of factors added.
+  std::size_t normalise(GroundModel& g, std::size_t maxStates) const;
+
+ private:
+  struct FactorLinks {
+    std::vector<VarId> children, parents;
+    bool selfNormalised = false;
+    bool childrenAreScope = false;
+  };
+
+  [[noreturn]] void fail(const SourcePos& pos, const std::string& msg) const;
+  const std::vector<VarId>& childrenOf(const GroundModel& g, std::size_t fi) const;
+
+  const Model& m_;
+  std::vector<FactorLinks> links_;
+  bool anyParents_ = false;
+};
+
+}  // namespace loci::dsl

@@ -1,0 +1,340 @@
+#include "dsl/ground/factor_generator.h"
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <set>
+
+#include "dsl/ground/hard_table_index.h"
+#include "engine/base/error.h"
+
+namespace loci::dsl {
+
+namespace {
+
+std::string joinKey(const std::vector<std::string>& key) {
+  std::string s = "(";
+  for (std::size_t i = 0; i < key.size(); ++i) s += (i ? ", " : "") + key[i];
+  return s + ")";
+}
+
+const Entry* entryFor(const FactorDecl& f, const std::vector<std::string>& key) {
+  const Entry* fallback = nullptr;
+  for (const auto& e : f.entries) {
+    if (e.key == key || (e.key.empty() && key.empty())) return &e;
+    if (e.key.size() == 1 && e.key[0] == "default") fallback = &e;
+  }
+  return fallback;
+}
+
+double poisson(double lambda, std::size_t k, std::size_t last) {
+  // Truncated: the last state takes the tail mass, so each row sums to 1.
+  auto pmf = [lambda](std::size_t j) {
+    if (lambda == 0.0) return j == 0 ? 1.0 : 0.0;
+    return std::exp(-lambda + static_cast<double>(j) * std::log(lambda) - std::lgamma(static_cast<double>(j) + 1.0));
+  };
+  if (k < last) return pmf(k);
+  double below = 0.0;
+  for (std::size_t j = 0; j < last; ++j) below += pmf(j);
+  return std::max(0.0, 1.0 - below);
+}
+
+}  // namespace
+
+void FactorGenerator::fail(const SourcePos& pos, const std::string& msg) const {
+  throw GroundingError(pos, msg, m_.source(pos.file));
+}
+
+std::shared_ptr<const Declaration> FactorGenerator::declaration(const std::string& name, const SourcePos& pos) {
+  auto& d = declarations_[name];
+  if (!d) d = std::make_shared<Declaration>(Declaration{name, pos});
+  return d;
+}
+
+void FactorGenerator::addFactor(Factor f, Provenance prov, std::vector<VarId> children, std::vector<VarId> parents,
+                                bool selfNormalised) {
+  g_.graph.addFactor(std::move(f));
+  g_.provenance.push_back(std::move(prov));
+  chains_.add(std::move(children), std::move(parents), selfNormalised);
+}
+
+void FactorGenerator::addUndirected(Factor f, Provenance prov) {
+  g_.graph.addFactor(std::move(f));
+  g_.provenance.push_back(std::move(prov));
+  chains_.addUndirected();
+}
+
+void FactorGenerator::addEvidence(const std::vector<BoundObservation>& observations) {
+  for (const auto& e : observations) {
+    g_.graph.addFactor(Factor({e.var}, {2}, {1.0 - e.p, e.p}));
+    g_.provenance.push_back(Provenance{declaration(e.decl->name, e.decl->pos), e.bindings, FactorRole::Evidence});
+    g_.report.row(e.decl->name, "evidence").factors++;
+  }
+}
+
+std::string FactorGenerator::interpolate(const Value& v, const Env& env, const std::vector<std::string>* states) const {
+  std::string out;
+  for (std::size_t i = 0; i < v.text.size(); ++i) {
+    if (v.text[i] == '{') {
+      auto close = v.text.find('}', i);
+      if (close == std::string::npos) fail(v.pos, "unclosed '{' in parameter path '" + v.text + "'");
+      const std::string var = v.text.substr(i + 1, close - i - 1);
+      if (!var.empty() && var[0] == '$') {
+        const std::string digits = var.substr(1);
+        const bool ok = !digits.empty() && digits.size() < 4 && digits.find_first_not_of("0123456789") == std::string::npos;
+        const std::size_t k = ok ? std::stoul(digits) : 0;
+        if (!states || k == 0 || k > states->size() || (*states)[k - 1].empty())
+          fail(v.pos, "'{" + var + "}' in parameter path '" + v.text + "' names no table variable here");
+        out += (*states)[k - 1];
+        i = close;
+        continue;
+      }
+      const std::string* x = lookupEnv(env, var);
+      if (!x) fail(v.pos, "unknown name '" + var + "' in parameter path '" + v.text + "'");
+      out += *x;
+      i = close;
+    } else {
+      out += v.text[i];
+    }
+  }
+  return out;
+}
+
+double FactorGenerator::value(const Value& v, const Env& env, const std::vector<std::string>* states) const {
+  switch (v.kind) {
+    case Value::Kind::Number: return v.number;
+    case Value::Kind::Name: return value(m_.constants.at(v.text).value, env);
+    case Value::Kind::Param: {
+      const std::string path = interpolate(v, env, states);
+      auto x = ps_ ? ps_->lookup(path) : std::nullopt;
+      if (!x && v.hasFallback) return v.number;
+      if (!ps_ || ps_->empty()) fail(v.pos, "parameter '" + path + "' needs a parameter file (--kb FILE)");
+      if (!x) fail(v.pos, "unknown parameter '" + path + "': " + ps_->explainMissing(path));
+      if (!std::isfinite(*x)) fail(v.pos, "parameter '" + path + "' is not finite");
+      return *x;
+    }
+  }
+  return 0.0;
+}
+
+std::vector<std::vector<std::string>> FactorGenerator::configurations(const std::vector<VarId>& vars) const {
+  std::vector<std::vector<std::string>> out;
+  std::vector<std::size_t> idx(vars.size(), 0);
+  std::vector<std::size_t> cards;
+  for (VarId v : vars) cards.push_back(g_.graph.variable(v).card());
+  const std::size_t n = tableSize(cards);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::vector<std::string> key;
+    for (std::size_t k = 0; k < vars.size(); ++k) key.push_back(g_.graph.variable(vars[k]).states()[idx[k]]);
+    out.push_back(std::move(key));
+    for (std::size_t k = 0; k < vars.size(); ++k) {
+      if (++idx[k] < cards[k]) break;
+      idx[k] = 0;
+    }
+  }
+  return out;
+}
+
+void FactorGenerator::groundFactor(const FactorDecl& f) {
+  auto& rowRef = g_.report.row(f.name, toString(f.kind));
+  Env env;
+  b_.forEachBinding(f.binders, env, f.condition ? &*f.condition : nullptr, [&] {
+    std::vector<VarId> children, parents;
+    for (const auto& a : f.children) children.push_back(b_.requireVar(a, env, toString(f.kind) + " '" + f.name + "'"));
+    for (const auto& a : f.parents) parents.push_back(b_.requireVar(a, env, toString(f.kind) + " '" + f.name + "'"));
+    std::vector<VarId> scope = children;
+    scope.insert(scope.end(), parents.begin(), parents.end());
+    std::set<VarId> unique(scope.begin(), scope.end());
+    if (unique.size() != scope.size())
+      fail(f.pos, "a variable appears twice in the scope of " + toString(f.kind) + " '" + f.name + "' for " + describe(env));
+    std::vector<std::size_t> cards;
+    for (VarId v : scope) cards.push_back(g_.graph.variable(v).card());
+    std::vector<double> values(tableSize(cards), 0.0);
+    const std::size_t childCard = cards[0];
+    switch (f.kind) {
+      case FactorDecl::Kind::Cpt:
+      case FactorDecl::Kind::Poisson:
+      case FactorDecl::Kind::Function: {
+        const auto configs = configurations(parents);
+        for (std::size_t pi = 0; pi < configs.size(); ++pi) {
+          const Entry* e = entryFor(f, configs[pi]);
+          if (!e) fail(f.pos, "no entry for " + joinKey(configs[pi]));
+          std::vector<std::string> states{""};
+          states.insert(states.end(), configs[pi].begin(), configs[pi].end());
+          for (std::size_t s = 0; s < childCard; ++s) {
+            double x = 0.0;
+            if (f.kind == FactorDecl::Kind::Cpt) {
+              states[0] = g_.graph.variable(children[0]).states()[s];
+              x = value(e->values[s], env, &states);
+            } else if (f.kind == FactorDecl::Kind::Poisson) {
+              const double lambda = value(e->values[0], env, &states);
+              if (!(lambda >= 0.0)) fail(e->values[0].pos, "poisson rate must be >= 0 (it is " + std::to_string(lambda) + ")");
+              x = poisson(lambda, s, childCard - 1);
+            } else {
+              const Value& target = e->values[0];
+              const std::string name = target.kind == Value::Kind::Number ? std::to_string(static_cast<long>(target.number)) : target.text;
+              x = g_.graph.variable(children[0]).states()[s] == name ? 1.0 : 0.0;
+            }
+            values[s + childCard * pi] = x;
+          }
+          if (f.kind == FactorDecl::Kind::Cpt) {
+            double sum = 0.0;
+            for (std::size_t s = 0; s < childCard; ++s) {
+              const double x = values[s + childCard * pi];
+              if (!(x >= 0.0 && x <= 1.0)) fail(e->pos, "cpt entries are probabilities in [0, 1] (found " + std::to_string(x) + ")");
+              sum += x;
+            }
+            if (std::abs(sum - 1.0) > 1e-6) {
+              char buf[64];
+              std::snprintf(buf, sizeof buf, "%.6g", sum);
+              fail(e->pos, "unnormalised cpt row " + (e->key.empty() ? std::string() : joinKey(e->key) + " ") + "sums to " + buf + ", not 1");
+            }
+          }
+        }
+        break;
+      }
+      case FactorDecl::Kind::Potential: {
+        if (f.entries.size() == 1 && f.entries[0].key.empty()) {
+          for (std::size_t i = 0; i < values.size(); ++i) values[i] = value(f.entries[0].values[i], env);
+        } else {
+          const auto configs = configurations(scope);
+          for (std::size_t i = 0; i < configs.size(); ++i) {
+            const Entry* e = entryFor(f, configs[i]);
+            if (!e) fail(f.pos, "no entry for " + joinKey(configs[i]));
+            values[i] = value(e->values[0], env, &configs[i]);
+          }
+        }
+        for (double x : values)
+          if (!(std::isfinite(x) && x >= 0.0)) fail(f.pos, "potential '" + f.name + "' has a value outside [0, inf)");
+        break;
+      }
+    }
+    const bool self = f.kind != FactorDecl::Kind::Potential;
+    addFactor(Factor(scope, cards, values), Provenance{declaration(f.name, f.pos), describe(env), FactorRole::Model}, children,
+              parents, self);
+    rowRef.factors++;
+  });
+}
+
+Prop FactorGenerator::prop(const Formula& f, Env& env) const {
+  using K = Formula::Kind;
+  switch (f.kind) {
+    case K::True: return Prop::constant(true);
+    case K::False: return Prop::constant(false);
+    case K::Atom: {
+      if (b_.isRelation(f.atom)) return Prop::constant(b_.condition(f, env));
+      auto v = b_.atomVar(f.atom, env);
+      return v ? Prop::literal(*v, 1) : Prop::constant(false);
+    }
+    case K::Equal:
+    case K::NotEqual: {
+      Prop p;
+      if (!f.lhsVar.empty()) {
+        p = Prop::constant(*lookupEnv(env, f.lhsVar) == *lookupEnv(env, f.rhsName));
+      } else {
+        auto v = b_.atomVar(f.atom, env);
+        if (!v) {
+          p = Prop::constant(false);
+        } else {
+          auto s = g_.graph.variable(*v).stateIndex(f.rhsName);
+          p = Prop::literal(*v, *s);
+        }
+      }
+      return f.kind == K::Equal ? p : Prop::negation(std::move(p));
+    }
+    case K::Not: return Prop::negation(prop(f.children[0], env));
+    case K::And:
+    case K::Or: {
+      std::vector<Prop> kids;
+      kids.reserve(f.children.size());
+      for (const auto& c : f.children) kids.push_back(prop(c, env));
+      return f.kind == K::And ? Prop::conjunction(std::move(kids)) : Prop::disjunction(std::move(kids));
+    }
+    case K::Implies: {
+      // Moved in: an initializer list would copy both subtrees.
+      std::vector<Prop> kids;
+      kids.reserve(2);
+      kids.push_back(Prop::negation(prop(f.children[0], env)));
+      kids.push_back(prop(f.children[1], env));
+      return Prop::disjunction(std::move(kids));
+    }
+    case K::Iff: return Prop::equivalence(prop(f.children[0], env), prop(f.children[1], env));
+    case K::Forall:
+    case K::Exists: {
+      std::vector<Prop> kids;
+      b_.forEachBinding(f.binders, env, f.hasCondition ? &f.children[1] : nullptr,
+                     [&] { kids.push_back(prop(f.children[0], env)); });
+      return f.kind == K::Forall ? Prop::conjunction(std::move(kids)) : Prop::disjunction(std::move(kids));
+    }
+  }
+  return Prop::constant(true);
+}
+
+void FactorGenerator::groundFormula(const FormulaDecl& f) {
+  auto& rowRef = g_.report.row(f.name, "formula");
+  // Leading universal quantifiers are the grounding bindings: one factor each.
+  std::vector<const Formula*> levels;
+  const Formula* body = &f.body;
+  while (body->kind == Formula::Kind::Forall) {
+    levels.push_back(body);
+    body = &body->children[0];
+  }
+  double whenTrue = 1.0, whenFalse = 0.0;
+  Env env0;
+  if (f.mode == FormulaDecl::Mode::LogWeight) {
+    whenTrue = std::exp(value(f.weight, env0));
+    whenFalse = 1.0;
+  } else if (f.mode == FormulaDecl::Mode::Probability) {
+    whenTrue = value(f.weight, env0);
+    if (!(whenTrue >= 0.0 && whenTrue <= 1.0)) fail(f.weight.pos, "formula probability must be in [0, 1]");
+    whenFalse = 1.0 - whenTrue;
+  }
+  Env env;
+  const auto decl = declaration(f.name, f.pos);
+  const bool dedupe = params_.dropDuplicateHardFactors && f.mode == FormulaDecl::Mode::Hard;
+  HardTableIndex seen;
+  std::string bindings;
+  std::size_t auxCount = 0;
+  FormulaCompiler compiler(
+      params_.formulas,
+      [&]() -> VarId {
+        const std::string name = "_aux_" + f.name + "[" + bindings + "]#" + std::to_string(auxCount++);
+        const VarId id = g_.graph.addVariable(Variable(name, std::vector<std::string>{"false", "true"}));
+        g_.auxiliary.push_back(true);
+        g_.variableTemplate.push_back(f.name);
+        rowRef.auxVariables++;
+        return id;
+      },
+      [&](Factor aux) {
+        addUndirected(std::move(aux), Provenance{decl, bindings, FactorRole::Auxiliary});
+        rowRef.auxFactors++;
+      },
+      [&](VarId v) { return g_.graph.variable(v).card(); });
+  std::function<void(std::size_t)> rec = [&](std::size_t level) {
+    if (level < levels.size()) {
+      const Formula* q = levels[level];
+      b_.forEachBinding(q->binders, env, q->hasCondition ? &q->children[1] : nullptr, [&] { rec(level + 1); });
+      return;
+    }
+    Prop p = prop(*body, env);
+    if (p.isConst() && p.value) return;  // satisfied whatever the variables: no factor
+    bindings = describe(env);
+    auxCount = 0;
+    if (p.isConst()) {
+      if (f.mode == FormulaDecl::Mode::Hard)
+        fail(f.pos, "hard formula '" + f.name + "' is false for " + (bindings.empty() ? "the instances" : bindings) +
+                        " whatever the variables: the model has no consistent state");
+      addFactor(Factor::scalar(whenFalse), Provenance{decl, bindings, FactorRole::Model}, {}, {}, false);
+      rowRef.factors++;
+      return;
+    }
+    Prop reduced = compiler.reduce(std::move(p));
+    Factor t = compiler.table(reduced, whenTrue, whenFalse);
+    if (dedupe && seen.isDuplicate(t, g_.graph)) return;
+    addUndirected(std::move(t), Provenance{decl, std::move(bindings), FactorRole::Model});
+    rowRef.factors++;
+  };
+  rec(0);
+}
+
+}  // namespace loci::dsl

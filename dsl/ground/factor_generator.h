@@ -1,0 +1,52 @@
+// The factor part of grounding (internal to the Grounder, dsl/ground/grounder.h): the
+// ground tables of cpt, poisson, function, potential, formula and evidence templates,
+// each with its provenance.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dsl/ground/bindings.h"
+#include "dsl/ground/chain_components.h"
+#include "dsl/ground/grounder.h"
+
+namespace loci::dsl {
+
+class FactorGenerator {
+ public:
+  // Adds factors to g, recording each model factor's structure in `chains`.
+  FactorGenerator(const Model& m, const ParameterSet* ps, const GrounderParams& params, const Bindings& bindings,
+                  ChainComponents& chains, GroundModel& g)
+      : m_(m), ps_(ps), params_(params), b_(bindings), chains_(chains), g_(g) {}
+
+  // One table per binding of a cpt, poisson, function or potential that satisfies its
+  // condition (GroundingError for a variable that does not exist or a bad value).
+  void groundFactor(const FactorDecl& f);
+  // One table per binding of the formula's leading universal quantifiers, cut by the
+  // FormulaCompiler when wide; none where the formula holds whatever the variables.
+  void groundFormula(const FormulaDecl& f);
+  // The unary [1-p, p] of each observation; likelihoods, so not recorded in `chains`.
+  void addEvidence(const std::vector<BoundObservation>& observations);
+
+ private:
+  [[noreturn]] void fail(const SourcePos& pos, const std::string& msg) const;
+  std::shared_ptr<const Declaration> declaration(const std::string& name, const SourcePos& pos);
+  std::string interpolate(const Value& v, const Env& env, const std::vector<std::string>* states) const;
+  double value(const Value& v, const Env& env, const std::vector<std::string>* states = nullptr) const;
+  void addFactor(Factor f, Provenance prov, std::vector<VarId> children, std::vector<VarId> parents, bool selfNormalised);
+  void addUndirected(Factor f, Provenance prov);
+  std::vector<std::vector<std::string>> configurations(const std::vector<VarId>& vars) const;
+  Prop prop(const Formula& f, Env& env) const;
+
+  const Model& m_;
+  const ParameterSet* ps_;
+  const GrounderParams& params_;
+  const Bindings& b_;
+  ChainComponents& chains_;
+  GroundModel& g_;
+  std::map<std::string, std::shared_ptr<const Declaration>> declarations_;
+};
+
+}  // namespace loci::dsl
