@@ -4,6 +4,8 @@
 #pragma once
 
 #include <cstddef>
+#include <set>
+#include <string>
 #include <vector>
 
 #include "dsl/ground/ground_model.h"
@@ -37,8 +39,17 @@ class ChainComponents {
     bool childrenAreScope = false;
   };
 
+  struct Components;
+
   [[noreturn]] void fail(const SourcePos& pos, const std::string& msg) const;
   const std::vector<VarId>& childrenOf(const GroundModel& g, std::size_t fi) const;
+  // The components, refusing a directed edge inside one.
+  Components components(const GroundModel& g) const;
+  // Refuses a directed cycle between components.
+  void checkAcyclic(const GroundModel& g, Components& cs) const;
+  // Appends 1/Z(x_pa) of the component made of factors fs, with parents pa.
+  void addNormaliser(GroundModel& g, const std::vector<std::size_t>& fs, const std::set<VarId>& pa,
+                     std::size_t maxStates) const;
 
   const Model& m_;
   std::vector<FactorLinks> links_;

@@ -149,71 +149,75 @@ void FactorGenerator::groundFactor(const FactorDecl& f) {
       fail(f.pos, "a variable appears twice in the scope of " + toString(f.kind) + " '" + f.name + "' for " + describe(env));
     std::vector<std::size_t> cards;
     for (VarId v : scope) cards.push_back(g_.graph.variable(v).card());
-    std::vector<double> values(tableSize(cards), 0.0);
-    const std::size_t childCard = cards[0];
-    switch (f.kind) {
-      case FactorDecl::Kind::Cpt:
-      case FactorDecl::Kind::Poisson:
-      case FactorDecl::Kind::Function: {
-        const auto configs = configurations(parents);
-        for (std::size_t pi = 0; pi < configs.size(); ++pi) {
-          const Entry* e = entryFor(f, configs[pi]);
-          if (!e) fail(f.pos, "no entry for " + joinKey(configs[pi]));
-          std::vector<std::string> states{""};
-          states.insert(states.end(), configs[pi].begin(), configs[pi].end());
-          for (std::size_t s = 0; s < childCard; ++s) {
-            double x = 0.0;
-            if (f.kind == FactorDecl::Kind::Cpt) {
-              states[0] = g_.graph.variable(children[0]).states()[s];
-              x = value(e->values[s], env, &states);
-            } else if (f.kind == FactorDecl::Kind::Poisson) {
-              const double lambda = value(e->values[0], env, &states);
-              if (!(lambda >= 0.0)) fail(e->values[0].pos, "poisson rate must be >= 0 (it is " + std::to_string(lambda) + ")");
-              x = poisson(lambda, s, childCard - 1);
-            } else {
-              const Value& target = e->values[0];
-              const std::string name = target.kind == Value::Kind::Number ? std::to_string(static_cast<long>(target.number)) : target.text;
-              x = g_.graph.variable(children[0]).states()[s] == name ? 1.0 : 0.0;
-            }
-            values[s + childCard * pi] = x;
-          }
-          if (f.kind == FactorDecl::Kind::Cpt) {
-            double sum = 0.0;
-            for (std::size_t s = 0; s < childCard; ++s) {
-              const double x = values[s + childCard * pi];
-              if (!(x >= 0.0 && x <= 1.0)) fail(e->pos, "cpt entries are probabilities in [0, 1] (found " + std::to_string(x) + ")");
-              sum += x;
-            }
-            if (std::abs(sum - 1.0) > 1e-6) {
-              char buf[64];
-              std::snprintf(buf, sizeof buf, "%.6g", sum);
-              fail(e->pos, "unnormalised cpt row " + (e->key.empty() ? std::string() : joinKey(e->key) + " ") + "sums to " + buf + ", not 1");
-            }
-          }
-        }
-        break;
-      }
-      case FactorDecl::Kind::Potential: {
-        if (f.entries.size() == 1 && f.entries[0].key.empty()) {
-          for (std::size_t i = 0; i < values.size(); ++i) values[i] = value(f.entries[0].values[i], env);
-        } else {
-          const auto configs = configurations(scope);
-          for (std::size_t i = 0; i < configs.size(); ++i) {
-            const Entry* e = entryFor(f, configs[i]);
-            if (!e) fail(f.pos, "no entry for " + joinKey(configs[i]));
-            values[i] = value(e->values[0], env, &configs[i]);
-          }
-        }
-        for (double x : values)
-          if (!(std::isfinite(x) && x >= 0.0)) fail(f.pos, "potential '" + f.name + "' has a value outside [0, inf)");
-        break;
-      }
-    }
+    std::vector<double> values = f.kind == FactorDecl::Kind::Potential ? potentialTable(f, env, scope, tableSize(cards))
+                                                                       : conditionalTable(f, env, children[0], parents);
     const bool self = f.kind != FactorDecl::Kind::Potential;
     addFactor(Factor(scope, cards, values), Provenance{declaration(f.name, f.pos), describe(env), FactorRole::Model}, children,
               parents, self);
     rowRef.factors++;
   });
+}
+
+std::vector<double> FactorGenerator::conditionalTable(const FactorDecl& f, const Env& env, VarId child,
+                                                      const std::vector<VarId>& parents) const {
+  const Variable& c = g_.graph.variable(child);
+  const std::size_t childCard = c.card();
+  const auto configs = configurations(parents);
+  std::vector<double> values(childCard * configs.size(), 0.0);
+  for (std::size_t pi = 0; pi < configs.size(); ++pi) {
+    const Entry* e = entryFor(f, configs[pi]);
+    if (!e) fail(f.pos, "no entry for " + joinKey(configs[pi]));
+    std::vector<std::string> states{""};
+    states.insert(states.end(), configs[pi].begin(), configs[pi].end());
+    double* row = &values[childCard * pi];
+    for (std::size_t s = 0; s < childCard; ++s) {
+      if (f.kind == FactorDecl::Kind::Cpt) {
+        states[0] = c.states()[s];
+        row[s] = value(e->values[s], env, &states);
+      } else if (f.kind == FactorDecl::Kind::Poisson) {
+        const double lambda = value(e->values[0], env, &states);
+        if (!(lambda >= 0.0)) fail(e->values[0].pos, "poisson rate must be >= 0 (it is " + std::to_string(lambda) + ")");
+        row[s] = poisson(lambda, s, childCard - 1);
+      } else {
+        const Value& target = e->values[0];
+        const std::string name = target.kind == Value::Kind::Number ? std::to_string(static_cast<long>(target.number)) : target.text;
+        row[s] = c.states()[s] == name ? 1.0 : 0.0;
+      }
+    }
+    if (f.kind == FactorDecl::Kind::Cpt) checkCptRow(*e, row, childCard);
+  }
+  return values;
+}
+
+void FactorGenerator::checkCptRow(const Entry& e, const double* row, std::size_t n) const {
+  double sum = 0.0;
+  for (std::size_t s = 0; s < n; ++s) {
+    if (!(row[s] >= 0.0 && row[s] <= 1.0)) fail(e.pos, "cpt entries are probabilities in [0, 1] (found " + std::to_string(row[s]) + ")");
+    sum += row[s];
+  }
+  if (std::abs(sum - 1.0) > 1e-6) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.6g", sum);
+    fail(e.pos, "unnormalised cpt row " + (e.key.empty() ? std::string() : joinKey(e.key) + " ") + "sums to " + buf + ", not 1");
+  }
+}
+
+std::vector<double> FactorGenerator::potentialTable(const FactorDecl& f, const Env& env, const std::vector<VarId>& scope,
+                                                    std::size_t size) const {
+  std::vector<double> values(size, 0.0);
+  if (f.entries.size() == 1 && f.entries[0].key.empty()) {
+    for (std::size_t i = 0; i < values.size(); ++i) values[i] = value(f.entries[0].values[i], env);
+  } else {
+    const auto configs = configurations(scope);
+    for (std::size_t i = 0; i < configs.size(); ++i) {
+      const Entry* e = entryFor(f, configs[i]);
+      if (!e) fail(f.pos, "no entry for " + joinKey(configs[i]));
+      values[i] = value(e->values[0], env, &configs[i]);
+    }
+  }
+  for (double x : values)
+    if (!(std::isfinite(x) && x >= 0.0)) fail(f.pos, "potential '" + f.name + "' has a value outside [0, inf)");
+  return values;
 }
 
 Prop FactorGenerator::prop(const Formula& f, Env& env) const {

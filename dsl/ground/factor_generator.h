@@ -37,7 +37,18 @@ class FactorGenerator {
   double value(const Value& v, const Env& env, const std::vector<std::string>* states = nullptr) const;
   void addFactor(Factor f, Provenance prov, std::vector<VarId> children, std::vector<VarId> parents, bool selfNormalised);
   void addUndirected(Factor f, Provenance prov);
+  // The state names of every configuration of `vars`, first variable fastest.
   std::vector<std::vector<std::string>> configurations(const std::vector<VarId>& vars) const;
+  // A cpt, poisson or function table: a row over the child's states per configuration
+  // of the parents (first fastest), each from the entry keyed by it or the default.
+  std::vector<double> conditionalTable(const FactorDecl& f, const Env& env, VarId child,
+                                       const std::vector<VarId>& parents) const;
+  // A cpt row holds probabilities summing to 1 (the semantic pass checks the rows it
+  // can; values from parameters are known only here).
+  void checkCptRow(const Entry& e, const double* row, std::size_t n) const;
+  // A potential table over `scope`: unkeyed values in table order, or one per keyed entry.
+  std::vector<double> potentialTable(const FactorDecl& f, const Env& env, const std::vector<VarId>& scope,
+                                     std::size_t size) const;
   Prop prop(const Formula& f, Env& env) const;
 
   const Model& m_;
