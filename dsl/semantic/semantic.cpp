@@ -5,6 +5,8 @@
 #include <functional>
 #include <set>
 
+#include "dsl/semantic/table_checker.h"
+
 namespace loci::dsl {
 
 const std::string& Model::source(const std::string& file) const {
@@ -17,15 +19,9 @@ namespace {
 
 using Scope = std::map<std::string, std::string>;  // bound variable -> type
 
-std::string joinStates(const std::vector<std::string>& key) {
-  std::string s = "(";
-  for (std::size_t i = 0; i < key.size(); ++i) s += (i ? ", " : "") + key[i];
-  return s + ")";
-}
-
 class Checker {
  public:
-  Checker(Model& m, const ParameterSet* params) : m_(m), params_(params) {}
+  Checker(Model& m, const ParameterSet* params) : m_(m), params_(params), tables_(m, params) {}
 
   [[noreturn]] void fail(const SourcePos& pos, const std::string& msg) const {
     throw SemanticError(pos, msg, m_.source(pos.file));
@@ -139,28 +135,6 @@ class Checker {
     }
   }
 
-  // A literal or constant value (nullopt for a parameter reference, checked at grounding
-  // or against the ParameterSet when given).
-  std::optional<double> number(const Value& v) const {
-    switch (v.kind) {
-      case Value::Kind::Number: return v.number;
-      case Value::Kind::Name: {
-        auto it = m_.constants.find(v.text);
-        if (it == m_.constants.end()) fail(v.pos, "unknown name '" + v.text + "': no constant of that name");
-        return number(it->second.value);
-      }
-      case Value::Kind::Param: {
-        if (!params_) return std::nullopt;
-        if (v.text.find('{') != std::string::npos) return std::nullopt;  // depends on a binding
-        auto x = params_->lookup(v.text);
-        if (!x && v.hasFallback) return v.number;
-        if (!x) fail(v.pos, "unknown parameter '" + v.text + "': " + params_->explainMissing(v.text));
-        return x;
-      }
-    }
-    return std::nullopt;
-  }
-
   void statements() {
     m_.domains["bool"] = DomainDecl{"bool", {"false", "true"}, false, 0, 0, SourcePos{"<built-in>", 0, 0}};
     names_["bool"] = SourcePos{"<built-in>", 0, 0};
@@ -195,7 +169,7 @@ class Checker {
 
   void statement(const ConstDecl& c) {
     declare(c.name, c.pos, "constant");
-    number(c.value);
+    knownNumber(m_, params_, c.value);
     m_.constants[c.name] = c;
   }
 
@@ -215,51 +189,6 @@ class Checker {
     m_.evidence[e.name] = e;
   }
 
-  std::size_t card(const VarDecl& v) const { return m_.domains.at(v.domain).states.size(); }
-
-  // Checks the keys of a keyed table over `vars` (one state per variable); returns the
-  // number of configurations and whether a default entry exists.
-  void checkKeys(const FactorDecl& f, const std::vector<const VarDecl*>& vars, bool allowDefault) const {
-    std::size_t configs = 1;
-    for (const auto* v : vars) configs *= card(*v);
-    std::set<std::vector<std::string>> seen;
-    bool hasDefault = false;
-    for (const auto& e : f.entries) {
-      if (e.key.size() == 1 && e.key[0] == "default") {
-        if (!allowDefault) fail(e.pos, "wrong table shape: a " + toString(f.kind) + " takes no default entry");
-        if (hasDefault) fail(e.pos, "duplicate definition of the default entry");
-        hasDefault = true;
-        continue;
-      }
-      if (e.key.size() != vars.size())
-        fail(e.pos, "wrong table shape: key " + joinStates(e.key) + " has " + std::to_string(e.key.size()) +
-                        " state" + (e.key.size() == 1 ? "" : "s") + ", expected one for each of " +
-                        std::to_string(vars.size()) + " variable" + (vars.size() == 1 ? "" : "s"));
-      for (std::size_t i = 0; i < vars.size(); ++i) {
-        const auto& states = m_.domains.at(vars[i]->domain).states;
-        if (std::find(states.begin(), states.end(), e.key[i]) == states.end())
-          fail(e.pos, "unknown state '" + e.key[i] + "' of domain " + vars[i]->domain + " (variable '" +
-                          vars[i]->name + "')");
-      }
-      if (!seen.insert(e.key).second) fail(e.pos, "duplicate definition of entry " + joinStates(e.key));
-    }
-    if (!hasDefault && seen.size() != configs) {
-      // Name the first missing configuration.
-      std::vector<std::size_t> idx(vars.size(), 0);
-      for (std::size_t n = 0; n < configs; ++n) {
-        std::vector<std::string> key;
-        for (std::size_t i = 0; i < vars.size(); ++i) key.push_back(m_.domains.at(vars[i]->domain).states[idx[i]]);
-        if (!seen.count(key))
-          fail(f.pos, "wrong table shape: " + toString(f.kind) + " '" + f.name + "' has no entry for " +
-                          joinStates(key) + (allowDefault ? " and no default" : ""));
-        for (std::size_t i = vars.size(); i-- > 0;) {
-          if (++idx[i] < card(*vars[i])) break;
-          idx[i] = 0;
-        }
-      }
-    }
-  }
-
   void statement(const FactorDecl& f) {
     declare(f.name, f.pos, toString(f.kind));
     Scope scope = bind(f.binders, {}, toString(f.kind));
@@ -267,163 +196,10 @@ class Checker {
     std::vector<const VarDecl*> children, parents;
     for (const auto& a : f.children) children.push_back(&templateAtom(a, scope));
     for (const auto& a : f.parents) parents.push_back(&templateAtom(a, scope));
-    const bool single = f.kind != FactorDecl::Kind::Potential;
-    if (single && children.size() != 1)
-      fail(f.pos, "wrong table shape: a " + toString(f.kind) + " has one child variable, given " + std::to_string(children.size()));
-    if (f.entries.empty()) fail(f.pos, "wrong table shape: " + toString(f.kind) + " '" + f.name + "' has no entries");
-    switch (f.kind) {
-      case FactorDecl::Kind::Cpt: {
-        const std::size_t c = card(*children[0]);
-        if (parents.empty() && f.entries.size() == 1 && f.entries[0].key.empty()) {
-          // A prior: one unkeyed row.
-        } else {
-          for (const auto& e : f.entries)
-            if (e.key.empty()) fail(e.pos, "wrong table shape: each row of a cpt with parents needs a key of parent states");
-          checkKeys(f, parents, true);
-        }
-        for (const auto& e : f.entries) {
-          if (e.values.size() != c)
-            fail(e.pos, "wrong table shape: row has " + std::to_string(e.values.size()) + " value" +
-                            (e.values.size() == 1 ? "" : "s") + ", '" + children[0]->name + "' has " +
-                            std::to_string(c) + " states");
-          checkRow(e, true);
-        }
-        break;
-      }
-      case FactorDecl::Kind::Poisson: {
-        const auto& d = m_.domains.at(children[0]->domain);
-        if (!d.isRange || d.lo != 0)
-          fail(f.children[0].pos, "type mismatch: a poisson child needs a count domain 0..N, '" + children[0]->name +
-                                      "' has domain " + d.name);
-        if (!(parents.empty() && f.entries.size() == 1 && f.entries[0].key.empty())) checkKeys(f, parents, true);
-        for (const auto& e : f.entries) {
-          if (e.values.size() != 1)
-            fail(e.pos, "wrong table shape: a poisson entry holds one rate lambda, given " + std::to_string(e.values.size()));
-          auto x = number(e.values[0]);
-          if (x && !(std::isfinite(*x) && *x >= 0.0)) fail(e.values[0].pos, "poisson rate must be finite and >= 0");
-        }
-        break;
-      }
-      case FactorDecl::Kind::Function: {
-        if (!(parents.empty() && f.entries.size() == 1 && f.entries[0].key.empty())) checkKeys(f, parents, true);
-        const auto& states = m_.domains.at(children[0]->domain).states;
-        for (const auto& e : f.entries) {
-          if (e.values.size() != 1)
-            fail(e.pos, "wrong table shape: a function entry holds one state of '" + children[0]->name + "'");
-          const std::string s = stateName(e.values[0]);
-          if (std::find(states.begin(), states.end(), s) == states.end())
-            fail(e.values[0].pos, "unknown state '" + s + "' of domain " + children[0]->domain);
-        }
-        break;
-      }
-      case FactorDecl::Kind::Potential: {
-        std::vector<const VarDecl*> all = children;
-        all.insert(all.end(), parents.begin(), parents.end());
-        std::size_t configs = 1;
-        for (const auto* v : all) configs *= card(*v);
-        if (f.entries.size() == 1 && f.entries[0].key.empty()) {
-          if (f.entries[0].values.size() != configs)
-            fail(f.entries[0].pos, "wrong table shape: potential '" + f.name + "' needs " + std::to_string(configs) +
-                                       " values, given " + std::to_string(f.entries[0].values.size()));
-        } else {
-          for (const auto& e : f.entries) {
-            if (e.key.empty()) fail(e.pos, "wrong table shape: each entry of a keyed potential needs a key");
-            if (e.values.size() != 1)
-              fail(e.pos, "wrong table shape: a keyed potential entry holds one value, given " + std::to_string(e.values.size()));
-          }
-          checkKeys(f, all, true);
-        }
-        for (const auto& e : f.entries)
-          for (const auto& v : e.values) {
-            auto x = number(v);
-            if (x && !(std::isfinite(*x) && *x >= 0.0)) fail(v.pos, "potential values must be finite and >= 0");
-          }
-        break;
-      }
-    }
-    std::vector<const VarDecl*> tableVars = children;
-    tableVars.insert(tableVars.end(), parents.begin(), parents.end());
-    checkStateParameters(f, tableVars);
+    tables_.check(f, children, parents);
     for (const auto* p : parents)
       for (const auto* c : children) edges_.push_back({p->name, c->name, f.pos});
     m_.factors.push_back(f);
-  }
-
-  // With a ParameterSet, a path whose only placeholders are table states {$k} is
-  // checked for every state of the variables it names ({x} needs instances: grounding).
-  void checkStateParameters(const FactorDecl& f, const std::vector<const VarDecl*>& vars) const {
-    if (!params_) return;
-    for (const auto& e : f.entries)
-      for (const auto& v : e.values) {
-        if (v.kind != Value::Kind::Param || v.hasFallback) continue;
-        std::vector<std::size_t> refs;  // 0-based table positions, in path order
-        std::vector<std::string> pieces{""};
-        bool onlyStates = true;
-        for (std::size_t i = 0; i < v.text.size(); ++i) {
-          if (v.text[i] != '{') {
-            pieces.back() += v.text[i];
-            continue;
-          }
-          const auto close = v.text.find('}', i);
-          if (close == std::string::npos) fail(v.pos, "unclosed '{' in parameter path '" + v.text + "'");
-          const std::string in = v.text.substr(i + 1, close - i - 1);
-          const std::string digits = in.size() > 1 && in[0] == '$' ? in.substr(1) : "";
-          if (digits.empty() || digits.size() > 3 || digits.find_first_not_of("0123456789") != std::string::npos) {
-            onlyStates = false;
-            break;
-          }
-          const std::size_t k = std::stoul(digits);
-          if (k == 0 || k > vars.size())
-            fail(v.pos, "'{$" + digits + "}' in parameter path '" + v.text + "': the table has " +
-                            std::to_string(vars.size()) + " variables");
-          refs.push_back(k - 1);
-          pieces.emplace_back();
-          i = close;
-        }
-        if (!onlyStates || refs.empty()) continue;
-        std::vector<std::size_t> idx(refs.size(), 0);
-        for (;;) {
-          std::string path = pieces[0];
-          for (std::size_t r = 0; r < refs.size(); ++r)
-            path += m_.domains.at(vars[refs[r]]->domain).states[idx[r]] + pieces[r + 1];
-          if (!params_->lookup(path)) fail(v.pos, "unknown parameter '" + path + "': " + params_->explainMissing(path));
-          std::size_t r = 0;
-          for (; r < refs.size(); ++r) {
-            if (++idx[r] < m_.domains.at(vars[refs[r]]->domain).states.size()) break;
-            idx[r] = 0;
-          }
-          if (r == refs.size()) break;
-        }
-      }
-  }
-
-  std::string stateName(const Value& v) const {
-    if (v.kind == Value::Kind::Number) {
-      if (v.number != std::floor(v.number)) fail(v.pos, "unknown state '" + std::to_string(v.number) + "'");
-      return std::to_string(static_cast<long>(v.number));
-    }
-    return v.text;
-  }
-
-  void checkRow(const Entry& e, bool normalised) const {
-    double sum = 0.0;
-    bool known = true;
-    for (const auto& v : e.values) {
-      auto x = number(v);
-      if (!x) {
-        known = false;
-        continue;
-      }
-      if (!(std::isfinite(*x) && *x >= 0.0 && *x <= 1.0))
-        fail(v.pos, "cpt entries are probabilities in [0, 1]");
-      sum += *x;
-    }
-    if (normalised && known && std::abs(sum - 1.0) > 1e-6) {
-      char buf[64];
-      std::snprintf(buf, sizeof buf, "%.6g", sum);
-      fail(e.pos, "unnormalised cpt row " + (e.key.empty() ? std::string("") : joinStates(e.key) + " ") +
-                      "sums to " + buf + ", not 1");
-    }
   }
 
   void statement(const FormulaDecl& f) {
@@ -434,7 +210,7 @@ class Checker {
     } else {
       if (f.weight.kind == Value::Kind::Name && f.weight.text.empty())
         fail(f.pos, std::string("missing value after '") + (f.mode == FormulaDecl::Mode::LogWeight ? "weight" : "prob") + "'");
-      auto x = number(f.weight);
+      auto x = knownNumber(m_, params_, f.weight);
       if (x && !std::isfinite(*x)) fail(f.weight.pos, "formula weight must be finite");
       if (x && f.mode == FormulaDecl::Mode::Probability && !(*x >= 0.0 && *x <= 1.0))
         fail(f.weight.pos, "formula probability must be in [0, 1]");
@@ -476,6 +252,7 @@ class Checker {
   };
   Model& m_;
   const ParameterSet* params_;
+  TableChecker tables_;
   std::map<std::string, SourcePos> names_;
   std::vector<Edge> edges_;
 };

@@ -1,0 +1,45 @@
+// The semantic checks of a factor template's table (internal to the semantic pass,
+// dsl/semantic/semantic.h): its shape and keys, its values, and its parameter paths.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dsl/ground/parameter_set.h"
+#include "dsl/semantic/model.h"
+
+namespace loci::dsl {
+
+// A literal or constant value (nullopt for a parameter reference, checked at grounding
+// or against `params` when given). SemanticError for an unknown constant or parameter.
+std::optional<double> knownNumber(const Model& m, const ParameterSet* params, const Value& v);
+
+class TableChecker {
+ public:
+  TableChecker(const Model& m, const ParameterSet* params) : m_(m), params_(params) {}
+
+  // The table of f, whose children and parents are the templates given. Throws a
+  // SemanticError for a wrong shape, an unknown or missing key, a value out of range,
+  // an unnormalised cpt row, or (with a ParameterSet) a missing parameter.
+  void check(const FactorDecl& f, const std::vector<const VarDecl*>& children,
+             const std::vector<const VarDecl*>& parents) const;
+
+ private:
+  [[noreturn]] void fail(const SourcePos& pos, const std::string& msg) const;
+  std::size_t card(const VarDecl& v) const { return m_.domains.at(v.domain).states.size(); }
+  std::optional<double> number(const Value& v) const { return knownNumber(m_, params_, v); }
+  // One entry per configuration of `vars` (one state per variable), or a default.
+  void checkKeys(const FactorDecl& f, const std::vector<const VarDecl*>& vars, bool allowDefault) const;
+  // With a ParameterSet, a path whose only placeholders are table states {$k} is
+  // checked for every state of the variables it names ({x} needs instances: grounding).
+  void checkStateParameters(const FactorDecl& f, const std::vector<const VarDecl*>& vars) const;
+  std::string stateName(const Value& v) const;
+  void checkRow(const Entry& e, bool normalised) const;
+
+  const Model& m_;
+  const ParameterSet* params_;
+};
+
+}  // namespace loci::dsl
