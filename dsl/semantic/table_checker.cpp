@@ -50,78 +50,86 @@ void TableChecker::check(const FactorDecl& f, const std::vector<const VarDecl*>&
     fail(f.pos, "wrong table shape: a " + toString(f.kind) + " has one child variable, given " + std::to_string(children.size()));
   if (f.entries.empty()) fail(f.pos, "wrong table shape: " + toString(f.kind) + " '" + f.name + "' has no entries");
   switch (f.kind) {
-    case FactorDecl::Kind::Cpt: {
-      const std::size_t c = card(*children[0]);
-      if (parents.empty() && f.entries.size() == 1 && f.entries[0].key.empty()) {
-        // A prior: one unkeyed row.
-      } else {
-        for (const auto& e : f.entries)
-          if (e.key.empty()) fail(e.pos, "wrong table shape: each row of a cpt with parents needs a key of parent states");
-        checkKeys(f, parents, true);
-      }
-      for (const auto& e : f.entries) {
-        if (e.values.size() != c)
-          fail(e.pos, "wrong table shape: row has " + std::to_string(e.values.size()) + " value" +
-                          (e.values.size() == 1 ? "" : "s") + ", '" + children[0]->name + "' has " +
-                          std::to_string(c) + " states");
-        checkRow(e, true);
-      }
-      break;
-    }
-    case FactorDecl::Kind::Poisson: {
-      const auto& d = m_.domains.at(children[0]->domain);
-      if (!d.isRange || d.lo != 0)
-        fail(f.children[0].pos, "type mismatch: a poisson child needs a count domain 0..N, '" + children[0]->name +
-                                    "' has domain " + d.name);
-      if (!(parents.empty() && f.entries.size() == 1 && f.entries[0].key.empty())) checkKeys(f, parents, true);
-      for (const auto& e : f.entries) {
-        if (e.values.size() != 1)
-          fail(e.pos, "wrong table shape: a poisson entry holds one rate lambda, given " + std::to_string(e.values.size()));
-        auto x = number(e.values[0]);
-        if (x && !(std::isfinite(*x) && *x >= 0.0)) fail(e.values[0].pos, "poisson rate must be finite and >= 0");
-      }
-      break;
-    }
-    case FactorDecl::Kind::Function: {
-      if (!(parents.empty() && f.entries.size() == 1 && f.entries[0].key.empty())) checkKeys(f, parents, true);
-      const auto& states = m_.domains.at(children[0]->domain).states;
-      for (const auto& e : f.entries) {
-        if (e.values.size() != 1)
-          fail(e.pos, "wrong table shape: a function entry holds one state of '" + children[0]->name + "'");
-        const std::string s = stateName(e.values[0]);
-        if (std::find(states.begin(), states.end(), s) == states.end())
-          fail(e.values[0].pos, "unknown state '" + s + "' of domain " + children[0]->domain);
-      }
-      break;
-    }
-    case FactorDecl::Kind::Potential: {
-      std::vector<const VarDecl*> all = children;
-      all.insert(all.end(), parents.begin(), parents.end());
-      std::size_t configs = 1;
-      for (const auto* v : all) configs *= card(*v);
-      if (f.entries.size() == 1 && f.entries[0].key.empty()) {
-        if (f.entries[0].values.size() != configs)
-          fail(f.entries[0].pos, "wrong table shape: potential '" + f.name + "' needs " + std::to_string(configs) +
-                                     " values, given " + std::to_string(f.entries[0].values.size()));
-      } else {
-        for (const auto& e : f.entries) {
-          if (e.key.empty()) fail(e.pos, "wrong table shape: each entry of a keyed potential needs a key");
-          if (e.values.size() != 1)
-            fail(e.pos, "wrong table shape: a keyed potential entry holds one value, given " + std::to_string(e.values.size()));
-        }
-        checkKeys(f, all, true);
-      }
-      for (const auto& e : f.entries)
-        for (const auto& v : e.values) {
-          auto x = number(v);
-          if (x && !(std::isfinite(*x) && *x >= 0.0)) fail(v.pos, "potential values must be finite and >= 0");
-        }
-      break;
-    }
+    case FactorDecl::Kind::Cpt: checkCpt(f, children, parents); break;
+    case FactorDecl::Kind::Poisson: checkPoisson(f, children, parents); break;
+    case FactorDecl::Kind::Function: checkFunction(f, children, parents); break;
+    case FactorDecl::Kind::Potential: checkPotential(f, children, parents); break;
   }
   std::vector<const VarDecl*> tableVars = children;
   tableVars.insert(tableVars.end(), parents.begin(), parents.end());
   checkStateParameters(f, tableVars);
+}
+
+void TableChecker::checkCpt(const FactorDecl& f, const std::vector<const VarDecl*>& children,
+                            const std::vector<const VarDecl*>& parents) const {
+  const std::size_t c = card(*children[0]);
+  if (parents.empty() && f.entries.size() == 1 && f.entries[0].key.empty()) {
+    // A prior: one unkeyed row.
+  } else {
+    for (const auto& e : f.entries)
+      if (e.key.empty()) fail(e.pos, "wrong table shape: each row of a cpt with parents needs a key of parent states");
+    checkKeys(f, parents, true);
+  }
+  for (const auto& e : f.entries) {
+    if (e.values.size() != c)
+      fail(e.pos, "wrong table shape: row has " + std::to_string(e.values.size()) + " value" +
+                      (e.values.size() == 1 ? "" : "s") + ", '" + children[0]->name + "' has " +
+                      std::to_string(c) + " states");
+    checkRow(e, true);
+  }
+}
+
+void TableChecker::checkPoisson(const FactorDecl& f, const std::vector<const VarDecl*>& children,
+                                const std::vector<const VarDecl*>& parents) const {
+  const auto& d = m_.domains.at(children[0]->domain);
+  if (!d.isRange || d.lo != 0)
+    fail(f.children[0].pos, "type mismatch: a poisson child needs a count domain 0..N, '" + children[0]->name +
+                                "' has domain " + d.name);
+  if (!(parents.empty() && f.entries.size() == 1 && f.entries[0].key.empty())) checkKeys(f, parents, true);
+  for (const auto& e : f.entries) {
+    if (e.values.size() != 1)
+      fail(e.pos, "wrong table shape: a poisson entry holds one rate lambda, given " + std::to_string(e.values.size()));
+    auto x = number(e.values[0]);
+    if (x && !(std::isfinite(*x) && *x >= 0.0)) fail(e.values[0].pos, "poisson rate must be finite and >= 0");
+  }
+}
+
+void TableChecker::checkFunction(const FactorDecl& f, const std::vector<const VarDecl*>& children,
+                                 const std::vector<const VarDecl*>& parents) const {
+  if (!(parents.empty() && f.entries.size() == 1 && f.entries[0].key.empty())) checkKeys(f, parents, true);
+  const auto& states = m_.domains.at(children[0]->domain).states;
+  for (const auto& e : f.entries) {
+    if (e.values.size() != 1)
+      fail(e.pos, "wrong table shape: a function entry holds one state of '" + children[0]->name + "'");
+    const std::string s = stateName(e.values[0]);
+    if (std::find(states.begin(), states.end(), s) == states.end())
+      fail(e.values[0].pos, "unknown state '" + s + "' of domain " + children[0]->domain);
+  }
+}
+
+void TableChecker::checkPotential(const FactorDecl& f, const std::vector<const VarDecl*>& children,
+                                  const std::vector<const VarDecl*>& parents) const {
+  std::vector<const VarDecl*> all = children;
+  all.insert(all.end(), parents.begin(), parents.end());
+  std::size_t configs = 1;
+  for (const auto* v : all) configs *= card(*v);
+  if (f.entries.size() == 1 && f.entries[0].key.empty()) {
+    if (f.entries[0].values.size() != configs)
+      fail(f.entries[0].pos, "wrong table shape: potential '" + f.name + "' needs " + std::to_string(configs) +
+                                 " values, given " + std::to_string(f.entries[0].values.size()));
+  } else {
+    for (const auto& e : f.entries) {
+      if (e.key.empty()) fail(e.pos, "wrong table shape: each entry of a keyed potential needs a key");
+      if (e.values.size() != 1)
+        fail(e.pos, "wrong table shape: a keyed potential entry holds one value, given " + std::to_string(e.values.size()));
+    }
+    checkKeys(f, all, true);
+  }
+  for (const auto& e : f.entries)
+    for (const auto& v : e.values) {
+      auto x = number(v);
+      if (x && !(std::isfinite(*x) && *x >= 0.0)) fail(v.pos, "potential values must be finite and >= 0");
+    }
 }
 
 void TableChecker::checkKeys(const FactorDecl& f, const std::vector<const VarDecl*>& vars, bool allowDefault) const {

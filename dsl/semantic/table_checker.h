@@ -30,6 +30,17 @@ class TableChecker {
   [[noreturn]] void fail(const SourcePos& pos, const std::string& msg) const;
   std::size_t card(const VarDecl& v) const { return m_.domains.at(v.domain).states.size(); }
   std::optional<double> number(const Value& v) const { return knownNumber(m_, params_, v); }
+  // The tables of each kind: a cpt's rows are distributions over the child, a poisson
+  // entry is a rate over a count child 0..N, a function entry a state of the child, a
+  // potential's values are finite and >= 0 (unkeyed in table order, or keyed).
+  void checkCpt(const FactorDecl& f, const std::vector<const VarDecl*>& children,
+                const std::vector<const VarDecl*>& parents) const;
+  void checkPoisson(const FactorDecl& f, const std::vector<const VarDecl*>& children,
+                    const std::vector<const VarDecl*>& parents) const;
+  void checkFunction(const FactorDecl& f, const std::vector<const VarDecl*>& children,
+                     const std::vector<const VarDecl*>& parents) const;
+  void checkPotential(const FactorDecl& f, const std::vector<const VarDecl*>& children,
+                      const std::vector<const VarDecl*>& parents) const;
   // One entry per configuration of `vars` (one state per variable), or a default.
   void checkKeys(const FactorDecl& f, const std::vector<const VarDecl*>& vars, bool allowDefault) const;
   // With a ParameterSet, a path whose only placeholders are table states {$k} is
