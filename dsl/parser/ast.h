@@ -1,6 +1,6 @@
 // The X3 syntax tree of the model language: what the grammar synthesises. Internal to
-// dsl/ (it uses Boost); parse.cpp converts it into dsl/parser/program.h. Every node derives
-// from x3::position_tagged, filled by annotate_on_success (error_handler.h).
+// dsl/ (it uses Boost); ast_converter.h converts it into dsl/parser/program.h. Every
+// node derives from x3::position_tagged, filled by annotate_on_success (error_handler.h).
 #pragma once
 
 #include <boost/optional.hpp>

@@ -1,8 +1,11 @@
 // X3 parser configuration: iterator, skipper (white space and comments) and context
-// types, shared by the grammar instantiation (grammar.cpp) and its caller (parse.cpp).
+// types, shared by the grammar instantiation (grammar.cpp), its caller (parse.cpp) and
+// the syntax-tree converter (ast_converter.cpp).
 #pragma once
 
 #include <boost/spirit/home/x3.hpp>
+#include <cctype>
+#include <iterator>
 #include <string>
 
 #include "dsl/parser/error_handler.h"
@@ -22,5 +25,19 @@ using phrase_context_type = x3::phrase_parse_context<skipper_type>::type;
 using error_handler_type = x3::error_handler<iterator_type>;
 using context_type =
     x3::context<x3::error_handler_tag, std::reference_wrapper<error_handler_type>, phrase_context_type>;
+
+// Skips white space and comments, as the skipper does, so a caret lands on a token.
+inline iterator_type skipBlank(iterator_type it, iterator_type end) {
+  while (it != end) {
+    if (std::isspace(static_cast<unsigned char>(*it))) {
+      ++it;
+    } else if (*it == '#' || (*it == '/' && std::next(it) != end && *std::next(it) == '/')) {
+      while (it != end && *it != '\n') ++it;
+    } else {
+      break;
+    }
+  }
+  return it;
+}
 
 }  // namespace loci::dsl::parser
