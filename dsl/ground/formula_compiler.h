@@ -32,8 +32,9 @@ class FormulaCompiler {
  public:
   using Params = FormulaCompilerParams;
 
-  // `newAux(k)` adds a fresh boolean variable to the graph and returns its id;
-  // `emitAux(f)` receives each auxiliary's hard equivalence factor.
+  // `newAux()` adds a fresh boolean variable to the graph and returns its id;
+  // `emitAux(f)` receives each auxiliary's hard equivalence factor; `card(v)` gives a
+  // variable's number of states.
   FormulaCompiler(Params p, std::function<VarId()> newAux, std::function<void(Factor)> emitAux,
                   std::function<std::size_t(VarId)> card)
       : params_(p), newAux_(std::move(newAux)), emitAux_(std::move(emitAux)), card_(std::move(card)) {}

@@ -20,7 +20,9 @@
 //     chain-component normalisation.
 // Grounding works on a fresh GroundModel that is returned only on success, so an error
 // (loci::DataError naming the JSON path, GroundingError naming the model line,
-// ModelTooLarge) leaves nothing half-built behind.
+// ModelTooLarge) leaves nothing half-built behind. Behind this front: the bindings
+// (dsl/ground/bindings.h), the factor tables (factor_generator.h) and the chain
+// components (chain_components.h).
 #pragma once
 
 #include <cstddef>

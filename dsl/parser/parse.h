@@ -14,7 +14,8 @@ namespace loci::dsl {
 Program parseModel(const std::string& text, const std::string& fileName);
 
 // Reads and parses model files, following `include "path";` (relative to the including
-// file; each file is read once). Throws loci::Error when a file cannot be read.
+// file; each file is read once). Throws loci::Error when a file cannot be read, and
+// ParseError as parseModel does or for an included file that does not exist.
 Program loadModels(const std::vector<std::string>& paths);
 
 }  // namespace loci::dsl
