@@ -53,16 +53,6 @@ std::string tokenAt(Iterator it, Iterator end) {
 
 }  // namespace
 
-std::string toString(FactorDecl::Kind k) {
-  switch (k) {
-    case FactorDecl::Kind::Cpt: return "cpt";
-    case FactorDecl::Kind::Poisson: return "poisson";
-    case FactorDecl::Kind::Function: return "function";
-    case FactorDecl::Kind::Potential: return "potential";
-  }
-  return "?";
-}
-
 Program parseModel(const std::string& text, const std::string& fileName) {
   Program program;
   program.sources[fileName] = text;
