@@ -12,12 +12,6 @@ namespace loci::dsl {
 
 namespace {
 
-std::string joinKey(const std::vector<std::string>& key) {
-  std::string s = "(";
-  for (std::size_t i = 0; i < key.size(); ++i) s += (i ? ", " : "") + key[i];
-  return s + ")";
-}
-
 const Entry* entryFor(const FactorDecl& f, const std::vector<std::string>& key) {
   const Entry* fallback = nullptr;
   for (const auto& e : f.entries) {

@@ -12,4 +12,10 @@ std::string toString(FactorDecl::Kind k) {
   return "?";
 }
 
+std::string joinKey(const std::vector<std::string>& key) {
+  std::string s = "(";
+  for (std::size_t i = 0; i < key.size(); ++i) s += (i ? ", " : "") + key[i];
+  return s + ")";
+}
+
 }  // namespace loci::dsl

@@ -146,5 +146,7 @@ struct Program {
 };
 
 std::string toString(FactorDecl::Kind k);
+// "(a, b)": a table key, or any configuration of states, as diagnostics print it.
+std::string joinKey(const std::vector<std::string>& key);
 
 }  // namespace loci::dsl

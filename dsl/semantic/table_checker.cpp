@@ -7,16 +7,6 @@
 
 namespace loci::dsl {
 
-namespace {
-
-std::string joinStates(const std::vector<std::string>& key) {
-  std::string s = "(";
-  for (std::size_t i = 0; i < key.size(); ++i) s += (i ? ", " : "") + key[i];
-  return s + ")";
-}
-
-}  // namespace
-
 std::optional<double> knownNumber(const Model& m, const ParameterSet* params, const Value& v) {
   switch (v.kind) {
     case Value::Kind::Number: return v.number;
@@ -145,7 +135,7 @@ void TableChecker::checkKeys(const FactorDecl& f, const std::vector<const VarDec
       continue;
     }
     if (e.key.size() != vars.size())
-      fail(e.pos, "wrong table shape: key " + joinStates(e.key) + " has " + std::to_string(e.key.size()) +
+      fail(e.pos, "wrong table shape: key " + joinKey(e.key) + " has " + std::to_string(e.key.size()) +
                       " state" + (e.key.size() == 1 ? "" : "s") + ", expected one for each of " +
                       std::to_string(vars.size()) + " variable" + (vars.size() == 1 ? "" : "s"));
     for (std::size_t i = 0; i < vars.size(); ++i) {
@@ -154,7 +144,7 @@ void TableChecker::checkKeys(const FactorDecl& f, const std::vector<const VarDec
         fail(e.pos, "unknown state '" + e.key[i] + "' of domain " + vars[i]->domain + " (variable '" +
                         vars[i]->name + "')");
     }
-    if (!seen.insert(e.key).second) fail(e.pos, "duplicate definition of entry " + joinStates(e.key));
+    if (!seen.insert(e.key).second) fail(e.pos, "duplicate definition of entry " + joinKey(e.key));
   }
   if (!hasDefault && seen.size() != configs) {
     // Name the first missing configuration.
@@ -164,7 +154,7 @@ void TableChecker::checkKeys(const FactorDecl& f, const std::vector<const VarDec
       for (std::size_t i = 0; i < vars.size(); ++i) key.push_back(m_.domains.at(vars[i]->domain).states[idx[i]]);
       if (!seen.count(key))
         fail(f.pos, "wrong table shape: " + toString(f.kind) + " '" + f.name + "' has no entry for " +
-                        joinStates(key) + (allowDefault ? " and no default" : ""));
+                        joinKey(key) + (allowDefault ? " and no default" : ""));
       for (std::size_t i = vars.size(); i-- > 0;) {
         if (++idx[i] < card(*vars[i])) break;
         idx[i] = 0;
@@ -243,7 +233,7 @@ void TableChecker::checkRow(const Entry& e, bool normalised) const {
   if (normalised && known && std::abs(sum - 1.0) > 1e-6) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.6g", sum);
-    fail(e.pos, "unnormalised cpt row " + (e.key.empty() ? std::string("") : joinStates(e.key) + " ") +
+    fail(e.pos, "unnormalised cpt row " + (e.key.empty() ? std::string("") : joinKey(e.key) + " ") +
                     "sums to " + buf + ", not 1");
   }
 }
