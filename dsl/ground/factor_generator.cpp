@@ -1,11 +1,11 @@
 #include "dsl/ground/factor_generator.h"
 
 #include <cmath>
-#include <cstdio>
 #include <functional>
 #include <set>
 
 #include "dsl/ground/hard_table_index.h"
+#include "dsl/semantic/table_checker.h"
 #include "engine/base/error.h"
 
 namespace loci::dsl {
@@ -189,11 +189,8 @@ void FactorGenerator::checkCptRow(const Entry& e, const double* row, std::size_t
     if (!(row[s] >= 0.0 && row[s] <= 1.0)) fail(e.pos, "cpt entries are probabilities in [0, 1] (found " + std::to_string(row[s]) + ")");
     sum += row[s];
   }
-  if (std::abs(sum - 1.0) > 1e-6) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.6g", sum);
-    fail(e.pos, "unnormalised cpt row " + (e.key.empty() ? std::string() : joinKey(e.key) + " ") + "sums to " + buf + ", not 1");
-  }
+  const std::string problem = cptRowSumProblem(e, sum);
+  if (!problem.empty()) fail(e.pos, problem);
 }
 
 std::vector<double> FactorGenerator::potentialTable(const FactorDecl& f, const Env& env, const std::vector<VarId>& scope,

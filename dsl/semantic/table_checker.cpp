@@ -29,6 +29,13 @@ std::optional<double> knownNumber(const Model& m, const ParameterSet* params, co
   return std::nullopt;
 }
 
+std::string cptRowSumProblem(const Entry& e, double sum) {
+  if (!(std::abs(sum - 1.0) > 1e-6)) return "";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", sum);
+  return "unnormalised cpt row " + (e.key.empty() ? std::string() : joinKey(e.key) + " ") + "sums to " + buf + ", not 1";
+}
+
 void TableChecker::fail(const SourcePos& pos, const std::string& msg) const {
   throw SemanticError(pos, msg, m_.source(pos.file));
 }
@@ -230,12 +237,9 @@ void TableChecker::checkRow(const Entry& e, bool normalised) const {
       fail(v.pos, "cpt entries are probabilities in [0, 1]");
     sum += *x;
   }
-  if (normalised && known && std::abs(sum - 1.0) > 1e-6) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.6g", sum);
-    fail(e.pos, "unnormalised cpt row " + (e.key.empty() ? std::string("") : joinKey(e.key) + " ") +
-                    "sums to " + buf + ", not 1");
-  }
+  if (!normalised || !known) return;
+  const std::string problem = cptRowSumProblem(e, sum);
+  if (!problem.empty()) fail(e.pos, problem);
 }
 
 }  // namespace loci::dsl

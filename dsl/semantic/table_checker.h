@@ -16,6 +16,10 @@ namespace loci::dsl {
 // or against `params` when given). SemanticError for an unknown constant or parameter.
 std::optional<double> knownNumber(const Model& m, const ParameterSet* params, const Value& v);
 
+// What is wrong with a cpt row e whose values sum to `sum`; "" when the sum is 1 within
+// 1e-6. The grounder applies the same rule to rows whose values come from parameters.
+std::string cptRowSumProblem(const Entry& e, double sum);
+
 class TableChecker {
  public:
   TableChecker(const Model& m, const ParameterSet* params) : m_(m), params_(params) {}
