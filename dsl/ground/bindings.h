@@ -63,26 +63,19 @@ class Bindings {
   // path for an unknown type, relation or instance, or a tuple of the wrong arity.
   Bindings(const Model& m, const Instances& in);
 
-  // Throws loci::DataError at `path` unless `name` is an instance of `type`.
-  void checkInstance(const std::string& name, const std::string& type, const std::string& path) const;
-  const std::vector<std::string>& instancesOf(const std::string& type) const;
-
   // Calls fn for every binding of `binders` (extending env) that satisfies `cond`.
   void forEachBinding(const std::vector<Binder>& binders, Env& env, const Formula* cond,
                       const std::function<void()>& fn) const;
   // The truth of a `where` condition (relations and instance comparisons) under env.
   bool condition(const Formula& f, Env& env) const;
+  // Whether an atom names a relation (known per atom after its first use).
   bool isRelation(const Atom& a) const;
-  // The instances bound to an atom's arguments.
-  std::vector<std::string> args(const Atom& a, const Env& env) const;
 
   // Adds one ground variable of template v to g per binding that satisfies its
   // condition; returns how many.
   std::size_t addVariables(const VarDecl& v, GroundModel& g);
-  // The ground variable of template `tmpl` at instances `a` (nullopt: excluded by the
-  // template's condition).
-  std::optional<VarId> groundVar(const std::string& tmpl, const std::vector<std::string>& a) const;
-  // The ground variable of a template atom under env (nullopt as for groundVar).
+  // The ground variable of a template atom under env (nullopt: the template's
+  // condition excludes it).
   std::optional<VarId> atomVar(const Atom& a, const Env& env) const;
   // atomVar, or a GroundingError saying `decl` cannot be grounded for env.
   VarId requireVar(const Atom& atom, const Env& env, const std::string& decl) const;
@@ -103,6 +96,14 @@ class Bindings {
   static constexpr double kMaxDenseTable = double(std::size_t{1} << 22);
 
   [[noreturn]] void fail(const SourcePos& pos, const std::string& msg) const;
+  // Throws loci::DataError at `path` unless `name` is an instance of `type`.
+  void checkInstance(const std::string& name, const std::string& type, const std::string& path) const;
+  const std::vector<std::string>& instancesOf(const std::string& type) const;
+  // The ground variable of template `tmpl` at instances `a` (nullopt: excluded by the
+  // template's condition).
+  std::optional<VarId> groundVar(const std::string& tmpl, const std::vector<std::string>& a) const;
+  // The instances bound to an atom's arguments.
+  std::vector<std::string> args(const Atom& a, const Env& env) const;
   std::optional<VarId> groundVarByKey(const std::string& tmpl, const std::string& k) const;
   std::string atomKey(const Atom& a, const Env& env) const;
 

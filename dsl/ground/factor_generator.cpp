@@ -1,5 +1,6 @@
 #include "dsl/ground/factor_generator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <set>

@@ -32,9 +32,14 @@ class FactorGenerator {
 
  private:
   [[noreturn]] void fail(const SourcePos& pos, const std::string& msg) const;
+  // One Declaration per template, shared by the provenance of all its factors.
   std::shared_ptr<const Declaration> declaration(const std::string& name, const SourcePos& pos);
+  // The parameter path of v with {x} (the instance bound to x) and {$k} (the state of
+  // the k-th table variable, states[k - 1]) filled in.
   std::string interpolate(const Value& v, const Env& env, const std::vector<std::string>* states) const;
+  // A literal, a constant, or a parameter (GroundingError when missing or not finite).
   double value(const Value& v, const Env& env, const std::vector<std::string>* states = nullptr) const;
+  // Append a factor and its provenance to the graph, and its structure to `chains`.
   void addFactor(Factor f, Provenance prov, std::vector<VarId> children, std::vector<VarId> parents, bool selfNormalised);
   void addUndirected(Factor f, Provenance prov);
   // The state names of every configuration of `vars`, first variable fastest.
@@ -49,6 +54,8 @@ class FactorGenerator {
   // A potential table over `scope`: unkeyed values in table order, or one per keyed entry.
   std::vector<double> potentialTable(const FactorDecl& f, const Env& env, const std::vector<VarId>& scope,
                                      std::size_t size) const;
+  // The ground formula of f under env: relations and instance comparisons fold to
+  // constants, atoms that do not exist to false, quantifiers expand over the instances.
   Prop prop(const Formula& f, Env& env) const;
 
   const Model& m_;

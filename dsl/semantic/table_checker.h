@@ -12,8 +12,9 @@
 
 namespace loci::dsl {
 
-// A literal or constant value (nullopt for a parameter reference, checked at grounding
-// or against `params` when given). SemanticError for an unknown constant or parameter.
+// The number of a literal or constant value, or, given `params`, of a parameter whose
+// path needs no binding; nullopt otherwise (grounding checks it). SemanticError for an
+// unknown constant or parameter.
 std::optional<double> knownNumber(const Model& m, const ParameterSet* params, const Value& v);
 
 // What is wrong with a cpt row e whose values sum to `sum`; "" when the sum is 1 within
@@ -50,7 +51,10 @@ class TableChecker {
   // With a ParameterSet, a path whose only placeholders are table states {$k} is
   // checked for every state of the variables it names ({x} needs instances: grounding).
   void checkStateParameters(const FactorDecl& f, const std::vector<const VarDecl*>& vars) const;
+  // The state a function entry names (a whole number names a count state).
   std::string stateName(const Value& v) const;
+  // The values of a cpt row known now are probabilities; with `normalised`, they sum to
+  // 1 when all are known.
   void checkRow(const Entry& e, bool normalised) const;
 
   const Model& m_;
