@@ -172,6 +172,14 @@ void Problem::index() {
   for (std::size_t c = 0; c < data_.configurations.size(); ++c)
     roomConfigurations_[data_.configurations[c].room].push_back(c);
   for (std::size_t a = 0; a < data_.actions.size(); ++a) roomActions_[data_.actions[a].room].push_back(a);
+  for (const Action& a : data_.actions) {
+    const auto at = [](std::size_t n) { return static_cast<std::uint32_t>(n); };
+    packed_.push_back({a.room, a.costSuccess, a.costFailure, at(packedDetect_.size()),
+                       at(packedDetect_.size() + a.detect.size()), at(packedAfter_.size()),
+                       at(packedAfter_.size() + a.afterFailed.size())});
+    packedDetect_.insert(packedDetect_.end(), a.detect.begin(), a.detect.end());
+    packedAfter_.insert(packedAfter_.end(), a.afterFailed.begin(), a.afterFailed.end());
+  }
 }
 
 Problem Problem::fromJson(const Json& doc) {

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstddef>
+#include <cstdint>
 #include <iosfwd>
 #include <optional>
 #include <string>
@@ -111,6 +112,17 @@ class Problem {
   void print(std::ostream& os) const;
   bool equals(const Problem& other, double tol = 1e-9) const;
 
+  // The actions packed for the planners' inner loops (derived from data(), unchecked):
+  // detections and after_failed entries of action a are the ranges given by packed(a).
+  struct PackedAction {
+    std::size_t room;
+    double costSuccess, costFailure;
+    std::uint32_t detectBegin, detectEnd, afterBegin, afterEnd;
+  };
+  const PackedAction& packed(std::size_t a) const { return packed_[a]; }
+  const Detection& packedDetection(std::size_t i) const { return packedDetect_[i]; }
+  const CostAfterFailure& packedAfter(std::size_t i) const { return packedAfter_[i]; }
+
  private:
   void validate() const;
   void index();
@@ -119,6 +131,9 @@ class Problem {
   std::size_t numPlaces_ = 0, startPlace_ = 0;
   std::vector<double> travel_;  // numPlaces x numPlaces, shortest paths
   std::vector<std::vector<std::size_t>> roomConfigurations_, roomActions_;
+  std::vector<PackedAction> packed_;
+  std::vector<Detection> packedDetect_;
+  std::vector<CostAfterFailure> packedAfter_;
 };
 
 }  // namespace loci::search
