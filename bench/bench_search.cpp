@@ -26,20 +26,6 @@ namespace {
 
 using namespace loci::search;
 
-const char* name(Policy p) {
-  switch (p) {
-    case Policy::Eq7:
-      return "eq7";
-    case Policy::Eq8:
-      return "eq8";
-    case Policy::Eq9:
-      return "eq9";
-    case Policy::Exhaustive:
-      break;
-  }
-  return "exhaustive";
-}
-
 struct Checks {
   int met = 0, missed = 0;
   void check(bool ok, const std::string& what) {
@@ -75,12 +61,12 @@ SimulationResult simulate(std::size_t rooms, std::size_t distributions, std::uin
   std::printf("  %-11s %5s %10s %9s %12s %12s %8s\n", "policy", "depth", "mean cost", "std", "ms/action", "cpu ms/act",
               "actions");
   for (const SimulationRow& row : r.rows)
-    std::printf("  %-11s %5zu %10.1f %9.1f %12.4f %12.4f %8.1f\n", name(row.policy), row.depth, row.mean, row.stddev,
+    std::printf("  %-11s %5zu %10.1f %9.1f %12.4f %12.4f %8.1f\n", toString(row.policy).c_str(), row.depth, row.mean, row.stddev,
                 row.msPerAction, row.cpuMsPerAction, row.meanActions);
   std::printf("  depth 3 / depth 1:");
   for (Policy pol : {Policy::Eq7, Policy::Eq8, Policy::Eq9, Policy::Exhaustive})
     if (r.find(pol, 1) && r.find(pol, 3))
-      std::printf("  %s %.3f (%+.1f%%)", name(pol), r.find(pol, 3)->mean / r.find(pol, 1)->mean,
+      std::printf("  %s %.3f (%+.1f%%)", toString(pol).c_str(), r.find(pol, 3)->mean / r.find(pol, 1)->mean,
                   100 * (r.find(pol, 3)->mean / r.find(pol, 1)->mean - 1));
   std::printf("\n");
   return r;
@@ -128,7 +114,7 @@ int main(int argc, char** argv) {
   const auto fast = [&](const SimulationResult& r, Policy p, std::size_t d, double reference) {
     if (const SimulationRow* row = r.find(p, d))
       c.check(row->cpuMsPerAction <= reference / 10,
-              fmt("%.0f rooms, ", double(r.rooms)) + name(p) +
+              fmt("%.0f rooms, ", double(r.rooms)) + toString(p) +
                   fmt(" depth %.0f: %.4f ms per action <= %.4f (reference / 10)", double(d), row->cpuMsPerAction,
                       reference / 10) +
                   fmt(", wall %.4f", row->msPerAction));
@@ -141,7 +127,7 @@ int main(int argc, char** argv) {
   fast(four, Policy::Exhaustive, 2, 10);
   fast(four, Policy::Exhaustive, 3, 450);
   for (Policy p : {Policy::Eq7, Policy::Eq8, Policy::Eq9})
-    c.check(ten.find(p, 5)->cpuMsPerAction < 5, std::string("10 rooms, ") + name(p) +
+    c.check(ten.find(p, 5)->cpuMsPerAction < 5, std::string("10 rooms, ") + toString(p) +
                                                     fmt(" depth 5: %.4f ms per action < 5, wall %.4f",
                                                         ten.find(p, 5)->cpuMsPerAction, ten.find(p, 5)->msPerAction));
 

@@ -41,6 +41,20 @@ const std::vector<double>& checked(const Problem& p, const std::vector<double>& 
 
 }  // namespace
 
+std::string toString(StopReason r) {
+  switch (r) {
+    case StopReason::None:
+      return "none";
+    case StopReason::BelowThreshold:
+      return "below_threshold";
+    case StopReason::NoActionLeft:
+      return "no_action_left";
+    case StopReason::CertainSuccess:
+      break;
+  }
+  return "certain_success";
+}
+
 BeliefState::BeliefState(const Problem& problem)
     : projection_(problem, prior(problem), problem.absent(), std::vector<char>(problem.numActions(), 0),
                   problem.startPlace()) {}

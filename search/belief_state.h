@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <iosfwd>
+#include <string>
 #include <vector>
 
 #include "search/problem.h"
@@ -23,6 +24,8 @@ enum class StopReason {
   NoActionLeft,    // no unexecuted action can find the target (p > 0)
   CertainSuccess,  // the last action finds the target with probability 1: no failure to plan for
 };
+// "none", "below_threshold", "no_action_left", "certain_success".
+std::string toString(StopReason r);
 
 class BeliefState {
  public:

@@ -26,6 +26,20 @@ FutureCost futureCostOf(Policy p) {
 
 }  // namespace
 
+std::string toString(Policy p) {
+  switch (p) {
+    case Policy::Eq7:
+      return "eq7";
+    case Policy::Eq8:
+      return "eq8";
+    case Policy::Eq9:
+      return "eq9";
+    case Policy::Exhaustive:
+      break;
+  }
+  return "exhaustive";
+}
+
 Planner::Planner(const Params& params) : params_(params) {
   LOCI_REQUIRE(params.depth >= 1, "search planner: the depth must be at least 1");
 }

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "search/belief_state.h"
@@ -17,6 +18,9 @@
 namespace loci::search {
 
 enum class Policy { Eq7, Eq8, Eq9, Exhaustive };
+inline constexpr Policy kPolicies[] = {Policy::Eq7, Policy::Eq8, Policy::Eq9, Policy::Exhaustive};
+// "eq7", "eq8", "eq9", "exhaustive": the names the CLI and the Python module print.
+std::string toString(Policy p);
 
 struct PlannerParams {
   Policy policy = Policy::Eq8;

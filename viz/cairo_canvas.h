@@ -1,5 +1,5 @@
 // One cairo image to draw a plot on: owns the surface and context, draws text, writes
-// the PNG. Shared by the PNG plots (belief_plot.h, heatmap_plot.h), with the small
+// the PNG. Shared by the PNG plots (belief_plot.h, heatmap_plot.h, line_plot.h), with the small
 // axis helpers they have in common. Internal to viz/ (it includes cairo's header, which
 // only loci_viz compiles against).
 #pragma once

@@ -13,6 +13,7 @@
 #include "viz/belief_plot.h"
 #include "viz/graphviz_renderer.h"
 #include "viz/heatmap_plot.h"
+#include "viz/line_plot.h"
 #include "tests/support/png_inspect.h"
 
 namespace loci::viz {
@@ -115,6 +116,39 @@ TEST(HeatmapPlot, RefusesBadData) {
   m.xMax = m.xMin;
   EXPECT_THROW(HeatmapPlot::writePng("/tmp/never.png", {m}), InvalidArgument);
   EXPECT_THROW(HeatmapPlot::writePng("/nonexistent-dir/x.png", {gaussianMap(4, 4, 1, 1)}), Error);
+}
+
+TEST(LinePlot, WritesAValidPngOfTheGivenSize) {
+  const std::string path = (std::filesystem::temp_directory_path() / "loci_test_lines.png").string();
+  LinePlotParams p;
+  p.title = "cost against depth";
+  p.width = 640;
+  p.height = 420;
+  p.integerX = true;
+  const std::vector<LineSeries> series = {{"a", {1, 2, 3}, {10, 8, 7.5}, {0.5, 0.4, 0.3}},
+                                          {"b", {1, 2, 3}, {11, 9, 9}, {}},
+                                          {"flat", {1, 3}, {5, 5}, {}}};
+  LinePlot::writePng(path, series, p);
+  const PngInfo info = inspectPng(path);
+  ASSERT_TRUE(info.valid);
+  EXPECT_EQ(info.width, 640u);
+  EXPECT_EQ(info.height, 420u);
+  // One point, or all points equal, still gives a picture.
+  LinePlot::writePng(path, {{"one", {2}, {3}, {}}});
+  EXPECT_TRUE(inspectPng(path).valid);
+  std::filesystem::remove(path);
+}
+
+TEST(LinePlot, RefusesBadData) {
+  EXPECT_THROW(LinePlot::writePng("/tmp/never.png", {}), InvalidArgument);
+  EXPECT_THROW(LinePlot::writePng("/tmp/never.png", {{"a", {1, 2}, {1}, {}}}), InvalidArgument);
+  EXPECT_THROW(LinePlot::writePng("/tmp/never.png", {{"a", {1}, {std::nan("")}, {}}}), InvalidArgument);
+  EXPECT_THROW(LinePlot::writePng("/tmp/never.png", {{"a", {1}, {1}, {-1}}}), InvalidArgument);
+  EXPECT_THROW(LinePlot::writePng("/tmp/never.png", {{"a", {1}, {1}, {1, 2}}}), InvalidArgument);
+  LinePlotParams tiny;
+  tiny.width = 100;
+  EXPECT_THROW(LinePlot::writePng("/tmp/never.png", {{"a", {1}, {1}, {}}}, tiny), InvalidArgument);
+  EXPECT_THROW(LinePlot::writePng("/nonexistent-dir/x.png", {{"a", {1}, {1}, {}}}), Error);
 }
 
 TEST(AreaGraphDot, HoldsTheNodesAndEdges) {
