@@ -1,5 +1,5 @@
 # C API (static library loci_c) and the Python module `loci` (pybind11).
-add_library(loci_c STATIC c/loci_c_api.cpp c/loci_map_c_api.cpp)
+add_library(loci_c STATIC c/loci_c_api.cpp c/loci_map_c_api.cpp c/loci_search_c_api.cpp)
 target_include_directories(loci_c PUBLIC ${LOCI_ROOT})
 target_link_libraries(loci_c PUBLIC loci_sim loci_search loci_map loci_scene loci_perception loci_geometry loci_kb loci_engine)
 

@@ -30,4 +30,8 @@ if(TARGET loci_python)
            COMMAND ${LOCI_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bindings/test_python_map_scene.py ${LOCI_ROOT}
                    $<TARGET_FILE:loci>)
   set_tests_properties(python.map_and_scene PROPERTIES ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:loci_python>" LABELS bindings)
+  add_test(NAME python.search
+           COMMAND ${LOCI_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bindings/test_python_search.py ${LOCI_ROOT}
+                   $<TARGET_FILE:loci>)
+  set_tests_properties(python.search PROPERTIES ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:loci_python>" LABELS bindings)
 endif()

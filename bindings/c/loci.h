@@ -56,5 +56,6 @@ int loci_result_converged(const loci_result* r);
 #endif
 
 #include "bindings/c/loci_map.h"
+#include "bindings/c/loci_search.h"
 
 #endif

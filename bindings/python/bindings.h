@@ -11,6 +11,7 @@ namespace loci::python {
 void bindEngine(pybind11::module_& m);
 void bindMap(pybind11::module_& m);
 void bindScene(pybind11::module_& m);
+void bindSearch(pybind11::module_& m);
 
 // A JSON document as Python dicts and lists (through Python's json module, so that
 // numbers, nulls and key order come out as json.loads gives them).

@@ -1,6 +1,6 @@
 // The Python module `loci`, for embedding (a planner is the first client): factor graphs
-// and inference, the conceptual map, and scene reasoning. Errors become Python
-// exceptions (loci.Error and its subclasses) carrying loci's message.
+// and inference, the conceptual map, scene reasoning and object search (loci.search).
+// Errors become Python exceptions (loci.Error and its subclasses) carrying loci's message.
 #include <pybind11/pybind11.h>
 
 #include "bindings/python/bindings.h"
@@ -18,4 +18,5 @@ PYBIND11_MODULE(loci, m) {
   loci::python::bindEngine(m);
   loci::python::bindMap(m);
   loci::python::bindScene(m);
+  loci::python::bindSearch(m);
 }

@@ -9,20 +9,7 @@ import subprocess
 import sys
 
 import loci
-
-
-def cli_json(cli, *args):
-    out = subprocess.run([cli, *args, "--json"], check=True, capture_output=True, text=True).stdout
-    return json.loads(out)
-
-
-def expect_raises(exc, fn, needle):
-    try:
-        fn()
-    except exc as e:
-        assert needle in str(e), (needle, str(e))
-    else:
-        raise AssertionError(f"expected {exc.__name__} containing {needle!r}")
+from python_checks import cli_json, expect_raises
 
 
 def check_map(src, cli):
