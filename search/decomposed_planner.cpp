@@ -1,8 +1,9 @@
 #include "search/decomposed_planner.h"
 
-#include <bit>
-#include <cstdint>
 #include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
 
 #include "engine/base/error.h"
 #include "search/room_sequencer.h"
@@ -142,6 +143,17 @@ class Search {
     return best_;
   }
 
+  // An upper bound on the leaves: R^depth for R open rooms; merged, the multisets of
+  // depth - 1 room choices, times the room last visited, times the children.
+  double maxLeaves() const {
+    double r = 0;
+    for (const auto& l : lists_) r += !l.empty();
+    const double n = static_cast<double>(depth_);
+    const double plain = std::pow(r, n);
+    if (!merge_ || depth_ < 2 || r < 1) return plain;
+    return std::min(plain, std::exp(std::lgamma(r + n - 1) - std::lgamma(n) - std::lgamma(r)) * r * r);
+  }
+
  private:
   Head headFrom(std::size_t r, std::size_t i) const {
     // Entries that can no longer find the target (their configurations were searched
@@ -230,7 +242,11 @@ std::vector<std::vector<std::size_t>> DecomposedPlanner::roomLists(const BeliefS
 Lookahead DecomposedPlanner::lookahead(const BeliefState& state) const {
   if (state.stopReason() != StopReason::None) return {};
   const FutureCostModel model{params_.futureCost, state.absent(), state.problem().futureCost()};
-  return Search(model, params_.depth, state.projection(), roomLists(state), params_.mergeStates).run();
+  Search search(model, params_.depth, state.projection(), roomLists(state), params_.mergeStates);
+  requireLookaheadSize(search.maxLeaves(), params_.maxSequences,
+                       "decomposed planner: depth " + std::to_string(params_.depth) + " over " +
+                           std::to_string(state.problem().numRooms()) + " rooms");
+  return search.run();
 }
 
 std::optional<std::size_t> DecomposedPlanner::nextAction(const BeliefState& state) const {

@@ -27,6 +27,9 @@ struct DecomposedPlannerParams {
   std::size_t depth = 3;  // >= 1
   FutureCost futureCost = FutureCost::SelfConsistent;
   bool mergeStates = true;  // false: the plain enumeration of every room sequence
+  // A look-ahead of more sequences than this (an upper bound: R^depth, or with merging
+  // the distinct states times R) is refused (ModelTooLarge), never a hang.
+  double maxSequences = 1e8;
 };
 
 class DecomposedPlanner {

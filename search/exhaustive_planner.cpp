@@ -49,6 +49,13 @@ ExhaustivePlanner::ExhaustivePlanner(const Params& params) : params_(params) {
 Lookahead ExhaustivePlanner::lookahead(const BeliefState& state) const {
   if (state.stopReason() != StopReason::None) return {};
   const Problem& p = state.problem();
+  std::size_t open = 0;
+  for (std::size_t a = 0; a < p.numActions(); ++a) open += state.available(a);
+  double sequences = 1;
+  for (std::size_t k = 0; k < params_.depth && k < open; ++k) sequences *= static_cast<double>(open - k);
+  requireLookaheadSize(sequences, params_.maxSequences,
+                       "exhaustive planner: depth " + std::to_string(params_.depth) + " over " + std::to_string(open) +
+                           " actions");
   Search s{{params_.futureCost, state.absent(), p.futureCost()}, params_.depth, state.projection(), {}, {}};
   s.descend();
   return s.best;

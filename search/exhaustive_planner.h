@@ -16,6 +16,8 @@ namespace loci::search {
 struct ExhaustivePlannerParams {
   std::size_t depth = 3;  // >= 1
   FutureCost futureCost = FutureCost::SelfConsistent;
+  // A look-ahead of more sequences than this is refused (ModelTooLarge), never a hang.
+  double maxSequences = 1e8;
 };
 
 class ExhaustivePlanner {

@@ -1,5 +1,9 @@
 #include "search/lookahead.h"
 
+#include <cstdio>
+
+#include "engine/base/error.h"
+
 namespace loci::search {
 
 double FutureCostModel::estimate(double cn, double qn) const {
@@ -18,6 +22,13 @@ double FutureCostModel::estimate(double cn, double qn) const {
   // Q_n = 1 (nothing can be found): the estimate is unbounded, never NaN.
   if (!(denominator > 0)) return cn > 0 ? std::numeric_limits<double>::infinity() : 0.0;
   return cn / denominator;
+}
+
+void requireLookaheadSize(double sequences, double limit, const std::string& what) {
+  if (!(sequences > limit)) return;
+  char buf[96];
+  std::snprintf(buf, sizeof buf, " means up to %.3g sequences (limit %.3g)", sequences, limit);
+  throw ModelTooLarge(what + buf + "; use a smaller depth");
 }
 
 }  // namespace loci::search

@@ -11,6 +11,7 @@
 
 #include <cstddef>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "search/projection.h"
@@ -31,6 +32,10 @@ struct FutureCostModel {
     return stopped ? pr.cost() : estimate(pr.cost(), pr.failure());
   }
 };
+
+// Throws ModelTooLarge when a look-ahead would evaluate more than `limit` sequences;
+// `what` says what (e.g. "exhaustive planner: depth 5 over 24 actions").
+void requireLookaheadSize(double sequences, double limit, const std::string& what);
 
 // The best projected sequence of a look-ahead from one belief state.
 struct Lookahead {

@@ -46,8 +46,8 @@ Planner::Planner(const Params& params) : params_(params) {
 
 Lookahead Planner::lookahead(const BeliefState& state) const {
   if (params_.policy == Policy::Exhaustive)
-    return ExhaustivePlanner({params_.depth, futureCostOf(params_.policy)}).lookahead(state);
-  return DecomposedPlanner({params_.depth, futureCostOf(params_.policy)}).lookahead(state);
+    return ExhaustivePlanner({params_.depth, futureCostOf(params_.policy), params_.maxSequences}).lookahead(state);
+  return DecomposedPlanner({params_.depth, futureCostOf(params_.policy), true, params_.maxSequences}).lookahead(state);
 }
 
 std::optional<std::size_t> Planner::nextAction(const BeliefState& state) const {

@@ -24,7 +24,8 @@ std::string toString(Policy p);
 
 struct PlannerParams {
   Policy policy = Policy::Eq8;
-  std::size_t depth = 3;  // look-ahead depth n, >= 1
+  std::size_t depth = 3;     // look-ahead depth n, >= 1
+  double maxSequences = 1e8;  // larger look-aheads are refused (ModelTooLarge)
 };
 
 struct Plan {

@@ -191,5 +191,23 @@ TEST(Planner, PlanIsNextActionAfterEachFailure) {
   EXPECT_THROW(Planner(PlannerParams{Policy::Eq8, 0}), InvalidArgument);
 }
 
+TEST(Planner, RefusesLookaheadsTooLargeToFinish) {
+  SeededRandom rng(28);
+  const Problem p(searchtest::smallProblem(rng, {4, 2, 3, false, 0.0}));  // 12 actions
+  const BeliefState s(p);
+  // 12 * 11 * 10 sequences, against a limit of 1000.
+  EXPECT_THROW(ExhaustivePlanner({3, FutureCost::SelfConsistent, 1000}).lookahead(s), ModelTooLarge);
+  EXPECT_NO_THROW(ExhaustivePlanner({2, FutureCost::SelfConsistent, 1000}).lookahead(s));
+  // 4^6 room sequences plainly; merged, C(8, 5) * 4 * 4 = 896.
+  EXPECT_THROW(DecomposedPlanner({6, FutureCost::SelfConsistent, false, 1000}).lookahead(s), ModelTooLarge);
+  EXPECT_NO_THROW(DecomposedPlanner({6, FutureCost::SelfConsistent, true, 1000}).lookahead(s));
+  try {
+    Planner({Policy::Exhaustive, 12}).plan(p);
+    ADD_FAILURE() << "12! sequences accepted";
+  } catch (const ModelTooLarge& e) {
+    EXPECT_NE(std::string(e.what()).find("smaller depth"), std::string::npos);
+  }
+}
+
 }  // namespace
 }  // namespace loci::search
