@@ -29,6 +29,7 @@ class ReachedStates {
       std::fill(pool().slots.begin(), pool().slots.end(), Slot{});
       pool().generation = 1;
     }
+    now_ = pool().generation;
     if (pool().slots.empty()) pool().slots.resize(1024);
   }
   ReachedStates(const ReachedStates&) = delete;
@@ -38,7 +39,7 @@ class ReachedStates {
   bool seenCheaper(const StateKey& key, double cost) {
     std::vector<Slot>& slots = pool().slots;
     if (2 * (size_ + 1) > slots.size()) grow();
-    const std::uint32_t now = pool().generation;
+    const std::uint32_t now = now_;
     const std::size_t mask = slots.size() - 1;
     for (std::size_t i = hash(key) & mask;; i = (i + 1) & mask) {
       Slot& s = slots[i];
@@ -73,13 +74,15 @@ class ReachedStates {
     return static_cast<std::size_t>(((k.lo ^ (k.hi * 0xC2B2AE3D27D4EB4Full)) * 0x9E3779B97F4A7C15ull) >> 17);
   }
   void grow() {
-    const std::uint32_t now = pool().generation;
     std::vector<Slot> old(2 * pool().slots.size());
     old.swap(pool().slots);
     size_ = 0;
     for (const Slot& s : old)
-      if (s.generation == now) seenCheaper(s.key, s.cost);
+      if (s.generation == now_) seenCheaper(s.key, s.cost);
   }
+  // A table of another (older) instance on this thread may overwrite slots of this
+  // one: a lost state is only explored again, never wrongly pruned.
+  std::uint32_t now_ = 0;
   std::size_t size_ = 0;
 };
 
@@ -247,12 +250,6 @@ Lookahead DecomposedPlanner::lookahead(const BeliefState& state) const {
                        "decomposed planner: depth " + std::to_string(params_.depth) + " over " +
                            std::to_string(state.problem().numRooms()) + " rooms");
   return search.run();
-}
-
-std::optional<std::size_t> DecomposedPlanner::nextAction(const BeliefState& state) const {
-  const Lookahead l = lookahead(state);
-  if (l.sequence.empty()) return std::nullopt;
-  return l.sequence.front();
 }
 
 }  // namespace loci::search

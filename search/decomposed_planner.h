@@ -38,7 +38,7 @@ class DecomposedPlanner {
   explicit DecomposedPlanner(const Params& params = {});
 
   Lookahead lookahead(const BeliefState& state) const;
-  std::optional<std::size_t> nextAction(const BeliefState& state) const;
+  std::optional<std::size_t> nextAction(const BeliefState& state) const { return lookahead(state).first(); }
   // The room lists the look-ahead chooses from, one per room (empty: nothing to do).
   static std::vector<std::vector<std::size_t>> roomLists(const BeliefState& state);
 

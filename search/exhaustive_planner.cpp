@@ -61,10 +61,4 @@ Lookahead ExhaustivePlanner::lookahead(const BeliefState& state) const {
   return s.best;
 }
 
-std::optional<std::size_t> ExhaustivePlanner::nextAction(const BeliefState& state) const {
-  const Lookahead l = lookahead(state);
-  if (l.sequence.empty()) return std::nullopt;
-  return l.sequence.front();
-}
-
 }  // namespace loci::search

@@ -27,7 +27,7 @@ class ExhaustivePlanner {
 
   // The best sequence to the depth; empty when the state has stopped.
   Lookahead lookahead(const BeliefState& state) const;
-  std::optional<std::size_t> nextAction(const BeliefState& state) const;
+  std::optional<std::size_t> nextAction(const BeliefState& state) const { return lookahead(state).first(); }
 
  private:
   Params params_;

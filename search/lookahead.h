@@ -11,6 +11,7 @@
 
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,12 @@ struct Lookahead {
   std::vector<std::size_t> sequence;  // empty when the search has stopped
   double value = std::numeric_limits<double>::infinity();  // its E_0
   std::size_t leaves = 0;                                  // sequences evaluated
+
+  // The action to execute: the sequence's first, none when the search has stopped.
+  std::optional<std::size_t> first() const {
+    if (sequence.empty()) return std::nullopt;
+    return sequence.front();
+  }
 };
 
 }  // namespace loci::search

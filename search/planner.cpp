@@ -50,12 +50,6 @@ Lookahead Planner::lookahead(const BeliefState& state) const {
   return DecomposedPlanner({params_.depth, futureCostOf(params_.policy), true, params_.maxSequences}).lookahead(state);
 }
 
-std::optional<std::size_t> Planner::nextAction(const BeliefState& state) const {
-  const Lookahead l = lookahead(state);
-  if (l.sequence.empty()) return std::nullopt;
-  return l.sequence.front();
-}
-
 Plan Planner::plan(const BeliefState& from) const {
   Plan out;
   BeliefState state = from;

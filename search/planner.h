@@ -43,7 +43,7 @@ class Planner {
   const Params& params() const { return params_; }
   Lookahead lookahead(const BeliefState& state) const;
   // None once the state has stopped.
-  std::optional<std::size_t> nextAction(const BeliefState& state) const;
+  std::optional<std::size_t> nextAction(const BeliefState& state) const { return lookahead(state).first(); }
   Plan plan(const BeliefState& from) const;
   Plan plan(const Problem& problem) const { return plan(BeliefState(problem)); }
 
