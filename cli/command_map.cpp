@@ -71,7 +71,7 @@ void runMap(const RunOptions& o) {
   try {
     updates = readInstanceFile(o.instances, &kb.knowledge());
   } catch (const DataError& e) {
-    throw DataError(o.instances + ":" + e.path(), std::string(e.what()).substr(e.path().size() + 2));
+    throw e.inFile(o.instances);
   }
   ConceptualMap map(kb.knowledge());
   UpdateReport u;

@@ -1,85 +1,85 @@
 #include "sim/floor_plan.h"
 
-#include <fstream>
 #include <ostream>
 #include <set>
 
 #include "engine/base/error.h"
-#include "engine/base/json_file.h"
 #include "engine/base/json_access.h"
+#include "engine/base/json_file.h"
+#include "kb/instance/instance_json.h"
 
 namespace loci {
 
-using namespace json_access;
+using json_access::Json;
+using json_access::Node;
+
+namespace {
+
+// `index` maps the ids of the rooms read so far to their position.
+PlanRoom readRoom(const Node& r, std::map<std::string, std::size_t>& index, const DefaultKnowledge* k) {
+  r.allowKeys({"id", "category", "properties"});
+  PlanRoom room;
+  room.id = r["id"].string();
+  if (!index.emplace(room.id, index.size()).second) r["id"].fail("room '" + room.id + "' given twice");
+  const Node category = r["category"];
+  room.category = category.string();
+  if (k && !k->categoryIndex(room.category)) category.fail("unknown room category '" + room.category + "'");
+  if (const auto props = r.find("properties"))
+    for (const auto& [name, v] : props->members()) {
+      const std::string value = v.string();
+      if (k) {
+        const PropertyModel* pm = k->findProperty(name);
+        if (!pm) v.fail("unknown property '" + name + "'");
+        if (!pm->valueIndex(value)) v.fail("property '" + name + "' has no value '" + value + "'");
+      }
+      room.properties[name] = value;
+    }
+  return room;
+}
+
+}  // namespace
 
 FloorPlan FloorPlan::fromJson(const nlohmann::json& j, const DefaultKnowledge* k) {
-  allowKeys(j, "", {"comment", "rooms", "places", "edges", "exploration"});
+  const Node doc(j);
+  doc.allowKeys({"comment", "rooms", "places", "edges", "exploration"});
   FloorPlan fp;
-  const Json& rooms = member(j, "", "rooms");
-  requireArray(rooms, "/rooms");
   std::map<std::string, std::size_t> roomIndex;
-  for (std::size_t i = 0; i < rooms.size(); ++i) {
-    const std::string p = at("/rooms", i);
-    allowKeys(rooms[i], p, {"id", "category", "properties"});
-    PlanRoom r;
-    r.id = string(member(rooms[i], p, "id"), at(p, "id"));
-    if (!roomIndex.emplace(r.id, i).second) throw DataError(at(p, "id"), "room '" + r.id + "' given twice");
-    r.category = string(member(rooms[i], p, "category"), at(p, "category"));
-    if (k && !k->categoryIndex(r.category))
-      throw DataError(at(p, "category"), "unknown room category '" + r.category + "'");
-    if (const Json* props = optionalMember(rooms[i], "properties")) {
-      requireObject(*props, at(p, "properties"));
-      for (const auto& [name, v] : props->items()) {
-        const std::string vp = at(at(p, "properties"), name);
-        const std::string value = string(v, vp);
-        if (k) {
-          const PropertyModel* pm = k->findProperty(name);
-          if (!pm) throw DataError(vp, "unknown property '" + name + "'");
-          if (!pm->valueIndex(value)) throw DataError(vp, "property '" + name + "' has no value '" + value + "'");
-        }
-        r.properties[name] = value;
-      }
-    }
-    fp.rooms_.push_back(std::move(r));
-  }
-  const Json& places = member(j, "", "places");
-  requireArray(places, "/places");
-  for (std::size_t i = 0; i < places.size(); ++i) {
-    const std::string p = at("/places", i);
-    allowKeys(places[i], p, {"id", "x", "y", "door", "room"});
+  for (const Node& r : doc["rooms"].elements()) fp.rooms_.push_back(readRoom(r, roomIndex, k));
+  for (const Node& p : doc["places"].elements()) {
+    p.allowKeys({"id", "x", "y", "door", "room"});
     PlanPlace pl;
-    pl.id = id(member(places[i], p, "id"), at(p, "id"));
-    if (!fp.index_.emplace(pl.id, i).second) throw DataError(at(p, "id"), "place " + std::to_string(pl.id) + " given twice");
-    pl.x = number(member(places[i], p, "x"), at(p, "x"));
-    pl.y = number(member(places[i], p, "y"), at(p, "y"));
-    if (const Json* d = optionalMember(places[i], "door")) pl.door = boolean(*d, at(p, "door"));
-    const Json* room = optionalMember(places[i], "room");
-    if (pl.door && room) throw DataError(at(p, "room"), "door places belong to no room");
+    pl.id = p["id"].id();
+    if (!fp.index_.emplace(pl.id, fp.places_.size()).second)
+      p["id"].fail("place " + std::to_string(pl.id) + " given twice");
+    pl.x = p["x"].number();
+    pl.y = p["y"].number();
+    if (const auto d = p.find("door")) pl.door = d->boolean();
+    const std::optional<Node> room = p.find("room");
+    if (pl.door && room) room->fail("door places belong to no room");
     if (!pl.door) {
-      if (!room) throw DataError(p, "missing 'room'");
-      const std::string rid = string(*room, at(p, "room"));
+      if (!room) p.fail("missing 'room'");
+      const std::string rid = room->string();
       const auto it = roomIndex.find(rid);
-      if (it == roomIndex.end()) throw DataError(at(p, "room"), "unknown room '" + rid + "'");
+      if (it == roomIndex.end()) room->fail("unknown room '" + rid + "'");
       pl.room = it->second;
     }
     fp.places_.push_back(pl);
   }
   std::set<std::pair<PlaceId, PlaceId>> edgeSet;
-  for (const auto& [a, b] : placeEdges(j, [&](PlaceId id) { return fp.index_.count(id) > 0; })) {
+  for (const auto& [a, b] : readPlaceEdges(doc, [&](PlaceId id) { return fp.index_.count(id) > 0; })) {
     fp.edges_.emplace_back(a, b);
     edgeSet.insert({std::min(a, b), std::max(a, b)});
   }
-  const Json& ex = member(j, "", "exploration");
-  requireArray(ex, "/exploration");
-  if (ex.empty()) throw DataError("/exploration", "the exploration visits no place");
-  for (std::size_t i = 0; i < ex.size(); ++i) {
-    const std::string p = at("/exploration", i);
-    const PlaceId v = id(ex[i], p);
-    if (!fp.index_.count(v)) throw DataError(p, "unknown place " + std::to_string(v));
-    if (i > 0) {
+  const Node ex = doc["exploration"];
+  const std::vector<Node> steps = ex.elements();
+  if (steps.empty()) ex.fail("the exploration visits no place");
+  for (const Node& step : steps) {
+    const PlaceId v = step.id();
+    if (!fp.index_.count(v)) step.fail("unknown place " + std::to_string(v));
+    if (!fp.exploration_.empty()) {
       const PlaceId u = fp.exploration_.back();
       if (u == v || !edgeSet.count({std::min(u, v), std::max(u, v)}))
-        throw DataError(p, "no edge from place " + std::to_string(u) + " to place " + std::to_string(v));
+        step.fail("no edge from place " + std::to_string(u) + " to place " + std::to_string(v));
     }
     fp.exploration_.push_back(v);
   }

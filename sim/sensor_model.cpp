@@ -1,16 +1,16 @@
 #include "sim/sensor_model.h"
 
 #include <cmath>
-#include <fstream>
 #include <ostream>
 
 #include "engine/base/error.h"
-#include "engine/base/json_file.h"
 #include "engine/base/json_access.h"
+#include "engine/base/json_file.h"
 
 namespace loci {
 
-using namespace json_access;
+using json_access::Json;
+using json_access::Node;
 
 SensorModel::SensorModel(std::vector<ConfusionMatrix> matrices) : matrices_(std::move(matrices)) {
   for (std::size_t i = 0; i < matrices_.size(); ++i)
@@ -37,35 +37,30 @@ bool SensorModel::equals(const SensorModel& other, double tol) const {
 }
 
 SensorModel SensorModel::fromJson(const nlohmann::json& j, const DefaultKnowledge* k) {
-  allowKeys(j, "", {"confusion", "comment"});
-  const Json& conf = member(j, "", "confusion");
-  requireObject(conf, "/confusion");
+  const Node doc(j);
+  doc.allowKeys({"confusion", "comment"});
   std::vector<ConfusionMatrix> ms;
-  for (const auto& [prop, m] : conf.items()) {
-    const std::string p = at("/confusion", prop);
-    allowKeys(m, p, {"values", "rows"});
-    const Json& vs = member(m, p, "values");
-    requireArray(vs, at(p, "values"));
+  for (const auto& [prop, m] : doc["confusion"].members()) {
+    m.allowKeys({"values", "rows"});
+    const Node vs = m["values"];
     std::vector<std::string> values;
-    for (std::size_t i = 0; i < vs.size(); ++i) values.push_back(string(vs[i], at(at(p, "values"), i)));
+    for (const Node& v : vs.elements()) values.push_back(v.string());
     if (k) {
       const PropertyModel* pm = k->findProperty(prop);
-      if (!pm) throw DataError(p, "unknown property '" + prop + "'");
-      if (pm->values() != values) throw DataError(at(p, "values"), "values differ from the knowledge's");
+      if (!pm) m.fail("unknown property '" + prop + "'");
+      if (pm->values() != values) vs.fail("values differ from the knowledge's");
     }
-    const Json& rows = member(m, p, "rows");
-    requireObject(rows, at(p, "rows"));
+    const Node rows = m["rows"];
     std::vector<std::vector<double>> table(values.size());
     for (std::size_t t = 0; t < values.size(); ++t) {
-      const std::string rp = at(at(p, "rows"), values[t]);
-      const Json& r = member(rows, at(p, "rows"), values[t]);
-      requireArray(r, rp);
-      if (r.size() != values.size()) throw DataError(rp, "row needs one entry per value");
+      const Node row = rows[values[t]];
+      const std::vector<Node> entries = row.elements();
+      if (entries.size() != values.size()) row.fail("row needs one entry per value");
       double s = 0;
-      for (std::size_t o = 0; o < r.size(); ++o) s += table[t].emplace_back(probability(r[o], at(rp, o)));
-      if (std::abs(s - 1) > 1e-6) throw DataError(rp, "row sums to " + std::to_string(s) + ", not 1");
+      for (const Node& e : entries) s += table[t].emplace_back(e.probability());
+      if (std::abs(s - 1) > 1e-6) row.fail("row sums to " + std::to_string(s) + ", not 1");
     }
-    if (rows.size() != values.size()) throw DataError(at(p, "rows"), "rows must be given for exactly the values");
+    if (rows.members().size() != values.size()) rows.fail("rows must be given for exactly the values");
     ms.emplace_back(prop, values, std::move(table));
   }
   return SensorModel(std::move(ms));

@@ -49,15 +49,27 @@ class FormatError : public Error {
   std::size_t line_;
 };
 
-// Input data (JSON) was invalid: names the JSON path, e.g. /objects/2/pose.
+// Input data (JSON) was invalid: names the JSON path, e.g. /objects/2/pose, and, once
+// known, the file: "FILE: /objects/2/pose: what".
 class DataError : public Error {
  public:
-  DataError(std::string path, const std::string& what)
-      : Error(path + ": " + what), path_(std::move(path)) {}
+  DataError(std::string path, std::string what)
+      : Error(path + ": " + what), path_(std::move(path)), detail_(std::move(what)) {}
+  // The same error naming the file the document came from.
+  DataError inFile(const std::string& file) const {
+    DataError e(file + ": " + path_, detail_);
+    e.path_ = path_;
+    e.file_ = file;
+    return e;
+  }
   const std::string& path() const { return path_; }
+  const std::string& detail() const { return detail_; }  // the message without path and file
+  const std::string& file() const { return file_; }      // "" until inFile names it
 
  private:
   std::string path_;
+  std::string detail_;
+  std::string file_;
 };
 
 }  // namespace loci

@@ -7,81 +7,106 @@
 
 namespace loci::json_access {
 
-std::string at(const std::string& path, const std::string& key) { return path + "/" + key; }
-std::string at(const std::string& path, std::size_t index) { return path + "/" + std::to_string(index); }
+void Node::fail(const std::string& what) const { throw DataError(path(), what); }
 
-const Json& member(const Json& obj, const std::string& path, const std::string& key) {
-  requireObject(obj, path);
-  const auto it = obj.find(key);
-  if (it == obj.end()) throw DataError(path.empty() ? "/" : path, "missing '" + key + "'");
-  return *it;
+void Node::expected(const std::string& what) const {
+  fail("expected " + what + ", got " + std::string(j_->type_name()));
 }
 
-const Json* optionalMember(const Json& obj, const std::string& key) {
-  if (!obj.is_object()) return nullptr;
-  const auto it = obj.find(key);
-  return it == obj.end() ? nullptr : &*it;
+void Node::requireObject() const {
+  if (!j_->is_object()) expected("an object");
 }
 
-void requireObject(const Json& j, const std::string& path) {
-  if (!j.is_object()) throw DataError(path.empty() ? "/" : path, "expected an object");
+void Node::requireArray() const {
+  if (!j_->is_array()) expected("an array");
 }
 
-void requireArray(const Json& j, const std::string& path) {
-  if (!j.is_array()) throw DataError(path.empty() ? "/" : path, "expected an array");
+Node Node::operator[](const std::string& key) const {
+  std::optional<Node> m = find(key);
+  if (!m) throw DataError(path_ + "/" + key, "required member missing");
+  return *m;
 }
 
-void allowKeys(const Json& obj, const std::string& path, const std::set<std::string>& allowed) {
-  requireObject(obj, path);
-  for (const auto& [k, v] : obj.items())
+std::optional<Node> Node::find(const std::string& key) const {
+  requireObject();
+  const auto it = j_->find(key);
+  if (it == j_->end()) return std::nullopt;
+  return Node(*it, path_ + "/" + key);
+}
+
+void Node::allowKeys(const std::set<std::string>& allowed) const {
+  requireObject();
+  for (const auto& [k, v] : j_->items())
     if (!allowed.count(k)) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      throw DataError(at(path, k), "unknown key (expected one of: " + list + ")");
+      throw DataError(path_ + "/" + k, "unknown key '" + k + "' (expected one of: " + list + ")");
     }
 }
 
-double number(const Json& j, const std::string& path) {
-  if (!j.is_number()) throw DataError(path, "expected a number");
-  const double v = j.get<double>();
-  if (!std::isfinite(v)) throw DataError(path, "expected a finite number");
+std::vector<std::pair<std::string, Node>> Node::members() const {
+  requireObject();
+  std::vector<std::pair<std::string, Node>> out;
+  for (const auto& [k, v] : j_->items()) out.emplace_back(k, Node(v, path_ + "/" + k));
+  return out;
+}
+
+std::vector<Node> Node::elements() const {
+  requireArray();
+  std::vector<Node> out;
+  for (std::size_t i = 0; i < j_->size(); ++i) out.push_back(Node((*j_)[i], path_ + "/" + std::to_string(i)));
+  return out;
+}
+
+std::vector<Node> Node::elements(std::size_t n) const {
+  std::vector<Node> out = elements();
+  if (out.size() != n)
+    fail("expected " + std::to_string(n) + " values, got " + std::to_string(out.size()));
+  return out;
+}
+
+double Node::number() const {
+  if (!j_->is_number()) expected("a number");
+  const double v = j_->get<double>();
+  if (!std::isfinite(v)) fail("expected a finite number");
   return v;
 }
 
-double probability(const Json& j, const std::string& path) {
-  const double v = number(j, path);
-  if (v < 0 || v > 1) throw DataError(path, "probability " + std::to_string(v) + " is outside [0, 1]");
+double Node::probability() const {
+  const double v = number();
+  if (v < 0 || v > 1) fail("probability " + std::to_string(v) + " is outside [0, 1]");
   return v;
 }
 
-std::size_t count(const Json& j, const std::string& path) {
-  if (j.is_number_float()) {
-    const double v = j.get<double>();
-    if (v != std::floor(v)) throw DataError(path, "expected a whole number");
-  }
-  if (!j.is_number()) throw DataError(path, "expected a whole number");
-  if (j.is_number_integer() && !j.is_number_unsigned() && j.get<std::int64_t>() < 0)
-    throw DataError(path, "negative count");
-  if (j.get<double>() < 0) throw DataError(path, "negative count");
-  return static_cast<std::size_t>(j.get<double>());
+std::size_t Node::count() const {
+  if (!j_->is_number()) expected("a whole number");
+  const double v = j_->get<double>();
+  if (!std::isfinite(v) || v != std::floor(v)) fail("expected a whole number");
+  if ((j_->is_number_integer() && !j_->is_number_unsigned() && j_->get<std::int64_t>() < 0) || v < 0)
+    fail("negative count");
+  if (j_->is_number_unsigned()) return static_cast<std::size_t>(j_->get<std::uint64_t>());
+  if (v >= static_cast<double>(std::numeric_limits<std::size_t>::max())) fail("count too large");
+  return static_cast<std::size_t>(v);
 }
 
-std::uint32_t id(const Json& j, const std::string& path) {
-  if (!j.is_number_integer()) throw DataError(path, "expected an integer id");
-  if (!j.is_number_unsigned() && j.get<std::int64_t>() < 0) throw DataError(path, "ids must be >= 0");
-  const auto v = j.get<std::uint64_t>();
-  if (v > std::numeric_limits<std::uint32_t>::max()) throw DataError(path, "id too large");
+std::uint32_t Node::id() const {
+  if (!j_->is_number_integer()) expected("an integer id");
+  if (!j_->is_number_unsigned() && j_->get<std::int64_t>() < 0) fail("ids must be >= 0");
+  const auto v = j_->get<std::uint64_t>();
+  if (v > std::numeric_limits<std::uint32_t>::max()) fail("id too large");
   return static_cast<std::uint32_t>(v);
 }
 
-std::string string(const Json& j, const std::string& path) {
-  if (!j.is_string() || j.get<std::string>().empty()) throw DataError(path, "expected a non-empty string");
-  return j.get<std::string>();
+std::string Node::string() const {
+  if (!j_->is_string()) expected("a string");
+  std::string s = j_->get<std::string>();
+  if (s.empty()) fail("expected a non-empty string");
+  return s;
 }
 
-bool boolean(const Json& j, const std::string& path) {
-  if (!j.is_boolean()) throw DataError(path, "expected true or false");
-  return j.get<bool>();
+bool Node::boolean() const {
+  if (!j_->is_boolean()) expected("true or false");
+  return j_->get<bool>();
 }
 
 }  // namespace loci::json_access

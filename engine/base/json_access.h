@@ -1,8 +1,18 @@
-// Small checked accessors for reading JSON documents: each failure is a DataError naming
-// the JSON path. Shared by the instance, floor-plan and sensor readers.
+// Checked access to a JSON document, the one way loci's JSON readers look into one: a
+// Node is a value with its JSON path, and every failed check is a DataError naming it.
+//
+//   const json_access::Node doc(j);                  // the root, "/" in messages
+//   doc.allowKeys({"places", "edges"});              // other keys are typos: errors
+//   for (const Node& p : doc["places"].elements())   // a required array
+//     ids.push_back(p["id"].id());                   // "/places/3/id: expected an integer id, got string"
+//   if (const auto e = doc.find("edges")) ...        // an optional member
+//
+// Files are read with json_file.h; a reader that names its file rethrows with
+// DataError::inFile.
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <set>
 #include <string>
 #include <utility>
@@ -10,48 +20,45 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/base/error.h"
-
 namespace loci::json_access {
 
 using Json = nlohmann::json;
 
-std::string at(const std::string& path, const std::string& key);
-std::string at(const std::string& path, std::size_t index);
-const Json& member(const Json& obj, const std::string& path, const std::string& key);  // required
-const Json* optionalMember(const Json& obj, const std::string& key);
-void requireObject(const Json& j, const std::string& path);
-void requireArray(const Json& j, const std::string& path);
-// Rejects keys outside `allowed` (typos are errors, not silently ignored).
-void allowKeys(const Json& obj, const std::string& path, const std::set<std::string>& allowed);
-double number(const Json& j, const std::string& path);
-double probability(const Json& j, const std::string& path);  // in [0, 1]
-std::size_t count(const Json& j, const std::string& path);   // a non-negative integer
-std::uint32_t id(const Json& j, const std::string& path);    // a non-negative 32-bit integer
-std::string string(const Json& j, const std::string& path);  // non-empty
-bool boolean(const Json& j, const std::string& path);
-// The optional "edges" member of `obj`: pairs [a, b] of two different ids that
-// `known(id)` accepts; errors name /edges/i (/edges/i/0 for an unknown id).
-template <class Known>
-std::vector<std::pair<std::uint32_t, std::uint32_t>> placeEdges(const Json& obj, Known&& known);
+class Node {
+ public:
+  // The root of a document; the document must outlive every Node taken from it.
+  explicit Node(const Json& root) : j_(&root) {}
 
-template <class Known>
-std::vector<std::pair<std::uint32_t, std::uint32_t>> placeEdges(const Json& obj, Known&& known) {
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> out;
-  const Json* es = optionalMember(obj, "edges");
-  if (!es) return out;
-  requireArray(*es, "/edges");
-  for (std::size_t i = 0; i < es->size(); ++i) {
-    const std::string p = at("/edges", i);
-    const Json& e = (*es)[i];
-    if (!e.is_array() || e.size() != 2) throw DataError(p, "an edge is a pair of place ids [a, b]");
-    const std::uint32_t a = id(e[0], at(p, 0)), b = id(e[1], at(p, 1));
-    if (!known(a)) throw DataError(at(p, 0), "unknown place " + std::to_string(a));
-    if (!known(b)) throw DataError(at(p, 1), "unknown place " + std::to_string(b));
-    if (a == b) throw DataError(p, "an edge needs two different places");
-    out.emplace_back(a, b);
-  }
-  return out;
-}
+  const Json& json() const { return *j_; }
+  // The JSON path of this value ("/objects/2/pose"; "/" for the root).
+  std::string path() const { return path_.empty() ? "/" : path_; }
+  [[noreturn]] void fail(const std::string& what) const;
+
+  // Members and elements; each first checks that this value is an object (an array).
+  Node operator[](const std::string& key) const;           // a required member
+  std::optional<Node> find(const std::string& key) const;  // an optional member
+  // Rejects keys outside `allowed`, so that a misspelt key cannot silently drop data.
+  void allowKeys(const std::set<std::string>& allowed) const;
+  std::vector<std::pair<std::string, Node>> members() const;
+  std::vector<Node> elements() const;
+  std::vector<Node> elements(std::size_t n) const;  // exactly n of them
+  void requireObject() const;
+  void requireArray() const;
+
+  // Values.
+  double number() const;            // finite
+  double probability() const;       // in [0, 1]
+  std::size_t count() const;        // a non-negative whole number
+  std::uint32_t id() const;         // a non-negative 32-bit integer
+  std::string string() const;       // non-empty
+  bool boolean() const;
+
+ private:
+  Node(const Json& j, std::string path) : j_(&j), path_(std::move(path)) {}
+  [[noreturn]] void expected(const std::string& what) const;  // "expected <what>, got <type>"
+
+  const Json* j_;
+  std::string path_;  // "" for the root
+};
 
 }  // namespace loci::json_access

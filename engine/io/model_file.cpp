@@ -1,9 +1,9 @@
 #include "engine/io/model_file.h"
 
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "engine/base/error.h"
+#include "engine/base/json_access.h"
 #include "engine/base/json_file.h"
 #include "engine/io/fg_format.h"
 #include "engine/io/uai_format.h"
@@ -17,23 +17,25 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 
 Evidence readJsonEvidence(const std::string& path, const FactorGraph& g) {
   const nlohmann::json j = readJsonFile(path, "evidence file");
-  if (!j.is_object()) throw DataError(path + ": /", "evidence must be an object {\"variable\": state}");
-  Evidence e;
-  for (const auto& [name, state] : j.items()) {
-    const std::string where = path + ": /" + name;
-    const auto v = g.find(name);
-    if (!v) throw DataError(where, "no variable named '" + name + "'");
-    const Variable& var = g.variable(*v);
-    if (state.is_number_unsigned() && state.get<std::size_t>() < var.card()) {
-      e.clamp(*v, state.get<std::size_t>());
-    } else if (state.is_string() && var.stateIndex(state.get<std::string>())) {
-      e.clamp(*v, *var.stateIndex(state.get<std::string>()));
-    } else {
-      throw DataError(where, "state " + state.dump() + " is neither a state name nor an index below " +
-                                 std::to_string(var.card()));
+  try {
+    Evidence e;
+    for (const auto& [name, state] : json_access::Node(j).members()) {
+      const auto v = g.find(name);
+      if (!v) state.fail("no variable named '" + name + "'");
+      const Variable& var = g.variable(*v);
+      const nlohmann::json& s = state.json();
+      if (s.is_number_unsigned() && s.get<std::size_t>() < var.card()) {
+        e.clamp(*v, s.get<std::size_t>());
+      } else if (s.is_string() && var.stateIndex(s.get<std::string>())) {
+        e.clamp(*v, *var.stateIndex(s.get<std::string>()));
+      } else {
+        state.fail("state " + s.dump() + " is neither a state name nor an index below " + std::to_string(var.card()));
+      }
     }
+    return e;
+  } catch (const DataError& err) {
+    throw err.inFile(path);
   }
-  return e;
 }
 }  // namespace
 

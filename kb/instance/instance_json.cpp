@@ -1,124 +1,131 @@
 #include "kb/instance/instance_json.h"
 
 #include <cmath>
-#include <fstream>
 #include <set>
 
 #include "engine/base/error.h"
 #include "engine/base/json_file.h"
-#include "engine/base/json_access.h"
 #include "kb/instance/observation_likelihood.h"
 
 namespace loci {
 
-using namespace json_access;
+using json_access::Json;
+using json_access::Node;
 
 namespace {
 
-PropertyObservation readObservation(const Json& o, const std::string& p, const std::set<PlaceId>& places,
-                                    const DefaultKnowledge* k) {
-  allowKeys(o, p, {"place", "property", "distribution", "label", "confidence"});
+PropertyObservation readObservation(const Node& o, const std::set<PlaceId>& places, const DefaultKnowledge* k) {
+  o.allowKeys({"place", "property", "distribution", "label", "confidence"});
   PropertyObservation ob;
-  ob.place = id(member(o, p, "place"), at(p, "place"));
-  if (!places.count(ob.place)) throw DataError(at(p, "place"), "unknown place " + std::to_string(ob.place));
-  ob.property = string(member(o, p, "property"), at(p, "property"));
-  const Json* dist = optionalMember(o, "distribution");
-  const Json* label = optionalMember(o, "label");
-  if ((dist != nullptr) == (label != nullptr)) throw DataError(p, "give either 'distribution' or 'label'");
+  const Node place = o["place"];
+  ob.place = place.id();
+  if (!places.count(ob.place)) place.fail("unknown place " + std::to_string(ob.place));
+  const Node property = o["property"];
+  ob.property = property.string();
+  const std::optional<Node> dist = o.find("distribution");
+  const std::optional<Node> label = o.find("label");
+  if (dist.has_value() == label.has_value()) o.fail("give either 'distribution' or 'label'");
   if (dist) {
     ob.form = PropertyObservation::Form::Distribution;
-    requireObject(*dist, at(p, "distribution"));
-    if (optionalMember(o, "confidence")) throw DataError(at(p, "confidence"), "only a label has a confidence");
-    for (const auto& [name, v] : dist->items())
-      ob.distribution.emplace_back(name, probability(v, at(at(p, "distribution"), name)));
+    if (const auto c = o.find("confidence")) c->fail("only a label has a confidence");
+    for (const auto& [name, v] : dist->members()) ob.distribution.emplace_back(name, v.probability());
   } else {
     ob.form = PropertyObservation::Form::Label;
-    ob.label = string(*label, at(p, "label"));
-    ob.confidence = probability(member(o, p, "confidence"), at(p, "confidence"));
+    ob.label = label->string();
+    ob.confidence = o["confidence"].probability();
   }
   if (k) {
     const PropertyModel* pm = k->findProperty(ob.property);
-    if (!pm) throw DataError(at(p, "property"), "unknown property '" + ob.property + "'");
-    if (ob.form == PropertyObservation::Form::Label && !pm->valueIndex(ob.label))
-      throw DataError(at(p, "label"), "property '" + ob.property + "' has no value '" + ob.label + "'");
-    for (const auto& [name, v] : ob.distribution)
-      if (!pm->valueIndex(name))
-        throw DataError(at(at(p, "distribution"), name), "property '" + ob.property + "' has no value '" + name + "'");
+    if (!pm) property.fail("unknown property '" + ob.property + "'");
+    if (label && !pm->valueIndex(ob.label)) label->fail("property '" + ob.property + "' has no value '" + ob.label + "'");
+    if (dist)
+      for (const auto& [name, v] : dist->members())
+        if (!pm->valueIndex(name)) v.fail("property '" + ob.property + "' has no value '" + name + "'");
     try {
       observationLikelihood(ob, *pm);
     } catch (const InvalidArgument& e) {
-      throw DataError(ob.form == PropertyObservation::Form::Label ? p : at(p, "distribution"), e.what());
+      (label ? o : *dist).fail(e.what());
     }
-  } else if (ob.form == PropertyObservation::Form::Distribution) {
+  } else if (dist) {
     double total = 0;
     for (const auto& [name, v] : ob.distribution) total += v;
     if (ob.distribution.empty() || std::abs(total - 1) > 1e-3)
-      throw DataError(at(p, "distribution"), "probabilities sum to " + std::to_string(total) + ", not 1");
+      dist->fail("probabilities sum to " + std::to_string(total) + ", not 1");
   }
   return ob;
 }
 
-ObjectDetection readDetection(const Json& o, const std::string& p, const std::set<PlaceId>& places,
-                              const DefaultKnowledge* k) {
-  allowKeys(o, p, {"place", "class", "count", "present"});
+ObjectDetection readDetection(const Node& o, const std::set<PlaceId>& places, const DefaultKnowledge* k) {
+  o.allowKeys({"place", "class", "count", "present"});
   ObjectDetection d;
-  d.place = id(member(o, p, "place"), at(p, "place"));
-  if (!places.count(d.place)) throw DataError(at(p, "place"), "unknown place " + std::to_string(d.place));
-  d.objectClass = string(member(o, p, "class"), at(p, "class"));
-  if (k && !k->findObjectClass(d.objectClass))
-    throw DataError(at(p, "class"), "unknown object class '" + d.objectClass + "'");
-  const Json* c = optionalMember(o, "count");
-  const Json* pr = optionalMember(o, "present");
-  if ((c != nullptr) == (pr != nullptr)) throw DataError(p, "give either 'count' or 'present'");
+  const Node place = o["place"];
+  d.place = place.id();
+  if (!places.count(d.place)) place.fail("unknown place " + std::to_string(d.place));
+  const Node cls = o["class"];
+  d.objectClass = cls.string();
+  if (k && !k->findObjectClass(d.objectClass)) cls.fail("unknown object class '" + d.objectClass + "'");
+  const std::optional<Node> c = o.find("count");
+  const std::optional<Node> pr = o.find("present");
+  if (c.has_value() == pr.has_value()) o.fail("give either 'count' or 'present'");
   if (c) {
     d.form = ObjectDetection::Form::Count;
-    d.count = count(*c, at(p, "count"));
+    d.count = c->count();
   } else {
     d.form = ObjectDetection::Form::Presence;
-    d.present = boolean(*pr, at(p, "present"));
+    d.present = pr->boolean();
   }
   return d;
 }
 
 }  // namespace
 
+std::vector<std::pair<PlaceId, PlaceId>> readPlaceEdges(const Node& doc, const std::function<bool(PlaceId)>& known) {
+  std::vector<std::pair<PlaceId, PlaceId>> out;
+  const std::optional<Node> edges = doc.find("edges");
+  if (!edges) return out;
+  for (const Node& e : edges->elements()) {
+    if (!e.json().is_array() || e.json().size() != 2) e.fail("an edge is a pair of place ids [a, b]");
+    const std::vector<Node> ends = e.elements();
+    const PlaceId a = ends[0].id(), b = ends[1].id();
+    if (!known(a)) ends[0].fail("unknown place " + std::to_string(a));
+    if (!known(b)) ends[1].fail("unknown place " + std::to_string(b));
+    if (a == b) e.fail("an edge needs two different places");
+    out.emplace_back(a, b);
+  }
+  return out;
+}
+
 std::vector<InstanceUpdate> readInstanceUpdates(const Json& j, const DefaultKnowledge* k) {
   return readInstanceUpdates(j, k, nullptr);
 }
 
 std::vector<InstanceUpdate> readInstanceUpdates(const Json& j, const DefaultKnowledge* k, const InstanceKnowledge* known) {
-  allowKeys(j, "", {"places", "edges", "observations", "detections"});
+  const Node doc(j);
+  doc.allowKeys({"places", "edges", "observations", "detections"});
   std::vector<InstanceUpdate> out;
   std::set<PlaceId> places;
   if (known)
     for (const Place& pl : known->places()) places.insert(pl.id);
-  static const Json none = Json::array();
   // A continuation of a known instance may leave "places" out.
-  const Json& ps = known && !optionalMember(j, "places") ? none : member(j, "", "places");
-  requireArray(ps, "/places");
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    const std::string p = at("/places", i);
-    allowKeys(ps[i], p, {"id", "x", "y", "door"});
+  const std::optional<Node> ps = known ? doc.find("places") : std::optional<Node>(doc["places"]);
+  for (const Node& p : ps ? ps->elements() : std::vector<Node>{}) {
+    p.allowKeys({"id", "x", "y", "door"});
     Place pl;
-    pl.id = id(member(ps[i], p, "id"), at(p, "id"));
+    const Node id = p["id"];
+    pl.id = id.id();
     if (!places.insert(pl.id).second)
-      throw DataError(at(p, "id"), "place " + std::to_string(pl.id) + (known && known->hasPlace(pl.id) ? " exists already" : " given twice"));
-    pl.x = number(member(ps[i], p, "x"), at(p, "x"));
-    pl.y = number(member(ps[i], p, "y"), at(p, "y"));
-    if (const Json* d = optionalMember(ps[i], "door")) pl.door = boolean(*d, at(p, "door"));
+      id.fail("place " + std::to_string(pl.id) + (known && known->hasPlace(pl.id) ? " exists already" : " given twice"));
+    pl.x = p["x"].number();
+    pl.y = p["y"].number();
+    if (const auto d = p.find("door")) pl.door = d->boolean();
     out.emplace_back(AddPlace{pl, std::nullopt});
   }
-  for (const auto& [a, b] : placeEdges(j, [&](PlaceId id) { return places.count(id) > 0; })) out.emplace_back(AddEdge{a, b});
-  if (const Json* os = optionalMember(j, "observations")) {
-    requireArray(*os, "/observations");
-    for (std::size_t i = 0; i < os->size(); ++i)
-      out.emplace_back(ObserveProperty{readObservation((*os)[i], at("/observations", i), places, k)});
-  }
-  if (const Json* ds = optionalMember(j, "detections")) {
-    requireArray(*ds, "/detections");
-    for (std::size_t i = 0; i < ds->size(); ++i)
-      out.emplace_back(DetectObject{readDetection((*ds)[i], at("/detections", i), places, k)});
-  }
+  for (const auto& [a, b] : readPlaceEdges(doc, [&](PlaceId id) { return places.count(id) > 0; }))
+    out.emplace_back(AddEdge{a, b});
+  if (const auto os = doc.find("observations"))
+    for (const Node& o : os->elements()) out.emplace_back(ObserveProperty{readObservation(o, places, k)});
+  if (const auto ds = doc.find("detections"))
+    for (const Node& d : ds->elements()) out.emplace_back(DetectObject{readDetection(d, places, k)});
   return out;
 }
 

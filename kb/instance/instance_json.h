@@ -6,8 +6,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include <functional>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "engine/base/json_access.h"
 
 #include "kb/default/default_knowledge.h"
 #include "kb/instance/instance_knowledge.h"
@@ -23,6 +27,11 @@ std::vector<InstanceUpdate> readInstanceUpdates(const nlohmann::json& j, const D
                                                 const InstanceKnowledge* known);
 // Throws FormatError when the file cannot be read or is not JSON.
 std::vector<InstanceUpdate> readInstanceFile(const std::string& path, const DefaultKnowledge* knowledge = nullptr);
+// The optional "edges" member of `doc` (the instance file's and the floor plan's): pairs
+// [a, b] of two different places that `known` accepts; errors name /edges/i (/edges/i/0
+// for an unknown place).
+std::vector<std::pair<PlaceId, PlaceId>> readPlaceEdges(const json_access::Node& doc,
+                                                        const std::function<bool(PlaceId)>& known);
 InstanceKnowledge instanceFromUpdates(const std::vector<InstanceUpdate>& updates);
 nlohmann::ordered_json instanceToJson(const InstanceKnowledge& k);
 
