@@ -6,12 +6,16 @@
 #include "dsl/ground/instances.h"
 #include "dsl/parser/parse.h"
 #include "dsl/semantic/semantic.h"
+#include "kb/default/knowledge_base.h"
+#include "map/conceptual_map_grounding.h"
 
 namespace loci::cli {
 
 void ModelInputs::addOptions(CLI::App& cmd, bool withInstances) {
   cmd.add_option("models", models, "Model files (.loci); includes are followed")->required()->check(CLI::ExistingFile);
-  cmd.add_option("--kb", kb, "Parameter or knowledge-base YAML file for param(\"...\"); repeatable, later files override")
+  cmd.add_option("--kb", kb,
+                 "Parameter YAML or knowledge file (schema: loci-knowledge/1) for param(\"...\"); repeatable, "
+                 "later files override")
       ->check(CLI::ExistingFile);
   if (withInstances)
     cmd.add_option("--instances", instances, "Instances JSON (docs/instances-json.md)")->required()->check(CLI::ExistingFile);
@@ -19,7 +23,22 @@ void ModelInputs::addOptions(CLI::App& cmd, bool withInstances) {
 
 std::unique_ptr<dsl::ParameterSet> ModelInputs::parameters() const {
   if (kb.empty()) return nullptr;
-  return std::make_unique<dsl::ParameterSet>(dsl::ParameterSet::fromFiles(kb));
+  std::vector<std::string> knowledge;
+  std::vector<bool> isKnowledge;
+  for (const auto& f : kb) {
+    isKnowledge.push_back(KnowledgeBase::isKnowledgeFile(f));
+    if (isKnowledge.back()) knowledge.push_back(f);
+  }
+  // In command-line order; the knowledge base, built from all knowledge files, stands
+  // where its last file stands.
+  auto ps = std::make_unique<dsl::ParameterSet>();
+  std::size_t seen = 0;
+  for (std::size_t i = 0; i < kb.size(); ++i) {
+    if (!isKnowledge[i]) ps->layer(dsl::ParameterSet::fromFiles({kb[i]}));
+    else if (++seen == knowledge.size())
+      ps->layer(ConceptualMapGrounding::parameters(KnowledgeBase::load(knowledge).knowledge()));
+  }
+  return ps;
 }
 
 dsl::Model ModelInputs::check() const {

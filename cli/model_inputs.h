@@ -1,5 +1,5 @@
-// What the model commands (check, ground, query) share: the model files, the
-// parameter/knowledge-base YAML files and the instances file, and how to load them.
+// What the model commands (check, ground, query) share: the model files, the parameter
+// and knowledge files and the instances file, and how to load them.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -16,7 +16,10 @@ namespace loci::cli {
 
 struct ModelInputs {
   std::vector<std::string> models;
-  std::vector<std::string> kb;  // parameter / knowledge-base YAML files, later ones override
+  // Parameter YAML files and knowledge files (schema: loci-knowledge/1), later ones
+  // override; the knowledge files together give the knowledge base's parameters
+  // (ConceptualMapGrounding::parameters).
+  std::vector<std::string> kb;
   std::string instances;
 
   // Registers MODEL... and --kb on `cmd` (and --instances when `withInstances`).

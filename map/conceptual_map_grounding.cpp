@@ -1,9 +1,7 @@
-#include <memory>
 #include "map/conceptual_map_grounding.h"
 
 #include <cctype>
-#include <iomanip>
-#include <sstream>
+#include <memory>
 #include <variant>
 
 #include "dsl/ground/grounder.h"
@@ -15,15 +13,6 @@
 namespace loci {
 namespace {
 
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
 std::string lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return s;
@@ -33,33 +22,18 @@ std::string lower(std::string s) {
 
 std::string ConceptualMapGrounding::modelsDir() { return LOCI_MODELS_DIR; }
 
-std::string ConceptualMapGrounding::parameterYaml(const DefaultKnowledge& k) {
-  std::ostringstream y;
-  y << std::setprecision(17);
-  const auto& cats = k.categories();
-  y << "connectivity:\n";
-  for (std::size_t a = 0; a < cats.size(); ++a) {
-    y << "  " << quoted(cats[a]) << ":\n";
-    for (std::size_t b = 0; b < cats.size(); ++b) y << "    " << quoted(cats[b]) << ": " << k.connectivity(a, b) << "\n";
-  }
-  for (const PropertyModel& p : k.properties()) {
-    y << quoted(p.name()) << ":\n  given_category:\n";
-    for (std::size_t c = 0; c < cats.size(); ++c) {
-      y << "    " << quoted(cats[c]) << ": [";
-      for (std::size_t v = 0; v < p.numValues(); ++v) y << (v ? ", " : "") << p.p(v, c);
-      y << "]\n";
-    }
-  }
-  y << "objects:\n  lambda:\n";
-  for (std::size_t c = 0; c < cats.size(); ++c) {
-    y << "    " << quoted(cats[c]) << ":\n";
-    for (const ObjectClassModel& o : k.objectClasses()) y << "      " << quoted(o.name()) << ": " << o.lambda(c) << "\n";
-  }
-  return y.str();
-}
-
 dsl::ParameterSet ConceptualMapGrounding::parameters(const DefaultKnowledge& k) {
-  return dsl::ParameterSet::fromText(parameterYaml(k), "<knowledge base>");
+  dsl::ParameterSet ps;
+  const auto& cats = k.categories();
+  for (std::size_t a = 0; a < cats.size(); ++a)
+    for (std::size_t b = 0; b < cats.size(); ++b) ps.set("connectivity/" + cats[a] + "/" + cats[b], k.connectivity(a, b));
+  for (const PropertyModel& p : k.properties())
+    for (std::size_t c = 0; c < cats.size(); ++c)
+      for (std::size_t v = 0; v < p.numValues(); ++v)
+        ps.set(p.name() + "/given_category/" + cats[c] + "/" + std::to_string(v), p.p(v, c));
+  for (std::size_t c = 0; c < cats.size(); ++c)
+    for (const ObjectClassModel& o : k.objectClasses()) ps.set("objects/lambda/" + cats[c] + "/" + o.name(), o.lambda(c));
+  return ps;
 }
 
 dsl::Model ConceptualMapGrounding::loadModel(const DefaultKnowledge& k, const std::string& dir) {

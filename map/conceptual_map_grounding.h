@@ -7,7 +7,7 @@
 //    domain keeps its size: a knowledge base with another number of values is refused
 //    with a message naming both. The category list can change freely (the models read
 //    every category-dependent number through `{$k}` paths).
-//  - numbers: a ParameterSet generated from the knowledge in the models' param paths
+//  - numbers: a ParameterSet of the knowledge's values in the models' param paths
 //      connectivity/A/B            phi(A, B) for every ordered pair (the knowledge's
 //                                  default filled in, so the model's 0.1 fallback is unused)
 //      P/given_category/C/i        p(value i of P | C)
@@ -34,7 +34,7 @@ class ConceptualMapGrounding {
  public:
   // The source directory of the shipped models.
   static std::string modelsDir();
-  static std::string parameterYaml(const DefaultKnowledge& k);
+  // The knowledge's numbers in the models' param() paths (above), set directly.
   static dsl::ParameterSet parameters(const DefaultKnowledge& k);
   // Throws InvalidArgument when a property domain and the knowledge disagree in size.
   static dsl::Model loadModel(const DefaultKnowledge& k, const std::string& modelsDir = ConceptualMapGrounding::modelsDir());

@@ -9,8 +9,10 @@
 
 namespace loci::dsl {
 
-struct ParameterSet::Docs {
-  std::vector<YAML::Node> roots;
+// One layer: a YAML document, or numbers by path ("a/b/0", the parts joined by '/').
+struct ParameterSet::Layer {
+  std::optional<YAML::Node> yaml;
+  std::map<std::string, double> values;
 };
 
 namespace {
@@ -30,9 +32,21 @@ std::vector<std::string> splitPath(const std::string& path) {
   return out;
 }
 
-// Walks `path` in `root`; on failure returns an undefined node and sets `why`. Const
-// nodes and reset() only: yaml-cpp's operator[] and operator= would modify the tree.
-YAML::Node walk(const YAML::Node& root, const std::vector<std::string>& parts, std::string& why) {
+// What a layer holds at a path: a number, something else (a mapping, a list, text), or
+// nothing; for nothing, `why` says which key is missing.
+struct Found {
+  enum class Kind { Number, Other, Missing } kind = Kind::Missing;
+  double value = 0;
+  std::string why;
+};
+
+std::string missing(const std::string& key, const std::string& under) {
+  return "no key '" + key + "'" + (under.empty() ? "" : " under '" + under + "'");
+}
+
+// Walks `parts` in `root`. Const nodes and reset() only: yaml-cpp's operator[] and
+// operator= would modify the tree.
+Found findInYaml(const YAML::Node& root, const std::vector<std::string>& parts) {
   YAML::Node cur;
   cur.reset(root);
   std::string at;
@@ -46,67 +60,107 @@ YAML::Node walk(const YAML::Node& root, const std::vector<std::string>& parts, s
       bool digits = !p.empty() && p.size() < 9 && p.find_first_not_of("0123456789") == std::string::npos;
       if (digits && std::stoul(p) < c.size()) next.reset(c[std::stoul(p)]);
     }
-    if (!next.IsDefined() || next.IsNull()) {
-      why = "no key '" + p + "'" + (at.empty() ? "" : " under '" + at + "'");
-      return YAML::Node(YAML::NodeType::Undefined);
-    }
+    if (!next.IsDefined() || next.IsNull()) return {Found::Kind::Missing, 0, missing(p, at)};
     at += (at.empty() ? "" : "/") + p;
     cur.reset(next);
   }
-  return cur;
+  if (!cur.IsScalar()) return {Found::Kind::Other, 0, ""};
+  try {
+    return {Found::Kind::Number, cur.as<double>(), ""};
+  } catch (const YAML::Exception&) {
+    return {Found::Kind::Other, 0, ""};
+  }
+}
+
+// The same walk over values by path: a path that is a proper prefix of set paths is a
+// mapping, as in YAML.
+Found findInValues(const std::map<std::string, double>& values, const std::vector<std::string>& parts) {
+  std::string at;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const std::string here = at + (at.empty() ? "" : "/") + parts[i];
+    const bool exact = values.count(here) > 0;
+    const auto below = values.lower_bound(here + "/");
+    const bool isPrefix = below != values.end() && below->first.compare(0, here.size() + 1, here + "/") == 0;
+    if (i + 1 == parts.size()) {
+      if (exact) return {Found::Kind::Number, values.at(here), ""};
+      if (isPrefix) return {Found::Kind::Other, 0, ""};
+    } else if (isPrefix) {
+      at = here;
+      continue;
+    } else if (exact) {
+      return {Found::Kind::Missing, 0, missing(parts[i + 1], here)};  // a number has no keys
+    }
+    return {Found::Kind::Missing, 0, missing(parts[i], at)};
+  }
+  return {Found::Kind::Other, 0, ""};  // the empty path: the whole layer
+}
+
+Found find(const ParameterSet::Layer& layer, const std::vector<std::string>& parts) {
+  return layer.yaml ? findInYaml(*layer.yaml, parts) : findInValues(layer.values, parts);
+}
+
+std::string joined(const std::vector<std::string>& parts) {
+  std::string out;
+  for (const auto& p : parts) out += (out.empty() ? "" : "/") + p;
+  return out;
 }
 
 }  // namespace
 
 ParameterSet ParameterSet::fromFiles(const std::vector<std::string>& files) {
   ParameterSet s;
-  s.docs_ = std::make_shared<Docs>();
   for (const auto& f : files) {
     std::ifstream in(f);
     if (!in) throw loci::Error("cannot read parameter file '" + f + "'");
     std::ostringstream ss;
     ss << in.rdbuf();
-    auto one = fromText(ss.str(), f);
-    s.docs_->roots.push_back(one.docs_->roots.front());
+    s.layer(fromText(ss.str(), f));
   }
   return s;
 }
 
 ParameterSet ParameterSet::fromText(const std::string& yaml, const std::string& name) {
-  ParameterSet s;
-  s.docs_ = std::make_shared<Docs>();
+  auto layer = std::make_shared<Layer>();
   try {
-    s.docs_->roots.push_back(YAML::Load(yaml));
+    layer->yaml = YAML::Load(yaml);
   } catch (const YAML::Exception& e) {
     throw loci::FormatError(name, static_cast<std::size_t>(e.mark.line + 1), std::string("invalid YAML: ") + e.msg);
   }
+  ParameterSet s;
+  s.layers_.push_back(std::move(layer));
   return s;
 }
 
-bool ParameterSet::empty() const { return !docs_ || docs_->roots.empty(); }
+void ParameterSet::set(const std::string& path, double value) {
+  const std::string key = joined(splitPath(path));
+  LOCI_REQUIRE(!key.empty(), "ParameterSet::set: empty path");
+  // Copies share their layers: a shared top layer of values is copied before it changes.
+  if (layers_.empty() || layers_.back()->yaml) layers_.push_back(std::make_shared<Layer>());
+  else if (layers_.back().use_count() > 1) layers_.back() = std::make_shared<Layer>(*layers_.back());
+  layers_.back()->values[key] = value;
+}
+
+void ParameterSet::layer(const ParameterSet& over) {
+  layers_.insert(layers_.end(), over.layers_.begin(), over.layers_.end());
+}
+
+bool ParameterSet::empty() const { return layers_.empty(); }
 
 std::optional<double> ParameterSet::lookup(const std::string& path) const {
-  if (empty()) return std::nullopt;
   const auto parts = splitPath(path);
-  for (std::size_t i = docs_->roots.size(); i-- > 0;) {
-    std::string why;
-    YAML::Node n = walk(docs_->roots[i], parts, why);
-    if (!n.IsDefined()) continue;
-    if (!n.IsScalar()) return std::nullopt;
-    try {
-      return n.as<double>();
-    } catch (const YAML::Exception&) {
-      return std::nullopt;
-    }
+  for (std::size_t i = layers_.size(); i-- > 0;) {
+    const Found f = find(*layers_[i], parts);
+    if (f.kind == Found::Kind::Missing) continue;
+    if (f.kind == Found::Kind::Other) return std::nullopt;
+    return f.value;
   }
   return std::nullopt;
 }
 
 std::string ParameterSet::explainMissing(const std::string& path) const {
   if (empty()) return "no parameter file given";
-  std::string why;
-  YAML::Node n = walk(docs_->roots.back(), splitPath(path), why);
-  if (!n.IsDefined()) return why;
+  const Found f = find(*layers_.back(), splitPath(path));
+  if (f.kind == Found::Kind::Missing) return f.why;
   return "the value at '" + path + "' is not a number";
 }
 

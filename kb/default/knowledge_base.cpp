@@ -2,6 +2,8 @@
 
 #include <ostream>
 
+#include <yaml-cpp/yaml.h>
+
 #include "engine/base/error.h"
 #include "kb/default/default_knowledge_reader.h"
 
@@ -59,6 +61,21 @@ void KnowledgeBase::print(std::ostream& os) const {
 }
 
 std::string KnowledgeBase::defaultFile(const std::string& root) { return root + "/kb/default/conceptual-map.yaml"; }
+
+bool KnowledgeBase::isKnowledgeFile(const std::string& file) {
+  YAML::Node doc;
+  try {
+    doc = YAML::LoadFile(file);
+  } catch (const YAML::BadFile&) {
+    throw FormatError(file, 0, "cannot open the file");
+  } catch (const YAML::Exception& e) {
+    throw FormatError(file, e.mark.line >= 0 ? static_cast<std::size_t>(e.mark.line) + 1 : 0, e.msg);
+  }
+  const YAML::Node& root = doc;  // const: operator[] must not add the key
+  if (!root.IsMap() || !root["schema"] || !root["schema"].IsScalar()) return false;
+  const std::string schema = DefaultKnowledgeReader::kSchema;
+  return root["schema"].Scalar().rfind(schema.substr(0, schema.find('/') + 1), 0) == 0;
+}
 
 ValueOrigin KnowledgeBase::provenance(const std::string& key) const {
   const auto s = segments(key);

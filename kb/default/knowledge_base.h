@@ -33,6 +33,10 @@ class KnowledgeBase {
   static KnowledgeBase fromTexts(const std::vector<std::pair<std::string, std::string>>& namedTexts);
   // The shipped default: kb/default/conceptual-map.yaml under the source tree `root`.
   static std::string defaultFile(const std::string& root);
+  // Whether `file` is a knowledge file: a YAML mapping whose `schema` names the
+  // loci-knowledge schema (any version; load() refuses one it does not read). Throws
+  // FormatError when the file cannot be read or is not YAML.
+  static bool isKnowledgeFile(const std::string& file);
 
   const DefaultKnowledge& knowledge() const { return knowledge_; }
   const std::vector<std::string>& files() const { return layers_.files(); }

@@ -38,7 +38,7 @@ const std::string kScene = kSrc + "/tests/dsl/data/scene3.json";
 
 TEST(Cli, CheckAcceptsShippedModelsAndReportsErrors) {
   EXPECT_EQ(runCli("check " + kAxioms).status, 0);
-  EXPECT_EQ(runCli("check " + kSrc + "/models/object_properties.loci --kb " + kSrc + "/models/params/default.yaml").status, 0);
+  EXPECT_EQ(runCli("check " + kSrc + "/models/object_properties.loci --kb " + kSrc + "/kb/default/conceptual-map.yaml").status, 0);
   CliRun bad = runCli("check " + kSrc + "/tests/dsl/golden/unknown_state.loci");
   EXPECT_EQ(bad.status, 1);
   EXPECT_NE(bad.out.find("unknown_state.loci:4:39: error: unknown state 'kitchen'"), std::string::npos) << bad.out;

@@ -49,8 +49,6 @@ inline InstanceUpdate count(PlaceId p, const std::string& cls, std::size_t n) {
   return DetectObject{d};
 }
 
-// A 3 x 3 grid of two-place rooms with doors between grid neighbours (an area graph
-// with cycles); doors are opened (unmarked: the rooms merge) and closed again (split),
 // The area graph has no cycle.
 inline bool isForest(const ConceptualMap& m) {
   std::map<AreaId, AreaId> parent;
@@ -67,8 +65,10 @@ inline bool isForest(const ConceptualMap& m) {
   return true;
 }
 
-// with random observations in between.
-inline std::vector<InstanceUpdate> gridScenario(std::uint64_t seed) {
+// A 3 x 3 grid of two-place rooms with doors between grid neighbours (an area graph
+// with cycles); doors are opened (unmarked: the rooms merge) and closed again (split),
+// with random observations of the knowledge's properties in between.
+inline std::vector<InstanceUpdate> gridScenario(std::uint64_t seed, const DefaultKnowledge& k) {
   std::mt19937_64 rng(seed);
   std::vector<InstanceUpdate> us;
   std::vector<PlaceId> rooms;
@@ -94,10 +94,8 @@ inline std::vector<InstanceUpdate> gridScenario(std::uint64_t seed) {
         doors.push_back(d++);
       }
     }
-  const std::vector<std::pair<std::string, std::vector<std::string>>> props = {
-      {"shape", {"elongated", "rectangular", "square"}},
-      {"size", {"small", "medium", "large"}},
-      {"appearance", {"anteroom", "bathroom", "hallway", "kitchen", "lab", "meetingroom", "office"}}};
+  std::vector<std::pair<std::string, std::vector<std::string>>> props;
+  for (const PropertyModel& p : k.properties()) props.emplace_back(p.name(), p.values());
   const std::vector<std::string> classes = {"book", "computer", "robot"};
   std::vector<PlaceId> added;  // non-door places added so far
   auto randomEvidence = [&]() {

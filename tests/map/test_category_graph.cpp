@@ -33,7 +33,7 @@ TEST(ConceptualMapCategoryGraph, BeliefsAndLogZEqualBPOnTheFullGraph) {
   std::size_t checks = 0, loopy = 0;
   for (std::uint64_t seed : {4u, 5u}) {
     ConceptualMap m(k, mp);
-    const std::vector<InstanceUpdate> us = gridScenario(seed);
+    const std::vector<InstanceUpdate> us = gridScenario(seed, k);
     for (std::size_t i = 0; i < us.size(); ++i) {
       m.apply(us[i]);
       if (i % 7 != 0 && i + 1 != us.size()) continue;

@@ -88,7 +88,7 @@ TEST(ConceptualMapIncremental, LoopyGridWithMergesAndSplitsEqualsRebuild) {
     ConceptualMap inc(k, tight(true)), full(k, tight(false));
     std::size_t merges = 0, splits = 0, seeded = 0;
     bool loopy = false;
-    for (const InstanceUpdate& u : gridScenario(seed)) {
+    for (const InstanceUpdate& u : gridScenario(seed, k)) {
       const std::size_t before = inc.areas().size();
       const UpdateReport ri = inc.apply(u);
       full.apply(u);
