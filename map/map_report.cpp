@@ -7,7 +7,7 @@
 
 namespace loci {
 
-MapReport MapReport::of(const ConceptualMap& m, const FloorPlan* plan, std::vector<double> updateMs) {
+MapReport MapReport::of(const ConceptualMap& m, const AreaTruthSource& truth, std::vector<double> updateMs) {
   MapReport r;
   const DefaultKnowledge& k = m.knowledge();
   r.categories = k.categories();
@@ -22,11 +22,10 @@ MapReport MapReport::of(const ConceptualMap& m, const FloorPlan* plan, std::vect
     b.category = m.categoryBelief(a);
     b.map = labels.category.at(a);
     for (const auto& o : r.objectClasses) b.counts.push_back(m.countBelief(a, o));
-    if (plan) {
-      if (const auto room = plan->majorityRoom(m.state().segmentation().area(a).places)) {
-        const PlanRoom& pr = plan->rooms().at(*room);
-        b.room = pr.id;
-        b.truth = k.categoryIndex(pr.category);
+    if (truth) {
+      if (const auto t = truth(m.state().segmentation().area(a).places)) {
+        b.room = t->room;
+        b.truth = k.categoryIndex(t->category);
       }
     }
     if (b.truth) {

@@ -1,8 +1,8 @@
 // The beliefs of a conceptual map in the form the CLI prints them: per area its category
 // distribution, the MAP label (from ConceptualMap::mapLabelling) with its marginal
-// probability, the ground truth when a floor plan gives one (the category of the room
-// holding most of the area's places), and over the areas with a truth the accuracy of
-// the MAP labels; with the update latencies of the run. JSON (the CLI's --json form):
+// probability, the ground truth when one is known (map/area_truth.h: the category of the
+// room holding most of the area's places), and over the areas with a truth the accuracy
+// of the MAP labels; with the update latencies of the run. JSON (the CLI's --json form):
 //   { "areas": [ { "id": 3, "category": { "hallway": 0.9, ... }, "map": "hallway",
 //                  "truth": "hallway" | null, "room": "H1" | null, "p_map": 0.9,
 //                  "objects": { "computer": { "count": [..], "present": p }, ... } } ],
@@ -16,7 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/floor_plan.h"
+#include "map/area_truth.h"
 #include "map/conceptual_map.h"
 
 namespace loci {
@@ -38,8 +38,8 @@ struct MapReport {
   std::vector<double> updateMs;
   bool exactMap = false;
 
-  // `plan` (optional) gives the ground truth.
-  static MapReport of(const ConceptualMap& m, const FloorPlan* plan, std::vector<double> updateMs);
+  // `truth` (optional: may be empty) gives the ground truth.
+  static MapReport of(const ConceptualMap& m, const AreaTruthSource& truth, std::vector<double> updateMs);
   double medianUpdateMs() const;
   double maxUpdateMs() const;
   nlohmann::ordered_json toJson() const;

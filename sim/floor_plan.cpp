@@ -109,6 +109,12 @@ std::optional<std::size_t> FloorPlan::majorityRoom(const std::vector<PlaceId>& p
   return best;
 }
 
+std::optional<AreaTruth> FloorPlan::truthOf(const std::vector<PlaceId>& places) const {
+  const auto room = majorityRoom(places);
+  if (!room) return std::nullopt;
+  return AreaTruth{rooms_[*room].id, rooms_[*room].category};
+}
+
 void FloorPlan::print(std::ostream& os) const {
   os << "floor plan: " << rooms_.size() << " rooms, " << places_.size() << " places, " << edges_.size()
      << " edges, exploration of " << exploration_.size() << " steps\n";

@@ -15,6 +15,7 @@
 
 #include "kb/default/default_knowledge.h"
 #include "kb/instance/map_types.h"
+#include "map/area_truth.h"
 
 namespace loci {
 
@@ -47,6 +48,8 @@ class FloorPlan {
   // The room holding most of `places` (ties: the smaller room index); none when no place
   // is a room place. Gives an area its ground truth.
   std::optional<std::size_t> majorityRoom(const std::vector<PlaceId>& places) const;
+  // The majority room of `places` as the map report takes it (MapReport::of).
+  std::optional<AreaTruth> truthOf(const std::vector<PlaceId>& places) const;
 
   void print(std::ostream& os) const;
 

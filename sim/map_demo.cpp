@@ -42,7 +42,8 @@ MapDemoResult MapDemo::run(const DefaultKnowledge& k, const FloorPlan& plan, con
     if (p.progress) p.progress(i + 1, steps.size());
   }
   out.numSteps = steps.size();
-  out.report = MapReport::of(map, &plan, std::move(ms));
+  out.report = MapReport::of(map, [&plan](const std::vector<PlaceId>& places) { return plan.truthOf(places); },
+                             std::move(ms));
   for (const AreaLink& l : map.state().segmentation().links()) out.links.emplace_back(l.a, l.b);
   for (const MapArea& a : map.state().segmentation().areas()) {
     double x = 0, y = 0;
