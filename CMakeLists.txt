@@ -54,6 +54,20 @@ function(loci_library name dir)
   target_link_libraries(${name} ${ARGN})
 endfunction()
 
+# The shipped data, by path under the data root (engine/base/data_files.h): the text
+# models, the default knowledge and the map demo's inputs. The build tree links them under
+# build/share/loci, the layout an install gives <prefix>/share/loci, so that binaries find
+# them the same way in both; installing them is install(FILES ...) of this list.
+file(GLOB LOCI_MODEL_FILES RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/models/*.loci)
+set(LOCI_DATA_FILES ${LOCI_MODEL_FILES} kb/default/conceptual-map.yaml
+    examples/map/floorplan.json examples/map/sensors.json examples/map/site-example.yaml)
+foreach(data IN LISTS LOCI_DATA_FILES)
+  set(link ${CMAKE_CURRENT_BINARY_DIR}/share/loci/${data})
+  get_filename_component(dir ${link} DIRECTORY)
+  file(MAKE_DIRECTORY ${dir})
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${data} ${link} SYMBOLIC)
+endforeach()
+
 # The rooms, lowest first; a room includes only from rooms above it in this list.
 add_subdirectory(engine)
 add_subdirectory(dsl)

@@ -36,7 +36,7 @@ namespace loci {
 namespace {
 
 const KnowledgeBase& kb() {
-  static const KnowledgeBase k = MapDemo::knowledgeBase(LOCI_SOURCE_DIR);
+  static const KnowledgeBase k = MapDemo::knowledgeBase();
   return k;
 }
 
@@ -206,8 +206,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
 
 int accuracyOverSeeds(int n) {
   const auto& k = kb().knowledge();
-  const FloorPlan plan = MapDemo::floorPlan(k, LOCI_SOURCE_DIR);
-  const SensorModel sensors = MapDemo::sensors(k, LOCI_SOURCE_DIR);
+  const FloorPlan plan = MapDemo::floorPlan(k);
+  const SensorModel sensors = MapDemo::sensors(k);
   std::vector<double> acc;
   std::vector<double> medians;
   for (int s = 1; s <= n; ++s) {

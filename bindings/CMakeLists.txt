@@ -1,7 +1,8 @@
 # C API (static library loci_c) and the Python module `loci` (pybind11).
 add_library(loci_c STATIC c/loci_c_api.cpp c/loci_map_c_api.cpp)
 target_include_directories(loci_c PUBLIC ${LOCI_ROOT})
-target_link_libraries(loci_c PUBLIC loci_sim loci_map loci_scene loci_perception loci_geometry loci_kb loci_engine)
+# Only what the entry points use: the engine (loci.h) and the conceptual map (loci_map.h).
+target_link_libraries(loci_c PUBLIC loci_map loci_kb loci_engine)
 
 # Debian's interpreter, which matches Debian's python3-dev headers.
 if(EXISTS /usr/bin/python3 AND NOT Python_EXECUTABLE)
@@ -14,6 +15,8 @@ file(GLOB loci_python_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/
 pybind11_add_module(loci_python NO_EXTRAS ${loci_python_srcs})
 set_target_properties(loci_python PROPERTIES OUTPUT_NAME loci)
 target_include_directories(loci_python PRIVATE ${LOCI_ROOT})
-target_link_libraries(loci_python PRIVATE loci_sim loci_map loci_scene loci_perception loci_geometry loci_kb loci_engine)
+# Only what the module binds: engine, map (with the knowledge base) and scene reasoning;
+# no sim/ or viz/ (and so no cairo).
+target_link_libraries(loci_python PRIVATE loci_map loci_scene loci_perception loci_kb loci_engine)
 set(LOCI_PYTHON_DIR $<TARGET_FILE_DIR:loci_python> PARENT_SCOPE)
 set(LOCI_PYTHON_EXECUTABLE ${Python_EXECUTABLE} CACHE INTERNAL "")

@@ -1,1 +1,2 @@
-loci_library(loci_engine . PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE loci_suitesparse)
+# dladdr (engine/base/data_files.cpp) finds the binary that holds the library.
+loci_library(loci_engine . PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE loci_suitesparse ${CMAKE_DL_LIBS})

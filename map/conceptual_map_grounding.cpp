@@ -7,6 +7,7 @@
 #include "dsl/ground/grounder.h"
 #include "dsl/parser/parse.h"
 #include "dsl/semantic/semantic.h"
+#include "engine/base/data_files.h"
 #include "engine/base/error.h"
 #include "map/conceptual_map_graph.h"
 
@@ -20,7 +21,7 @@ std::string lower(std::string s) {
 
 }  // namespace
 
-std::string ConceptualMapGrounding::modelsDir() { return LOCI_MODELS_DIR; }
+std::string ConceptualMapGrounding::modelFile() { return DataFiles::find("models/object_properties.loci"); }
 
 dsl::ParameterSet ConceptualMapGrounding::parameters(const DefaultKnowledge& k) {
   dsl::ParameterSet ps;
@@ -36,8 +37,8 @@ dsl::ParameterSet ConceptualMapGrounding::parameters(const DefaultKnowledge& k) 
   return ps;
 }
 
-dsl::Model ConceptualMapGrounding::loadModel(const DefaultKnowledge& k, const std::string& dir) {
-  dsl::Program program = dsl::loadModels({dir + "/object_properties.loci"});
+dsl::Model ConceptualMapGrounding::loadModel(const DefaultKnowledge& k, const std::string& modelFile) {
+  dsl::Program program = dsl::loadModels({modelFile});
   for (dsl::Statement& st : program.statements) {
     auto* d = std::get_if<dsl::DomainDecl>(&st);
     if (!d || d->isRange) continue;
@@ -66,8 +67,9 @@ dsl::Instances ConceptualMapGrounding::instances(const DefaultKnowledge& k, cons
   return in;
 }
 
-dsl::GroundModel ConceptualMapGrounding::ground(const DefaultKnowledge& k, const MapState& m, const std::string& dir) {
-  const dsl::Model model = loadModel(k, dir);
+dsl::GroundModel ConceptualMapGrounding::ground(const DefaultKnowledge& k, const MapState& m,
+                                                const std::string& modelFile) {
+  const dsl::Model model = loadModel(k, modelFile);
   const dsl::ParameterSet params = parameters(k);
   dsl::GroundModel gm = dsl::Grounder().ground(model, instances(k, m.segmentation()), &params);
   std::size_t maxCount = 0;

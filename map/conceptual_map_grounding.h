@@ -32,15 +32,15 @@ namespace loci {
 
 class ConceptualMapGrounding {
  public:
-  // The source directory of the shipped models.
-  static std::string modelsDir();
+  // The shipped models/object_properties.loci (engine/base/data_files.h).
+  static std::string modelFile();
   // The knowledge's numbers in the models' param() paths (above), set directly.
   static dsl::ParameterSet parameters(const DefaultKnowledge& k);
   // Throws InvalidArgument when a property domain and the knowledge disagree in size.
-  static dsl::Model loadModel(const DefaultKnowledge& k, const std::string& modelsDir = ConceptualMapGrounding::modelsDir());
+  static dsl::Model loadModel(const DefaultKnowledge& k, const std::string& modelFile = ConceptualMapGrounding::modelFile());
   static dsl::Instances instances(const DefaultKnowledge& k, const MapSegmentation& s);
   static dsl::GroundModel ground(const DefaultKnowledge& k, const MapState& m,
-                                 const std::string& modelsDir = ConceptualMapGrounding::modelsDir());
+                                 const std::string& modelFile = ConceptualMapGrounding::modelFile());
 };
 
 }  // namespace loci

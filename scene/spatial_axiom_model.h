@@ -8,11 +8,11 @@
 
 namespace loci {
 
-// Path of the shipped model file (under LOCI_MODELS_DIR, the source models/ folder).
+// Path of the shipped model file (engine/base/data_files.h).
 std::string spatialAxiomModelPath();
 
-// The checked model, loaded on first use from spatialAxiomModelPath(). Throws the
-// parser's errors (file:line) when the file is missing or broken.
+// The checked model, loaded on first use from spatialAxiomModelPath(). Throws
+// MissingDataFile when the file is missing, the parser's errors (file:line) when broken.
 const dsl::Model& spatialAxiomModel();
 
 }  // namespace loci

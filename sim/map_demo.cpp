@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "engine/base/data_files.h"
 #include "engine/base/error.h"
 #include "viz/area_graph_dot.h"
 #include "viz/belief_plot.h"
@@ -9,18 +10,16 @@
 
 namespace loci {
 
-std::string MapDemo::sourceRoot() { return std::string(LOCI_MODELS_DIR) + "/.."; }
-
-KnowledgeBase MapDemo::knowledgeBase(const std::string& root) {
-  return KnowledgeBase::load({KnowledgeBase::defaultFile(root), root + "/examples/map/site-example.yaml"});
+KnowledgeBase MapDemo::knowledgeBase() {
+  return KnowledgeBase::load({KnowledgeBase::defaultFile(), DataFiles::find("examples/map/site-example.yaml")});
 }
 
-FloorPlan MapDemo::floorPlan(const DefaultKnowledge& k, const std::string& root) {
-  return FloorPlan::fromFile(root + "/examples/map/floorplan.json", &k);
+FloorPlan MapDemo::floorPlan(const DefaultKnowledge& k) {
+  return FloorPlan::fromFile(DataFiles::find("examples/map/floorplan.json"), &k);
 }
 
-SensorModel MapDemo::sensors(const DefaultKnowledge& k, const std::string& root) {
-  return SensorModel::fromFile(root + "/examples/map/sensors.json", &k);
+SensorModel MapDemo::sensors(const DefaultKnowledge& k) {
+  return SensorModel::fromFile(DataFiles::find("examples/map/sensors.json"), &k);
 }
 
 MapDemoResult MapDemo::run(const DefaultKnowledge& k, const FloorPlan& plan, const SensorModel& sensors,

@@ -43,11 +43,10 @@ struct MapDemoResult {
 
 class MapDemo {
  public:
-  // The repository root (parent of models/).
-  static std::string sourceRoot();
-  static KnowledgeBase knowledgeBase(const std::string& root = sourceRoot());
-  static FloorPlan floorPlan(const DefaultKnowledge& k, const std::string& root = sourceRoot());
-  static SensorModel sensors(const DefaultKnowledge& k, const std::string& root = sourceRoot());
+  // The shipped inputs (engine/base/data_files.h).
+  static KnowledgeBase knowledgeBase();
+  static FloorPlan floorPlan(const DefaultKnowledge& k);
+  static SensorModel sensors(const DefaultKnowledge& k);
 
   static MapDemoResult run(const DefaultKnowledge& k, const FloorPlan& plan, const SensorModel& sensors,
                            const MapDemoParams& p = {});

@@ -14,7 +14,6 @@
 #include "kb/instance/instance_json.h"
 #include "kb/default/knowledge_base.h"
 #include "map/conceptual_map.h"
-#include "sim/map_demo.h"
 #include "map/map_report.h"
 
 namespace py = pybind11;
@@ -46,7 +45,7 @@ void bindMap(py::module_& m) {
       .def(py::init([](const std::vector<std::string>& files) { return KnowledgeBase::load(files); }),
            py::arg("files"))
       .def_static(
-          "default_file", []() { return KnowledgeBase::defaultFile(MapDemo::sourceRoot()); },
+          "default_file", []() { return KnowledgeBase::defaultFile(); },
           "The shipped default knowledge (kb/default/conceptual-map.yaml).")
       .def_property_readonly("files", &KnowledgeBase::files)
       .def_property_readonly("categories", [](const KnowledgeBase& k) { return k.knowledge().categories(); })

@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "engine/base/data_files.h"
 #include "engine/base/error.h"
 #include "kb/default/default_knowledge_reader.h"
 
@@ -60,7 +61,7 @@ void KnowledgeBase::print(std::ostream& os) const {
   knowledge_.print(os);
 }
 
-std::string KnowledgeBase::defaultFile(const std::string& root) { return root + "/kb/default/conceptual-map.yaml"; }
+std::string KnowledgeBase::defaultFile() { return DataFiles::find("kb/default/conceptual-map.yaml"); }
 
 bool KnowledgeBase::isKnowledgeFile(const std::string& file) {
   YAML::Node doc;

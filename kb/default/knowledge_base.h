@@ -31,8 +31,8 @@ class KnowledgeBase {
   static KnowledgeBase load(const std::vector<std::string>& files);
   // From texts, each with the name that stands for its file (for tests and tools).
   static KnowledgeBase fromTexts(const std::vector<std::pair<std::string, std::string>>& namedTexts);
-  // The shipped default: kb/default/conceptual-map.yaml under the source tree `root`.
-  static std::string defaultFile(const std::string& root);
+  // The shipped default, kb/default/conceptual-map.yaml (engine/base/data_files.h).
+  static std::string defaultFile();
   // Whether `file` is a knowledge file: a YAML mapping whose `schema` names the
   // loci-knowledge schema (any version; load() refuses one it does not read). Throws
   // FormatError when the file cannot be read or is not YAML.

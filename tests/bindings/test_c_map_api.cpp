@@ -15,7 +15,7 @@
 namespace {
 
 std::string root() { return LOCI_SOURCE_DIR; }
-std::string kbDefault() { return loci::KnowledgeBase::defaultFile(root()); }
+std::string kbDefault() { return loci::KnowledgeBase::defaultFile(); }
 std::string kbSite() { return root() + "/examples/map/site-example.yaml"; }
 
 std::string readText(const std::string& path) {

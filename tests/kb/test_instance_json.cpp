@@ -22,7 +22,7 @@ const char* kGood = R"({
 })";
 
 const DefaultKnowledge& knowledge() {
-  static const KnowledgeBase kb = KnowledgeBase::load({KnowledgeBase::defaultFile(LOCI_SOURCE_DIR)});
+  static const KnowledgeBase kb = KnowledgeBase::load({KnowledgeBase::defaultFile()});
   return kb.knowledge();
 }
 

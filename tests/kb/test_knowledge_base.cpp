@@ -13,7 +13,7 @@
 namespace loci {
 namespace {
 
-const std::string kDefault = KnowledgeBase::defaultFile(LOCI_SOURCE_DIR);
+const std::string kDefault = KnowledgeBase::defaultFile();
 
 // A small generic file for layering and validation tests.
 const char* kGeneric = R"(schema: loci-knowledge/1

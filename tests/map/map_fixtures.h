@@ -18,10 +18,10 @@ namespace loci::maptest {
 
 inline std::string root() { return LOCI_SOURCE_DIR; }
 
-inline KnowledgeBase defaultKb() { return KnowledgeBase::load({KnowledgeBase::defaultFile(root())}); }
+inline KnowledgeBase defaultKb() { return KnowledgeBase::load({KnowledgeBase::defaultFile()}); }
 // The default plus the shipped site layer (two computers expected in a double office).
 inline KnowledgeBase siteKb() {
-  return KnowledgeBase::load({KnowledgeBase::defaultFile(root()), root() + "/examples/map/site-example.yaml"});
+  return KnowledgeBase::load({KnowledgeBase::defaultFile(), root() + "/examples/map/site-example.yaml"});
 }
 
 inline InstanceUpdate place(PlaceId id, double x, double y, bool door = false) {

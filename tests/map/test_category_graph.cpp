@@ -53,10 +53,10 @@ TEST(ConceptualMapCategoryGraph, BeliefsAndLogZEqualBPOnTheFullGraph) {
 }
 
 TEST(ConceptualMapCategoryGraph, LogZIsExactOnForests) {
-  const KnowledgeBase kb = MapDemo::knowledgeBase(root());
+  const KnowledgeBase kb = MapDemo::knowledgeBase();
   const DefaultKnowledge& k = kb.knowledge();
-  const FloorPlan plan = MapDemo::floorPlan(k, root());
-  const SensorModel sensors = MapDemo::sensors(k, root());
+  const FloorPlan plan = MapDemo::floorPlan(k);
+  const SensorModel sensors = MapDemo::sensors(k);
   ExplorationSimulatorParams sp;
   sp.seed = 3;
   ConceptualMapParams mp;

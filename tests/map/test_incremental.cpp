@@ -52,10 +52,10 @@ double maxDiffToExact(const ConceptualMap& m) {
 }
 
 TEST(ConceptualMapIncremental, DemoWalkEqualsRebuildAndJunctionTree) {
-  const KnowledgeBase kb = MapDemo::knowledgeBase(root());
+  const KnowledgeBase kb = MapDemo::knowledgeBase();
   const DefaultKnowledge& k = kb.knowledge();
-  const FloorPlan plan = MapDemo::floorPlan(k, root());
-  const SensorModel sensors = MapDemo::sensors(k, root());
+  const FloorPlan plan = MapDemo::floorPlan(k);
+  const SensorModel sensors = MapDemo::sensors(k);
   ExplorationSimulatorParams sp;
   sp.seed = 7;
   const auto steps = ExplorationSimulator(plan, k, sensors, sp).run();

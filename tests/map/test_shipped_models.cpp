@@ -120,7 +120,7 @@ TEST(ShippedModels, CliTakesTheParametersOfKnowledgeFiles) {
   const testing::TempDir dir("loci-shipped-models");
   const std::string instances = dir.write("a1.json", R"({"instances": {"Area": ["a1"], "ObjectClass": ["computer"]}})");
   const std::string overrideFile = dir.write("override.yaml", "objects: {lambda: {kitchen: {computer: 4.5}}}\n");
-  const std::string files = " --kb " + KnowledgeBase::defaultFile(maptest::root()) + " --kb " + maptest::root() +
+  const std::string files = " --kb " + KnowledgeBase::defaultFile() + " --kb " + maptest::root() +
                             "/examples/map/site-example.yaml";
   ParameterSet ps = ConceptualMapGrounding::parameters(maptest::siteKb().knowledge());
   const std::vector<double> site = countMarginal(ps);

@@ -27,9 +27,9 @@ constexpr double kMeanAccuracyFloor = 0.80;   // over the 60 seeds (measured 0.8
 constexpr std::uint64_t kSeeds = 60;
 
 TEST(MapDemo, AccuracyStaysAboveTheFloorOnSeveralSeeds) {
-  const KnowledgeBase kb = MapDemo::knowledgeBase(root());
-  const FloorPlan plan = MapDemo::floorPlan(kb.knowledge(), root());
-  const SensorModel sensors = MapDemo::sensors(kb.knowledge(), root());
+  const KnowledgeBase kb = MapDemo::knowledgeBase();
+  const FloorPlan plan = MapDemo::floorPlan(kb.knowledge());
+  const SensorModel sensors = MapDemo::sensors(kb.knowledge());
   double mean = 0;
   for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
     MapDemoParams p;
@@ -131,7 +131,7 @@ const char* kInstances = R"({
 
 TEST_F(MapCommand, RunPrintsTheBeliefsOfAnInstanceFile) {
   const std::string inst = write("inst.json", kInstances);
-  const std::string kbArgs = " --kb " + KnowledgeBase::defaultFile(root()) + " " + root() + "/examples/map/site-example.yaml";
+  const std::string kbArgs = " --kb " + KnowledgeBase::defaultFile() + " " + root() + "/examples/map/site-example.yaml";
   const auto r = testing::runCommand(testing::cli() + " map run" + kbArgs + " --instances " + inst + " --json");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
@@ -164,13 +164,13 @@ TEST_F(MapCommand, BadKnowledgeFileNamesTheFile) {
 TEST_F(MapCommand, BadInstanceFileNamesTheFileAndJsonPath) {
   const std::string bad = write("inst.json", R"({"places": [{"id": 1, "x": 0, "y": 0}],
     "observations": [{"place": 1, "property": "appearance", "label": "garage", "confidence": 0.5}]})");
-  const auto r = testing::runCommand(testing::cli() + " map run --kb " + KnowledgeBase::defaultFile(root()) +
+  const auto r = testing::runCommand(testing::cli() + " map run --kb " + KnowledgeBase::defaultFile() +
                                      " --instances " + bad);
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("inst.json"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("/observations/0"), std::string::npos) << r.err;
   const std::string notJson = write("broken.json", "{ places: ");
-  const auto r2 = testing::runCommand(testing::cli() + " map run --kb " + KnowledgeBase::defaultFile(root()) +
+  const auto r2 = testing::runCommand(testing::cli() + " map run --kb " + KnowledgeBase::defaultFile() +
                                       " --instances " + notJson);
   EXPECT_EQ(r2.exitCode, 1);
   EXPECT_NE(r2.err.find("broken.json"), std::string::npos) << r2.err;

@@ -16,7 +16,7 @@ namespace {
 const std::string kDir = std::string(LOCI_SOURCE_DIR) + "/examples/map";
 
 struct Demo {
-  KnowledgeBase kb = KnowledgeBase::load({KnowledgeBase::defaultFile(LOCI_SOURCE_DIR)});
+  KnowledgeBase kb = KnowledgeBase::load({KnowledgeBase::defaultFile()});
   FloorPlan plan = FloorPlan::fromFile(kDir + "/floorplan.json", &kb.knowledge());
   SensorModel sensors = SensorModel::fromFile(kDir + "/sensors.json", &kb.knowledge());
 };
