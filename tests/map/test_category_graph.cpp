@@ -33,7 +33,7 @@ TEST(ConceptualMapCategoryGraph, BeliefsAndLogZEqualBPOnTheFullGraph) {
   std::size_t checks = 0, loopy = 0;
   for (std::uint64_t seed : {4u, 5u}) {
     ConceptualMap m(k, mp);
-    const std::vector<InstanceUpdate> us = gridScenario(seed);
+    const std::vector<InstanceUpdate> us = gridScenario(seed, k);
     for (std::size_t i = 0; i < us.size(); ++i) {
       m.apply(us[i]);
       if (i % 7 != 0 && i + 1 != us.size()) continue;
@@ -53,10 +53,10 @@ TEST(ConceptualMapCategoryGraph, BeliefsAndLogZEqualBPOnTheFullGraph) {
 }
 
 TEST(ConceptualMapCategoryGraph, LogZIsExactOnForests) {
-  const KnowledgeBase kb = MapDemo::knowledgeBase(root());
+  const KnowledgeBase kb = MapDemo::knowledgeBase();
   const DefaultKnowledge& k = kb.knowledge();
-  const FloorPlan plan = MapDemo::floorPlan(k, root());
-  const SensorModel sensors = MapDemo::sensors(k, root());
+  const FloorPlan plan = MapDemo::floorPlan(k);
+  const SensorModel sensors = MapDemo::sensors(k);
   ExplorationSimulatorParams sp;
   sp.seed = 3;
   ConceptualMapParams mp;
