@@ -24,67 +24,54 @@ Json relationNames() {
   return names;
 }
 
-void readHeader(const Json& j, RelationDatasetHeader& h) {
-  ja::allowKeys(j, "", {"format", "version", "features", "relations", "seed", "scenes", "settings"});
-  if (ja::string(ja::member(j, "", "format"), "/format") != kFormat)
-    throw DataError("/format", std::string("not a relation data set (expected \"") + kFormat + "\")");
-  if (ja::count(ja::member(j, "", "version"), "/version") != 1) throw DataError("/version", "unsupported version");
-  if (ja::count(ja::member(j, "", "features"), "/features") != RelationFeatures::kCount)
-    throw DataError("/features", "expected 93 features");
-  if (ja::member(j, "", "relations") != relationNames())
-    throw DataError("/relations", "expected [\"FOR\", \"SUP\", \"LOC\", \"PRO\", \"CON\"]");
-  const Json& seed = ja::member(j, "", "seed");
-  if (!seed.is_number_unsigned()) throw DataError("/seed", "expected a non-negative integer");
-  h.seed = seed.get<std::uint64_t>();
-  h.scenes = ja::count(ja::member(j, "", "scenes"), "/scenes");
-  if (const Json* s = ja::optionalMember(j, "settings")) {
-    ja::requireObject(*s, "/settings");
-    h.settings = *s;
+void readHeader(const ja::Node& j, RelationDatasetHeader& h) {
+  j.allowKeys({"format", "version", "features", "relations", "seed", "scenes", "settings"});
+  if (j["format"].string() != kFormat)
+    j["format"].fail(std::string("not a relation data set (expected \"") + kFormat + "\")");
+  if (j["version"].count() != 1) j["version"].fail("unsupported version");
+  if (j["features"].count() != RelationFeatures::kCount) j["features"].fail("expected 93 features");
+  if (j["relations"].json() != relationNames())
+    j["relations"].fail("expected [\"FOR\", \"SUP\", \"LOC\", \"PRO\", \"CON\"]");
+  const ja::Node seed = j["seed"];
+  if (!seed.json().is_number_unsigned()) seed.fail("expected a non-negative integer");
+  h.seed = seed.json().get<std::uint64_t>();
+  h.scenes = j["scenes"].count();
+  if (const auto s = j.find("settings")) {
+    s->requireObject();
+    h.settings = s->json();
   }
 }
 
-BodyType bodyType(const Json& j, const std::string& path) {
-  const std::string name = ja::string(j, path);
+BodyType bodyType(const ja::Node& j) {
+  const std::string name = j.string();
   const auto t = parseBodyType(name);
-  if (!t) throw DataError(path, "unknown body type '" + name + "'");
+  if (!t) j.fail("unknown body type '" + name + "'");
   return *t;
 }
 
 // One scene line: appends its pairs' rows.
-void readScene(const Json& j, std::size_t expected, RelationDataset& d, std::vector<double>& features,
+void readScene(const ja::Node& j, std::size_t expected, RelationDataset& d, std::vector<double>& features,
                std::vector<double>& truths) {
-  ja::allowKeys(j, "", {"scene", "settled", "objects", "pairs"});
-  const std::size_t scene = ja::count(ja::member(j, "", "scene"), "/scene");
-  if (scene != expected) throw DataError("/scene", "expected scene " + std::to_string(expected) + ", got " + std::to_string(scene));
-  if (!ja::boolean(ja::member(j, "", "settled"), "/settled")) ++d.scenesUnsettled;
-  const Json& objects = ja::member(j, "", "objects");
-  ja::requireArray(objects, "/objects");
-  const Json& pairs = ja::member(j, "", "pairs");
-  ja::requireArray(pairs, "/pairs");
-  for (std::size_t k = 0; k < pairs.size(); ++k) {
-    const std::string p = ja::at("/pairs", k);
-    const Json& pj = pairs[k];
-    ja::allowKeys(pj, p, {"o", "o2", "types", "truth", "features"});
+  j.allowKeys({"scene", "settled", "objects", "pairs"});
+  const std::size_t scene = j["scene"].count();
+  if (scene != expected)
+    j["scene"].fail("expected scene " + std::to_string(expected) + ", got " + std::to_string(scene));
+  if (!j["settled"].boolean()) ++d.scenesUnsettled;
+  const std::size_t objects = j["objects"].elements().size();
+  for (const ja::Node& pj : j["pairs"].elements()) {
+    pj.allowKeys({"o", "o2", "types", "truth", "features"});
     RelationPair pair;
     pair.scene = static_cast<std::uint32_t>(scene);
-    pair.o = ja::id(ja::member(pj, p, "o"), ja::at(p, "o"));
-    pair.landmark = ja::id(ja::member(pj, p, "o2"), ja::at(p, "o2"));
-    if (pair.o == 0 || pair.o >= objects.size()) throw DataError(ja::at(p, "o"), "o must be an object (1 .. objects - 1)");
-    if (pair.landmark >= objects.size() || pair.landmark == pair.o)
-      throw DataError(ja::at(p, "o2"), "o2 must be another body of the scene");
-    const Json& types = ja::member(pj, p, "types");
-    if (!types.is_array() || types.size() != 2) throw DataError(ja::at(p, "types"), "expected [type of o, type of o2]");
-    pair.typeO = bodyType(types[0], ja::at(ja::at(p, "types"), 0));
-    pair.typeLandmark = bodyType(types[1], ja::at(ja::at(p, "types"), 1));
-    const Json& t = ja::member(pj, p, "truth");
-    if (!t.is_array() || t.size() != kRelations) throw DataError(ja::at(p, "truth"), "expected 5 values (FOR, SUP, LOC, PRO, CON)");
-    for (std::size_t r = 0; r < kRelations; ++r)
-      truths.push_back(t[r].is_null() ? std::numeric_limits<double>::quiet_NaN()
-                                      : ja::probability(t[r], ja::at(ja::at(p, "truth"), r)));
-    const Json& f = ja::member(pj, p, "features");
-    if (!f.is_array() || f.size() != RelationFeatures::kCount)
-      throw DataError(ja::at(p, "features"), "expected 93 numbers");
-    for (std::size_t i = 0; i < f.size(); ++i) features.push_back(ja::number(f[i], ja::at(ja::at(p, "features"), i)));
+    pair.o = pj["o"].id();
+    pair.landmark = pj["o2"].id();
+    if (pair.o == 0 || pair.o >= objects) pj["o"].fail("o must be an object (1 .. objects - 1)");
+    if (pair.landmark >= objects || pair.landmark == pair.o) pj["o2"].fail("o2 must be another body of the scene");
+    const std::vector<ja::Node> types = pj["types"].elements(2);
+    pair.typeO = bodyType(types[0]);
+    pair.typeLandmark = bodyType(types[1]);
+    for (const ja::Node& t : pj["truth"].elements(kRelations))
+      truths.push_back(t.json().is_null() ? std::numeric_limits<double>::quiet_NaN() : t.probability());
+    for (const ja::Node& f : pj["features"].elements(RelationFeatures::kCount)) features.push_back(f.number());
     d.pairs.push_back(pair);
   }
 }
@@ -150,8 +137,9 @@ RelationDataset RelationDataset::load(const std::string& path) {
       throw FormatError(path, lineNo, std::string("not JSON: ") + e.what());
     }
     try {
-      if (lineNo == 1) readHeader(j, d.header);
-      else readScene(j, d.scenesRead++, d, features, truths);
+      const ja::Node root(j);
+      if (lineNo == 1) readHeader(root, d.header);
+      else readScene(root, d.scenesRead++, d, features, truths);
     } catch (const DataError& e) {
       throw FormatError(path, lineNo, e.what());
     }
