@@ -24,7 +24,7 @@ struct LocationControlParams {
   std::size_t trials = 10;
   double distance = 0.15;          // metres
   double seconds = 0.7;
-  double velocityThreshold = 0.05; // m/s
+  double velocityThreshold = 0.1;  // m/s (a quarter of the peak speed: contact jitter stays below it)
   double share = 0.9;
 };
 
