@@ -1,7 +1,7 @@
 // `loci physics simulate --scenes N --seed S --out DATA [--threads T]`: random table
 // scenes in Bullet, the micro-experiments of the ground truths and the 93 features of
-// every pair, written as a relation data file (docs/physics.md). Reproducible: the same
-// seed gives the same file for any thread count.
+// every pair, written as a relation data file (docs/physics.md) and, with --csv, as a
+// CSV table. Reproducible: the same seed gives the same file for any thread count.
 #include <iostream>
 #include <memory>
 #include <string>
@@ -20,7 +20,7 @@ namespace {
 struct SimulateOptions {
   std::size_t scenes = 0;
   std::uint64_t seed = 1;
-  std::string out;
+  std::string out, csv;
   std::size_t threads = 1;
   std::vector<std::string> relations;
   std::vector<std::string> excludeTypes;
@@ -45,6 +45,7 @@ void runSimulate(const SimulateOptions& o) {
   if (!o.quiet) p.progress = [&bar](std::size_t done, std::size_t) { bar.update(done); };
   const RelationSimulator sim(p);
   const SimulationSummary s = sim.write(o.out);
+  if (!o.csv.empty()) RelationDataset::load(o.out).writeCsv(o.csv);
   const double pairsPerSecond = s.seconds > 0 ? static_cast<double>(s.pairs) / s.seconds : 0.0;
   if (o.json) {
     nlohmann::ordered_json j;
@@ -57,12 +58,13 @@ void runSimulate(const SimulateOptions& o) {
     j["threads"] = o.threads;
     j["seed"] = o.seed;
     j["out"] = o.out;
+    if (!o.csv.empty()) j["csv"] = o.csv;
     std::cout << j.dump(2) << "\n";
     return;
   }
   std::cout << "simulated " << s.scenes << " scenes (" << s.unsettled << " unsettled), " << s.pairs << " pairs, "
             << s.steps << " physics steps in " << s.seconds << " s on " << o.threads << " thread(s): " << pairsPerSecond
-            << " pairs/s\nwrote " << o.out << "\n";
+            << " pairs/s\nwrote " << o.out << (o.csv.empty() ? "" : " and " + o.csv) << "\n";
 }
 
 const CommandRegistrar registrar([](CLI::App& app) {
@@ -72,6 +74,7 @@ const CommandRegistrar registrar([](CLI::App& app) {
   cmd->add_option("--scenes", opts->scenes, "number of scenes")->required()->check(CLI::PositiveNumber);
   cmd->add_option("--seed", opts->seed, "random seed (same seed, same data)")->default_val(1);
   cmd->add_option("--out", opts->out, "relation data file to write (.jsonl)")->required();
+  cmd->add_option("--csv", opts->csv, "also write the pairs as one CSV table (docs/physics.md)");
   cmd->add_option("--threads", opts->threads, "worker threads (scenes run in parallel)")
       ->default_val(1)
       ->check(CLI::Range(1, 256));

@@ -150,6 +150,32 @@ RelationDataset RelationDataset::load(const std::string& path) {
   return d;
 }
 
+void RelationDataset::writeCsv(const std::string& path) const {
+  std::ofstream out(path);
+  if (!out) throw Error("cannot write the CSV file " + path);
+  std::string s = "scene,o,o2,type_o,type_o2";
+  for (FunctionalRelation r : kFunctionalRelations) s += "," + functionalRelationName(r);
+  for (const std::string& name : RelationFeatures::names()) s += "," + name;
+  out << s << "\n";
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const RelationPair& p = pairs[k];
+    const auto i = static_cast<Eigen::Index>(k);
+    s = std::to_string(p.scene) + "," + std::to_string(p.o) + "," + std::to_string(p.landmark) + "," +
+        bodyTypeName(p.typeO) + "," + bodyTypeName(p.typeLandmark);
+    for (Eigen::Index r = 0; r < truths.cols(); ++r) {
+      s += ',';
+      if (!std::isnan(truths(i, r))) appendNumber(s, truths(i, r), "%.4g");
+    }
+    for (Eigen::Index f = 0; f < features.cols(); ++f) {
+      s += ',';
+      appendNumber(s, features(i, f), "%.6g");
+    }
+    out << s << "\n";
+  }
+  out.flush();
+  if (!out) throw Error("cannot write the CSV file " + path);
+}
+
 RelationDataWriter::RelationDataWriter(const std::string& path, const RelationDatasetHeader& h) : path_(path), out_(path) {
   if (!out_) throw Error("cannot write the relation data file " + path);
   Json j;

@@ -58,6 +58,10 @@ class RelationDataset {
 
   // Throws FormatError (file:line: /json/path: what) for a malformed file.
   static RelationDataset load(const std::string& path);
+  // The rows as one CSV table (docs/physics.md): scene, o, o2, type_o, type_o2, the five
+  // truths (empty when not measured), then the 93 features by name. Throws Error when
+  // the file cannot be written.
+  void writeCsv(const std::string& path) const;
 };
 
 // Writes a data set line by line (scenes arrive in order from the simulator).

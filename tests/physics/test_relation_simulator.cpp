@@ -2,6 +2,7 @@
 // the relation data file round-trips and malformed files name file, line and path.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -99,6 +100,24 @@ TEST(RelationSimulator, WritesADataFileThatLoadsBack) {
   EXPECT_TRUE(std::isnan(d.truths(0, 2)));
   EXPECT_NO_THROW(d.targets(FunctionalRelation::SUP));
   EXPECT_THROW(d.targets(FunctionalRelation::LOC), InvalidArgument);
+  // The CSV table: a header and one line per pair, measured truths filled, others empty.
+  const std::string csv = tempFile("roundtrip.csv");
+  d.writeCsv(csv);
+  std::ifstream in(csv);
+  std::string head, row;
+  std::getline(in, head);
+  EXPECT_EQ(head.rfind("scene,o,o2,type_o,type_o2,FOR,SUP,LOC,PRO,CON,o.r.x,", 0), 0u) << head;
+  EXPECT_EQ(std::count(head.begin(), head.end(), ','), 5 + 5 + 93 - 1);
+  std::size_t rowsRead = 0;
+  while (std::getline(in, row)) {
+    if (rowsRead == 0) {
+      EXPECT_NE(row.find(",,,"), std::string::npos) << row;  // LOC, PRO, CON empty
+    }
+    EXPECT_EQ(std::count(row.begin(), row.end(), ','), 5 + 5 + 93 - 1);
+    ++rowsRead;
+  }
+  EXPECT_EQ(rowsRead, d.size());
+  std::filesystem::remove(csv);
   std::filesystem::remove(path);
 }
 
