@@ -18,7 +18,7 @@ std::vector<bool> CausalSupport::moved(const TableScene& scene, const std::vecto
 
 TruthMatrix CausalSupport::run(const TableScene& scene, const PhysicsWorldParams& world) const {
   const std::size_t n = scene.size();
-  TruthMatrix sup = TruthMatrix::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  TruthMatrix sup = zeroTruths(n);
   const std::vector<bool> baseline = moved(scene, std::vector<bool>(n, true), world);
   for (std::size_t removed = 0; removed < n; ++removed) {
     std::vector<bool> present(n, true);

@@ -48,7 +48,7 @@ PushOutcome Constraint::push(const TableScene& scene, std::size_t o, const Eigen
 TruthMatrix Constraint::run(const TableScene& scene, SeededRandom& rng, const PhysicsWorldParams& world) const {
   LOCI_REQUIRE(params_.trials > 0 && params_.pushFactor > 0 && params_.maxSeconds > 0, "ConstraintParams: must be positive");
   const std::size_t n = scene.size();
-  TruthMatrix con = TruthMatrix::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  TruthMatrix con = zeroTruths(n);
   for (std::size_t o = 1; o < n; ++o)
     for (std::size_t i = 0; i < params_.trials; ++i) {
       const double a = rng.uniform(0.0, 2.0 * std::numbers::pi);

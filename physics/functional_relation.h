@@ -28,4 +28,9 @@ inline std::size_t relationIndex(FunctionalRelation r) { return static_cast<std:
 
 using TruthMatrix = Eigen::MatrixXd;
 
+// The n x n matrix of an experiment before any trial: every value 0.
+inline TruthMatrix zeroTruths(std::size_t n) {
+  return TruthMatrix::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+}
+
 }  // namespace loci

@@ -56,7 +56,7 @@ std::vector<bool> LocationControl::trial(const TableScene& scene, std::size_t mo
 TruthMatrix LocationControl::run(const TableScene& scene, SeededRandom& rng, const PhysicsWorldParams& world) const {
   LOCI_REQUIRE(params_.trials > 0 && params_.distance > 0 && params_.seconds > 0, "LocationControlParams: must be positive");
   const std::size_t n = scene.size();
-  TruthMatrix loc = TruthMatrix::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  TruthMatrix loc = zeroTruths(n);
   for (std::size_t mover = 0; mover < n; ++mover)
     for (std::size_t i = 0; i < params_.trials; ++i) {
       const std::vector<bool> f = trial(scene, mover, upperHemisphereDirection(rng), world);

@@ -65,7 +65,7 @@ bool Protection::trial(const TableScene& scene, std::size_t o, std::size_t other
 
 TruthMatrix Protection::run(const TableScene& scene, SeededRandom& rng, const PhysicsWorldParams& world) const {
   const std::size_t n = scene.size();
-  TruthMatrix pro = TruthMatrix::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  TruthMatrix pro = zeroTruths(n);
   std::vector<WorldShape> shapes;
   for (const auto& b : scene.bodies) shapes.push_back(WorldShape::place(b.shape.geometry(), b.pose));
   for (std::size_t o = 1; o < n; ++o) {

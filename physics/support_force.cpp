@@ -12,7 +12,7 @@ TruthMatrix SupportForce::run(const TableScene& scene, const PhysicsWorldParams&
   scene.addTo(world);  // all present: world indices are scene indices
   world.step(params_.warmupSteps);
   const std::size_t n = scene.size();
-  TruthMatrix up = TruthMatrix::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  TruthMatrix up = zeroTruths(n);
   for (std::size_t s = 0; s < params_.averageSteps; ++s) {
     world.step();
     for (const ContactForce& c : world.contacts()) {

@@ -9,6 +9,7 @@
 
 #include "engine/base/error.h"
 #include "physics/relation_simulator.h"
+#include "tests/support/temp_dir.h"
 
 namespace loci {
 namespace {
@@ -27,8 +28,10 @@ RelationSimulatorParams smallRun(std::size_t scenes, std::size_t threads) {
   return p;
 }
 
+// A file in a directory of this test process's own.
 std::string tempFile(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("loci_physics_" + name)).string();
+  static const testing::TempDir dir("loci-physics-data");
+  return (dir.path() / name).string();
 }
 
 TEST(TableScene, RandomScenesSettleOnTheTable) {

@@ -1,0 +1,93 @@
+// The sparse Bayesian logistic regression recovers a known sparse weight vector from
+// synthetic data, and predicts what a direct logistic computation gives.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/base/error.h"
+#include "engine/base/seeded_random.h"
+#include "physics/sparse_bayes_logistic.h"
+
+namespace loci {
+namespace {
+
+struct Synthetic {
+  Eigen::MatrixXd phi;
+  Eigen::VectorXd t, w;
+};
+
+// Column 0 the constant; 19 standard normal features of which 3 matter.
+Synthetic synthetic(std::size_t n, std::uint64_t seed) {
+  SeededRandom rng(seed);
+  Synthetic s;
+  s.w = Eigen::VectorXd::Zero(20);
+  s.w(0) = -0.5;
+  s.w(3) = 2.0;
+  s.w(7) = -1.5;
+  s.w(12) = 1.0;
+  s.phi.resize(static_cast<Eigen::Index>(n), 20);
+  s.t.resize(static_cast<Eigen::Index>(n));
+  for (Eigen::Index i = 0; i < s.phi.rows(); ++i) {
+    s.phi(i, 0) = 1.0;
+    for (Eigen::Index j = 1; j < 20; ++j) s.phi(i, j) = rng.normal();
+    const double p = 1.0 / (1.0 + std::exp(-s.phi.row(i).dot(s.w)));
+    s.t(i) = rng.bernoulli(p) ? 1.0 : 0.0;
+  }
+  return s;
+}
+
+TEST(SparseBayesLogistic, RecoversAKnownSparseWeightVector) {
+  const Synthetic s = synthetic(4000, 21);
+  const SparseBayesFit fit = SparseBayesLogistic().fit(s.phi, s.t);
+  ASSERT_EQ(fit.stop, SparseBayesStop::Converged);
+  for (Eigen::Index j : {0, 3, 7, 12}) {
+    EXPECT_NEAR(fit.weights(j), s.w(j), 0.2) << "weight " << j;
+    EXPECT_GT(fit.stddev(j), 0.0);
+    EXPECT_LT(fit.stddev(j), 0.2);
+  }
+  // The irrelevant features are out of the model, or in it (where q^2 > s by chance,
+  // about a third of them) with a weight near 0 and within three posterior standard
+  // deviations of it.
+  std::size_t kept = 0;
+  for (Eigen::Index j = 0; j < 20; ++j)
+    if (s.w(j) == 0.0) {
+      EXPECT_LT(std::abs(fit.weights(j)), 0.1) << "weight " << j;
+      EXPECT_LE(std::abs(fit.weights(j)), 3.0 * fit.stddev(j)) << "weight " << j;
+      kept += fit.weights(j) != 0.0 ? 1 : 0;
+    }
+  EXPECT_LE(kept, 8u);
+  EXPECT_EQ(fit.active.size(), 4u + kept);
+}
+
+TEST(SparseBayesLogistic, PredictionsAreTheLogisticOfTheWeightedSum) {
+  const Synthetic s = synthetic(500, 22);
+  const SparseBayesFit fit = SparseBayesLogistic().fit(s.phi, s.t);
+  const Eigen::VectorXd p = SparseBayesLogistic::predict(s.phi, fit.weights);
+  for (Eigen::Index i = 0; i < 50; ++i) {
+    double a = 0.0;
+    for (Eigen::Index j = 0; j < 20; ++j) a += s.phi(i, j) * fit.weights(j);
+    EXPECT_NEAR(p(i), 1.0 / (1.0 + std::exp(-a)), 1e-12);
+  }
+  // Extreme sums stay finite and in [0, 1].
+  Eigen::MatrixXd big(2, 1);
+  big << 1000.0, -1000.0;
+  const Eigen::VectorXd e = SparseBayesLogistic::predict(big, Eigen::VectorXd::Ones(1));
+  EXPECT_EQ(e(0), 1.0);
+  EXPECT_EQ(e(1), 0.0);
+}
+
+TEST(SparseBayesLogistic, BadInputIsRejected) {
+  const Synthetic s = synthetic(50, 23);
+  const SparseBayesLogistic learner;
+  EXPECT_THROW(learner.fit(s.phi, s.t.head(10)), InvalidArgument);
+  EXPECT_THROW(learner.fit(s.phi, Eigen::VectorXd::Ones(50)), InvalidArgument);  // one class
+  Eigen::VectorXd half = s.t;
+  half(0) = 0.5;
+  EXPECT_THROW(learner.fit(s.phi, half), InvalidArgument);
+  Eigen::MatrixXd nan = s.phi;
+  nan(3, 3) = std::nan("");
+  EXPECT_THROW(learner.fit(nan, s.t), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace loci
