@@ -16,9 +16,12 @@ namespace loci::search {
 namespace {
 
 using Json = nlohmann::json;
-using namespace json_access;
+using json_access::Node;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The JSON path of element i of the array at `path`.
+std::string at(const std::string& path, std::size_t i) { return path + "/" + std::to_string(i); }
 
 // A JSON path with an object key appended, escaped as a JSON pointer ("a/b" -> "a~1b").
 std::string keyPath(const std::string& path, const std::string& key) {
@@ -70,7 +73,7 @@ Problem::Problem(ProblemData data) : data_(std::move(data)) {
   for (std::size_t a = 0; a < data_.actions.size(); ++a) {
     const std::size_t r = data_.actions[a].room;
     if (!std::isfinite(travelCost(startPlace_, r)))
-      throw DataError(at(at("/actions", a), "room"), "room '" + data_.rooms[r] + "' has no travel path from the start '" +
+      throw DataError(at("/actions", a) + "/room", "room '" + data_.rooms[r] + "' has no travel path from the start '" +
                                                          data_.start + "' (see /travel)");
   }
 }
@@ -108,8 +111,8 @@ void Problem::validate() const {
   for (std::size_t c = 0; c < d.configurations.size(); ++c) {
     const Configuration& x = d.configurations[c];
     const std::string p = at("/configurations", c);
-    if (x.room >= d.rooms.size()) throw DataError(at(p, "room"), "unknown room index");
-    requireProbability(x.p, at(p, "p"));
+    if (x.room >= d.rooms.size()) throw DataError(p + "/room", "unknown room index");
+    requireProbability(x.p, p + "/p");
     sum += x.p;
   }
   if (!(std::abs(sum - 1) <= kProbabilitySumTolerance))
@@ -120,14 +123,14 @@ void Problem::validate() const {
   for (std::size_t a = 0; a < d.actions.size(); ++a) {
     const Action& x = d.actions[a];
     const std::string p = at("/actions", a);
-    if (x.room >= d.rooms.size()) throw DataError(at(p, "room"), "unknown room index");
-    requireCost(x.costSuccess, at(p, "cost_success"));
-    requireCost(x.costFailure, at(p, "cost_failure"));
+    if (x.room >= d.rooms.size()) throw DataError(p + "/room", "unknown room index");
+    requireCost(x.costSuccess, p + "/cost_success");
+    requireCost(x.costFailure, p + "/cost_failure");
     for (std::size_t i = 0; i < x.detect.size(); ++i) {
       const Detection& e = x.detect[i];
-      if (e.configuration >= d.configurations.size()) throw DataError(at(p, "detect"), "unknown configuration index");
+      if (e.configuration >= d.configurations.size()) throw DataError(p + "/detect", "unknown configuration index");
       const Configuration& c = d.configurations[e.configuration];
-      const std::string q = keyPath(at(p, "detect"), c.id);
+      const std::string q = keyPath(p + "/detect", c.id);
       if (i > 0 && x.detect[i - 1].configuration >= e.configuration)
         throw DataError(q, "detections must list each configuration once, in configuration order");
       requireProbability(e.p, q);
@@ -137,15 +140,15 @@ void Problem::validate() const {
     std::set<std::size_t> seen;
     for (std::size_t k = 0; k < x.afterFailed.size(); ++k) {
       const CostAfterFailure& f = x.afterFailed[k];
-      const std::string q = at(at(p, "after_failed"), k);
-      if (f.action >= d.actions.size()) throw DataError(at(q, "action"), "unknown action index");
-      if (f.action == a) throw DataError(at(q, "action"), "an action cannot follow itself");
+      const std::string q = at(p + "/after_failed", k);
+      if (f.action >= d.actions.size()) throw DataError(q + "/action", "unknown action index");
+      if (f.action == a) throw DataError(q + "/action", "an action cannot follow itself");
       if (d.actions[f.action].room != x.room)
-        throw DataError(at(q, "action"), "action '" + d.actions[f.action].id + "' is in another room");
+        throw DataError(q + "/action", "action '" + d.actions[f.action].id + "' is in another room");
       if (!seen.insert(f.action).second)
-        throw DataError(at(q, "action"), "action '" + d.actions[f.action].id + "' is listed twice");
-      requireCost(f.costSuccess, at(q, "cost_success"));
-      requireCost(f.costFailure, at(q, "cost_failure"));
+        throw DataError(q + "/action", "action '" + d.actions[f.action].id + "' is listed twice");
+      requireCost(f.costSuccess, q + "/cost_success");
+      requireCost(f.costFailure, q + "/cost_failure");
     }
   }
 }
@@ -173,72 +176,55 @@ void Problem::index() {
     roomConfigurations_[data_.configurations[c].room].push_back(c);
   for (std::size_t a = 0; a < data_.actions.size(); ++a) roomActions_[data_.actions[a].room].push_back(a);
   for (const Action& a : data_.actions) {
-    const auto at = [](std::size_t n) { return static_cast<std::uint32_t>(n); };
-    packed_.push_back({a.room, a.costSuccess, a.costFailure, at(packedDetect_.size()),
-                       at(packedDetect_.size() + a.detect.size()), at(packedAfter_.size()),
-                       at(packedAfter_.size() + a.afterFailed.size())});
+    const auto u32 = [](std::size_t n) { return static_cast<std::uint32_t>(n); };
+    packed_.push_back({a.room, a.costSuccess, a.costFailure, u32(packedDetect_.size()),
+                       u32(packedDetect_.size() + a.detect.size()), u32(packedAfter_.size()),
+                       u32(packedAfter_.size() + a.afterFailed.size())});
     packedDetect_.insert(packedDetect_.end(), a.detect.begin(), a.detect.end());
     packedAfter_.insert(packedAfter_.end(), a.afterFailed.begin(), a.afterFailed.end());
   }
 }
 
-Problem Problem::fromJson(const Json& doc) {
-  allowKeys(doc, "", {"target", "start", "rooms", "travel", "absent", "stop_threshold", "future_cost",
-                      "configurations", "actions"});
+Problem Problem::fromJson(const Json& json) {
+  const Node doc(json);
+  doc.allowKeys({"target", "start", "rooms", "travel", "absent", "stop_threshold", "future_cost", "configurations",
+                 "actions"});
   ProblemData d;
-  d.target = string(member(doc, "", "target"), "/target");
-  d.start = string(member(doc, "", "start"), "/start");
-  const Json& rooms = member(doc, "", "rooms");
-  requireArray(rooms, "/rooms");
-  for (std::size_t i = 0; i < rooms.size(); ++i) d.rooms.push_back(string(rooms[i], at("/rooms", i)));
+  d.target = doc["target"].string();
+  d.start = doc["start"].string();
+  for (const Node& r : doc["rooms"].elements()) d.rooms.push_back(r.string());
   std::map<std::string, std::size_t> places = uniqueIndex(d.rooms, "/rooms", "", "room");
   const std::map<std::string, std::size_t> roomIds = places;
   places.emplace(d.start, d.rooms.size());
 
-  const Json& travel = member(doc, "", "travel");
-  requireArray(travel, "/travel");
-  for (std::size_t k = 0; k < travel.size(); ++k) {
-    const std::string p = at("/travel", k);
-    const Json& t = travel[k];
-    if (!t.is_array() || t.size() != 3) throw DataError(p, "a travel pair is [place, place, cost]");
-    const std::size_t a = lookup(places, string(t[0], at(p, 0)), at(p, 0), "place (not the start or a room)");
-    const std::size_t b = lookup(places, string(t[1], at(p, 1)), at(p, 1), "place (not the start or a room)");
-    d.travel.push_back({a, b, number(t[2], at(p, 2))});
+  const auto place = [&](const Node& n) { return lookup(places, n.string(), n.path(), "place (not the start or a room)"); };
+  for (const Node& t : doc["travel"].elements()) {
+    if (!t.json().is_array() || t.json().size() != 3) t.fail("a travel pair is [place, place, cost]");
+    const std::vector<Node> leg = t.elements(3);
+    d.travel.push_back({place(leg[0]), place(leg[1]), leg[2].number()});
   }
-  d.absent = number(member(doc, "", "absent"), "/absent");
-  d.stopThreshold = number(member(doc, "", "stop_threshold"), "/stop_threshold");
-  d.futureCost = number(member(doc, "", "future_cost"), "/future_cost");
+  d.absent = doc["absent"].number();
+  d.stopThreshold = doc["stop_threshold"].number();
+  d.futureCost = doc["future_cost"].number();
 
-  const Json& configs = member(doc, "", "configurations");
-  requireArray(configs, "/configurations");
-  for (std::size_t c = 0; c < configs.size(); ++c) {
-    const std::string p = at("/configurations", c);
-    allowKeys(configs[c], p, {"id", "room", "p"});
-    Configuration x;
-    x.id = string(member(configs[c], p, "id"), at(p, "id"));
-    x.room = lookup(roomIds, string(member(configs[c], p, "room"), at(p, "room")), at(p, "room"), "room");
-    x.p = number(member(configs[c], p, "p"), at(p, "p"));
-    d.configurations.push_back(std::move(x));
+  const auto room = [&](const Node& n) { return lookup(roomIds, n.string(), n.path(), "room"); };
+  for (const Node& c : doc["configurations"].elements()) {
+    c.allowKeys({"id", "room", "p"});
+    d.configurations.push_back({c["id"].string(), room(c["room"]), c["p"].number()});
   }
   const auto configIds = uniqueIndex(idsOf(d.configurations), "/configurations", "/id", "configuration");
 
-  const Json& actions = member(doc, "", "actions");
-  requireArray(actions, "/actions");
-  for (std::size_t a = 0; a < actions.size(); ++a) {
-    const std::string p = at("/actions", a);
-    const Json& j = actions[a];
-    allowKeys(j, p, {"id", "room", "cost_success", "cost_failure", "detect", "after_failed"});
+  const std::vector<Node> actions = doc["actions"].elements();
+  for (const Node& j : actions) {
+    j.allowKeys({"id", "room", "cost_success", "cost_failure", "detect", "after_failed"});
     Action x;
-    x.id = string(member(j, p, "id"), at(p, "id"));
-    x.room = lookup(roomIds, string(member(j, p, "room"), at(p, "room")), at(p, "room"), "room");
-    x.costSuccess = number(member(j, p, "cost_success"), at(p, "cost_success"));
-    x.costFailure = number(member(j, p, "cost_failure"), at(p, "cost_failure"));
-    const Json& det = member(j, p, "detect");
-    requireObject(det, at(p, "detect"));
-    for (const auto& [key, value] : det.items()) {
-      const std::string q = keyPath(at(p, "detect"), key);
-      x.detect.push_back({lookup(configIds, key, q, "configuration"), number(value, q)});
-    }
+    x.id = j["id"].string();
+    x.room = room(j["room"]);
+    x.costSuccess = j["cost_success"].number();
+    x.costFailure = j["cost_failure"].number();
+    const Node detect = j["detect"];
+    for (const auto& [key, value] : detect.members())
+      x.detect.push_back({lookup(configIds, key, keyPath(detect.path(), key), "configuration"), value.number()});
     std::sort(x.detect.begin(), x.detect.end(),
               [](const Detection& l, const Detection& r) { return l.configuration < r.configuration; });
     d.actions.push_back(std::move(x));
@@ -246,19 +232,13 @@ Problem Problem::fromJson(const Json& doc) {
   // after_failed names actions, so it is read once every action id is known.
   const auto actionIds = uniqueIndex(idsOf(d.actions), "/actions", "/id", "action");
   for (std::size_t a = 0; a < actions.size(); ++a) {
-    const Json* after = optionalMember(actions[a], "after_failed");
+    const std::optional<Node> after = actions[a].find("after_failed");
     if (!after) continue;
-    const std::string p = at(at("/actions", a), "after_failed");
-    requireArray(*after, p);
-    for (std::size_t k = 0; k < after->size(); ++k) {
-      const std::string q = at(p, k);
-      const Json& f = (*after)[k];
-      allowKeys(f, q, {"action", "cost_success", "cost_failure"});
-      CostAfterFailure x;
-      x.action = lookup(actionIds, string(member(f, q, "action"), at(q, "action")), at(q, "action"), "action");
-      x.costSuccess = number(member(f, q, "cost_success"), at(q, "cost_success"));
-      x.costFailure = number(member(f, q, "cost_failure"), at(q, "cost_failure"));
-      d.actions[a].afterFailed.push_back(x);
+    for (const Node& f : after->elements()) {
+      f.allowKeys({"action", "cost_success", "cost_failure"});
+      const Node action = f["action"];
+      d.actions[a].afterFailed.push_back({lookup(actionIds, action.string(), action.path(), "action"),
+                                          f["cost_success"].number(), f["cost_failure"].number()});
     }
   }
   return Problem(std::move(d));
@@ -273,7 +253,7 @@ Problem Problem::fromFile(const std::string& path) {
   try {
     return fromJson(doc);
   } catch (const DataError& e) {
-    throw DataError(path + ":" + e.path(), std::string(e.what()).substr(e.path().size() + 2));
+    throw e.inFile(path);
   }
 }
 
