@@ -10,7 +10,7 @@
 
 #include "dsl/ground/ground_model.h"
 #include "dsl/semantic/model.h"
-#include "dsl/ground/parameter_set.h"
+#include "dsl/semantic/parameter_set.h"
 
 namespace loci::cli {
 

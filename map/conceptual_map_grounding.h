@@ -24,7 +24,7 @@
 #include "dsl/ground/ground_model.h"
 #include "dsl/ground/instances.h"
 #include "dsl/semantic/model.h"
-#include "dsl/ground/parameter_set.h"
+#include "dsl/semantic/parameter_set.h"
 #include "kb/default/default_knowledge.h"
 #include "kb/instance/map_state.h"
 

@@ -1,4 +1,4 @@
-#include "dsl/ground/parameter_set.h"
+#include "dsl/semantic/parameter_set.h"
 
 #include <yaml-cpp/yaml.h>
 

@@ -7,7 +7,7 @@
 #pragma once
 
 #include "dsl/semantic/model.h"
-#include "dsl/ground/parameter_set.h"
+#include "dsl/semantic/parameter_set.h"
 
 namespace loci::dsl {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "dsl/ground/parameter_set.h"
+#include "dsl/semantic/parameter_set.h"
 #include "dsl/semantic/model.h"
 
 namespace loci::dsl {

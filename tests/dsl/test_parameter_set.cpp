@@ -1,6 +1,6 @@
 // Parameter sets: YAML documents and values set in code, layered; the semantic pass
 // checks parameter paths against them.
-#include "dsl/ground/parameter_set.h"
+#include "dsl/semantic/parameter_set.h"
 
 #include <gtest/gtest.h>
 
