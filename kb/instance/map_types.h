@@ -25,8 +25,8 @@ struct Place {
 };
 
 // What a property classifier said at a place: either a distribution over the property's
-// values (by name), or one label with a confidence. See likelihood() in
-// kb/property_observation.h for the factor it becomes.
+// values (by name), or one label with a confidence. See observationLikelihood() in
+// kb/instance/observation_likelihood.h for the factor it becomes.
 struct PropertyObservation {
   enum class Form { Distribution, Label };
   PlaceId place = 0;

@@ -18,19 +18,8 @@
 
 namespace {
 
-struct CliRun {
-  int status = 0;
-  std::string out;
-};
-
-CliRun runCli(const std::string& args) {
-  // stdout and stderr together: the checks look for messages in either.
-  const auto r = loci::testing::runCommand(std::string(LOCI_CLI) + " " + args);
-  CliRun out;
-  out.status = r.exitCode;
-  out.out = r.out + r.err;
-  return out;
-}
+using loci::testing::CliRun;
+using loci::testing::runCli;
 
 const std::string kSrc = LOCI_SOURCE_DIR;
 const std::string kAxioms = kSrc + "/models/spatial_axioms.loci";

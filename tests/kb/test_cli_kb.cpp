@@ -13,25 +13,14 @@
 namespace loci {
 namespace {
 
-struct CliRun {
-  int status = -1;
-  std::string out;
-};
-
-CliRun run(const std::string& args) {
-  // stdout and stderr together: the checks look for messages in either.
-  const auto r = loci::testing::runCommand(std::string(LOCI_CLI) + " " + args);
-  CliRun out;
-  out.status = r.exitCode;
-  out.out = r.out + r.err;
-  return out;
-}
+using loci::testing::CliRun;
+using loci::testing::runCli;
 
 const std::string kDefault = std::string(LOCI_SOURCE_DIR) + "/kb/default/conceptual-map.yaml";
 const std::string kSite = std::string(LOCI_SOURCE_DIR) + "/examples/map/site-example.yaml";
 
 TEST(CliKb, JsonTracesValuesToTheirFiles) {
-  const CliRun r = run("kb --kb " + kDefault + " " + kSite +
+  const CliRun r = runCli("kb --kb " + kDefault + " " + kSite +
                     " --key connectivity/hallway/kitchen --key objects/classes/computer/given/doubleoffice"
                     " --key connectivity/bathroom/kitchen --json");
   ASSERT_EQ(r.status, 0) << r.out;
@@ -55,12 +44,12 @@ TEST(CliKb, BadFileIsALociErrorWithThePath) {
   ASSERT_NE(f, nullptr);
   std::fputs("connectivity:\n  hallway: {garage: 1}\n", f);
   std::fclose(f);
-  const CliRun r = run("kb --kb " + kDefault + " " + bad);
+  const CliRun r = runCli("kb --kb " + kDefault + " " + bad);
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.out.find("loci: error: " + bad + ":2: connectivity/hallway/garage: unknown room category"),
             std::string::npos)
       << r.out;
-  EXPECT_EQ(run("kb --help").status, 0);
+  EXPECT_EQ(runCli("kb --help").status, 0);
 }
 
 }  // namespace

@@ -13,19 +13,8 @@
 
 namespace {
 
-struct CliRun {
-  std::string out;
-  int status = -1;
-};
-
-CliRun runCli(const std::string& args) {
-  // stdout and stderr together: the checks look for messages in either.
-  const auto r = loci::testing::runCommand(std::string(LOCI_CLI) + " " + args);
-  CliRun out;
-  out.status = r.exitCode;
-  out.out = r.out + r.err;
-  return out;
-}
+using loci::testing::CliRun;
+using loci::testing::runCli;
 
 TEST(CliPerceive, JsonForTheBookInTheBox) {
   const std::string file = std::string(LOCI_SOURCE_DIR) + "/examples/scenes/book_in_box_on_table.json";

@@ -39,4 +39,16 @@ inline CommandResult runCommand(const std::string& command) {
 
 inline std::string cli() { return LOCI_CLI; }
 
+// A run of the loci CLI with `args`: its exit status and, together, what it printed on
+// stdout and stderr (the CLI tests look for messages in either).
+struct CliRun {
+  int status = -1;
+  std::string out;
+};
+
+inline CliRun runCli(const std::string& args) {
+  const CommandResult r = runCommand(cli() + " " + args);
+  return {r.exitCode, r.out + r.err};
+}
+
 }  // namespace loci::testing
