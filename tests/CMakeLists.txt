@@ -22,6 +22,14 @@ foreach(area ${areas})
   endif()
 endforeach()
 
+# The layout rules of docs/architecture.md (includes follow the rooms' links, file and
+# function sizes, header comments), checked on the source tree.
+find_program(LOCI_PYTHON3 python3)
+if(LOCI_PYTHON3)
+  add_test(NAME layout.rules COMMAND ${LOCI_PYTHON3} ${LOCI_ROOT}/scripts/check_layout.py ${LOCI_ROOT})
+  set_tests_properties(layout.rules PROPERTIES LABELS layout)
+endif()
+
 # The Python module, tested with plain Python against its own enumeration.
 if(TARGET loci_python)
   add_test(NAME python.bindings COMMAND ${LOCI_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bindings/test_python.py)
