@@ -63,12 +63,12 @@ void LoopyBP::beliefs(InferenceResult& r) {
       continue;
     }
     const std::uint32_t fb = L_.factorEdgeBegin[a], ar = L_.arity(a);
-    double* cav = scratch_.data();
+    double* cav = work_[0].cav.data();
     for (std::uint32_t p = 0; p < ar; ++p) {
       const std::uint32_t e = L_.factorEdges[fb + p];
       if (!cavity<Log>(L_.edgeVar[e], e, M, cav + p * mc))
         inconsistent("the belief of factor " + std::to_string(a) + " is zero");
-      states_[p] = 0;
+      work_[0].states[p] = 0;
     }
     const double* T = &table_[L_.tableOff[a]];
     const std::size_t size = f.size();
@@ -77,13 +77,13 @@ void LoopyBP::beliefs(InferenceResult& r) {
       for (std::size_t idx = 0; idx < size; ++idx) {
         double v = logArith ? toLogValue<Log>(T[idx]) : T[idx];
         for (std::uint32_t p = 0; p < ar; ++p) {
-          const double c = cav[p * mc + states_[p]];
+          const double c = cav[p * mc + work_[0].states[p]];
           v = logArith ? v + toLogValue<Log>(c) : v * c;
         }
         B[idx] = v;
         for (std::uint32_t p = 0; p < ar; ++p) {
-          if (++states_[p] < f.cards()[p]) break;
-          states_[p] = 0;
+          if (++work_[0].states[p] < f.cards()[p]) break;
+          work_[0].states[p] = 0;
         }
       }
       if (logArith) {

@@ -81,13 +81,13 @@ bool LoopyBP::cavity(std::uint32_t j, std::uint32_t exclude, const double* M, do
 // linear mode a result near underflow is recomputed with log arithmetic. False when
 // the message is zero.
 template <bool Log, bool Max>
-bool LoopyBP::computeGeneric(std::uint32_t e, const double* M, double* out) {
+bool LoopyBP::computeGeneric(std::uint32_t e, const double* M, double* out, Work& w) const {
   const std::uint32_t a = L_.edgeFactor[e], k = L_.edgePos[e], fb = L_.factorEdgeBegin[a], ar = L_.arity(a);
   const std::size_t mc = L_.maxCard;
   const double* T = &table_[L_.tableOff[a]];
   const std::size_t size = L_.tableOff[a + 1] - L_.tableOff[a];
-  double* cav = scratch_.data();
-  std::uint32_t* st = states_.data();
+  double* cav = w.cav.data();
+  std::uint32_t* st = w.states.data();
   for (std::uint32_t p = 0; p < ar; ++p) {
     st[p] = 0;
     if (p == k) continue;
@@ -103,7 +103,7 @@ bool LoopyBP::computeGeneric(std::uint32_t e, const double* M, double* out) {
     }
   };
   auto logSum = [&](auto&& logTerm) {  // out[x] = log sum exp, or max, of logTerm over the table
-    double* acc = acc_.data();
+    double* acc = w.acc.data();
     std::fill(out, out + ci, bp::kNegInf);
     std::fill(acc, acc + ci, 0.0);
     for (std::size_t idx = 0; idx < size; ++idx, advance()) {
@@ -175,35 +175,37 @@ inline void LoopyBP::refreshProd(std::uint32_t v, const double* M, double* P) co
 
 // Normalises and damps out (working domain) against old; returns the change.
 template <bool Log>
-inline double LoopyBP::finish(std::uint32_t e, double* out, const double* old) {
+inline double LoopyBP::finish(std::uint32_t e, double* out, const double* old) const {
   const std::uint32_t c = L_.card[L_.edgeVar[e]];
   if (!bp::normalise<Log>(out, c)) inconsistent("the message to '" + g_.variable(L_.edgeVar[e]).name() + "' is zero");
-  if (p_.damping > 0.0) {
-    const double d = p_.damping;
-    for (std::uint32_t s = 0; s < c; ++s) {
-      if constexpr (Log) out[s] = (out[s] == bp::kNegInf || old[s] == bp::kNegInf) ? bp::kNegInf : d * old[s] + (1 - d) * out[s];
-      else out[s] = std::pow(old[s], d) * std::pow(out[s], 1 - d);
-    }
-    if (!bp::normalise<Log>(out, c))
-      inconsistent("the damped message to '" + g_.variable(L_.edgeVar[e]).name() + "' is zero");
-  }
+  if (p_.damping > 0.0)
+    for (std::uint32_t s = 0; s < c; ++s) out[s] = damp<Log>(out[s], old[s]);
   double diff = 0.0;
   for (std::uint32_t s = 0; s < c; ++s) diff = std::max(diff, std::abs(bp::toLinValue<Log>(out[s]) - bp::toLinValue<Log>(old[s])));
   return diff;
 }
 
-// Binary pairwise message into i from j, undamped, in registers. False when the
-// careful path is needed (a tiny or zero product).
+// One entry of the damped message (1 - d) * fresh + d * old; both normalised, so the
+// result is too. Linear: one multiply-add; log domain: one log-sum-exp.
+template <bool Log>
+[[gnu::always_inline]] inline double LoopyBP::damp(double fresh, double old) const {
+  if constexpr (Log) return logAdd(logKeep_ + fresh, logDamp_ + old);
+  else return fresh + p_.damping * (old - fresh);
+}
+
+namespace bp {
+
+// Binary pairwise message in registers, undamped: out(x) ∝ SUM_y t[2x + y] c(y) with the
+// cavity c ∝ (p0 m1, p1 m0) (linear; log: p - m), where p is the sender's belief product
+// and m the message it received from this factor (P / m without a division). A zero m0
+// makes p0 = 0 too, so both entries vanish and the sum test sends it to the careful
+// path. False when the careful path is needed (a tiny or zero product).
 template <bool Log, bool Max>
-[[gnu::always_inline]] inline bool LoopyBP::pairMessage(const PairEdge& pe, const double* M, const double* P,
-                                                        double& o0, double& o1) const {
-  // Cavity of j: its belief product without this factor's message m = (m0, m1). In
-  // linear space P / m ∝ (P0 * m1, P1 * m0), with no division. A zero m0 makes P0 = 0
-  // too, so both entries vanish and the sum test below sends it to the careful path.
-  const double p0 = P[pe.prodJ], p1 = P[pe.prodJ + 1], m0 = M[pe.rev], m1 = M[pe.rev + 1];
+[[gnu::always_inline]] inline bool pairKernel(const double* t, double p0, double p1, double m0, double m1, double& o0,
+                                              double& o1) {
   double c0, c1;
   if constexpr (Log) {
-    if (m0 == bp::kNegInf || m1 == bp::kNegInf) return false;
+    if (m0 == kNegInf || m1 == kNegInf) return false;
     c0 = p0 - m0;
     c1 = p1 - m1;
   } else {
@@ -212,26 +214,26 @@ template <bool Log, bool Max>
   }
   if constexpr (Log) {
     if constexpr (Max) {
-      o0 = std::max(pe.t[0] + c0, pe.t[1] + c1);
-      o1 = std::max(pe.t[2] + c0, pe.t[3] + c1);
+      o0 = std::max(t[0] + c0, t[1] + c1);
+      o1 = std::max(t[2] + c0, t[3] + c1);
     } else {
-      o0 = logAdd(pe.t[0] + c0, pe.t[1] + c1);
-      o1 = logAdd(pe.t[2] + c0, pe.t[3] + c1);
+      o0 = logAdd(t[0] + c0, t[1] + c1);
+      o1 = logAdd(t[2] + c0, t[3] + c1);
     }
     const double lse = logAdd(o0, o1);
-    if (lse == bp::kNegInf) return false;
+    if (lse == kNegInf) return false;
     o0 -= lse;
     o1 -= lse;
   } else {
     if constexpr (Max) {
-      o0 = std::max(pe.t[0] * c0, pe.t[1] * c1);
-      o1 = std::max(pe.t[2] * c0, pe.t[3] * c1);
+      o0 = std::max(t[0] * c0, t[1] * c1);
+      o1 = std::max(t[2] * c0, t[3] * c1);
     } else {
-      o0 = pe.t[0] * c0 + pe.t[1] * c1;
-      o1 = pe.t[2] * c0 + pe.t[3] * c1;
+      o0 = t[0] * c0 + t[1] * c1;
+      o1 = t[2] * c0 + t[3] * c1;
     }
     const double sum = o0 + o1;
-    if (!(sum > bp::kTiny)) return false;  // zero, or small enough to need rescaling
+    if (!(sum > kTiny)) return false;  // zero, or small enough to need rescaling
     const double inv = 1.0 / sum;
     o0 *= inv;
     o1 *= inv;
@@ -239,39 +241,59 @@ template <bool Log, bool Max>
   return true;
 }
 
+}  // namespace bp
+
+// Binary pairwise message into i from j (see bp::pairKernel).
 template <bool Log, bool Max>
-inline double LoopyBP::update(std::uint32_t e, const double* M, const double* P, double* dst, const double* old) {
+[[gnu::always_inline]] inline bool LoopyBP::pairMessage(const PairEdge& pe, const double* M, const double* P,
+                                                        double& o0, double& o1) const {
+  return bp::pairKernel<Log, Max>(pe.t, P[pe.prodJ], P[pe.prodJ + 1], M[pe.rev], M[pe.rev + 1], o0, o1);
+}
+
+template <bool Log, bool Max>
+inline double LoopyBP::update(std::uint32_t e, const double* M, const double* P, double* dst, const double* old,
+                              Work& w) const {
   double o0, o1;
-  if (fast_[e] && p_.damping == 0.0 && pairMessage<Log, Max>(pair_[e], M, P, o0, o1)) {
+  if (fast_[e] && pairMessage<Log, Max>(pair_[e], M, P, o0, o1)) {
+    if (p_.damping > 0.0) {
+      o0 = damp<Log>(o0, old[0]);
+      o1 = damp<Log>(o1, old[1]);
+    }
     const double diff = std::max(std::abs(bp::toLinValue<Log>(o0) - bp::toLinValue<Log>(old[0])),
                                  std::abs(bp::toLinValue<Log>(o1) - bp::toLinValue<Log>(old[1])));
     dst[0] = o0;
     dst[1] = o1;
     return diff;
   }
-  return updateGeneric<Log, Max>(e, M, dst, old);
+  return updateGeneric<Log, Max>(e, M, dst, old, w);
 }
 
 // Updates every message into v from (Min, Pin), writing (Mout, Pout); in place for the
 // sequential schedules. Returns the largest change.
 template <bool Log, bool Max>
-inline double LoopyBP::sweepVariable(std::uint32_t v, const double* Min, const double* Pin, double* Mout, double* Pout) {
+inline double LoopyBP::sweepVariable(std::uint32_t v, const double* Min, const double* Pin, double* Mout, double* Pout,
+                                     Work& w) const {
   const std::uint32_t eb = L_.varEdgeBegin[v], ee = L_.varEdgeBegin[v + 1], po = L_.psiOff[v];
   double md = 0.0;
-  if (fastVar_[v] && p_.damping == 0.0) {
+  if (fastVar_[v]) {
     // Binary variable with binary pairwise factors only: its new belief product is
     // accumulated on the way.
+    const bool damped = p_.damping > 0.0;
     double q0 = psi_[po], q1 = psi_[po + 1];
     for (std::uint32_t e = eb; e < ee; ++e) {
       const std::uint32_t off = L_.msgOff[e];
       double o0, o1;
       if (pairMessage<Log, Max>(pair_[e], Min, Pin, o0, o1)) {
+        if (damped) {
+          o0 = damp<Log>(o0, Min[off]);
+          o1 = damp<Log>(o1, Min[off + 1]);
+        }
         // Both messages sum to 1, so their two entries change by the same amount.
         md = std::max(md, std::abs(bp::toLinValue<Log>(o0) - bp::toLinValue<Log>(Min[off])));
         Mout[off] = o0;
         Mout[off + 1] = o1;
       } else {
-        md = std::max(md, updateGeneric<Log, Max>(e, Min, Mout + off, Min + off));
+        md = std::max(md, updateGeneric<Log, Max>(e, Min, Mout + off, Min + off, w));
         o0 = Mout[off];
         o1 = Mout[off + 1];
       }
@@ -288,15 +310,16 @@ inline double LoopyBP::sweepVariable(std::uint32_t v, const double* Min, const d
     return md;
   }
   for (std::uint32_t e = eb; e < ee; ++e)
-    md = std::max(md, update<Log, Max>(e, Min, Pin, Mout + L_.msgOff[e], Min + L_.msgOff[e]));
+    md = std::max(md, update<Log, Max>(e, Min, Pin, Mout + L_.msgOff[e], Min + L_.msgOff[e], w));
   refreshProd<Log>(v, Mout, Pout);
   return md;
 }
 
 template <bool Log, bool Max>
-[[gnu::noinline]] double LoopyBP::updateGeneric(std::uint32_t e, const double* M, double* dst, const double* old) {
-  double* out = out_.data();
-  if (!computeGeneric<Log, Max>(e, M, out))
+[[gnu::noinline]] double LoopyBP::updateGeneric(std::uint32_t e, const double* M, double* dst, const double* old,
+                                                Work& w) const {
+  double* out = w.out.data();
+  if (!computeGeneric<Log, Max>(e, M, out, w))
     inconsistent("the message to '" + g_.variable(L_.edgeVar[e]).name() + "' is zero");
   const double diff = finish<Log>(e, out, old);
   std::copy(out, out + L_.card[L_.edgeVar[e]], dst);

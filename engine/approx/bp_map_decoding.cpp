@@ -24,7 +24,7 @@ void LoopyBP::decodeMap(InferenceResult& r) {
   std::vector<std::uint32_t> queue;
   queue.reserve(n);
   std::vector<double> score(mc), best(mc);
-  double* cav = scratch_.data();
+  double* cav = work_[0].cav.data();
   for (std::uint32_t root = 0; root < n; ++root) {
     if (queued[root]) continue;
     queue.clear();
@@ -38,7 +38,7 @@ void LoopyBP::decodeMap(InferenceResult& r) {
         const Factor& f = g_.factor(a);
         bool ok = true;
         for (std::uint32_t p = 0; p < ar; ++p) {
-          states_[p] = 0;
+          work_[0].states[p] = 0;
           const std::uint32_t e2 = L_.factorEdges[fb + p], j = L_.edgeVar[e2];
           if (p != k && !fixed[j]) ok = ok && cavity<Log>(j, e2, M, cav + p * mc);
         }
@@ -49,13 +49,13 @@ void LoopyBP::decodeMap(InferenceResult& r) {
           for (std::uint32_t p = 0; p < ar && val != kNegInf; ++p) {
             if (p == k) continue;
             const VarId j = f.vars()[p];
-            if (fixed[j]) val = states_[p] == x[j] ? val : kNegInf;
-            else val += toLogValue<Log>(cav[p * mc + states_[p]]);
+            if (fixed[j]) val = work_[0].states[p] == x[j] ? val : kNegInf;
+            else val += toLogValue<Log>(cav[p * mc + work_[0].states[p]]);
           }
-          best[states_[k]] = std::max(best[states_[k]], val);
+          best[work_[0].states[k]] = std::max(best[work_[0].states[k]], val);
           for (std::uint32_t p = 0; p < ar; ++p) {
-            if (++states_[p] < f.cards()[p]) break;
-            states_[p] = 0;
+            if (++work_[0].states[p] < f.cards()[p]) break;
+            work_[0].states[p] = 0;
           }
         }
         for (std::uint32_t s = 0; s < c; ++s) score[s] += best[s];

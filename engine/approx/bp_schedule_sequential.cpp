@@ -17,7 +17,7 @@ LoopyBP::ScheduleRun LoopyBP::runSequential(const Stopwatch& clock) {
     double md = 0.0;
     double *M = msg_.data(), *P = prod_.data();
     for (std::uint32_t v = 0; v < n; ++v)
-      md = std::max(md, sweepVariable<Log, Max>(v, M, P, M, P));
+      md = std::max(md, sweepVariable<Log, Max>(v, M, P, M, P, work_[0]));
     return md;
   });
 }

@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <ostream>
+#include <sstream>
 #include <utility>
 
 #include "engine/approx/bp_kernels.h"
@@ -33,6 +35,21 @@ std::optional<BPSchedule> parseBPSchedule(const std::string& name) {
   return std::nullopt;
 }
 
+std::string toString(BPFallback f) {
+  switch (f) {
+    case BPFallback::None: return "none";
+    case BPFallback::Damping: return "damping";
+    case BPFallback::Residual: return "residual";
+  }
+  return "unknown";
+}
+
+std::optional<BPFallback> parseBPFallback(const std::string& name) {
+  for (BPFallback f : {BPFallback::None, BPFallback::Damping, BPFallback::Residual})
+    if (toString(f) == name) return f;
+  return std::nullopt;
+}
+
 LoopyBP::LoopyBP(FactorGraph g, Params p) : LoopyBP(std::move(g), Evidence{}, p) {}
 
 LoopyBP::LoopyBP(FactorGraph g, const Evidence& e, Params p)
@@ -40,10 +57,8 @@ LoopyBP::LoopyBP(FactorGraph g, const Evidence& e, Params p)
   e_.validate(g_);
   setParams(p);
   const std::size_t n = L_.numVariables(), nf = L_.numFactors(), ne = L_.numEdges();
-  scratch_.assign(std::max<std::size_t>(1, L_.maxArity) * L_.maxCard, 0.0);
-  out_.assign(L_.maxCard, 0.0);
-  acc_.assign(L_.maxCard, 0.0);
-  states_.assign(std::max<std::size_t>(1, L_.maxArity), 0);
+  work_.resize(1);
+  makeWork(work_[0]);
   table_.assign(L_.tableOff[nf], 0.0);
   logScale_.assign(nf, 0.0);
   psi_.assign(L_.psiOff[n], 0.0);
@@ -65,13 +80,29 @@ void LoopyBP::setParams(const Params& p) {
   LOCI_REQUIRE(p.damping >= 0.0 && p.damping < 1.0, "loopy BP: damping must be in [0, 1)");
   LOCI_REQUIRE(p.tolerance >= 0.0, "loopy BP: tolerance must be >= 0");
   LOCI_REQUIRE(!(p.maxSeconds < 0.0) && !std::isnan(p.maxSeconds), "loopy BP: time limit must be >= 0");
+  LOCI_REQUIRE(p.fallbackDamping > 0.0 && p.fallbackDamping < 1.0, "loopy BP: fallback damping must be in (0, 1)");
+  LOCI_REQUIRE(p.oscillationWindow > 0, "loopy BP: the oscillation window must be at least one pass");
   const bool convert = warm_ && p.logDomain != p_.logDomain;
   if (convert)
     for (double& m : msg_) m = p.logDomain ? (m > 0.0 ? std::log(m) : kNegInf) : std::exp(m);
   const bool reload = p.logDomain != p_.logDomain;
   p_ = p;
-  rng_.seed(p.seed);
+  setDamping(p.damping);
+  rng_ = SeededRandom(p.seed);
   if (reload && !(logScale_.empty() && psiLogScale_.empty())) loadAll();  // not during construction
+}
+
+void LoopyBP::setDamping(double d) {
+  p_.damping = d;
+  logDamp_ = d > 0.0 ? std::log(d) : kNegInf;
+  logKeep_ = std::log1p(-d);
+}
+
+void LoopyBP::makeWork(Work& w) const {
+  w.cav.assign(std::max<std::size_t>(1, L_.maxArity) * L_.maxCard, 0.0);
+  w.out.assign(L_.maxCard, 0.0);
+  w.acc.assign(L_.maxCard, 0.0);
+  w.states.assign(std::max<std::size_t>(1, L_.maxArity), 0);
 }
 
 void LoopyBP::setFactor(std::size_t i, Factor f) {
@@ -263,32 +294,78 @@ InferenceResult LoopyBP::runImpl() {
   const std::uint32_t n = static_cast<std::uint32_t>(L_.numVariables());
   for (std::uint32_t v = 0; v < n; ++v) refreshProd<Log>(v, msg_.data(), prod_.data());
 
+  std::vector<RunStage> stages;
   ScheduleRun s;
-  if (L_.numEdges() == 0) {
-    s.stop = StopReason::Converged;
-  } else {
-    switch (p_.schedule) {
-      case BPSchedule::Parallel: s = runParallel<Log, Max>(clock); break;
-      case BPSchedule::Sequential: s = runSequential<Log, Max>(clock); break;
-      case BPSchedule::Random: s = runRandom<Log, Max>(clock); break;
-      case BPSchedule::Residual: s = runResidual<Log, Max>(clock); break;
-    }
-  }
+  if (L_.numEdges() == 0) s.stop = StopReason::Converged;
+  else if (p_.fallback == BPFallback::None) s = runSchedule<Log, Max>(clock);
+  else s = runStages<Log, Max>(clock, stages);
 
   InferenceResult r;
   r.method = "bp";
   r.stop = s.stop;
   r.iterations = s.passes;
+  r.updates = s.updates;
   r.maxDiff = s.maxDiff;
+  r.stages = std::move(stages);
   beliefs<Log, Max>(r);
   if constexpr (Max) decodeMap<Log>(r);
   r.seconds = clock.seconds();
   return r;
 }
 
+template <bool Log, bool Max>
+LoopyBP::ScheduleRun LoopyBP::runSchedule(const Stopwatch& clock) {
+  switch (p_.schedule) {
+    case BPSchedule::Parallel: return runParallel<Log, Max>(clock);
+    case BPSchedule::Sequential: return runSequential<Log, Max>(clock);
+    case BPSchedule::Random: return runRandom<Log, Max>(clock);
+    case BPSchedule::Residual: return runResidual<Log, Max>(clock);
+  }
+  throw InvalidArgument("loopy BP: unknown schedule");
+}
+
+template <bool Log, bool Max>
+LoopyBP::ScheduleRun LoopyBP::runStages(const Stopwatch& clock, std::vector<RunStage>& stages) {
+  const Params user = p_;
+  auto restore = [&] {
+    detectOscillation_ = false;
+    p_.maxIterations = user.maxIterations;
+    p_.schedule = user.schedule;
+    setDamping(user.damping);
+  };
+  ScheduleRun total;
+  try {
+    for (int raised = 0;; ++raised) {
+      // Damping is raised at most three times; the last stage runs to a limit.
+      detectOscillation_ = p_.schedule != BPSchedule::Residual && !(p_.fallback == BPFallback::Damping && raised == 3);
+      std::ostringstream what;
+      what << toString(p_.schedule);
+      if (p_.damping > 0.0) what << ", damping " << p_.damping;
+      const ScheduleRun s = runSchedule<Log, Max>(clock);
+      total.passes += s.passes;
+      total.updates += s.updates;
+      total.maxDiff = s.maxDiff;
+      total.stop = s.stop;
+      stages.push_back({what.str(), s.passes, s.maxDiff, s.stop});
+      if (s.stop != StopReason::Oscillation) break;
+      p_.maxIterations -= s.passes;
+      if (p_.fallback == BPFallback::Residual) p_.schedule = BPSchedule::Residual;
+      else setDamping(p_.damping < p_.fallbackDamping ? p_.fallbackDamping : 1.0 - 0.5 * (1.0 - p_.damping));
+    }
+  } catch (...) {
+    restore();
+    throw;
+  }
+  restore();
+  if (stages.size() == 1) stages.clear();  // it never changed course
+  return total;
+}
+
 LoopyBP::ScheduleRun LoopyBP::passLoop(const Stopwatch& clock, const std::function<double()>& pass) {
   const double tol = p_.tolerance;
   ScheduleRun s;
+  double best = std::numeric_limits<double>::infinity();
+  std::size_t bestPass = 0;
   while (s.passes < p_.maxIterations) {
     if (clock.seconds() > p_.maxSeconds) {
       s.stop = StopReason::TimeLimit;
@@ -296,10 +373,18 @@ LoopyBP::ScheduleRun LoopyBP::passLoop(const Stopwatch& clock, const std::functi
     }
     const double md = pass();
     ++s.passes;
+    s.updates += L_.numEdges();
     s.maxDiff = md;
     if (p_.progress) p_.progress({s.passes, md, clock.seconds()});
     if (md <= tol) {
       s.stop = StopReason::Converged;
+      break;
+    }
+    if (md < best) {
+      best = md;
+      bestPass = s.passes;
+    } else if (detectOscillation_ && s.passes - bestPass >= p_.oscillationWindow) {
+      s.stop = StopReason::Oscillation;
       break;
     }
   }

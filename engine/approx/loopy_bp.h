@@ -19,24 +19,42 @@
 // a zero or a product near underflow takes the general path (explicit cavities with
 // rescaling, then log arithmetic), so results do not depend on the shortcut.
 //
-// Damping with weight d is geometric (a mixture in the log domain) in both modes,
-//   m <- normalise(m_old^d * m_new^(1-d)),
-// so linear and log-domain runs follow the same iterates, and a zero stays sound.
+// Damping with weight d mixes each new (normalised) message with the old one,
+//   m <- (1 - d) * m_new + d * m_old,
+// in both domains (log domain: a log-sum-exp), so linear and log-domain runs follow the
+// same iterates; the fixed points are those of undamped BP. In the linear domain that
+// is one multiply-add per entry, so a damped update costs what an undamped one costs.
 // The change of a message is the largest absolute difference of its (linear,
 // normalised) entries; a run has converged when no message changed by more than the
 // tolerance during a pass.
 //
 // Schedules. A pass updates every message once:
-//   Parallel    all messages from the previous pass's messages (flooding);
+//   Parallel    all messages from the previous pass's messages (flooding); with
+//               Params::threads > 1 the variables are split among threads, with the
+//               same result at any thread count;
 //   Sequential  in place, variable by variable in VarId order, each variable's incoming
 //               messages in factor order (Gauss-Seidel);
-//   Random      like Sequential, with the variable order reshuffled each pass from an
-//               RNG seeded by Params::seed;
-//   Residual    always the message whose recomputation changes most (an indexed
-//               max-heap of residuals); a pass is as many updates as there are edges
-//               (edges: variable-factor pairs of factors of arity >= 2).
-// The time limit is checked between passes (Residual: every 1024 updates), and
+//   Random      like Sequential, in a fresh random order each pass from a SeededRandom
+//               seeded by Params::seed: blocks of 64 consecutive variables in random
+//               order, each block's variables in random order (so a pass keeps the
+//               memory locality of Sequential);
+//   Residual    always the variable whose incoming messages would change most (their
+//               largest residual), all its incoming messages at once; residuals are
+//               exact, kept for every message, and the variables' keys in an indexed
+//               max-heap bound them from above (raised at once, lowered lazily when a
+//               variable comes to the top). Converged means every residual <= tolerance.
+//               A pass is as many message updates as there are edges (edges:
+//               variable-factor pairs of factors of arity >= 2).
+// The time limit is checked between passes (Residual: every 256 variable updates), and
 // Params::progress, when set, is called after each pass.
+//
+// Oscillation (Params::fallback): a run of the pass schedules whose largest change has
+// not reached a new minimum for Params::oscillationWindow passes is oscillating. With
+// BPFallback::Damping the run then continues with damping raised (to
+// Params::fallbackDamping, then halving 1 - d at each further oscillation, up to three
+// times); with BPFallback::Residual it continues on the Residual schedule from the
+// current messages. Each stage is reported in InferenceResult::stages (what ran, its
+// passes and why it ended; StopReason::Oscillation for an abandoned stage).
 //
 // log Z is the Bethe approximation -F_Bethe (exact on trees):
 //   log Z ≈ sum_a sum_x b_a log(f_a / b_a) + sum_i [ sum_x b_i log psi_i
@@ -74,11 +92,11 @@
 #include <iosfwd>
 #include <limits>
 #include <optional>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "engine/approx/bp_layout.h"
+#include "engine/base/seeded_random.h"
 #include "engine/graph/evidence.h"
 #include "engine/graph/factor_graph.h"
 #include "engine/graph/inference_result.h"
@@ -89,10 +107,15 @@ class Stopwatch;
 
 enum class BPSchedule { Parallel, Sequential, Random, Residual };
 enum class BPSemiring { SumProduct, MaxProduct };
+// What a pass schedule does when it oscillates (see above).
+enum class BPFallback { None, Damping, Residual };
 
 std::string toString(BPSchedule s);
 // "parallel", "sequential", "random", "residual"; nullopt otherwise.
 std::optional<BPSchedule> parseBPSchedule(const std::string& name);
+std::string toString(BPFallback f);
+// "none", "damping", "residual"; nullopt otherwise.
+std::optional<BPFallback> parseBPFallback(const std::string& name);
 
 // What a run reports between passes (LoopyBPParams::progress).
 struct BPProgress {
@@ -111,6 +134,10 @@ struct LoopyBPParams {
   double maxSeconds = std::numeric_limits<double>::infinity();  // wall-time limit of run()
   std::uint64_t seed = 1;     // for the Random schedule
   bool factorBeliefs = true;  // fill InferenceResult::factorMarginals
+  std::size_t threads = 1;    // Parallel schedule: threads (0: one per hardware thread)
+  BPFallback fallback = BPFallback::None;  // when a pass schedule oscillates
+  std::size_t oscillationWindow = 50;      // passes without a new smallest change: oscillating
+  double fallbackDamping = 0.5;            // BPFallback::Damping: the first damping tried
   // Called after every pass (Residual: every pass-worth of updates), e.g. to show
   // progress; empty: not called.
   std::function<void(const BPProgress&)> progress;
@@ -157,6 +184,13 @@ class LoopyBP {
     std::uint32_t rev, prodJ;  // offsets of the message m_{a->j} and of j's belief product
   };
 
+  // Scratch memory of the generic kernels, one per thread.
+  struct Work {
+    std::vector<double> cav;             // cavities: maxArity * maxCard
+    std::vector<double> out, acc;        // one message
+    std::vector<std::uint32_t> states;   // odometer
+  };
+
   void loadAll();
   void loadFactor(std::size_t a);
   void loadPsi(VarId v);
@@ -166,12 +200,17 @@ class LoopyBP {
 
   // How a schedule's run ended.
   struct ScheduleRun {
-    std::size_t passes = 0;
+    std::size_t passes = 0, updates = 0;
     double maxDiff = 0.0;
     StopReason stop = StopReason::IterationLimit;
   };
 
   template <bool Log, bool Max> InferenceResult runImpl();
+  template <bool Log, bool Max> ScheduleRun runSchedule(const Stopwatch& clock);
+  // The stages of a run with a fallback; p_ is the user's again afterwards.
+  template <bool Log, bool Max> ScheduleRun runStages(const Stopwatch& clock, std::vector<RunStage>& stages);
+  void setDamping(double d);
+  void makeWork(Work& w) const;
   // The schedules, one unit each (bp_schedule_<name>.cpp): each runs from the current
   // messages to convergence or a limit, keeping prod_ up to date.
   template <bool Log, bool Max> ScheduleRun runParallel(const Stopwatch& clock);
@@ -184,15 +223,16 @@ class LoopyBP {
 
   // Kernels (bp_kernels.h).
   template <bool Log> bool cavity(std::uint32_t j, std::uint32_t exclude, const double* M, double* out) const;
-  template <bool Log, bool Max> bool computeGeneric(std::uint32_t e, const double* M, double* out);
+  template <bool Log, bool Max> bool computeGeneric(std::uint32_t e, const double* M, double* out, Work& w) const;
   template <bool Log> void refreshProd(std::uint32_t v, const double* M, double* P) const;
   template <bool Log, bool Max>
-  double sweepVariable(std::uint32_t v, const double* Min, const double* Pin, double* Mout, double* Pout);
-  template <bool Log> double finish(std::uint32_t e, double* out, const double* old);
+  double sweepVariable(std::uint32_t v, const double* Min, const double* Pin, double* Mout, double* Pout, Work& w) const;
+  template <bool Log> double finish(std::uint32_t e, double* out, const double* old) const;
+  template <bool Log> double damp(double fresh, double old) const;
   template <bool Log, bool Max>
-  double update(std::uint32_t e, const double* M, const double* P, double* dst, const double* old);
+  double update(std::uint32_t e, const double* M, const double* P, double* dst, const double* old, Work& w) const;
   template <bool Log, bool Max>
-  double updateGeneric(std::uint32_t e, const double* M, double* dst, const double* old);
+  double updateGeneric(std::uint32_t e, const double* M, double* dst, const double* old, Work& w) const;
   template <bool Log, bool Max>
   bool pairMessage(const PairEdge& pe, const double* M, const double* P, double& o0, double& o1) const;
   // Results (bp_beliefs.cpp, bp_map_decoding.cpp).
@@ -211,12 +251,12 @@ class LoopyBP {
   std::vector<std::uint8_t> fast_;     // edge uses pair_
   std::vector<std::uint8_t> fastVar_;  // binary variable whose edges are all fast
   std::vector<double> msg_, next_;
-  std::vector<double> scratch_;            // cavities: maxArity * maxCard
-  std::vector<double> out_, acc_;          // one message
-  std::vector<std::uint32_t> states_;      // odometer
+  std::vector<Work> work_;                 // one per thread (work_[0]: the caller's)
   std::vector<std::uint32_t> order_;       // Random schedule
-  std::mt19937_64 rng_;
+  SeededRandom rng_;
+  double logDamp_ = 0.0, logKeep_ = 0.0;  // log d and log(1 - d), for log-domain damping
   bool warm_ = false;
+  bool detectOscillation_ = false;  // passLoop gives up an oscillating stage
 };
 
 }  // namespace loci

@@ -1,6 +1,7 @@
 #include "engine/base/seeded_random.h"
 
 #include <cmath>
+#include <utility>
 
 #include "engine/base/error.h"
 
@@ -20,6 +21,19 @@ bool SeededRandom::bernoulli(double p) { return uniform() < p; }
 std::size_t SeededRandom::index(std::size_t n) {
   LOCI_REQUIRE(n > 0, "index() needs n > 0");
   return static_cast<std::size_t>(uniform() * static_cast<double>(n)) % n;
+}
+
+void SeededRandom::shuffle(std::span<std::uint32_t> items) {
+  LOCI_REQUIRE(items.size() <= 0xFFFFFFFFu, "shuffle: at most 2^32 - 1 items");
+  for (std::size_t i = items.size(); i > 1; --i) {
+    const auto n = static_cast<std::uint32_t>(i);
+    std::uint64_t m = (next() >> 32) * n;
+    if (static_cast<std::uint32_t>(m) < n) {
+      const std::uint32_t reject = (0u - n) % n;  // 2^32 mod n: draws below it are biased
+      while (static_cast<std::uint32_t>(m) < reject) m = (next() >> 32) * n;
+    }
+    std::swap(items[i - 1], items[m >> 32]);
+  }
 }
 
 std::size_t SeededRandom::categorical(std::span<const double> weights) {

@@ -21,6 +21,9 @@ class SeededRandom {
   std::size_t categorical(std::span<const double> weights);
   // Poisson(lambda) by inversion of the cdf (fine for the small rates of room objects).
   std::size_t poisson(double lambda);
+  // Fisher-Yates: every order of the items equally likely (bounded draws by Lemire's
+  // multiply-and-reject, no division in the common case).
+  void shuffle(std::span<std::uint32_t> items);
 
  private:
   std::uint64_t state_;

@@ -15,6 +15,7 @@ std::string toString(StopReason r) {
     case StopReason::Converged: return "converged";
     case StopReason::IterationLimit: return "iteration limit";
     case StopReason::TimeLimit: return "time limit";
+    case StopReason::Oscillation: return "oscillation";
   }
   return "unknown";
 }
@@ -25,8 +26,12 @@ void InferenceResult::print(std::ostream& os, const FactorGraph* g) const {
   os << "method: " << method << "  stop: " << toString(stop) << "  iterations: " << iterations
      << "  max change: " << std::setprecision(3) << std::scientific << maxDiff << std::defaultfloat
      << "  time: " << std::setprecision(4) << seconds << " s\n";
+  for (const RunStage& st : stages)
+    os << "  stage: " << st.what << ", " << st.iterations << " iterations, max change " << std::setprecision(3)
+       << std::scientific << st.maxDiff << std::defaultfloat << ", " << toString(st.stop) << "\n";
   os << std::setprecision(10);
   if (logZ) os << "log Z: " << *logZ << "\n";
+  if (logZUpperBound) os << "log Z upper bound: " << *logZUpperBound << "\n";
   if (map) {
     os << "MAP: log score " << map->logScore;
     if (map->logProbability) os << ", log probability " << *map->logProbability;
@@ -40,6 +45,7 @@ void InferenceResult::print(std::ostream& os, const FactorGraph* g) const {
       if (var) os << " " << var->states()[s] << "=";
       else os << " ";
       os << marginals[v][s];
+      if (v < marginalErrors.size() && s < marginalErrors[v].size()) os << " (+-" << marginalErrors[v][s] << ")";
     }
     if (map && v < map->assignment.size())
       os << "   map: " << (var ? var->states()[map->assignment[v]] : std::to_string(map->assignment[v]));

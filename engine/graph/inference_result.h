@@ -18,6 +18,7 @@ enum class StopReason {
   Converged,       // largest message change fell below the tolerance
   IterationLimit,  // ran out of iterations first
   TimeLimit,       // ran out of time first
+  Oscillation,     // the change stopped decreasing: the stage was given up for the next
 };
 std::string toString(StopReason r);
 
@@ -29,6 +30,15 @@ struct MapResult {
   bool exact = false;                    // proven optimal (exact method)
 };
 
+// One stage of a run that changes course on the way (loopy BP with a fallback): what
+// ran, for how long, and why it ended.
+struct RunStage {
+  std::string what;            // e.g. "sequential", "sequential, damping 0.5", "residual"
+  std::size_t iterations = 0;  // passes
+  double maxDiff = 0.0;        // largest change of its last pass
+  StopReason stop = StopReason::IterationLimit;
+};
+
 struct InferenceResult {
   std::string method;
   std::vector<std::vector<double>> marginals;  // per VarId, normalised
@@ -37,8 +47,14 @@ struct InferenceResult {
   std::optional<MapResult> map;
   StopReason stop = StopReason::Exact;
   std::size_t iterations = 0;
+  std::size_t updates = 0;  // elementary steps: BP message updates, Gibbs draws (0: not counted)
   double maxDiff = 0.0;  // final largest message change (0 for exact methods)
   double seconds = 0.0;
+  // Sampling methods: the Monte-Carlo standard error of each marginal entry.
+  std::vector<std::vector<double>> marginalErrors;
+  // A proven upper bound on log Z (tree-reweighted BP at convergence).
+  std::optional<double> logZUpperBound;
+  std::vector<RunStage> stages;  // in order; empty when the method ran as one stage
 
   bool converged() const { return stop == StopReason::Exact || stop == StopReason::Converged; }
   // A readable table; names come from g when given.
