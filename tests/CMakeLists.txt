@@ -11,7 +11,7 @@ foreach(area ${areas})
       set(exe loci_tests_${area})
       add_executable(${exe} ${srcs})
       target_include_directories(${exe} PRIVATE ${LOCI_ROOT})
-      target_link_libraries(${exe} PRIVATE $<$<STREQUAL:${area},bindings>:loci_c> loci_sim loci_map loci_scene loci_perception loci_geometry loci_kb loci_dsl loci_engine GTest::gtest_main GTest::gmock)
+      target_link_libraries(${exe} PRIVATE $<$<STREQUAL:${area},bindings>:loci_c> loci_sim loci_search loci_map loci_scene loci_perception loci_geometry loci_kb loci_dsl loci_engine GTest::gtest_main GTest::gmock)
       target_compile_definitions(${exe} PRIVATE
         LOCI_SOURCE_DIR="${LOCI_ROOT}"
         LOCI_SHARED_DIR="${LOCI_SHARED_DIR}"
@@ -30,4 +30,8 @@ if(TARGET loci_python)
            COMMAND ${LOCI_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bindings/test_python_map_scene.py ${LOCI_ROOT}
                    $<TARGET_FILE:loci>)
   set_tests_properties(python.map_and_scene PROPERTIES ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:loci_python>" LABELS bindings)
+  add_test(NAME python.search
+           COMMAND ${LOCI_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bindings/test_python_search.py ${LOCI_ROOT}
+                   $<TARGET_FILE:loci>)
+  set_tests_properties(python.search PROPERTIES ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:loci_python>" LABELS bindings)
 endif()

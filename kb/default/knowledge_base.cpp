@@ -2,6 +2,9 @@
 
 #include <ostream>
 
+#include <yaml-cpp/yaml.h>
+
+#include "engine/base/data_files.h"
 #include "engine/base/error.h"
 #include "kb/default/default_knowledge_reader.h"
 
@@ -58,7 +61,22 @@ void KnowledgeBase::print(std::ostream& os) const {
   knowledge_.print(os);
 }
 
-std::string KnowledgeBase::defaultFile(const std::string& root) { return root + "/kb/default/conceptual-map.yaml"; }
+std::string KnowledgeBase::defaultFile() { return DataFiles::find("kb/default/conceptual-map.yaml"); }
+
+bool KnowledgeBase::isKnowledgeFile(const std::string& file) {
+  YAML::Node doc;
+  try {
+    doc = YAML::LoadFile(file);
+  } catch (const YAML::BadFile&) {
+    throw FormatError(file, 0, "cannot open the file");
+  } catch (const YAML::Exception& e) {
+    throw FormatError(file, e.mark.line >= 0 ? static_cast<std::size_t>(e.mark.line) + 1 : 0, e.msg);
+  }
+  const YAML::Node& root = doc;  // const: operator[] must not add the key
+  if (!root.IsMap() || !root["schema"] || !root["schema"].IsScalar()) return false;
+  const std::string schema = DefaultKnowledgeReader::kSchema;
+  return root["schema"].Scalar().rfind(schema.substr(0, schema.find('/') + 1), 0) == 0;
+}
 
 ValueOrigin KnowledgeBase::provenance(const std::string& key) const {
   const auto s = segments(key);
@@ -88,9 +106,12 @@ ValueOrigin KnowledgeBase::provenance(const std::string& key) const {
   if (s.size() == 4 && s[0] == "detectors" && knowledge_.findObjectClass(s[2]) &&
       (s[3] == "true_positive" || s[3] == "true_negative"))
     return viaDefault("detectors/default/" + s[3]);
+  if (s.size() == 4 && s[0] == "relations" && s[1] != "default" && (s[2] == "on" || s[2] == "in"))
+    return viaDefault("relations/default/" + s[2]);
   throw InvalidArgument("no knowledge value at '" + key +
                         "' (keys are YAML paths such as connectivity/A/B, properties/P/given/C, "
-                        "objects/classes/K/given/C, detectors/CONTEXT/K/true_positive; docs/knowledge-base.md)");
+                        "objects/classes/K/given/C, detectors/CONTEXT/K/true_positive, relations/T/on/L; "
+                        "docs/knowledge-base.md)");
 }
 
 }  // namespace loci
