@@ -17,9 +17,10 @@ struct InferArgs {
   std::string model, evidence, answers;
   Method method = Method::JunctionTree;
   BPSchedule schedule = BPSchedule::Sequential;
+  BPFallback fallback = BPFallback::None;
   Ordering ordering = Ordering::Best;
   double damping = 0.0, tol = 1e-9, maxSeconds = 0.0, maxClique = double(std::size_t{1} << 27);
-  std::size_t maxIter = 10000;
+  std::size_t maxIter = 10000, threads = 1;
   bool map = false, json = false, logDomain = false;
 };
 
@@ -36,6 +37,8 @@ void runInfer(const InferArgs& a) {
   o.bp.tolerance = a.tol;
   o.bp.maxIterations = a.maxIter;
   o.bp.logDomain = a.logDomain;
+  o.bp.fallback = a.fallback;
+  o.bp.threads = a.threads;
   if (a.maxSeconds > 0) o.bp.maxSeconds = a.maxSeconds;
   double shownAt = 0.0;
   if (a.method == Method::LoopyBP && !a.json) {
@@ -95,6 +98,15 @@ const CommandRegistrar registrar([](CLI::App& app) {
       ->transform(CLI::CheckedTransformer(schedules, CLI::ignore_case).description(""))
       ->type_name("parallel|sequential|random|residual")
       ->default_str("sequential");
+  const std::map<std::string, BPFallback> fallbacks{
+      {"none", BPFallback::None}, {"damping", BPFallback::Damping}, {"residual", BPFallback::Residual}};
+  cmd->add_option("--fallback", args->fallback,
+                  "BP: when a pass schedule oscillates, continue with raised damping or the residual schedule")
+      ->transform(CLI::CheckedTransformer(fallbacks, CLI::ignore_case).description(""))
+      ->type_name("none|damping|residual")
+      ->default_str("none");
+  cmd->add_option("--threads", args->threads, "BP parallel schedule: threads (0: one per hardware thread)")
+      ->capture_default_str();
   cmd->add_option("--damping", args->damping, "BP damping: weight of the old message, in [0, 1)")
       ->check(CLI::Range(0.0, 0.999999))
       ->capture_default_str();

@@ -56,6 +56,14 @@
 // current messages. Each stage is reported in InferenceResult::stages (what ran, its
 // passes and why it ended; StopReason::Oscillation for an abandoned stage).
 //
+// Threads (Params::threads, Parallel schedule only; at least 256 variables a thread,
+// so small graphs run on one): the variables are cut into contiguous ranges, each
+// message is computed from the previous pass alone, so the result is the same at any
+// thread count. run() and the setters are for one thread at a time; the const reads
+// (graph, evidence, params, layout, message, print) of a model that no thread is
+// running or changing may come from several threads at once, as may reads of an
+// InferenceResult (a plain value).
+//
 // log Z is the Bethe approximation -F_Bethe (exact on trees):
 //   log Z ≈ sum_a sum_x b_a log(f_a / b_a) + sum_i [ sum_x b_i log psi_i
 //                                                   + (d_i - 1) sum_x b_i log b_i ]

@@ -23,15 +23,15 @@ std::string toString(StopReason r) {
 void InferenceResult::print(std::ostream& os, const FactorGraph* g) const {
   const auto flags = os.flags();
   const auto prec = os.precision();
-  os << "method: " << method << "  stop: " << toString(stop) << "  iterations: " << iterations
-     << "  max change: " << std::setprecision(3) << std::scientific << maxDiff << std::defaultfloat
+  os << "method: " << method << "  stop: " << toString(stop) << "  iterations: " << iterations;
+  if (updates > 0) os << "  updates: " << updates;
+  os << "  max change: " << std::setprecision(3) << std::scientific << maxDiff << std::defaultfloat
      << "  time: " << std::setprecision(4) << seconds << " s\n";
   for (const RunStage& st : stages)
     os << "  stage: " << st.what << ", " << st.iterations << " iterations, max change " << std::setprecision(3)
        << std::scientific << st.maxDiff << std::defaultfloat << ", " << toString(st.stop) << "\n";
   os << std::setprecision(10);
   if (logZ) os << "log Z: " << *logZ << "\n";
-  if (logZUpperBound) os << "log Z upper bound: " << *logZUpperBound << "\n";
   if (map) {
     os << "MAP: log score " << map->logScore;
     if (map->logProbability) os << ", log probability " << *map->logProbability;
@@ -45,7 +45,6 @@ void InferenceResult::print(std::ostream& os, const FactorGraph* g) const {
       if (var) os << " " << var->states()[s] << "=";
       else os << " ";
       os << marginals[v][s];
-      if (v < marginalErrors.size() && s < marginalErrors[v].size()) os << " (+-" << marginalErrors[v][s] << ")";
     }
     if (map && v < map->assignment.size())
       os << "   map: " << (var ? var->states()[map->assignment[v]] : std::to_string(map->assignment[v]));

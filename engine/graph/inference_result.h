@@ -47,13 +47,9 @@ struct InferenceResult {
   std::optional<MapResult> map;
   StopReason stop = StopReason::Exact;
   std::size_t iterations = 0;
-  std::size_t updates = 0;  // elementary steps: BP message updates, Gibbs draws (0: not counted)
+  std::size_t updates = 0;  // elementary steps: BP message updates (0: not counted)
   double maxDiff = 0.0;  // final largest message change (0 for exact methods)
   double seconds = 0.0;
-  // Sampling methods: the Monte-Carlo standard error of each marginal entry.
-  std::vector<std::vector<double>> marginalErrors;
-  // A proven upper bound on log Z (tree-reweighted BP at convergence).
-  std::optional<double> logZUpperBound;
   std::vector<RunStage> stages;  // in order; empty when the method ran as one stage
 
   bool converged() const { return stop == StopReason::Exact || stop == StopReason::Converged; }

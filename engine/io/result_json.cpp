@@ -38,6 +38,14 @@ nlohmann::ordered_json resultToJson(const InferenceResult& r, const FactorGraph&
   j["stop_reason"] = toString(r.stop);
   j["iterations"] = r.iterations;
   j["max_diff"] = number(r.maxDiff);
+  if (r.updates > 0) j["updates"] = r.updates;
+  if (!r.stages.empty()) {
+    nlohmann::ordered_json stages = nlohmann::ordered_json::array();
+    for (const RunStage& st : r.stages)
+      stages.push_back({{"what", st.what}, {"iterations", st.iterations}, {"max_diff", number(st.maxDiff)},
+                        {"stop_reason", toString(st.stop)}});
+    j["stages"] = std::move(stages);
+  }
   j["seconds"] = r.seconds;
   return j;
 }

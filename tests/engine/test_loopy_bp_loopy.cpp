@@ -64,30 +64,6 @@ TEST(LoopyBP, AllSchedulesAndDomainsReachTheSameFixedPoint) {
     }
 }
 
-// A 5x5 Ising spin glass, f(s, t) = exp(J s t) with J ~ N(0, 1) and fields exp(h s),
-// h ~ N(0, 0.3^2); s in {-1, +1}. Seed 2 is a frustrated instance on which undamped BP
-// keeps cycling (found by trying seeds 1..6).
-FactorGraph spinGlass(std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> normal(0.0, 1.0);
-  const int n = 5;
-  FactorGraph g;
-  for (int i = 0; i < n * n; ++i) g.addVariable(Variable("s" + std::to_string(i), 2));
-  for (int r = 0; r < n; ++r)
-    for (int c = 0; c < n; ++c) {
-      const auto v = static_cast<VarId>(r * n + c);
-      auto pair = [&](VarId a, VarId b) {
-        const double j = normal(rng);
-        g.addFactor(Factor({a, b}, {2, 2}, {std::exp(j), std::exp(-j), std::exp(-j), std::exp(j)}));
-      };
-      if (c + 1 < n) pair(v, v + 1);
-      if (r + 1 < n) pair(v, static_cast<VarId>(v + n));
-      const double h = 0.3 * normal(rng);
-      g.addFactor(Factor({v}, {2}, {std::exp(-h), std::exp(h)}));
-    }
-  return g;
-}
-
 TEST(LoopyBP, DampingConvergesWhereUndampedBPCycles) {
   const FactorGraph g = spinGlass(2);
   LoopyBPParams p;
