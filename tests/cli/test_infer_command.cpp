@@ -9,6 +9,7 @@
 #include "engine/exact/brute_force.h"
 #include "engine/io/fg_format.h"
 #include "engine/io/uai_format.h"
+#include "tests/engine/bp_fixtures.h"
 #include "tests/support/random_models.h"
 #include "tests/support/run_command.h"
 #include "tests/support/temp_dir.h"
@@ -79,6 +80,29 @@ TEST_F(InferCommand, ReadsFgFilesByLabel) {
     const auto& m = j["marginals"][back.variable(v).name()];
     for (std::size_t s = 0; s < m.size(); ++s) EXPECT_NEAR(m[s].get<double>(), exact.marginals[v][s], 1e-9);
   }
+}
+
+// --fallback reports its stages in the JSON; --threads gives the single-thread answer.
+TEST_F(InferCommand, BPFallbackStagesAndThreads) {
+  const std::string fg = (dir_ / "glass.fg").string();
+  writeFgFile(fg, bp_test::spinGlass(2));
+  const auto r = testing::runCommand(testing::cli() + " infer " + fg +
+                                     " --method bp --fallback damping --max-iter 4000 --json");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["converged"].get<bool>());
+  ASSERT_GE(j["stages"].size(), 2u);
+  EXPECT_EQ(j["stages"][0]["what"], "sequential");
+  EXPECT_EQ(j["stages"][0]["stop_reason"], "oscillation");
+  EXPECT_GT(j["updates"].get<std::size_t>(), 0u);
+  auto parallel = [&](const std::string& threads) {
+    const auto p = testing::runCommand(testing::cli() + " infer " + fg +
+                                       " --method bp --schedule parallel --damping 0.5 --json --threads " + threads);
+    EXPECT_EQ(p.exitCode, 0) << p.err;
+    return nlohmann::json::parse(p.out)["marginals"];
+  };
+  EXPECT_EQ(parallel("1"), parallel("2"));
+  EXPECT_NE(testing::runCommand(testing::cli() + " infer " + fg + " --method bp --fallback sometimes").exitCode, 0);
 }
 
 TEST_F(InferCommand, MalformedFileNamesFileAndLine) {
