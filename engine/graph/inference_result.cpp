@@ -15,6 +15,7 @@ std::string toString(StopReason r) {
     case StopReason::Converged: return "converged";
     case StopReason::IterationLimit: return "iteration limit";
     case StopReason::TimeLimit: return "time limit";
+    case StopReason::Oscillation: return "oscillation";
   }
   return "unknown";
 }
@@ -22,9 +23,13 @@ std::string toString(StopReason r) {
 void InferenceResult::print(std::ostream& os, const FactorGraph* g) const {
   const auto flags = os.flags();
   const auto prec = os.precision();
-  os << "method: " << method << "  stop: " << toString(stop) << "  iterations: " << iterations
-     << "  max change: " << std::setprecision(3) << std::scientific << maxDiff << std::defaultfloat
+  os << "method: " << method << "  stop: " << toString(stop) << "  iterations: " << iterations;
+  if (updates > 0) os << "  updates: " << updates;
+  os << "  max change: " << std::setprecision(3) << std::scientific << maxDiff << std::defaultfloat
      << "  time: " << std::setprecision(4) << seconds << " s\n";
+  for (const RunStage& st : stages)
+    os << "  stage: " << st.what << ", " << st.iterations << " iterations, max change " << std::setprecision(3)
+       << std::scientific << st.maxDiff << std::defaultfloat << ", " << toString(st.stop) << "\n";
   os << std::setprecision(10);
   if (logZ) os << "log Z: " << *logZ << "\n";
   if (map) {
