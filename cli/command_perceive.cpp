@@ -1,6 +1,7 @@
-// `loci perceive FILE.json [--json]`: the perceived values of On and In for every
-// ordered pair with a non-base trajector (observation, geometric model, or none), as
-// the scene grounding will use them. A debugging aid for perception input.
+// `loci perceive FILE.json [--json] [--all]`: the perceived values of On and In for the
+// ordered pairs with a non-base trajector (observation, geometric model, or none), as
+// scene reasoning will use them. A debugging aid for perception input. Pairs that
+// geometry gives exactly 0 are counted, not listed, unless --all.
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -19,11 +20,15 @@ namespace {
 struct PerceiveOptions {
   std::string file;
   bool json = false;
+  bool all = false;
 };
 
 void runPerceive(const PerceiveOptions& o) {
   const Scene scene = loadPerceptionFile(o.file);
-  const auto relations = perceiveRelations(scene);
+  const auto relations = o.all ? perceiveRelations(scene) : perceiveSparse(scene);
+  std::size_t pairs = 0;
+  for (const auto& ob : scene.objects) pairs += ob.base ? 0 : 2 * (scene.objects.size() - 1);
+  const std::size_t omitted = pairs - relations.size();
   if (o.json) {
     nlohmann::ordered_json out;
     out["objects"] = nlohmann::ordered_json::array();
@@ -38,6 +43,7 @@ void runPerceive(const PerceiveOptions& o) {
       j["source"] = perceptionSourceName(r.source);
       out["relations"].push_back(j);
     }
+    out["omitted_geometric_zeros"] = omitted;
     std::cout << out.dump(2) << "\n";
     return;
   }
@@ -50,6 +56,7 @@ void runPerceive(const PerceiveOptions& o) {
     else p << "-";
     std::cout << std::setw(36) << name << std::setw(12) << p.str() << perceptionSourceName(r.source) << "\n";
   }
+  if (omitted > 0) std::cout << omitted << " more relations perceived as exactly 0 by geometry (--all lists them)\n";
 }
 
 const CommandRegistrar registrar([](CLI::App& app) {
@@ -57,6 +64,7 @@ const CommandRegistrar registrar([](CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("perceive", "Perceived On/In values of a perception JSON scene");
   cmd->add_option("file", opts->file, "perception JSON file (docs/perception-json.md)")->required();
   cmd->add_flag("--json", opts->json, "print JSON instead of a table");
+  cmd->add_flag("--all", opts->all, "list every pair, also those geometry gives exactly 0");
   cmd->callback([opts]() { runPerceive(*opts); });
 });
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "engine/base/error.h"
 
@@ -23,6 +24,11 @@ void OnTerms::print(std::ostream& os) const {
 
 double OnModel::distanceTerm(double d) const {
   return d >= 0.0 ? std::exp(-d / params_.separationFalloff) : std::exp(d / params_.penetrationFalloff);
+}
+
+double OnModel::zeroBeyondGap() const {
+  if (!(params_.negligible > 0.0)) return std::numeric_limits<double>::infinity();
+  return std::max(0.0, params_.separationFalloff * std::log(1.0 / params_.negligible));
 }
 
 namespace {

@@ -73,6 +73,10 @@ class OnModel {
 
   // D and V alone (cheap: no contact computation).
   double distanceTerm(double signedDistance) const;
+  // The gap beyond which D < negligible, so that ON is exactly 0 for any two shapes
+  // whose bounding boxes are further apart: separationFalloff * ln(1 / negligible), at
+  // least 0; infinity when negligible <= 0 (nothing is skipped).
+  double zeroBeyondGap() const;
   // The mean of D over signed distances uniform in [lo, hi] (closed form; D(lo) when
   // lo == hi): D integrated over a cell across which the distance varies.
   double averagedDistanceTerm(double lo, double hi) const;

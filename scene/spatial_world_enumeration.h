@@ -47,6 +47,7 @@
 namespace loci {
 
 struct SpatialWorldEnumerationParams {
+  UnlistedPairs unlisted = UnlistedPairs::Unperceived;  // what a pair not in `perceived` is
   double maxNodes = 2e9;  // placements tried before giving up (ModelTooLarge); <= 0: no limit
   // Pruning (0: none, exact). A partial world is dropped when even its best completion,
   // times the number of completions it could have, weighs less than pruneBelow times the
@@ -74,9 +75,9 @@ class SpatialWorldEnumeration {
   using Params = SpatialWorldEnumerationParams;
 
   // base[i]: object i is a base object (never a first argument). perceived: values of
-  // On/In(x, y) (entries without p, and On_t entries, are ignored). Throws
-  // InvalidArgument for more than 64 objects or a bad entry, InconsistentEvidence when
-  // no world has nonzero weight, ModelTooLarge past maxNodes.
+  // On/In(x, y) (On_t entries are ignored; with Params::unlisted = Unperceived, the
+  // default, so are entries without p). Throws InvalidArgument for a bad entry,
+  // InconsistentEvidence when no world has nonzero weight, ModelTooLarge past maxNodes.
   static SpatialWorlds run(const std::vector<bool>& base, const std::vector<PerceivedRelation>& perceived,
                            const Params& p = {});
 };

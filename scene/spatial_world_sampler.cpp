@@ -14,7 +14,8 @@ namespace loci {
 namespace {
 
 constexpr double kNegInf = -std::numeric_limits<double>::infinity();
-using Mask = SpatialForest::Mask;
+using Sets = ObjectSets;
+using Word = ObjectSets::Word;
 
 // One world in forest form, re-derived from (p, q).
 class State {
@@ -22,14 +23,13 @@ class State {
 
  public:
   explicit State(const SpatialForest& f)
-      : f_(f), p(static_cast<std::size_t>(f.size()), -1), q(p), in(p.size(), 0), l(p.size(), 0), mark_(p.size(), 0) {}
+      : f_(f), p(static_cast<std::size_t>(f.size()), -1), q(p), in(f.sets()), l(f.sets()), mark_(p.size(), 0) {}
 
   // Derives In and L in an order that places each object after its targets; the log
   // weight, or -inf when (p, q) is no world (a cycle or a failed check).
   double derive() {
     std::fill(mark_.begin(), mark_.end(), 0);
-    std::fill(in.begin(), in.end(), 0);
-    std::fill(l.begin(), l.end(), 0);
+    for (std::size_t x = 0; x < p.size(); ++x) Sets::clear(in[x], f_.words()), Sets::clear(l[x], f_.words());
     double w = 0.0;
     for (int x = 0; x < f_.size(); ++x) {
       if (f_.isBase(x) || mark_[static_cast<std::size_t>(x)] == 2) continue;
@@ -39,7 +39,7 @@ class State {
   }
 
   std::vector<int> p, q;
-  std::vector<Mask> in, l;
+  ObjectSets in, l;
 
  private:
   bool visit(int x, double& w) {
@@ -65,9 +65,9 @@ class State {
 
 SpatialSamples SpatialWorldSampler::run(const std::vector<bool>& base, const std::vector<PerceivedRelation>& perceived,
                                         const RelationValues& start, const Params& params) {
-  const SpatialForest forest(base, perceived);
+  const SpatialForest forest(base, perceived, params.unlisted);
   const int n = forest.size();
-  const std::size_t nn = base.size() * base.size();
+  const std::size_t words = forest.words();
   LOCI_REQUIRE(start.size() == base.size(), "spatial sampler: the start world has the wrong size");
   State s(forest);
   // The forests of the start world: p from On, q the innermost container (the one with
@@ -76,14 +76,14 @@ SpatialSamples SpatialWorldSampler::run(const std::vector<bool>& base, const std
     if (forest.isBase(x)) continue;
     const std::size_t xi = static_cast<std::size_t>(x);
     int innermost = -1, depth = -1;
-    for (int y = 0; y < n; ++y) {
+    for (const RelationValues::Entry& e : start.row(xi)) {
+      const int y = static_cast<int>(e.landmark);
       if (y == x) continue;
-      const std::size_t yi = static_cast<std::size_t>(y);
-      if (start.get(SpatialRelation::On, xi, yi)) s.p[xi] = y;
-      if (start.get(SpatialRelation::In, xi, yi)) {
+      if (e.has(SpatialRelation::On)) s.p[xi] = y;
+      if (e.has(SpatialRelation::In)) {
         int d = 0;
-        for (int z = 0; z < n; ++z)
-          if (z != y && !forest.isBase(y) && start.get(SpatialRelation::In, yi, static_cast<std::size_t>(z))) ++d;
+        if (!forest.isBase(y))
+          for (const RelationValues::Entry& f : start.row(e.landmark)) d += f.has(SpatialRelation::In) ? 1 : 0;
         if (d > depth) depth = d, innermost = y;
       }
     }
@@ -94,8 +94,7 @@ SpatialSamples SpatialWorldSampler::run(const std::vector<bool>& base, const std
                "spatial sampler: the start world does not satisfy the axioms with nonzero weight");
 
   SpatialSamples out;
-  out.n = base.size();
-  out.on.assign(nn, 0.0), out.in.assign(nn, 0.0), out.onT.assign(nn, 0.0);
+  static_cast<SpatialMarginals&>(out) = forest.zeroMarginals();
   out.best = start;
   out.bestLogWeight = w;
   std::vector<int> order;
@@ -106,9 +105,9 @@ SpatialSamples SpatialWorldSampler::run(const std::vector<bool>& base, const std
   struct Option {
     int p, q;
     double w;
-    Mask in, l;
   };
   std::vector<Option> options;
+  ObjectSets optionIn, optionL;  // row i: In and L of option i
   const Stopwatch clock;
   const std::size_t total = params.burnIn + params.sweeps;
   for (std::size_t sweep = 0; sweep < total; ++sweep) {
@@ -128,7 +127,11 @@ SpatialSamples SpatialWorldSampler::run(const std::vector<bool>& base, const std
           s.p[xi] = a, s.q[xi] = b;
           const double wa = s.derive();
           if (wa == kNegInf) continue;
-          options.push_back({a, b, wa, s.in[xi], s.l[xi]});
+          const std::size_t k = options.size();
+          if (k >= optionIn.size()) optionIn.resize(2 * k + 1), optionL.resize(2 * k + 1);
+          Sets::copy(optionIn[k], s.in[xi], words);
+          Sets::copy(optionL[k], s.l[xi], words);
+          options.push_back({a, b, wa});
           top = std::max(top, wa);
         }
       // The current pair is always an option, so the list is never empty.
@@ -144,12 +147,14 @@ SpatialSamples SpatialWorldSampler::run(const std::vector<bool>& base, const std
         u -= options[i].w;
       }
       if (counted)
-        for (const Option& o : options) {
+        for (std::size_t k = 0; k < options.size(); ++k) {
+          const Option& o = options[k];
           const double pr = o.w / z;
-          const std::size_t row = xi * base.size();
-          if (o.p >= 0) out.on[row + static_cast<std::size_t>(o.p)] += pr;
-          SpatialForest::forEachBit(o.in, [&](int c) { out.in[row + static_cast<std::size_t>(c)] += pr; });
-          SpatialForest::forEachBit(o.l, [&](int c) { out.onT[row + static_cast<std::size_t>(c)] += pr; });
+          auto& row = out.rows[xi];
+          auto at = [&](int c) -> SpatialMarginals::Entry& { return row[static_cast<std::size_t>(forest.slot(x, c))]; };
+          if (o.p >= 0) at(o.p).on += pr;
+          Sets::forEach(optionIn[k], words, [&](int c) { at(c).in += pr; });
+          Sets::forEach(optionL[k], words, [&](int c) { at(c).onT += pr; });
         }
       s.p[xi] = options[pick].p, s.q[xi] = options[pick].q;
       w = s.derive();
@@ -161,8 +166,11 @@ SpatialSamples SpatialWorldSampler::run(const std::vector<bool>& base, const std
     if (counted) ++out.sweeps;
   }
   if (out.sweeps > 0)
-    for (auto* v : {&out.on, &out.in, &out.onT})
-      for (double& x : *v) x /= static_cast<double>(out.sweeps);
+    for (auto& row : out.rows)
+      for (auto& e : row) {
+        const double k = static_cast<double>(out.sweeps);
+        e.on /= k, e.in /= k, e.onT /= k;
+      }
   return out;
 }
 

@@ -33,6 +33,7 @@ struct SpatialWorldSamplerParams {
   std::size_t sweeps = 4000;    // counted sweeps, at most
   double maxSeconds = 0.25;     // wall-time limit of all sweeps, burn-in included
   std::uint64_t seed = 1;
+  UnlistedPairs unlisted = UnlistedPairs::Unperceived;  // what a pair not in `perceived` is
 };
 
 struct SpatialSamples : SpatialMarginals {  // estimated

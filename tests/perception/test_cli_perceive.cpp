@@ -32,7 +32,14 @@ TEST(CliPerceive, JsonForTheBookInTheBox) {
   const CliRun r = runCli("perceive " + file + " --json");
   ASSERT_EQ(r.status, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
-  ASSERT_EQ(j["relations"].size(), 8u);
+  // 2 non-base objects x 2 landmarks x {On, In}: 8 pairs, those geometry gives exactly
+  // 0 counted, not listed (--all lists them too).
+  EXPECT_GT(j["omitted_geometric_zeros"].get<std::size_t>(), 0u);
+  ASSERT_EQ(j["relations"].size() + j["omitted_geometric_zeros"].get<std::size_t>(), 8u);
+  for (const auto& rel : j["relations"]) EXPECT_GT(rel["perceived"].get<double>(), 0.0);
+  const auto all = nlohmann::json::parse(runCli("perceive " + file + " --json --all").out);
+  EXPECT_EQ(all["relations"].size(), 8u);
+  EXPECT_EQ(all["omitted_geometric_zeros"], 0u);
   bool found = false;
   for (const auto& rel : j["relations"]) {
     if (rel["relation"] == "In" && rel["args"][0] == "book" && rel["args"][1] == "box") {

@@ -114,11 +114,10 @@ TEST(SpatialWorldEnumeration, PruningStaysWithinTheReportedBound) {
       EXPECT_LE(w.logZ, exact.logZ + 1e-12);
       EXPECT_GE(w.logZ, exact.logZ - std::log1p(w.droppedMass) - 1e-12);
       EXPECT_NEAR(w.mapLogScore, exact.mapLogScore, 1e-12);
-      for (std::size_t i = 0; i < exact.on.size(); ++i) {
-        EXPECT_NEAR(w.on[i], exact.on[i], w.droppedMass + 1e-12);
-        EXPECT_NEAR(w.in[i], exact.in[i], w.droppedMass + 1e-12);
-        EXPECT_NEAR(w.onT[i], exact.onT[i], w.droppedMass + 1e-12);
-      }
+      for (std::size_t x = 0; x < exact.n; ++x)
+        for (std::size_t y = 0; y < exact.n; ++y)
+          for (SpatialRelation r : {SpatialRelation::On, SpatialRelation::In, SpatialRelation::OnT})
+            EXPECT_NEAR(w.marginal(r, x, y), exact.marginal(r, x, y), w.droppedMass + 1e-12);
     }
   }
   EXPECT_GT(pruned, 3u);  // the bound was exercised

@@ -46,9 +46,9 @@ TEST(SpatialWorldSampler, MarginalsApproachTheExactOnes) {
       const SpatialSamples est = SpatialWorldSampler::run(bases(s), perceived, allOnLastBase(s), p);
       EXPECT_EQ(est.sweeps, p.sweeps);
       EXPECT_FALSE(est.timeLimited);
-      for (std::size_t i = 0; i < exact.on.size(); ++i)
-        for (double e : {std::abs(est.on[i] - exact.on[i]), std::abs(est.in[i] - exact.in[i]),
-                         std::abs(est.onT[i] - exact.onT[i])}) {
+      for (std::size_t i = 0; i < exact.n * exact.n; ++i)
+        for (SpatialRelation r : {SpatialRelation::On, SpatialRelation::In, SpatialRelation::OnT}) {
+          const double e = std::abs(est.marginal(r, i / exact.n, i % exact.n) - exact.marginal(r, i / exact.n, i % exact.n));
           sumError += e;
           maxError = std::max(maxError, e);
           ++atoms;
