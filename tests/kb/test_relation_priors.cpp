@@ -33,7 +33,7 @@ std::string errorOf(const std::string& relations) {
 // The seed against the reference's Table I, conditioned on the room (see the comment in
 // kb/default/conceptual-map.yaml): room 1 holds the book with 0.55, room 2 with 0.40.
 TEST(RelationPriors, ShippedDefaultIsSeededFromTheReferenceExperiment) {
-  const KnowledgeBase kb = KnowledgeBase::load({KnowledgeBase::defaultFile(LOCI_SOURCE_DIR)});
+  const KnowledgeBase kb = KnowledgeBase::load({KnowledgeBase::defaultFile()});
   const RelationPriors& r = kb.knowledge().relations();
   const double room1 = 0.55, room2 = 0.40;
   EXPECT_NEAR(r.on("book", "bookcase"), 0.30 / room1, 5e-4);

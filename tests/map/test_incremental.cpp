@@ -52,10 +52,10 @@ double maxDiffToExact(const ConceptualMap& m) {
 }
 
 TEST(ConceptualMapIncremental, DemoWalkEqualsRebuildAndJunctionTree) {
-  const KnowledgeBase kb = MapDemo::knowledgeBase(root());
+  const KnowledgeBase kb = MapDemo::knowledgeBase();
   const DefaultKnowledge& k = kb.knowledge();
-  const FloorPlan plan = MapDemo::floorPlan(k, root());
-  const SensorModel sensors = MapDemo::sensors(k, root());
+  const FloorPlan plan = MapDemo::floorPlan(k);
+  const SensorModel sensors = MapDemo::sensors(k);
   ExplorationSimulatorParams sp;
   sp.seed = 7;
   const auto steps = ExplorationSimulator(plan, k, sensors, sp).run();
@@ -88,7 +88,7 @@ TEST(ConceptualMapIncremental, LoopyGridWithMergesAndSplitsEqualsRebuild) {
     ConceptualMap inc(k, tight(true)), full(k, tight(false));
     std::size_t merges = 0, splits = 0, seeded = 0;
     bool loopy = false;
-    for (const InstanceUpdate& u : gridScenario(seed)) {
+    for (const InstanceUpdate& u : gridScenario(seed, k)) {
       const std::size_t before = inc.areas().size();
       const UpdateReport ri = inc.apply(u);
       full.apply(u);
