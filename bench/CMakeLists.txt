@@ -6,5 +6,6 @@ foreach(src ${bench_srcs})
   add_executable(${name} ${src})
   target_include_directories(${name} PRIVATE ${LOCI_ROOT})
   target_link_libraries(${name} PRIVATE loci_sim loci_search loci_map loci_scene loci_perception loci_geometry loci_kb loci_dsl loci_engine benchmark::benchmark)
-  target_compile_definitions(${name} PRIVATE LOCI_SOURCE_DIR="${LOCI_ROOT}" LOCI_SHARED_DIR="${LOCI_SHARED_DIR}")
+  target_compile_definitions(${name} PRIVATE LOCI_SOURCE_DIR="${LOCI_ROOT}" LOCI_SHARED_DIR="${LOCI_SHARED_DIR}"
+    LOCI_CLI="$<TARGET_FILE:loci>")
 endforeach()

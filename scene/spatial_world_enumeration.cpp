@@ -7,6 +7,7 @@
 #include <string>
 
 #include "engine/base/error.h"
+#include "scene/spatial_components.h"
 #include "scene/spatial_forest.h"
 
 namespace loci {
@@ -193,12 +194,54 @@ class Enumerator {
 
 }  // namespace
 
+namespace {
+
+// The components' results as one, in the global numbering.
+SpatialWorlds byComponents(const std::vector<bool>& base, const std::vector<PerceivedRelation>& perceived,
+                           const SpatialWorldEnumerationParams& p) {
+  SpatialWorlds out;
+  out.n = base.size();
+  out.rows.resize(base.size());
+  out.map = RelationValues(base.size());
+  out.worlds = 1;
+  SpatialWorldEnumerationParams local = p;
+  for (const SpatialComponent& c : spatialComponents(base, perceived)) {
+    if (p.maxNodes > 0) local.maxNodes = std::max(1.0, p.maxNodes - out.nodes);
+    Enumerator e(c.base, c.perceived, local);
+    e.run();
+    const SpatialWorlds w = e.result();
+    out.nodes += w.nodes;
+    out.worlds *= w.worlds;
+    if (w.worlds == 0) return out;
+    out.logZ += w.logZ;
+    out.mapLogScore += w.mapLogScore;
+    for (std::size_t x = 0; x < c.objects.size(); ++x) {
+      auto& row = out.rows[c.objects[x]];
+      for (SpatialMarginals::Entry e2 : w.rows[x]) {
+        e2.landmark = static_cast<std::uint32_t>(c.objects[e2.landmark]);
+        row.push_back(e2);
+      }
+      for (const RelationValues::Entry& t : w.map.row(x))
+        for (SpatialRelation r : {SpatialRelation::On, SpatialRelation::In, SpatialRelation::OnT})
+          if (t.has(r)) out.map.set(r, c.objects[x], c.objects[t.landmark]);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 SpatialWorlds SpatialWorldEnumeration::run(const std::vector<bool>& base, const std::vector<PerceivedRelation>& perceived,
                                            const Params& p) {
   LOCI_REQUIRE(p.pruneBelow >= 0.0 && p.pruneBelow < 1.0, "spatial worlds: pruneBelow must be in [0, 1)");
-  Enumerator e(base, perceived, p);
-  e.run();
-  SpatialWorlds out = e.result();
+  SpatialWorlds out;
+  if (p.byComponents && p.unlisted == UnlistedPairs::Zero && p.pruneBelow == 0.0) {
+    out = byComponents(base, perceived, p);
+  } else {
+    Enumerator e(base, perceived, p);
+    e.run();
+    out = e.result();
+  }
   if (out.worlds == 0)
     throw InconsistentEvidence("spatial worlds: no world satisfying the axioms has nonzero probability");
   return out;

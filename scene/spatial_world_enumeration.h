@@ -30,6 +30,11 @@
 // added to droppedMass. For peaked perception (geometry: most pairs exactly 0) almost
 // everything is pruned and marginals stay within ~1e-9 of exact.
 //
+// Components (Params::byComponents, sparse convention, no pruning): the worlds are
+// the products of the independent components' worlds, so each is enumerated alone
+// (time the sum of theirs, not the product) and log Z, worlds, nodes and the MAP
+// score add up (worlds multiply); marginals and the MAP world are the components'.
+//
 // Weights: the perceived values' unaries, p^On(x,y) (1-p)^(1-On(x,y)) and the same for
 // In (On_t has none). Sums are kept in the linear domain against a running offset
 // (the largest world log weight so far; rescaled when it grows), so nothing underflows
@@ -48,6 +53,9 @@ namespace loci {
 
 struct SpatialWorldEnumerationParams {
   UnlistedPairs unlisted = UnlistedPairs::Unperceived;  // what a pair not in `perceived` is
+  // With unlisted = Zero and no pruning: each independent component
+  // (scene/spatial_components.h) enumerated on its own, the results combined exactly.
+  bool byComponents = true;
   double maxNodes = 2e9;  // placements tried before giving up (ModelTooLarge); <= 0: no limit
   // Pruning (0: none, exact). A partial world is dropped when even its best completion,
   // times the number of completions it could have, weighs less than pruneBelow times the
