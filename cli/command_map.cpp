@@ -12,8 +12,7 @@
 #include <vector>
 
 #include "cli/command_registry.h"
-#include "engine/base/error.h"
-#include "kb/instance/instance_json.h"
+#include "cli/map_inputs.h"
 #include "kb/default/knowledge_base.h"
 #include "map/conceptual_map.h"
 #include "sim/map_demo.h"
@@ -67,19 +66,9 @@ void runDemo(const DemoOptions& o) {
 
 void runMap(const RunOptions& o) {
   const KnowledgeBase kb = KnowledgeBase::load(o.kb);
-  std::vector<InstanceUpdate> updates;
-  try {
-    updates = readInstanceFile(o.instances, &kb.knowledge());
-  } catch (const DataError& e) {
-    throw DataError(o.instances + ":" + e.path(), std::string(e.what()).substr(e.path().size() + 2));
-  }
-  ConceptualMap map(kb.knowledge());
   UpdateReport u;
-  try {
-    u = map.applyAll(updates);
-  } catch (const InvalidArgument& e) {
-    throw Error(o.instances + ": " + e.what());
-  }
+  const std::unique_ptr<ConceptualMap> loaded = loadMap(kb, o.instances, &u);
+  const ConceptualMap& map = *loaded;
   const MapReport rep = MapReport::of(map, nullptr, {u.milliseconds});
   if (o.json) {
     std::cout << rep.toJson().dump(2) << "\n";

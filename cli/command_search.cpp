@@ -6,6 +6,7 @@
 //   [--exhaustive-depth E] [--json] [--png FILE]`: the simulation of the paper's
 // sec. VI-A (search/simulation.h): mean, standard deviation and time per action of every
 // policy at every depth, and a PNG of expected cost against depth per policy (Fig. 1).
+// `loci search problem` and `loci search run`: cli/search_commands.h.
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
@@ -15,6 +16,7 @@
 #include <string>
 
 #include "cli/command_registry.h"
+#include "cli/search_commands.h"
 #include "engine/base/stopwatch.h"
 #include "search/planner.h"
 #include "search/problem.h"
@@ -22,6 +24,13 @@
 #include "viz/line_plot.h"
 
 namespace loci::cli {
+
+std::map<std::string, search::Policy> policyNames() {
+  std::map<std::string, search::Policy> out;
+  for (search::Policy p : search::kPolicies) out[search::toString(p)] = p;
+  return out;
+}
+
 namespace {
 
 using search::Policy;
@@ -38,12 +47,6 @@ struct SimulateOptions {
   std::string png;
   bool json = false;
 };
-
-std::map<std::string, Policy> policyNames() {
-  std::map<std::string, Policy> out;
-  for (Policy p : search::kPolicies) out[search::toString(p)] = p;
-  return out;
-}
 
 void runPlan(const PlanOptions& o) {
   const search::Problem problem = search::Problem::fromFile(o.problem);
@@ -145,7 +148,8 @@ void runSimulate(SimulateOptions o) {
 }
 
 const CommandRegistrar registrar([](CLI::App& app) {
-  CLI::App* search = app.add_subcommand("search", "Object search: plan over an explicit problem, simulate policies");
+  CLI::App* search =
+      app.add_subcommand("search", "Object search: derive and plan explicit problems, simulate policies and episodes");
   search->require_subcommand(1);
   const auto names = policyNames();
 
@@ -171,6 +175,9 @@ const CommandRegistrar registrar([](CLI::App& app) {
   s->add_option("--png", sim->png, "write expected cost against depth per policy (like the paper's Fig. 1)");
   s->add_flag("--json", sim->json, "print JSON instead of a table");
   s->callback([sim]() { runSimulate(*sim); });
+
+  addSearchProblemCommand(*search);
+  addSearchRunCommand(*search);
 });
 
 }  // namespace

@@ -273,7 +273,7 @@ Problem Problem::fromFile(const std::string& path) {
   try {
     return fromJson(doc);
   } catch (const DataError& e) {
-    throw DataError(path + ":" + e.path(), std::string(e.what()).substr(e.path().size() + 2));
+    throw inFile(e, path);
   }
 }
 

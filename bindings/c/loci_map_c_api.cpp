@@ -4,17 +4,12 @@
 #include <vector>
 
 #include "bindings/c/c_api_guard.h"
+#include "bindings/c/c_api_map.h"
 #include "bindings/c/loci.h"
 #include "engine/base/json_file.h"
 #include "kb/instance/instance_json.h"
 #include "kb/default/knowledge_base.h"
 #include "map/conceptual_map.h"
-
-struct loci_map {
-  explicit loci_map(loci::KnowledgeBase k) : kb(std::move(k)), map(kb.knowledge()) {}
-  loci::KnowledgeBase kb;  // before map: the map refers to it
-  loci::ConceptualMap map;
-};
 
 using loci::capi::guarded;
 using loci::capi::requireNonNull;

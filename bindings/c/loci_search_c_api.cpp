@@ -5,10 +5,15 @@
 #include <vector>
 
 #include "bindings/c/c_api_guard.h"
+#include "bindings/c/c_api_map.h"
 #include "bindings/c/loci.h"
+#include "engine/base/json_file.h"
+#include "perception/perception_json.h"
 #include "search/belief_state.h"
 #include "search/planner.h"
 #include "search/problem.h"
+#include "search/problem_derivation.h"
+#include "sim/map_demo.h"
 
 struct loci_search_problem {
   loci::search::Problem problem;
@@ -58,6 +63,38 @@ loci_status loci_search_problem_from_file(const char* path, loci_search_problem*
     requireNonNull(path, "path");
     requireNonNull(out, "out");
     *out = new loci_search_problem{loci::search::Problem::fromFile(path)};
+  });
+}
+
+loci_status loci_search_problem_derive(const loci_map* map, const char* target, const char* const* scene_rooms,
+                                       const char* const* scene_jsons, size_t num_scenes, const char* objects_file,
+                                       size_t views, loci_search_problem** out) {
+  return guarded([&] {
+    requireNonNull(map, "map");
+    requireNonNull(target, "target");
+    requireNonNull(out, "out");
+    if (num_scenes > 0) {
+      requireNonNull(scene_rooms, "scene_rooms");
+      requireNonNull(scene_jsons, "scene_jsons");
+    }
+    std::vector<loci::PerceivedRoom> scenes;
+    for (size_t i = 0; i < num_scenes; ++i) {
+      requireNonNull(scene_rooms[i], "scene_rooms[i]");
+      requireNonNull(scene_jsons[i], "scene_jsons[i]");
+      const std::string source = "scene " + std::to_string(i);
+      loci::PerceivedRoom r{scene_rooms[i], {}, source};
+      try {
+        r.scene = loci::parsePerceptionText(scene_jsons[i]);
+      } catch (const loci::DataError& e) {
+        throw loci::inFile(e, source);
+      }
+      scenes.push_back(std::move(r));
+    }
+    const loci::ObjectPrototypes proto = loci::ObjectPrototypes::fromFile(
+        objects_file ? objects_file : loci::ObjectPrototypes::defaultFile(loci::MapDemo::sourceRoot()));
+    loci::ProblemDerivationParams p;
+    if (views > 0) p.views.count = views;
+    *out = new loci_search_problem{loci::ProblemDerivation::derive(map->map, proto, target, scenes, p).problem};
   });
 }
 

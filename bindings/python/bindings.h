@@ -6,15 +6,24 @@
 
 #include <nlohmann/json.hpp>
 
+#include <string>
+
+#include "search/planner.h"
+
 namespace loci::python {
 
 void bindEngine(pybind11::module_& m);
 void bindMap(pybind11::module_& m);
 void bindScene(pybind11::module_& m);
 void bindSearch(pybind11::module_& m);
+// loci.search's derived problems and episodes (search_derive_bindings.cpp), called by bindSearch.
+void bindSearchDerivation(pybind11::module_& search);
 
 // A JSON document as Python dicts and lists (through Python's json module, so that
 // numbers, nulls and key order come out as json.loads gives them).
 pybind11::object toPython(const nlohmann::ordered_json& j);
+
+// "eq7", "eq8", "eq9", "exhaustive"; InvalidArgument naming the choices otherwise.
+search::Policy policyNamed(const std::string& name);
 
 }  // namespace loci::python

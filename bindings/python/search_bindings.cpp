@@ -19,11 +19,6 @@
 namespace py = pybind11;
 
 namespace loci::python {
-namespace {
-
-using search::BeliefState;
-using search::Planner;
-using search::Problem;
 
 search::Policy policyNamed(const std::string& name) {
   std::string known;
@@ -33,6 +28,12 @@ search::Policy policyNamed(const std::string& name) {
   }
   throw InvalidArgument("search: unknown policy '" + name + "' (expected one of: " + known + ")");
 }
+
+namespace {
+
+using search::BeliefState;
+using search::Planner;
+using search::Problem;
 
 std::size_t actionOf(const Problem& p, const py::object& action) {
   if (py::isinstance<py::str>(action)) return p.actionIndex(action.cast<std::string>());
@@ -172,6 +173,7 @@ void bindSearch(py::module_& m) {
   py::module_ s = m.def_submodule("search", "Object search: explicit problems, beliefs and the policies");
   bindProblem(s);
   bindState(s);
+  bindSearchDerivation(s);
   py::class_<Planner>(s, "Planner", "A policy: 'eq7', 'eq8', 'eq9' (decomposed) or 'exhaustive', with a depth.")
       .def(py::init([](const std::string& policy, std::size_t depth) { return Planner({policyNamed(policy), depth}); }),
            py::arg("policy") = "eq8", py::arg("depth") = 3)

@@ -27,4 +27,8 @@ nlohmann::json parseJsonText(const std::string& text, const std::string& name, c
   }
 }
 
+DataError inFile(const DataError& e, const std::string& file) {
+  return DataError(file + ":" + e.path(), std::string(e.what()).substr(e.path().size() + 2));
+}
+
 }  // namespace loci

@@ -7,11 +7,16 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "engine/base/error.h"
+
 namespace loci {
 
 // `what` names the document in the message ("instance file", "floor plan", ...).
 nlohmann::json readJsonFile(const std::string& path, const std::string& what);
 // The same for a document held in memory; `name` stands for its file in the message.
 nlohmann::json parseJsonText(const std::string& text, const std::string& name, const std::string& what);
+// A reader's error with its path prefixed by the file the document came from
+// ("problem.json:/rooms/1: ...").
+DataError inFile(const DataError& e, const std::string& file);
 
 }  // namespace loci
