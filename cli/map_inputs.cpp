@@ -11,7 +11,7 @@ std::unique_ptr<ConceptualMap> loadMap(const KnowledgeBase& kb, const std::strin
   try {
     updates = readInstanceFile(instances, &kb.knowledge());
   } catch (const DataError& e) {
-    throw inFile(e, instances);
+    throw e.inFile(instances);
   }
   auto map = std::make_unique<ConceptualMap>(kb.knowledge());
   try {

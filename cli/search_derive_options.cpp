@@ -3,7 +3,6 @@
 #include "engine/base/error.h"
 #include "engine/base/json_file.h"
 #include "perception/perception_json.h"
-#include "sim/map_demo.h"
 
 namespace loci::cli {
 
@@ -27,12 +26,12 @@ void DeriveOptions::addOptions(CLI::App& cmd) {
 }
 
 KnowledgeBase DeriveOptions::knowledge() const {
-  if (kb.empty()) return KnowledgeBase::load({KnowledgeBase::defaultFile(MapDemo::sourceRoot())});
+  if (kb.empty()) return KnowledgeBase::load({KnowledgeBase::defaultFile()});
   return KnowledgeBase::load(kb);
 }
 
 ObjectPrototypes DeriveOptions::prototypes() const {
-  return ObjectPrototypes::fromFile(objects.empty() ? ObjectPrototypes::defaultFile(MapDemo::sourceRoot()) : objects);
+  return ObjectPrototypes::fromFile(objects.empty() ? ObjectPrototypes::defaultFile() : objects);
 }
 
 std::vector<PerceivedRoom> DeriveOptions::perceivedRooms() const {
@@ -48,7 +47,7 @@ std::vector<PerceivedRoom> DeriveOptions::perceivedRooms() const {
     try {
       r.scene = loadPerceptionFile(file);
     } catch (const DataError& e) {
-      throw inFile(e, file);
+      throw e.inFile(file);
     }
     out.push_back(std::move(r));
   }

@@ -37,8 +37,8 @@ class ChainBuilder {
   // The parents of the chain's last object (the target when there are no links).
   std::vector<Parent> parents(const std::vector<ChainLink>& links, const std::vector<bool>& used) const {
     const bool isTarget = links.empty();
-    const std::string& cls = isTarget ? targetClass_ : lastLandmark(links).objectClass;
-    const bool perceived = !isTarget && lastLandmark(links).perceived;
+    const std::string& cls = isTarget ? targetClass_ : lastLandmark().objectClass;
+    const bool perceived = !isTarget && lastLandmark().perceived;
     const std::string& id = isTarget ? target_.id : links.back().landmark.id;
     std::vector<Parent> out;
     double sum = 0;
@@ -61,7 +61,7 @@ class ChainBuilder {
     return out;
   }
 
-  const RoomLandmark& lastLandmark(const std::vector<ChainLink>& links) const { return landmarks_[lastIndex_.back()]; }
+  const RoomLandmark& lastLandmark() const { return landmarks_[lastIndex_.back()]; }
 
   void expand(std::vector<ChainLink>& links, std::vector<bool>& used, double weight) {
     std::vector<Parent> ps;

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <iosfwd>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "search/map_rooms.h"
@@ -19,6 +20,8 @@
 namespace loci {
 
 struct DerivedRoom {
+  explicit DerivedRoom(SearchRoom r) : room(std::move(r)) {}
+
   SearchRoom room;
   double targetPresence = 0.0;   // q_r: P(at least one object of the target class)
   std::vector<std::string> landmarks;  // ids of its landmarks

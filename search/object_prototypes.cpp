@@ -1,5 +1,6 @@
 #include "search/object_prototypes.h"
 
+#include "engine/base/data_files.h"
 #include "engine/base/error.h"
 #include "engine/base/json_file.h"
 #include "perception/perception_json.h"
@@ -28,11 +29,11 @@ ObjectPrototypes ObjectPrototypes::fromFile(const std::string& path) {
   try {
     return fromScene(parsePerception(readJsonFile(path, "object prototypes")));
   } catch (const DataError& e) {
-    throw inFile(e, path);
+    throw e.inFile(path);
   }
 }
 
-std::string ObjectPrototypes::defaultFile(const std::string& root) { return root + "/kb/default/object-prototypes.json"; }
+std::string ObjectPrototypes::defaultFile() { return DataFiles::find("kb/default/object-prototypes.json"); }
 
 std::vector<std::string> ObjectPrototypes::classes() const {
   std::vector<std::string> out;

@@ -24,8 +24,8 @@ class ObjectPrototypes {
   static ObjectPrototypes fromScene(const Scene& scene);
   // DataError paths are prefixed with the file name ("objects.json:/objects/2/class").
   static ObjectPrototypes fromFile(const std::string& path);
-  // The shipped prototypes under the repository root `root`.
-  static std::string defaultFile(const std::string& root);
+  // The shipped prototypes (DataFiles: kb/default/object-prototypes.json).
+  static std::string defaultFile();
 
   bool has(const std::string& objectClass) const { return byClass_.count(objectClass) > 0; }
   std::vector<std::string> classes() const;  // sorted

@@ -56,8 +56,7 @@ class Deriver {
     const ChainObject target = prototypes_.object(target_, target_);
     std::vector<double> presence;
     for (const SearchRoom& r : rooms.rooms()) {
-      DerivedRoom d;
-      d.room = r;
+      DerivedRoom d(r);
       d.perceived = r.area && byArea.count(*r.area);
       d.targetPresence = presenceOf(r, target_);
       if (d.targetPresence > 0 && !fits(target, r.region)) {
@@ -107,7 +106,7 @@ class Deriver {
     try {
       reasoning = SceneReasoner(params_.scene).run(s.scene);
     } catch (const DataError& e) {
-      throw inFile(e, s.source);
+      throw e.inFile(s.source);
     }
     if (!reasoning.feasible)
       throw InconsistentEvidence(s.source + ": the scene has no world that satisfies the spatial axioms");

@@ -2,4 +2,3 @@
 # exploration simulator and its sensors, random scenes, object-search episodes. The
 # only library that draws.
 loci_library(loci_sim . PUBLIC loci_search loci_map loci_scene loci_perception loci_kb loci_viz)
-target_compile_definitions(loci_sim PRIVATE LOCI_MODELS_DIR="${LOCI_ROOT}/models")

@@ -156,8 +156,7 @@ nlohmann::ordered_json EpisodeAction::toJson(const DerivedProblem& problem) cons
 
 void EpisodeAction::print(std::ostream& os, const DerivedProblem& problem) const {
   os << "action '" << problem.problem.action(action).id << "' (p " << std::setprecision(4) << successProbability
-     << ")
-";
+     << ")\n";
   for (std::size_t m = 0; m < views.size(); ++m) {
     const EpisodeView& v = views[m];
     os << "  view " << std::setw(2) << m + 1 << "  " << std::left << std::setw(10) << v.object << std::right

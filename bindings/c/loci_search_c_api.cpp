@@ -13,7 +13,6 @@
 #include "search/planner.h"
 #include "search/problem.h"
 #include "search/problem_derivation.h"
-#include "sim/map_demo.h"
 
 struct loci_search_problem {
   loci::search::Problem problem;
@@ -86,12 +85,12 @@ loci_status loci_search_problem_derive(const loci_map* map, const char* target, 
       try {
         r.scene = loci::parsePerceptionText(scene_jsons[i]);
       } catch (const loci::DataError& e) {
-        throw loci::inFile(e, source);
+        throw e.inFile(source);
       }
       scenes.push_back(std::move(r));
     }
     const loci::ObjectPrototypes proto = loci::ObjectPrototypes::fromFile(
-        objects_file ? objects_file : loci::ObjectPrototypes::defaultFile(loci::MapDemo::sourceRoot()));
+        objects_file ? objects_file : loci::ObjectPrototypes::defaultFile());
     loci::ProblemDerivationParams p;
     if (views > 0) p.views.count = views;
     *out = new loci_search_problem{loci::ProblemDerivation::derive(map->map, proto, target, scenes, p).problem};

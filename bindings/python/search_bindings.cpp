@@ -19,6 +19,11 @@
 namespace py = pybind11;
 
 namespace loci::python {
+namespace {
+
+using search::BeliefState;
+using search::Planner;
+using search::Problem;
 
 search::Policy policyNamed(const std::string& name) {
   std::string known;
@@ -28,12 +33,6 @@ search::Policy policyNamed(const std::string& name) {
   }
   throw InvalidArgument("search: unknown policy '" + name + "' (expected one of: " + known + ")");
 }
-
-namespace {
-
-using search::BeliefState;
-using search::Planner;
-using search::Problem;
 
 std::size_t actionOf(const Problem& p, const py::object& action) {
   if (py::isinstance<py::str>(action)) return p.actionIndex(action.cast<std::string>());

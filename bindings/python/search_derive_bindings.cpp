@@ -1,11 +1,8 @@
 // The Python module's derived object search, in `loci.search`: the explicit problem
-// derived from a conceptual map and scenes (search/problem_derivation.h), and simulated
-// episodes against a hidden placement (sim/search_episode.h), so that a planner written
-// in Python can run the loop itself:
-//   derived = loci.search.derive_problem(map, "book", scenes={"4": perception_json})
-//   episode = loci.search.Episode(derived, seed=3)
-//   while not episode.found and (a := planner.next_action(episode.state)) is not None:
-//       episode.execute(a)          # runs the views; Bayes' rule on the state if it failed
+// derived from a conceptual map and scenes (search/problem_derivation.h), which the
+// module's planners and belief states then take:
+//   derived = loci.search.derive_problem(map, "book", scenes={"area4": perception_json})
+//   state = loci.search.BeliefState(derived.problem)
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
@@ -17,9 +14,6 @@
 #include "engine/base/error.h"
 #include "perception/perception_json.h"
 #include "search/problem_derivation.h"
-#include "sim/episode_table.h"
-#include "sim/map_demo.h"
-#include "sim/search_episode.h"
 
 namespace py = pybind11;
 
@@ -46,7 +40,7 @@ DerivedProblem derive(const ConceptualMap& map, const std::string& target, const
   for (const auto& [room, text] : scenes)
     perceived.push_back({room, parsePerceptionText(text), "the scene of room '" + room + "'"});
   const ObjectPrototypes proto =
-      ObjectPrototypes::fromFile(objects.value_or(ObjectPrototypes::defaultFile(MapDemo::sourceRoot())));
+      ObjectPrototypes::fromFile(objects.value_or(ObjectPrototypes::defaultFile()));
   const ProblemDerivationParams p = derivationParams(views, cell, start, placeholders, stopThreshold, explorationCost);
   py::gil_scoped_release release;
   return ProblemDerivation::derive(map, proto, target, perceived, p);
@@ -70,33 +64,6 @@ py::list roomsOf(const DerivedProblem& d) {
   return out;
 }
 
-HiddenPlacement placementFor(const DerivedProblem& d, const std::optional<std::string>& configuration,
-                             SeededRandom& rng) {
-  if (!configuration) return HiddenPlacement::draw(d, rng);
-  if (*configuration == "absent") return HiddenPlacement::absent();
-  const auto c = d.problem.findConfiguration(*configuration);
-  if (!c) throw InvalidArgument("search: no configuration '" + *configuration + "'");
-  return HiddenPlacement::place(d, *c, rng);
-}
-
-// An episode with its placement, seeded as `loci search run` seeds its one episode.
-struct PyEpisode {
-  const DerivedProblem& problem;
-  SearchEpisode episode;
-};
-
-PyEpisode* makeEpisode(const DerivedProblem& d, const std::optional<std::string>& configuration, std::uint64_t seed,
-                       double detection, const std::string& policy, std::size_t depth) {
-  SeededRandom rng(EpisodeTable::episodeSeed(seed, 0));
-  SearchEpisodeParams p;
-  p.seed = rng.next();
-  p.detection = detection;
-  p.planner.policy = policyNamed(policy);
-  p.planner.depth = depth;
-  HiddenPlacement h = placementFor(d, configuration, rng);
-  return new PyEpisode{d, SearchEpisode(d, std::move(h), p)};
-}
-
 }  // namespace
 
 void bindSearchDerivation(py::module_& s) {
@@ -114,66 +81,6 @@ void bindSearchDerivation(py::module_& s) {
         py::arg("stop_threshold") = 0.05, py::arg("exploration_cost") = 8.0,
         "The explicit problem of finding an object of class `target` with the map (docs/object-search.md, 'Where\n"
         "the numbers come from'); scenes: {room ('area<A>' or a place id): perception JSON text}.");
-  py::class_<PyEpisode>(s, "Episode", "A simulated search: a hidden placement, views run against it, Bayes' rule.")
-      .def(py::init(&makeEpisode),
-           py::arg("derived"), py::arg("configuration") = std::nullopt, py::arg("seed") = 1, py::arg("detection") = 1.0,
-           py::arg("policy") = "eq8", py::arg("depth") = 3, py::keep_alive<1, 2>(),
-           "The placement drawn from the prior (seeded), or in `configuration` (an id, or 'absent').")
-      .def_property_readonly(
-          "state", [](const PyEpisode& e) -> const search::BeliefState& { return e.episode.state(); },
-          py::return_value_policy::reference_internal)
-      .def_property_readonly("found", [](const PyEpisode& e) { return e.episode.found(); })
-      .def_property_readonly("views", [](const PyEpisode& e) { return e.episode.views(); })
-      .def_property_readonly("configuration",
-                             [](const PyEpisode& e) -> std::optional<std::string> {
-                               const auto& c = e.episode.placement().configuration;
-                               if (!c) return std::nullopt;
-                               return e.problem.problem.configuration(*c).id;
-                             })
-      .def(
-          "execute",
-          [](PyEpisode& e, const std::string& action) {
-            const std::size_t a = e.problem.problem.actionIndex(action);
-            nlohmann::ordered_json j;
-            {
-              py::gil_scoped_release release;
-              j = e.episode.execute(a).toJson(e.problem);
-            }
-            return toPython(j);
-          },
-          py::arg("action"),
-          "Runs the action's views against the placement; on failure Bayes' rule updates `state`.\n"
-          "{action, room, success_probability, views, landmarks_found, success, belief}.")
-      .def(
-          "run",
-          [](PyEpisode& e) {
-            nlohmann::ordered_json j;
-            {
-              py::gil_scoped_release release;
-              j = e.episode.run().toJson(e.problem);
-            }
-            return toPython(j);
-          },
-          "The planner's loop to the end: {placement, actions, success, views, stop}.");
-  s.def(
-      "run_episodes",
-      [](const DerivedProblem& d, std::size_t episodes, std::uint64_t seed, double detection, const std::string& policy,
-         std::size_t depth) {
-        SearchEpisodeParams p;
-        p.seed = seed;
-        p.detection = detection;
-        p.planner.policy = policyNamed(policy);
-        p.planner.depth = depth;
-        nlohmann::ordered_json j;
-        {
-          py::gil_scoped_release release;
-          j = EpisodeTable::run(d, episodes, p).toJson();
-        }
-        return toPython(j);
-      },
-      py::arg("derived"), py::arg("episodes"), py::arg("seed") = 1, py::arg("detection") = 1.0,
-      py::arg("policy") = "eq8", py::arg("depth") = 3,
-      "Placements drawn from the prior: {episodes, rows: [{configuration, frequency, success, average_views}], overall}.");
 }
 
 }  // namespace loci::python
