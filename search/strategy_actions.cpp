@@ -32,7 +32,10 @@ class RoomActionBuilder {
         a.costSuccess = d.evaluation.costSuccess + exploration_;
         a.costFailure = d.evaluation.costFailure + exploration_;
         for (std::size_t k = 0; k < configs.size(); ++k) {
-          const double p = d.evaluation.detect(direct[k]);
+          // Its own configuration: the evaluation's detection (the target step searches
+          // the chain's density given the landmarks found); others: their direct density.
+          const double p =
+              configs[k].second->id == s.configuration.id ? d.evaluation.detection : d.evaluation.detect(direct[k]);
           if (p > 0) a.detect.push_back({configs[k].first, std::min(1.0, p)});
         }
         std::sort(a.detect.begin(), a.detect.end(),

@@ -3,8 +3,9 @@
 // from the room's entry with mass 1 (search/strategy_evaluator.h), giving
 //  - cost_success, cost_failure: the evaluation's, plus the room's exploration cost (a
 //    placeholder's; 0 for a known room);
-//  - detect(a, c) for every configuration c of the room: StrategyEvaluation::detect of
-//    c's direct density (entries of 0 left out);
+//  - detect(a, c): for a's own configuration the evaluation's detection; for the room's
+//    other configurations StrategyEvaluation::detect of c's direct density (entries of
+//    0 left out);
 //  - after_failed: once action a has failed, action b (same room) costs less when
 //      * a's landmark steps searched landmarks that b searches first: with F those
 //        landmarks and w = min over F of P(found | a failed), the smallest of the

@@ -34,10 +34,11 @@ loci_status loci_search_problem_from_file(const char* path, loci_search_problem*
  * perception JSON text scene_jsons[i], was perceived in room scene_rooms[i] ("area<A>" or
  * a place id of the room); objects_file names the object prototypes (NULL: the shipped
  * kb/default/object-prototypes.json); views is the number of candidate views per room
- * (0: the default, 500). The map must hold the target's object class. */
+ * (0: the default, 500), cell the search grid's cell size in metres (0: the default,
+ * 0.1). The map's knowledge must model the target's object class. */
 loci_status loci_search_problem_derive(const loci_map* map, const char* target, const char* const* scene_rooms,
                                        const char* const* scene_jsons, size_t num_scenes, const char* objects_file,
-                                       size_t views, loci_search_problem** out);
+                                       size_t views, double cell, loci_search_problem** out);
 void loci_search_problem_free(loci_search_problem* p);
 /* The problem's JSON document, NUL-terminated, into out[0..capacity-1]; *needed (may be
  * NULL) gets its size with the NUL. Fails with LOCI_ERR_INVALID_ARGUMENT when it does

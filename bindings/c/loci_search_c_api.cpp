@@ -67,7 +67,7 @@ loci_status loci_search_problem_from_file(const char* path, loci_search_problem*
 
 loci_status loci_search_problem_derive(const loci_map* map, const char* target, const char* const* scene_rooms,
                                        const char* const* scene_jsons, size_t num_scenes, const char* objects_file,
-                                       size_t views, loci_search_problem** out) {
+                                       size_t views, double cell, loci_search_problem** out) {
   return guarded([&] {
     requireNonNull(map, "map");
     requireNonNull(target, "target");
@@ -93,6 +93,8 @@ loci_status loci_search_problem_derive(const loci_map* map, const char* target, 
         objects_file ? objects_file : loci::ObjectPrototypes::defaultFile());
     loci::ProblemDerivationParams p;
     if (views > 0) p.views.count = views;
+    LOCI_REQUIRE(cell >= 0, "cell must be >= 0 (0: the default)");
+    if (cell > 0) p.cellSize = cell;
     *out = new loci_search_problem{loci::ProblemDerivation::derive(map->map, proto, target, scenes, p).problem};
   });
 }

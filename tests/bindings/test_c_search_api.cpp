@@ -2,13 +2,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <string>
 #include <vector>
 
 #include "bindings/c/loci.h"
+#include "kb/default/knowledge_base.h"
 #include "search/belief_state.h"
 #include "search/planner.h"
 #include "search/problem.h"
+#include "search/problem_derivation.h"
+#include "tests/search/derivation_fixtures.h"
 
 namespace {
 
@@ -110,6 +114,52 @@ TEST(CSearchApi, GivenBeliefAndErrors) {
   EXPECT_EQ(loci_search_problem_from_json(nullptr, &bad), LOCI_ERR_INVALID_ARGUMENT);
   EXPECT_TRUE(std::isnan(loci_search_plan_expected_cost(nullptr)));
   EXPECT_EQ(loci_search_state_stopped(nullptr), 0);
+}
+
+}  // namespace
+
+namespace {
+
+// The C API's derivation against the library's on the same knowledge and map.
+TEST(CSearchApi, DerivedProblemMatchesTheLibrary) {
+  const std::string kbFile = ::testing::TempDir() + "/c_search_knowledge.yaml";
+  std::ofstream(kbFile) << loci::testing::searchKnowledgeYaml();
+  const char* names[] = {kbFile.c_str()};
+  loci_map* m = nullptr;
+  ASSERT_EQ(loci_map_new(names, 1, &m), LOCI_OK) << loci_last_error();
+  const std::string doc = loci::testing::searchMapJson().dump();
+  ASSERT_EQ(loci_map_apply_json(m, doc.c_str(), nullptr), LOCI_OK) << loci_last_error();
+
+  loci_search_problem* p = nullptr;
+  ASSERT_EQ(loci_search_problem_derive(m, "book", nullptr, nullptr, 0, nullptr, 40, 0.2, &p), LOCI_OK)
+      << loci_last_error();
+  const loci::KnowledgeBase kb = loci::KnowledgeBase::load({kbFile});
+  const auto map = loci::testing::searchMap(kb);
+  loci::ProblemDerivationParams params;
+  params.views.count = 40;
+  params.cellSize = 0.2;
+  const loci::DerivedProblem want = loci::ProblemDerivation::derive(
+      *map, loci::ObjectPrototypes::fromFile(loci::ObjectPrototypes::defaultFile()), "book", {}, params);
+  size_t needed = 0;
+  loci_search_problem_to_json(p, nullptr, 0, &needed);
+  std::vector<char> text(needed);
+  ASSERT_EQ(loci_search_problem_to_json(p, text.data(), text.size(), nullptr), LOCI_OK);
+  EXPECT_EQ(std::string(text.data()), want.problem.toJson().dump());
+  EXPECT_GT(loci_search_problem_num_actions(p), 0u);
+  loci_search_problem_free(p);
+
+  // A scene with bad JSON content names its index and path; an unknown target is refused.
+  const char* rooms[] = {"4"};
+  const char* scenes[] = {R"({"objects": [{"id": "t", "class": "table", "pose": 3}]})"};
+  loci_search_problem* none = nullptr;
+  EXPECT_EQ(loci_search_problem_derive(m, "book", rooms, scenes, 1, nullptr, 40, 0.2, &none), LOCI_ERR_DATA);
+  EXPECT_NE(std::string(loci_last_error()).find("scene 0"), std::string::npos) << loci_last_error();
+  EXPECT_EQ(loci_search_problem_derive(m, "teapot", nullptr, nullptr, 0, nullptr, 40, 0.2, &none),
+            LOCI_ERR_INVALID_ARGUMENT);
+  EXPECT_EQ(loci_search_problem_derive(m, "book", nullptr, nullptr, 0, nullptr, 40, -1.0, &none),
+            LOCI_ERR_INVALID_ARGUMENT);
+  EXPECT_EQ(none, nullptr);
+  loci_map_free(m);
 }
 
 }  // namespace

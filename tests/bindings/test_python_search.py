@@ -5,7 +5,9 @@ usage: test_python_search.py SOURCE_DIR LOCI_CLI
 """
 import itertools
 import json
+import os
 import sys
+import tempfile
 
 import loci
 from python_checks import cli_json, expect_raises
@@ -55,6 +57,63 @@ class Reference:
             failed.append(a)
             place = act["room"]
         return cost
+
+
+
+KNOWLEDGE = """
+schema: loci-knowledge/1
+categories: [hallway, office, bathroom]
+connectivity:
+  default: 0.1
+  hallway: {hallway: 0.5, office: 1.0, bathroom: 0.2}
+properties:
+  appearance:
+    values: [hallway, office, bathroom]
+    given:
+      hallway: {mode: hallway, p: 0.8}
+      office: {mode: office, p: 0.8}
+      bathroom: {mode: bathroom, p: 0.8}
+objects:
+  default_presence: 0.1
+  classes:
+    book: {given: {hallway: 0.0, office: 0.8, bathroom: 0.05}}
+    table: {given: {hallway: 0.3, office: 0.9, bathroom: 0.05}}
+    box: {given: {hallway: 0.2, office: 0.5, bathroom: 0.1}}
+detectors:
+  default: {true_positive: 0.8, true_negative: 0.8}
+relations:
+  book: {on: {table: 0.4}, in: {box: 0.3}}
+  box: {on: {table: 0.5}}
+"""
+
+MAP = {
+    "places": [{"id": 1, "x": 0, "y": 0}, {"id": 2, "x": 2, "y": 0}, {"id": 3, "x": 2, "y": 1.5, "door": True},
+               {"id": 4, "x": 1.5, "y": 3}, {"id": 5, "x": 3, "y": 3}, {"id": 6, "x": 0, "y": -1.5, "door": True}],
+    "edges": [[1, 2], [2, 3], [3, 4], [4, 5], [1, 6]],
+    "observations": [{"place": 1, "property": "appearance", "label": "hallway", "confidence": 0.9},
+                     {"place": 4, "property": "appearance", "label": "office", "confidence": 0.9}]}
+
+
+def check_derivation(cli):
+    """derive_problem against `loci search problem --json` on a hallway, an office and a frontier."""
+    tmp = tempfile.mkdtemp()
+    kb_file, map_file = os.path.join(tmp, "kb.yaml"), os.path.join(tmp, "map.json")
+    open(kb_file, "w").write(KNOWLEDGE)
+    json.dump(MAP, open(map_file, "w"))
+    m = loci.ConceptualMap(loci.KnowledgeBase([kb_file]))
+    m.apply_file(map_file)
+    derived = loci.search.derive_problem(m, "book", views=40, cell=0.2)
+    want = cli_json(cli, "search", "problem", "--kb", kb_file, "--map", map_file, "--target", "book",
+                    "--views", "40", "--cell", "0.2")
+    doc = derived.problem.to_dict()
+    assert doc == want, (doc, want)
+    assert abs(sum(c["p"] for c in doc["configurations"]) + doc["absent"] - 1) < 1e-9
+    rooms = derived.rooms
+    assert [r["id"] for r in rooms] == doc["rooms"] and rooms[-1]["placeholder"]
+    assert abs(sum(rooms[-1]["category_belief"].values()) - 1) < 1e-12
+    plan = loci.search.Planner("eq8", 2).plan(derived.problem)
+    assert plan["sequence"] and all(a in {x["id"] for x in doc["actions"]} for a in plan["sequence"])
+    expect_raises(loci.InvalidArgument, lambda: loci.search.derive_problem(m, "teapot"), "teapot")
 
 
 def main():
@@ -120,6 +179,7 @@ def main():
     bad = json.loads(json.dumps(doc))
     bad["actions"][2]["detect"]["book IN sock"] = 0.5
     expect_raises(loci.DataError, lambda: loci.search.Problem.from_dict(bad), "/actions/2/detect/book IN sock")
+    check_derivation(cli)
     print("python search bindings: ok")
 
 

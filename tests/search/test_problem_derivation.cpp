@@ -189,7 +189,9 @@ TEST(ProblemDerivation, PerceivedSceneGivesLocatedLandmarksWeighedByTheSceneMarg
   EXPECT_NEAR(got.at("book ON table1 IN " + office), room * 0.4, 1e-12);
   EXPECT_NEAR(got.at("book IN box1 ON table1 IN " + office), room * 0.3 * on, 1e-12);
   const double rest = room * 0.3 * (1 - on - in);
-  if (rest > 0) EXPECT_NEAR(got.at("book IN box1 IN " + office), rest, 1e-12);
+  if (rest > 0) {
+    EXPECT_NEAR(got.at("book IN box1 IN " + office), rest, 1e-12);
+  }
   // Located landmarks: only direct strategies, one per configuration.
   for (std::size_t c : p.configurationsIn(r)) EXPECT_TRUE(p.findAction(p.configuration(c).id + " | direct").has_value());
   EXPECT_EQ(p.actionsIn(r).size(), p.configurationsIn(r).size());
@@ -217,7 +219,8 @@ TEST(ProblemDerivation, BadInputIsRefusedNamingItsSource) {
     ProblemDerivation::derive(*map, proto, "book", {{"4", s, "scene.json"}}, quickDerivation());
     FAIL();
   } catch (const DataError& e) {
-    EXPECT_EQ(e.path().rfind("scene.json:/objects", 0), 0u) << e.what();
+    EXPECT_EQ(e.file(), "scene.json") << e.what();
+    EXPECT_EQ(e.path().rfind("/objects", 0), 0u) << e.what();
   }
   ProblemDerivationParams bad = quickDerivation();
   bad.start = "nowhere";

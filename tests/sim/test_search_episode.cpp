@@ -159,7 +159,9 @@ TEST(EpisodeTable, RowsAddUpAndRepeatWithTheSeed) {
   for (const EpisodeTableRow& row : t.rows) {
     EXPECT_GT(row.frequency, 0u);
     EXPECT_LE(row.successes, row.frequency);
-    if (row.configuration == "absent") EXPECT_EQ(row.successes, 0u);
+    if (row.configuration == "absent") {
+      EXPECT_EQ(row.successes, 0u);
+    }
     EXPECT_TRUE(ids.insert(row.configuration).second);
     freq += row.frequency;
     success += row.successes;
