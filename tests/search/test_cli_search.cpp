@@ -69,7 +69,7 @@ TEST(SearchCommand, MalformedProblemNamesFileAndPath) {
   const std::string path = dir.write("bad.json", doc.dump());
   const auto r = runCommand(cli() + " search plan " + path);
   EXPECT_EQ(r.exitCode, 1);
-  EXPECT_NE(r.err.find("loci: error: " + path + ":/actions/1/cost_failure"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("loci: error: " + path + ": /actions/1/cost_failure"), std::string::npos) << r.err;
   const auto missing = runCommand(cli() + " search plan " + (dir.path() / "none.json").string());
   EXPECT_EQ(missing.exitCode, 1);
   EXPECT_NE(missing.err.find("cannot open"), std::string::npos) << missing.err;

@@ -132,8 +132,8 @@ TEST(SearchProblem, MalformedProblemsNameTheJsonPath) {
       {"wrong type of a room", [](Json& d) { d["rooms"][0] = 1; }, "/rooms/0"},
       {"wrong type of detect", [](Json& d) { d["actions"][0]["detect"] = Json::array(); }, "/actions/0/detect"},
       {"wrong type of cost", [](Json& d) { d["actions"][0]["cost_failure"] = nullptr; }, "/actions/0/cost_failure"},
-      {"missing member", [](Json& d) { d.erase("absent"); }, "/"},
-      {"missing action member", [](Json& d) { d["actions"][1].erase("cost_success"); }, "/actions/1"},
+      {"missing member", [](Json& d) { d.erase("absent"); }, "/absent"},
+      {"missing action member", [](Json& d) { d["actions"][1].erase("cost_success"); }, "/actions/1/cost_success"},
       {"unknown key", [](Json& d) { d["stop_treshold"] = 0.1; }, "/stop_treshold"},
       {"unknown action key", [](Json& d) { d["actions"][0]["costs"] = 1; }, "/actions/0/costs"},
       {"after_failed unknown action", [](Json& d) { d["actions"][2]["after_failed"][0]["action"] = "x"; },
@@ -181,7 +181,8 @@ TEST(SearchProblem, FileErrorsNameTheFile) {
     Problem::fromFile(path);
     ADD_FAILURE();
   } catch (const DataError& e) {
-    EXPECT_EQ(e.path(), path + ":/configurations");
+    EXPECT_EQ(e.path(), "/configurations");
+    EXPECT_EQ(e.file(), path);
   }
   EXPECT_THROW(Problem::fromFile(dir.write("syntax.json", "{\"target\": ")), FormatError);
   EXPECT_THROW(Problem::fromFile((dir.path() / "missing.json").string()), FormatError);
