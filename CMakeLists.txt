@@ -59,7 +59,7 @@ endfunction()
 # build/share/loci, the layout an install gives <prefix>/share/loci, so that binaries find
 # them the same way in both; installing them is install(FILES ...) of this list.
 file(GLOB LOCI_MODEL_FILES RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/models/*.loci)
-set(LOCI_DATA_FILES ${LOCI_MODEL_FILES} kb/default/conceptual-map.yaml
+set(LOCI_DATA_FILES ${LOCI_MODEL_FILES} kb/default/conceptual-map.yaml kb/default/object-prototypes.json
     examples/map/floorplan.json examples/map/sensors.json examples/map/site-example.yaml)
 foreach(data IN LISTS LOCI_DATA_FILES)
   set(link ${CMAKE_CURRENT_BINARY_DIR}/share/loci/${data})

@@ -12,6 +12,8 @@ void bindEngine(pybind11::module_& m);
 void bindMap(pybind11::module_& m);
 void bindScene(pybind11::module_& m);
 void bindSearch(pybind11::module_& m);
+// loci.search's derived problems (search_derive_bindings.cpp), called by bindSearch.
+void bindSearchDerivation(pybind11::module_& search);
 
 // A JSON document as Python dicts and lists (through Python's json module, so that
 // numbers, nulls and key order come out as json.loads gives them).

@@ -172,6 +172,7 @@ void bindSearch(py::module_& m) {
   py::module_ s = m.def_submodule("search", "Object search: explicit problems, beliefs and the policies");
   bindProblem(s);
   bindState(s);
+  bindSearchDerivation(s);
   py::class_<Planner>(s, "Planner", "A policy: 'eq7', 'eq8', 'eq9' (decomposed) or 'exhaustive', with a depth.")
       .def(py::init([](const std::string& policy, std::size_t depth) { return Planner({policyNamed(policy), depth}); }),
            py::arg("policy") = "eq8", py::arg("depth") = 3)
