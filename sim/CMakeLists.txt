@@ -1,4 +1,5 @@
 # Simulated worlds for demos, experiments, tests and benchmarks: floor plans, the
-# exploration simulator and its sensors, random scenes. The only library that draws.
-loci_library(loci_sim . PUBLIC loci_map loci_scene loci_perception loci_kb loci_viz)
+# exploration simulator and its sensors, random scenes, and labelled floor plans and
+# scenes to learn from.
+loci_library(loci_sim . PUBLIC loci_learn loci_map loci_scene loci_perception loci_kb loci_viz)
 target_compile_definitions(loci_sim PRIVATE LOCI_MODELS_DIR="${LOCI_ROOT}/models")

@@ -119,6 +119,36 @@ void FloorPlan::print(std::ostream& os) const {
   }
 }
 
+std::vector<std::pair<std::size_t, std::size_t>> FloorPlan::roomLinks() const {
+  std::map<PlaceId, std::vector<PlaceId>> neighbours;
+  for (const auto& [a, b] : edges_) {
+    neighbours[a].push_back(b);
+    neighbours[b].push_back(a);
+  }
+  std::set<std::pair<std::size_t, std::size_t>> links;
+  const auto link = [&](std::optional<std::size_t> a, std::optional<std::size_t> b) {
+    if (a && b && *a != *b) links.insert({std::min(*a, *b), std::max(*a, *b)});
+  };
+  for (const auto& [a, b] : edges_) link(place(a).room, place(b).room);
+  for (const PlanPlace& d : places_) {
+    if (!d.door) continue;
+    const auto& ns = neighbours[d.id];
+    for (std::size_t i = 0; i < ns.size(); ++i)
+      for (std::size_t j = i + 1; j < ns.size(); ++j) link(place(ns[i]).room, place(ns[j]).room);
+  }
+  return {links.begin(), links.end()};
+}
+
+FloorPlan FloorPlan::relabelled(const std::vector<std::string>& categories) const {
+  LOCI_REQUIRE(categories.size() == rooms_.size(), "floor plan: one category per room");
+  FloorPlan out = *this;
+  for (std::size_t r = 0; r < rooms_.size(); ++r) {
+    out.rooms_[r].category = categories[r];
+    out.rooms_[r].properties.clear();
+  }
+  return out;
+}
+
 std::vector<PlaceId> FloorPlan::placesOf(std::size_t room) const {
   std::vector<PlaceId> out;
   for (const auto& [id, i] : index_)

@@ -47,6 +47,12 @@ class FloorPlan {
   // The room holding most of `places` (ties: the smaller room index); none when no place
   // is a room place. Gives an area its ground truth.
   std::optional<std::size_t> majorityRoom(const std::vector<PlaceId>& places) const;
+  // Pairs of rooms (a < b, indices into rooms()) joined by an edge between their places
+  // or through a door place, each once, in order.
+  std::vector<std::pair<std::size_t, std::size_t>> roomLinks() const;
+  // The same plan with other room categories (one per room, in order) and no property
+  // values given, so that a simulator draws them.
+  FloorPlan relabelled(const std::vector<std::string>& categories) const;
 
   void print(std::ostream& os) const;
 

@@ -11,7 +11,7 @@ foreach(area ${areas})
       set(exe loci_tests_${area})
       add_executable(${exe} ${srcs})
       target_include_directories(${exe} PRIVATE ${LOCI_ROOT})
-      target_link_libraries(${exe} PRIVATE $<$<STREQUAL:${area},bindings>:loci_c> loci_sim loci_search loci_map loci_scene loci_perception loci_geometry loci_kb loci_dsl loci_engine GTest::gtest_main GTest::gmock)
+      target_link_libraries(${exe} PRIVATE $<$<STREQUAL:${area},bindings>:loci_c> loci_sim loci_learn loci_search loci_map loci_scene loci_perception loci_geometry loci_kb loci_dsl loci_engine GTest::gtest_main GTest::gmock)
       target_compile_definitions(${exe} PRIVATE
         LOCI_SOURCE_DIR="${LOCI_ROOT}"
         LOCI_SHARED_DIR="${LOCI_SHARED_DIR}"

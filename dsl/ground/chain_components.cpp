@@ -1,5 +1,6 @@
 #include "dsl/ground/chain_components.h"
 
+#include <algorithm>
 #include <functional>
 #include <map>
 #include <memory>
@@ -47,19 +48,32 @@ struct ChainComponents::Components {
 };
 
 std::size_t ChainComponents::normalise(GroundModel& g, std::size_t maxStates) const {
-  // Without directed edges no component has parents: nothing to normalise or check.
-  if (!anyParents_) return 0;
   LOCI_REQUIRE(links_.size() == g.graph.numFactors(), "chain components: a factor of the graph was not recorded");
   Components cs = components(g);
-  checkAcyclic(g, cs);
+  // Without directed edges no component has parents: nothing to order or normalise.
+  std::vector<VarId> order;
+  if (anyParents_) order = topologicalOrder(g, cs);
+  std::map<VarId, ChainComponent> byRoot;
   std::size_t added = 0;
   for (const auto& [c, fs] : cs.factorsOf) {
     const auto& pa = cs.parentsOf[c];
-    if (pa.empty()) continue;
-    if (fs.size() == 1 && links_[fs[0]].selfNormalised) continue;
+    ChainComponent& comp = byRoot[c];
+    comp.factors = fs;
+    comp.parents.assign(pa.begin(), pa.end());
+    comp.selfNormalised = fs.size() == 1 && links_[fs[0]].selfNormalised;
+    if (pa.empty() || comp.selfNormalised) continue;
+    comp.normaliser = g.graph.numFactors();
     addNormaliser(g, fs, pa, maxStates);
     added++;
   }
+  for (VarId v = 0; v < g.graph.numVariables(); ++v) byRoot[find(cs.parent, v)].variables.push_back(v);
+  if (!anyParents_)
+    for (const auto& [c, comp] : byRoot) order.push_back(c);
+  // Components without factors (variables no table mentions) have no parents: first.
+  const std::set<VarId> placed(order.begin(), order.end());
+  for (auto& [c, comp] : byRoot)
+    if (!placed.count(c)) g.components.push_back(std::move(comp));
+  for (VarId c : order) g.components.push_back(std::move(byRoot[c]));
   return added;
 }
 
@@ -89,8 +103,9 @@ ChainComponents::Components ChainComponents::components(const GroundModel& g) co
   return cs;
 }
 
-void ChainComponents::checkAcyclic(const GroundModel& g, Components& cs) const {
+std::vector<VarId> ChainComponents::topologicalOrder(const GroundModel& g, Components& cs) const {
   std::map<VarId, int> mark;  // 0 new, 1 on the stack, 2 done
+  std::vector<VarId> order;   // postorder: a component after its parents' components
   std::function<void(VarId)> dfs = [&](VarId c) {
     mark[c] = 1;
     for (VarId p : cs.parentsOf[c]) {
@@ -102,32 +117,41 @@ void ChainComponents::checkAcyclic(const GroundModel& g, Components& cs) const {
       if (mark[pc] == 0) dfs(pc);
     }
     mark[c] = 2;
+    order.push_back(c);
   };
   for (const auto& [c, fs] : cs.factorsOf)
     if (mark[c] == 0) dfs(c);
+  return order;
+}
+
+Factor ChainComponents::normaliserTable(const FactorGraph& g, const std::vector<std::size_t>& fs,
+                                        const std::vector<VarId>& pa, std::size_t maxStates) {
+  // Z(x_pa) = sum_{x_tau} prod_{a in A(tau)} phi_a(x_a), exactly.
+  std::set<VarId> members;
+  for (std::size_t fi : fs)
+    for (VarId v : g.factor(fi).vars()) members.insert(v);
+  double states = 1.0;
+  for (VarId v : members) states *= static_cast<double>(g.variable(v).card());
+  if (states > static_cast<double>(maxStates)) {
+    const VarId some = *members.begin();
+    throw ModelTooLarge("chain component containing '" + g.variable(some).name() + "' (" +
+                        std::to_string(members.size()) + " variables with its parents) needs " +
+                        std::to_string(static_cast<long double>(states)) + " joint states to compute Z(x_pa), above the limit of " +
+                        std::to_string(maxStates) + "; refusing to normalise it approximately");
+  }
+  Factor prod;
+  for (std::size_t fi : fs) prod *= g.factor(fi);
+  Factor z = prod.sumMarginal(pa);
+  for (auto& x : z.values()) x = x > 0.0 ? 1.0 / x : 1.0;  // Z = 0: the rows are already all zero
+  return z;
 }
 
 void ChainComponents::addNormaliser(GroundModel& g, const std::vector<std::size_t>& fs, const std::set<VarId>& pa,
                                     std::size_t maxStates) const {
-  // Z(x_pa) = sum_{x_tau} prod_{a in A(tau)} phi_a(x_a), exactly.
-  std::vector<std::size_t> cards;
-  std::set<VarId> members;
-  for (std::size_t fi : fs)
-    for (VarId v : g.graph.factor(fi).vars()) members.insert(v);
-  for (VarId v : members) cards.push_back(g.graph.variable(v).card());
-  double states = 1.0;
-  for (std::size_t k : cards) states *= static_cast<double>(k);
-  const VarId some = *members.begin();
-  if (states > static_cast<double>(maxStates))
-    throw ModelTooLarge("chain component containing '" + g.graph.variable(some).name() + "' (" +
-                        std::to_string(members.size()) + " variables with its parents) needs " +
-                        std::to_string(static_cast<long double>(states)) + " joint states to compute Z(x_pa), above the limit of " +
-                        std::to_string(maxStates) + "; refusing to normalise it approximately");
-  Factor prod;
-  for (std::size_t fi : fs) prod *= g.graph.factor(fi);
-  Factor z = prod.sumMarginal(std::vector<VarId>(pa.begin(), pa.end()));
-  for (auto& x : z.values()) x = x > 0.0 ? 1.0 / x : 1.0;  // Z = 0: the rows are already all zero
+  Factor z = normaliserTable(g.graph, fs, std::vector<VarId>(pa.begin(), pa.end()), maxStates);
   const std::size_t first = fs.front();
+  VarId some = *pa.begin();  // the smallest variable of the component with its parents, as in the message above
+  for (std::size_t fi : fs) some = std::min(some, g.graph.factor(fi).vars().front());
   g.graph.addFactor(std::move(z));
   g.provenance.push_back(Provenance{std::make_shared<Declaration>(Declaration{"chain component of " + g.graph.variable(some).name(),
                                                                               g.provenance[first].pos()}),

@@ -22,16 +22,16 @@ const Entry* entryFor(const FactorDecl& f, const std::vector<std::string>& key) 
   return fallback;
 }
 
-double poisson(double lambda, std::size_t k, std::size_t last) {
-  // Truncated: the last state takes the tail mass, so each row sums to 1.
-  auto pmf = [lambda](std::size_t j) {
-    if (lambda == 0.0) return j == 0 ? 1.0 : 0.0;
-    return std::exp(-lambda + static_cast<double>(j) * std::log(lambda) - std::lgamma(static_cast<double>(j) + 1.0));
-  };
-  if (k < last) return pmf(k);
-  double below = 0.0;
-  for (std::size_t j = 0; j < last; ++j) below += pmf(j);
-  return std::max(0.0, 1.0 - below);
+// The storage index (engine/graph/factor.h) in f of entry t of a table over `order`
+// (first fastest), f's scope being the same variables sorted by id.
+std::size_t storageIndex(const Factor& f, const std::vector<VarId>& order, const std::vector<std::size_t>& cards,
+                         std::size_t t) {
+  std::size_t out = 0;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    out += (t % cards[k]) * f.stride(order[k]);
+    t /= cards[k];
+  }
+  return out;
 }
 
 }  // namespace
@@ -95,17 +95,20 @@ std::string FactorGenerator::interpolate(const Value& v, const Env& env, const s
   return out;
 }
 
-double FactorGenerator::value(const Value& v, const Env& env, const std::vector<std::string>* states) const {
+double FactorGenerator::value(const Value& v, const Env& env, const std::vector<std::string>* states,
+                              ParamRead* read) const {
   switch (v.kind) {
     case Value::Kind::Number: return v.number;
-    case Value::Kind::Name: return value(m_.constants.at(v.text).value, env);
+    case Value::Kind::Name: return value(m_.constants.at(v.text).value, env, nullptr, read);
     case Value::Kind::Param: {
       const std::string path = interpolate(v, env, states);
       auto x = ps_ ? ps_->lookup(path) : std::nullopt;
-      if (!x && v.hasFallback) return v.number;
-      if (!ps_ || ps_->empty()) fail(v.pos, "parameter '" + path + "' needs a parameter file (--kb FILE)");
+      if (!x && v.hasFallback) x = v.number;
+      if (!x && read && params_.placeholderParameters) x = read->placeholder;
+      if (!x && (!ps_ || ps_->empty())) fail(v.pos, "parameter '" + path + "' needs a parameter file (--kb FILE)");
       if (!x) fail(v.pos, "unknown parameter '" + path + "': " + ps_->explainMissing(path));
       if (!std::isfinite(*x)) fail(v.pos, "parameter '" + path + "' is not finite");
+      if (read) read->value = uses_.value(path, *x, v.pos);
       return *x;
     }
   }
@@ -144,8 +147,10 @@ void FactorGenerator::groundFactor(const FactorDecl& f) {
       fail(f.pos, "a variable appears twice in the scope of " + toString(f.kind) + " '" + f.name + "' for " + describe(env));
     std::vector<std::size_t> cards;
     for (VarId v : scope) cards.push_back(g_.graph.variable(v).card());
-    std::vector<double> values = f.kind == FactorDecl::Kind::Potential ? potentialTable(f, env, scope, tableSize(cards))
-                                                                       : conditionalTable(f, env, children[0], parents);
+    std::vector<ParamUse> uses;
+    std::vector<double> values = f.kind == FactorDecl::Kind::Potential ? potentialTable(f, env, scope, tableSize(cards), uses)
+                                                                       : conditionalTable(f, env, children[0], parents, uses);
+    storeUses(std::move(uses), scope, cards);
     const bool self = f.kind != FactorDecl::Kind::Potential;
     addFactor(Factor(scope, cards, values), Provenance{declaration(f.name, f.pos), describe(env), FactorRole::Model}, children,
               parents, self);
@@ -153,8 +158,19 @@ void FactorGenerator::groundFactor(const FactorDecl& f) {
   });
 }
 
+void FactorGenerator::storeUses(std::vector<ParamUse> uses, const std::vector<VarId>& scope,
+                                const std::vector<std::size_t>& cards) {
+  if (uses.empty()) return;
+  const Factor layout = Factor::constant(scope, cards, 0.0);  // the storage order of the factor to come
+  for (ParamUse& u : uses) {
+    u.factor = g_.graph.numFactors();
+    for (std::size_t& e : u.entries) e = storageIndex(layout, scope, cards, e);
+    uses_.add(std::move(u));
+  }
+}
+
 std::vector<double> FactorGenerator::conditionalTable(const FactorDecl& f, const Env& env, VarId child,
-                                                      const std::vector<VarId>& parents) const {
+                                                      const std::vector<VarId>& parents, std::vector<ParamUse>& uses) const {
   const Variable& c = g_.graph.variable(child);
   const std::size_t childCard = c.card();
   const auto configs = configurations(parents);
@@ -165,21 +181,33 @@ std::vector<double> FactorGenerator::conditionalTable(const FactorDecl& f, const
     std::vector<std::string> states{""};
     states.insert(states.end(), configs[pi].begin(), configs[pi].end());
     double* row = &values[childCard * pi];
-    for (std::size_t s = 0; s < childCard; ++s) {
-      if (f.kind == FactorDecl::Kind::Cpt) {
+    ParamUse use;
+    for (std::size_t s = 0; s < childCard; ++s) use.entries.push_back(childCard * pi + s);
+    if (f.kind == FactorDecl::Kind::Cpt) {
+      use.role = ParamRole::CptEntry;
+      for (std::size_t s = 0; s < childCard; ++s) {
         states[0] = c.states()[s];
-        row[s] = value(e->values[s], env, &states);
-      } else if (f.kind == FactorDecl::Kind::Poisson) {
-        const double lambda = value(e->values[0], env, &states);
-        if (!(lambda >= 0.0)) fail(e->values[0].pos, "poisson rate must be >= 0 (it is " + std::to_string(lambda) + ")");
-        row[s] = poisson(lambda, s, childCard - 1);
-      } else {
-        const Value& target = e->values[0];
-        const std::string name = target.kind == Value::Kind::Number ? std::to_string(static_cast<long>(target.number)) : target.text;
-        row[s] = c.states()[s] == name ? 1.0 : 0.0;
+        ParamRead read{1.0 / static_cast<double>(childCard)};
+        row[s] = value(e->values[s], env, &states, &read);
+        use.values.push_back(read.value);
       }
+      checkCptRow(*e, row, childCard);
+    } else if (f.kind == FactorDecl::Kind::Poisson) {
+      use.role = ParamRole::PoissonRate;
+      ParamRead read;
+      const double lambda = value(e->values[0], env, &states, &read);
+      if (!(lambda >= 0.0)) fail(e->values[0].pos, "poisson rate must be >= 0 (it is " + std::to_string(lambda) + ")");
+      const std::vector<double> logRow = truncatedPoissonLogRow(lambda, childCard - 1);
+      for (std::size_t s = 0; s < childCard; ++s) row[s] = std::exp(logRow[s]);
+      use.values.push_back(read.value);
+    } else {
+      const Value& target = e->values[0];
+      const std::string name = target.kind == Value::Kind::Number ? std::to_string(static_cast<long>(target.number)) : target.text;
+      for (std::size_t s = 0; s < childCard; ++s) row[s] = c.states()[s] == name ? 1.0 : 0.0;
     }
-    if (f.kind == FactorDecl::Kind::Cpt) checkCptRow(*e, row, childCard);
+    const bool readsParameter = std::any_of(use.values.begin(), use.values.end(),
+                                            [](std::size_t v) { return v != ParamUse::kLiteral; });
+    if (readsParameter) uses.push_back(std::move(use));
   }
   return values;
 }
@@ -195,16 +223,21 @@ void FactorGenerator::checkCptRow(const Entry& e, const double* row, std::size_t
 }
 
 std::vector<double> FactorGenerator::potentialTable(const FactorDecl& f, const Env& env, const std::vector<VarId>& scope,
-                                                    std::size_t size) const {
+                                                    std::size_t size, std::vector<ParamUse>& uses) const {
   std::vector<double> values(size, 0.0);
+  const auto read = [&](std::size_t i, const Value& v, const std::vector<std::string>* states) {
+    ParamRead r;
+    values[i] = value(v, env, states, &r);
+    if (r.value != ParamUse::kLiteral) uses.push_back(ParamUse{ParamRole::Potential, 0, {i}, {r.value}});
+  };
   if (f.entries.size() == 1 && f.entries[0].key.empty()) {
-    for (std::size_t i = 0; i < values.size(); ++i) values[i] = value(f.entries[0].values[i], env);
+    for (std::size_t i = 0; i < values.size(); ++i) read(i, f.entries[0].values[i], nullptr);
   } else {
     const auto configs = configurations(scope);
     for (std::size_t i = 0; i < configs.size(); ++i) {
       const Entry* e = entryFor(f, configs[i]);
       if (!e) fail(f.pos, "no entry for " + joinKey(configs[i]));
-      values[i] = value(e->values[0], env, &configs[i]);
+      read(i, e->values[0], &configs[i]);
     }
   }
   for (double x : values)
@@ -277,14 +310,18 @@ void FactorGenerator::groundFormula(const FormulaDecl& f) {
   }
   double whenTrue = 1.0, whenFalse = 0.0;
   Env env0;
+  ParamRead weight;
   if (f.mode == FormulaDecl::Mode::LogWeight) {
-    whenTrue = std::exp(value(f.weight, env0));
+    weight.placeholder = 0.0;
+    whenTrue = std::exp(value(f.weight, env0, nullptr, &weight));
     whenFalse = 1.0;
   } else if (f.mode == FormulaDecl::Mode::Probability) {
-    whenTrue = value(f.weight, env0);
+    weight.placeholder = 0.5;
+    whenTrue = value(f.weight, env0, nullptr, &weight);
     if (!(whenTrue >= 0.0 && whenTrue <= 1.0)) fail(f.weight.pos, "formula probability must be in [0, 1]");
     whenFalse = 1.0 - whenTrue;
   }
+  const ParamRole weightRole = f.mode == FormulaDecl::Mode::LogWeight ? ParamRole::LogWeight : ParamRole::Probability;
   Env env;
   const auto decl = declaration(f.name, f.pos);
   const bool dedupe = params_.dropDuplicateHardFactors && f.mode == FormulaDecl::Mode::Hard;
@@ -306,6 +343,18 @@ void FactorGenerator::groundFormula(const FormulaDecl& f) {
         rowRef.auxFactors++;
       },
       [&](VarId v) { return g_.graph.variable(v).card(); });
+  // The entries where the formula holds, for the value it reads (when it reads one;
+  // none for a formula false whatever the variables).
+  const auto recordWeight = [&](const Prop* reduced) {
+    if (weight.value == ParamUse::kLiteral) return;
+    ParamUse use{weightRole, g_.graph.numFactors(), {}, {weight.value}};
+    if (reduced) {
+      const Factor holds = compiler.table(*reduced, 1.0, 0.0);
+      for (std::size_t e = 0; e < holds.size(); ++e)
+        if (holds[e] > 0.0) use.entries.push_back(e);
+    }
+    uses_.add(std::move(use));
+  };
   std::function<void(std::size_t)> rec = [&](std::size_t level) {
     if (level < levels.size()) {
       const Formula* q = levels[level];
@@ -320,6 +369,7 @@ void FactorGenerator::groundFormula(const FormulaDecl& f) {
       if (f.mode == FormulaDecl::Mode::Hard)
         fail(f.pos, "hard formula '" + f.name + "' is false for " + (bindings.empty() ? "the instances" : bindings) +
                         " whatever the variables: the model has no consistent state");
+      recordWeight(nullptr);
       addFactor(Factor::scalar(whenFalse), Provenance{decl, bindings, FactorRole::Model}, {}, {}, false);
       rowRef.factors++;
       return;
@@ -327,6 +377,7 @@ void FactorGenerator::groundFormula(const FormulaDecl& f) {
     Prop reduced = compiler.reduce(std::move(p));
     Factor t = compiler.table(reduced, whenTrue, whenFalse);
     if (dedupe && seen.isDuplicate(t, g_.graph)) return;
+    recordWeight(&reduced);
     addUndirected(std::move(t), Provenance{decl, std::move(bindings), FactorRole::Model});
     rowRef.factors++;
   };

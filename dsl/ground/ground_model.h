@@ -1,14 +1,17 @@
 // The result of grounding: a factor graph plus, for every factor, where it came from
-// (template, bindings, source line), which variables are auxiliary, and a report
-// counting variables and factors per template.
+// (template, bindings, source line), which variables are auxiliary, the chain
+// components, which entries read which param("...") values, and a report counting
+// variables and factors per template.
 #pragma once
 
 #include <iosfwd>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "dsl/ground/parameter_uses.h"
 #include "dsl/parser/source_pos.h"
 #include "engine/graph/factor_graph.h"
 
@@ -57,11 +60,28 @@ struct GroundingReport {
   nlohmann::ordered_json toJson() const;
 };
 
+// A chain component tau of the LWF chain graph (docs/model-language.md): its
+// variables, the model and auxiliary factors over them A(tau), its parents pa(tau),
+// and the factor 1/Z(x_pa) the grounder added for it, if any. A component holding a
+// single cpt, poisson or function is normalised already (selfNormalised); one without
+// factors is a variable no table mentions (uniform).
+struct ChainComponent {
+  std::vector<VarId> variables;
+  std::vector<std::size_t> factors;
+  std::vector<VarId> parents;
+  std::optional<std::size_t> normaliser;
+  bool selfNormalised = false;
+};
+
 struct GroundModel {
   FactorGraph graph;
   std::vector<Provenance> provenance;  // per factor
   std::vector<bool> auxiliary;         // per variable
   std::vector<std::string> variableTemplate;  // per variable: template (or formula, for aux)
+  // Every variable in one component; parents' components before their children's.
+  // Evidence factors belong to none (they are likelihoods, not part of the model).
+  std::vector<ChainComponent> components;
+  ParameterUses parameters;  // the param("...") values the model factors read
   GroundingReport report;
 
   // Ids of the non-auxiliary variables.

@@ -18,6 +18,8 @@
 //   - soft evidence: an observation p of evidence template E(args) -> V(...) adds the
 //     unary [1-p, p] on V. Evidence factors are likelihoods: they take no part in the
 //     chain-component normalisation.
+// GroundModel::parameters records which table entries read which param("...") values
+// (dsl/ground/parameter_uses.h) and GroundModel::components the chain components.
 // Grounding works on a fresh GroundModel that is returned only on success, so an error
 // (loci::DataError naming the JSON path, GroundingError naming the model line,
 // ModelTooLarge) leaves nothing half-built behind. Behind this front: the bindings
@@ -43,6 +45,11 @@ struct GrounderParams {
   // tables, so the distribution is the same, with fewer factors. The kept factor's
   // provenance names the first binding; the report counts the factors kept.
   bool dropDuplicateHardFactors = false;
+  // A param("...") that is missing and has no fallback is an error, unless this is set
+  // (learning from scratch): it then reads a placeholder, 1 for a potential entry or a
+  // poisson rate, 1/n for an entry of a cpt over n states, 0 for a formula weight and
+  // 1/2 for a formula probability. GroundModel::parameters records it either way.
+  bool placeholderParameters = false;
 };
 
 class Grounder {
