@@ -15,6 +15,7 @@
 
 #include "kb/default/default_knowledge.h"
 #include "kb/instance/map_types.h"
+#include "map/area_truth.h"
 
 namespace loci {
 
@@ -53,6 +54,8 @@ class FloorPlan {
   // The same plan with other room categories (one per room, in order) and no property
   // values given, so that a simulator draws them.
   FloorPlan relabelled(const std::vector<std::string>& categories) const;
+  // The majority room of `places` as the map report takes it (MapReport::of).
+  std::optional<AreaTruth> truthOf(const std::vector<PlaceId>& places) const;
 
   void print(std::ostream& os) const;
 
