@@ -1,5 +1,7 @@
 // The last step of every gradient of the Likelihood: factor weights to d/dv per path,
 // through the normalisers' components and the factors' parameter uses.
+#include <algorithm>
+
 #include "dsl/ground/parameter_uses.h"
 #include "learn/likelihood.h"
 #include "learn/likelihood_group.h"
@@ -25,11 +27,18 @@ void Likelihood::backpropagate(const Group& s, std::vector<std::vector<double>>&
     if (!any) continue;
     Factor joint = nf;  // 1/Z(x_pa) times the component's factors: p(x_tau | x_pa)
     for (std::size_t a : c->factors) joint *= graph.factor(a);
-    joint *= Factor(nf.vars(), nf.cards(), w[n]);
+    // W_N has either sign and factors hold no negative entries: its two parts apart.
+    std::vector<double> plus(w[n].size()), minus(w[n].size());
+    for (std::size_t i = 0; i < w[n].size(); ++i) {
+      plus[i] = std::max(w[n][i], 0.0);
+      minus[i] = std::max(-w[n][i], 0.0);
+    }
+    const Factor jp = joint * Factor(nf.vars(), nf.cards(), std::move(plus));
+    const Factor jm = joint * Factor(nf.vars(), nf.cards(), std::move(minus));
     for (std::size_t a : c->factors) {
       if (!s.wanted[a]) continue;
-      const Factor m = joint.sumMarginal(graph.factor(a).vars());
-      for (std::size_t i = 0; i < m.size(); ++i) w[a][i] -= m[i];
+      const Factor mp = jp.sumMarginal(graph.factor(a).vars()), mm = jm.sumMarginal(graph.factor(a).vars());
+      for (std::size_t i = 0; i < mp.size(); ++i) w[a][i] -= mp[i] - mm[i];
     }
   }
   const std::vector<double> local = s.localValues(values_);
