@@ -148,12 +148,12 @@ void Parameterisation::findGroups(const TrainingSet& set) {
 void Parameterisation::makeCoordinates(const TrainingSet& set) {
   coordsOf_.assign(values_.size(), {});
   const double tiny = std::exp(-params_.logBound);
-  const auto add = [&](std::size_t v, std::optional<std::size_t> group, double u0, double bound) {
+  const auto add = [&](std::size_t v, std::optional<std::size_t> group, double u0, double bound, double top) {
     coordsOf_[v].push_back(coords_.size());
     coords_.push_back(Coordinate{v, group});
-    u0_.push_back(std::clamp(u0, -bound, bound));
+    u0_.push_back(std::clamp(u0, -bound, top));
     lower_.push_back(-bound);
-    upper_.push_back(bound);
+    upper_.push_back(top);
   };
   std::vector<bool> grouped(groups_.size(), false);
   for (std::size_t v = 0; v < values_.size(); ++v) {
@@ -174,17 +174,19 @@ void Parameterisation::makeCoordinates(const TrainingSet& set) {
       }
       for (std::size_t m : learned) {
         g.free.push_back(coords_.size());
-        add(m, *groupOf_[v], std::log(std::max(given_[m], tiny * g.mass) / g.mass), params_.logBound);
+        add(m, *groupOf_[v], std::log(std::max(given_[m], tiny * g.mass) / g.mass), params_.logBound, params_.logBound);
       }
       continue;
     }
     switch (values_[v].role) {
       case ParamRole::Potential:
-      case ParamRole::PoissonRate: add(v, std::nullopt, std::log(std::max(x, tiny)), params_.logBound); break;
-      case ParamRole::LogWeight: add(v, std::nullopt, x, params_.weightBound); break;
+      case ParamRole::PoissonRate:  // e^-lambda stays a normal double in the linear tables inference reads
+        add(v, std::nullopt, std::log(std::max(x, tiny)), params_.logBound, std::min(params_.logBound, params_.logRateTop));
+        break;
+      case ParamRole::LogWeight: add(v, std::nullopt, x, params_.weightBound, params_.weightBound); break;
       case ParamRole::Probability: {
         const double p = std::clamp(x, logistic(-params_.logBound), logistic(params_.logBound));
-        add(v, std::nullopt, std::log(p / (1.0 - p)), params_.logBound);
+        add(v, std::nullopt, std::log(p / (1.0 - p)), params_.logBound, params_.logBound);
         break;
       }
       case ParamRole::CptEntry: break;  // always in a group

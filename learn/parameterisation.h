@@ -29,6 +29,7 @@ namespace loci::learn {
 struct ParameterisationParams {
   double logBound = 20.0;     // |u| for log-values, logits and softmax coordinates
   double weightBound = 50.0;  // |w| for formula weights
+  double logRateTop = 6.5;    // log lambda <= this (lambda <= 665: Poisson(0; lambda) stays above 1e-289)
   std::vector<std::string> fixed;      // paths kept at their given values
   std::vector<std::string> symmetric;  // prefixes P: P/A/B and P/B/A are one value
 };

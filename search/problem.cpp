@@ -25,6 +25,12 @@ std::string keyPath(const std::string& path, const std::string& key) {
   return (Json::json_pointer(path) / key).to_string();
 }
 
+// A required member; a missing one names the object that lacks it.
+Node need(const Node& n, const std::string& key) {
+  if (const auto m = n.find(key)) return *m;
+  throw DataError(n.path(), "missing member '" + key + "'");
+}
+
 // JSON paths for the checks after reading: an array element, an object member.
 std::string at(const std::string& path, std::size_t i) { return path + "/" + std::to_string(i); }
 std::string at(const std::string& path, const std::string& key) { return keyPath(path, key); }
@@ -191,44 +197,44 @@ Problem Problem::fromJson(const Json& j) {
   doc.allowKeys({"target", "start", "rooms", "travel", "absent", "stop_threshold", "future_cost", "configurations",
                  "actions"});
   ProblemData d;
-  d.target = doc["target"].string();
-  d.start = doc["start"].string();
-  for (const Node& r : doc["rooms"].elements()) d.rooms.push_back(r.string());
+  d.target = need(doc, "target").string();
+  d.start = need(doc, "start").string();
+  for (const Node& r : need(doc, "rooms").elements()) d.rooms.push_back(r.string());
   std::map<std::string, std::size_t> places = uniqueIndex(d.rooms, "/rooms", "", "room");
   const std::map<std::string, std::size_t> roomIds = places;
   places.emplace(d.start, d.rooms.size());
 
-  for (const Node& t : doc["travel"].elements()) {
+  for (const Node& t : need(doc, "travel").elements()) {
     if (!t.json().is_array() || t.json().size() != 3) throw DataError(t.path(), "a travel pair is [place, place, cost]");
     const std::vector<Node> e = t.elements(3);
     const std::size_t a = lookup(places, e[0].string(), e[0].path(), "place (not the start or a room)");
     const std::size_t b = lookup(places, e[1].string(), e[1].path(), "place (not the start or a room)");
     d.travel.push_back({a, b, e[2].number()});
   }
-  d.absent = doc["absent"].number();
-  d.stopThreshold = doc["stop_threshold"].number();
-  d.futureCost = doc["future_cost"].number();
+  d.absent = need(doc, "absent").number();
+  d.stopThreshold = need(doc, "stop_threshold").number();
+  d.futureCost = need(doc, "future_cost").number();
 
-  for (const Node& c : doc["configurations"].elements()) {
+  for (const Node& c : need(doc, "configurations").elements()) {
     c.allowKeys({"id", "room", "p"});
     Configuration x;
-    x.id = c["id"].string();
-    x.room = lookup(roomIds, c["room"].string(), c["room"].path(), "room");
-    x.p = c["p"].number();
+    x.id = need(c, "id").string();
+    x.room = lookup(roomIds, need(c, "room").string(), need(c, "room").path(), "room");
+    x.p = need(c, "p").number();
     d.configurations.push_back(std::move(x));
   }
   const auto configIds = uniqueIndex(idsOf(d.configurations), "/configurations", "/id", "configuration");
 
-  const std::vector<Node> actions = doc["actions"].elements();
+  const std::vector<Node> actions = need(doc, "actions").elements();
   for (const Node& a : actions) {
     a.allowKeys({"id", "room", "cost_success", "cost_failure", "detect", "after_failed"});
     Action x;
-    x.id = a["id"].string();
-    x.room = lookup(roomIds, a["room"].string(), a["room"].path(), "room");
-    x.costSuccess = a["cost_success"].number();
-    x.costFailure = a["cost_failure"].number();
-    for (const auto& [key, value] : a["detect"].members())
-      x.detect.push_back({lookup(configIds, key, value.path(), "configuration"), value.number()});
+    x.id = need(a, "id").string();
+    x.room = lookup(roomIds, need(a, "room").string(), need(a, "room").path(), "room");
+    x.costSuccess = need(a, "cost_success").number();
+    x.costFailure = need(a, "cost_failure").number();
+    for (const auto& [key, value] : need(a, "detect").members())
+      x.detect.push_back({lookup(configIds, key, keyPath(need(a, "detect").path(), key), "configuration"), value.number()});
     std::sort(x.detect.begin(), x.detect.end(),
               [](const Detection& l, const Detection& r) { return l.configuration < r.configuration; });
     d.actions.push_back(std::move(x));
@@ -241,9 +247,9 @@ Problem Problem::fromJson(const Json& j) {
     for (const Node& f : after->elements()) {
       f.allowKeys({"action", "cost_success", "cost_failure"});
       CostAfterFailure x;
-      x.action = lookup(actionIds, f["action"].string(), f["action"].path(), "action");
-      x.costSuccess = f["cost_success"].number();
-      x.costFailure = f["cost_failure"].number();
+      x.action = lookup(actionIds, need(f, "action").string(), need(f, "action").path(), "action");
+      x.costSuccess = need(f, "cost_success").number();
+      x.costFailure = need(f, "cost_failure").number();
       d.actions[a].afterFailed.push_back(x);
     }
   }

@@ -79,7 +79,7 @@ TEST(LearnCommand, SampledRecordsLearnBackAsTheLibraryLearnsThem) {
 TEST(LearnCommand, BadDataNamesTheFileAndPath) {
   testing::TempDir tmp("loci-learn-bad");
   const std::string model = tmp.write("m.loci", testing::kLearnModel), inst = tmp.write("i.json", kInstances),
-                    data = tmp.write("d.json", R"({"records": [{"assignment": {"x(t0)": "a"}}, {"assignment": {"x(t1)": "q"}}]})");
+                    data = tmp.write("d.json", R"J({"records": [{"assignment": {"x(t0)": "a"}}, {"assignment": {"x(t1)": "q"}}]})J");
   const auto r = testing::runCommand(testing::cli() + " learn " + model + " --instances " + inst + " --data " + data +
                                      " --from-scratch --out " + (tmp.path() / "o.yaml").string());
   EXPECT_EQ(r.exitCode, 1);

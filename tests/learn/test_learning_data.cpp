@@ -12,7 +12,7 @@
 namespace loci::testing {
 namespace {
 
-const char* kHardModel = R"(
+const char* kHardModel = R"J(
 type T;
 var y(t: T): bool;
 var z(t: T): bool;
@@ -20,7 +20,7 @@ var u(t: T): bool;
 potential py: y(t) for t: T { default: param("py/{$1}", 1.0) }
 potential pu: u(t) for t: T { default: param("pu/{$1}", 1.0) }
 formula h hard: forall t: T. y(t) -> z(t);
-)";
+)J";
 
 // The DataError path that reading and binding `text` gives (empty: none).
 std::string errorPath(const std::string& text, const char* model = kLearnModel) {
@@ -39,31 +39,31 @@ std::string errorPath(const std::string& text, const char* model = kLearnModel) 
 }
 
 TEST(LearningData, MalformedRecordsNameTheirPath) {
-  EXPECT_EQ(errorPath(R"({"record": []})"), "/");
-  EXPECT_EQ(errorPath(R"({"records": {}})"), "/records");
-  EXPECT_EQ(errorPath(R"({"records": [{"assignment": {"x(t0)": "a"}}, {"assignment": []}]})"), "/records/1/assignment");
-  EXPECT_EQ(errorPath(R"({"records": [{"assignment": {"x(t0)": "a"}, "weight": 2}]})"), "/records/0");
-  EXPECT_EQ(errorPath(R"({"records": [{"assignment": {"x(t0)": 1.5}}]})"), "/records/0/assignment/x(t0)");
+  EXPECT_EQ(errorPath(R"J({"record": []})J"), "/");
+  EXPECT_EQ(errorPath(R"J({"records": {}})J"), "/records");
+  EXPECT_EQ(errorPath(R"J({"records": [{"assignment": {"x(t0)": "a"}}, {"assignment": []}]})J"), "/records/1/assignment");
+  EXPECT_EQ(errorPath(R"J({"records": [{"assignment": {"x(t0)": "a"}, "weight": 2}]})J"), "/records/0");
+  EXPECT_EQ(errorPath(R"J({"records": [{"assignment": {"x(t0)": 1.5}}]})J"), "/records/0/assignment/x(t0)");
 }
 
 TEST(LearningData, UnknownVariablesAndStatesNameTheirPath) {
-  EXPECT_EQ(errorPath(R"({"records": [{"assignment": {"x(t0)": "a"}}, {"assignment": {"x(t9)": "a"}}]})"),
+  EXPECT_EQ(errorPath(R"J({"records": [{"assignment": {"x(t0)": "a"}}, {"assignment": {"x(t9)": "a"}}]})J"),
             "/records/1/assignment/x(t9)");
-  EXPECT_EQ(errorPath(R"({"records": [{"assignment": {"x(t0)": "d"}}]})"), "/records/0/assignment/x(t0)");
-  EXPECT_EQ(errorPath(R"({"records": [{"assignment": {"n(t1)": 7}}]})"), "/records/0/assignment/n(t1)");
-  EXPECT_EQ(errorPath(R"({"records": [{"assignment": {"n(t1)": 3, "y(t0)": true}}]})"), "");
+  EXPECT_EQ(errorPath(R"J({"records": [{"assignment": {"x(t0)": "d"}}]})J"), "/records/0/assignment/x(t0)");
+  EXPECT_EQ(errorPath(R"J({"records": [{"assignment": {"n(t1)": 7}}]})J"), "/records/0/assignment/n(t1)");
+  EXPECT_EQ(errorPath(R"J({"records": [{"assignment": {"n(t1)": 3, "y(t0)": true}}]})J"), "");
 }
 
 TEST(LearningData, RecordsContradictingAHardConstraintAreErrors) {
   // Complete: y -> z violated at t1.
-  EXPECT_EQ(errorPath(R"({"records": [
+  EXPECT_EQ(errorPath(R"J({"records": [
       {"assignment": {"y(t0)": false, "z(t0)": false, "u(t0)": true, "y(t1)": false, "z(t1)": true, "u(t1)": true}},
-      {"assignment": {"y(t0)": true, "z(t0)": true, "u(t0)": true, "y(t1)": true, "z(t1)": false, "u(t1)": true}}]})",
+      {"assignment": {"y(t0)": true, "z(t0)": true, "u(t0)": true, "y(t1)": true, "z(t1)": false, "u(t1)": true}}]})J",
                       kHardModel),
             "/records/1");
   // Incomplete (u hidden): the observed y, z are still impossible.
-  EXPECT_EQ(errorPath(R"({"records": [{"assignment": {"y(t0)": true, "z(t0)": false}}]})", kHardModel), "/records/0");
-  EXPECT_EQ(errorPath(R"({"records": [{"assignment": {"y(t0)": true, "z(t0)": true}}]})", kHardModel), "");
+  EXPECT_EQ(errorPath(R"J({"records": [{"assignment": {"y(t0)": true, "z(t0)": false}}]})J", kHardModel), "/records/0");
+  EXPECT_EQ(errorPath(R"J({"records": [{"assignment": {"y(t0)": true, "z(t0)": true}}]})J", kHardModel), "");
 }
 
 TEST(LearningData, RoundTripsThroughJson) {
