@@ -9,6 +9,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "dsl/ground/parameter_path.h"
 #include "engine/base/error.h"
 
 namespace loci::learn {
@@ -21,23 +22,8 @@ struct Tree {
   std::map<std::string, std::unique_ptr<Tree>> children;
 };
 
-std::vector<std::string> split(const std::string& path) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : path) {
-    if (c == '/' || c == '.') {
-      if (!cur.empty()) out.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  if (!cur.empty()) out.push_back(cur);
-  return out;
-}
-
 void insert(Tree& root, const std::string& path, double value) {
-  const auto parts = split(path);
+  const auto parts = dsl::splitParameterPath(path);
   if (parts.empty()) throw InvalidArgument("learned parameters: empty path");
   if (parts.front() == "provenance") throw InvalidArgument("learned parameters: path '" + path + "' is under the reserved key 'provenance'");
   Tree* t = &root;

@@ -1,4 +1,5 @@
 #include "dsl/ground/parameter_set.h"
+#include "dsl/ground/parameter_path.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -15,9 +16,7 @@ struct ParameterSet::Layer {
   std::map<std::string, double> values;
 };
 
-namespace {
-
-std::vector<std::string> splitPath(const std::string& path) {
+std::vector<std::string> splitParameterPath(const std::string& path) {
   std::vector<std::string> out;
   std::string cur;
   for (char c : path) {
@@ -31,6 +30,10 @@ std::vector<std::string> splitPath(const std::string& path) {
   if (!cur.empty()) out.push_back(cur);
   return out;
 }
+
+namespace {
+
+std::vector<std::string> splitPath(const std::string& path) { return splitParameterPath(path); }
 
 // What a layer holds at a path: a number, something else (a mapping, a list, text), or
 // nothing; for nothing, `why` says which key is missing.

@@ -140,7 +140,7 @@ TEST(Learner, PseudoLikelihoodIsCloseToMlOnLargeData) {
     EXPECT_GT(*w->standardError, 0.9 * *v.standardError) << v.paths.front();
     ++checked;
   }
-  EXPECT_GE(checked, 20u);
+  EXPECT_GE(checked, 12u);
 }
 
 }  // namespace

@@ -35,8 +35,7 @@ TEST(ModelSampler, MarginalsMatchTheJunctionTree) {
     if (gibbs) p.exactStates = 1;  // every component that is not a single cpt/poisson by Gibbs
     learn::ModelSampler s(g, p);
     EXPECT_GT(s.forwardComponents(), 0u);
-    if (gibbs) EXPECT_GT(s.gibbsComponents(), 0u);
-    else EXPECT_EQ(s.gibbsComponents(), 0u);
+    EXPECT_EQ(s.gibbsComponents() > 0, gibbs);
     // 20000 draws: standard errors under 0.0035 per marginal entry.
     EXPECT_LT(maxMarginalDiff(empirical(s, g.graph, 20000), exact.marginals), gibbs ? 0.03 : 0.02)
         << (gibbs ? "gibbs" : "exact");
