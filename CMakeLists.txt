@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
 project(loci VERSION 0.1.0 LANGUAGES CXX)
+include(GNUInstallDirs)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -40,18 +41,25 @@ find_library(SUITESPARSE_CONFIG_LIB suitesparseconfig REQUIRED)
 add_library(loci_suitesparse INTERFACE)
 target_include_directories(loci_suitesparse SYSTEM INTERFACE ${SUITESPARSE_INCLUDE_DIR})
 target_link_libraries(loci_suitesparse INTERFACE ${SUITESPARSE_AMD_LIB} ${SUITESPARSE_CAMD_LIB} ${SUITESPARSE_CONFIG_LIB})
+set_target_properties(loci_suitesparse PROPERTIES EXPORT_NAME suitesparse)
 
-# Every library target includes from the project root: #include "engine/graph/factor.h".
+# Every library target includes from the project root: #include "engine/graph/factor.h";
+# installed, from <prefix>/include/loci (cmake/LociInstall.cmake).
 set(LOCI_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 set(LOCI_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "Shared benchmarks and reference (optional)")
 
 # Sources of each library are the .cpp files of its folder (CONFIGURE_DEPENDS keeps
-# the list fresh), so adding a class pair needs no CMake edit.
+# the list fresh), so adding a class pair needs no CMake edit. loci_engine is also
+# loci::engine, the name the installed package exports it under.
 function(loci_library name dir)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
   add_library(${name} STATIC ${srcs})
-  target_include_directories(${name} PUBLIC ${LOCI_ROOT})
+  target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${LOCI_ROOT}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/loci>)
   target_link_libraries(${name} ${ARGN})
+  string(REPLACE "loci_" "" short ${name})
+  set_target_properties(${name} PROPERTIES EXPORT_NAME ${short})
+  add_library(loci::${short} ALIAS ${name})
+  set_property(GLOBAL APPEND PROPERTY LOCI_ROOMS ${name})
 endfunction()
 
 # The shipped data, by path under the data root (engine/base/data_files.h): the text
@@ -83,6 +91,7 @@ add_subdirectory(cli)
 if(LOCI_BUILD_PYTHON)
   add_subdirectory(bindings)
 endif()
+include(cmake/LociInstall.cmake)
 if(LOCI_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

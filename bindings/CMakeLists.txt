@@ -1,6 +1,8 @@
 # C API (static library loci_c) and the Python module `loci` (pybind11).
 add_library(loci_c STATIC c/loci_c_api.cpp c/loci_map_c_api.cpp c/loci_search_c_api.cpp)
-target_include_directories(loci_c PUBLIC ${LOCI_ROOT})
+target_include_directories(loci_c PUBLIC $<BUILD_INTERFACE:${LOCI_ROOT}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/loci>)
+set_target_properties(loci_c PROPERTIES EXPORT_NAME c)
+add_library(loci::c ALIAS loci_c)
 # Only what the entry points use: the engine (loci.h), the conceptual map (loci_map.h) and
 # object search (loci_search.h).
 target_link_libraries(loci_c PUBLIC loci_search loci_map loci_perception loci_geometry loci_kb loci_engine)

@@ -1,9 +1,14 @@
 // The loci command-line tool. Subcommands live in cli/command_*.cpp and register
 // themselves (command_registry.h); each runs its work in its callback.
+//
+// Exit status: 0 success; 1 a model or data error (loci::Error, or one a command has
+// already reported); 2 a usage error (what CLI11 rejects: an unknown subcommand or flag, a
+// missing or malformed argument), printed as "loci: error: ..."; 3 an internal error.
 #include <CLI/CLI.hpp>
 
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include "cli/command_registry.h"
 #include "engine/base/error.h"
@@ -13,16 +18,23 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "loci 0.1.0");
   for (const auto& setup : loci::cli::commandSetups()) setup(app);
+  constexpr int kInputError = 1, kUsageError = 2, kInternalError = 3;
   try {
     app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {
+    return e.get_exit_code();  // a command reported its error itself (cli/model_inputs.cpp)
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);  // --help, --version
+    const auto used = app.get_subcommands();
+    const std::string help = used.empty() ? "loci --help" : "loci " + used.front()->get_name() + " --help";
+    std::cerr << "loci: error: " << e.what() << "\n(see '" << help << "')\n";
+    return kUsageError;
   } catch (const loci::Error& e) {
     std::cerr << "loci: error: " << e.what() << "\n";
-    return 1;
+    return kInputError;
   } catch (const std::exception& e) {
     std::cerr << "loci: internal error: " << e.what() << "\n";
-    return 2;
+    return kInternalError;
   }
   return 0;
 }

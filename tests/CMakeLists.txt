@@ -2,10 +2,10 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One test executable per area folder (tests/engine, tests/dsl, ...); its sources are
-# the folder's .cpp files. Tests that read ../shared skip when it is absent.
+# the folder's .cpp files (tests/install holds outside projects, built by its script). Tests that read ../shared skip when it is absent.
 file(GLOB areas CONFIGURE_DEPENDS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(area ${areas})
-  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${area} AND NOT area STREQUAL "support" AND NOT area STREQUAL "golden" AND NOT area STREQUAL "data")
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${area} AND NOT area STREQUAL "support" AND NOT area STREQUAL "golden" AND NOT area STREQUAL "data" AND NOT area STREQUAL "install")
     file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
     if(srcs)
       set(exe loci_tests_${area})
@@ -34,4 +34,11 @@ if(TARGET loci_python)
            COMMAND ${LOCI_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bindings/test_python_search.py ${LOCI_ROOT}
                    $<TARGET_FILE:loci>)
   set_tests_properties(python.search PROPERTIES ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:loci_python>" LABELS bindings)
+endif()
+
+# The installed package from a moved prefix, used by outside C++ and C projects.
+if(TARGET loci_c)
+  add_test(NAME install.outside_projects
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_COMMAND})
+  set_tests_properties(install.outside_projects PROPERTIES LABELS install SKIP_RETURN_CODE 77 TIMEOUT 170)
 endif()

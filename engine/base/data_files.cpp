@@ -54,6 +54,10 @@ std::vector<std::string> DataFiles::roots() {
       if (prefix == prefix.root_path()) break;
     }
   }
+  if (loci_installed_data_dir) {
+    const std::string root = loci_installed_data_dir();
+    if (!root.empty() && std::find(out.begin(), out.end(), root) == out.end()) out.push_back(root);
+  }
   return out;
 }
 

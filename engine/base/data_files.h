@@ -7,14 +7,21 @@
 // three levels (<prefix>/bin/loci, <prefix>/lib/python3/dist-packages/loci.so), so an
 // installed tree stays valid when moved. The build tree has the same layout:
 // build/share/loci links the shipped files (LOCI_DATA_FILES in the top-level
-// CMakeLists.txt, the list install rules take). LOCI_DATA_DIR, when set, overrides: the
-// data is then looked for there only.
+// CMakeLists.txt, the list install rules take). A program that links loci statically
+// from an installed prefix is not inside that prefix: lociConfig.cmake compiles into it a
+// definition of loci_installed_data_dir() (below) naming the prefix's data root, tried
+// after the others. LOCI_DATA_DIR, when set, overrides: the data is then looked for there
+// only.
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "engine/base/error.h"
+
+// Defined (weakly) by cmake/loci_installed_data_dir.cpp, which loci::engine adds to the
+// sources of every program built against an installed package; absent elsewhere.
+extern "C" const char* loci_installed_data_dir() __attribute__((weak));
 
 namespace loci {
 
