@@ -48,7 +48,6 @@ configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/lociConfig.cmake.in
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/lociConfigVersion.cmake
                                  COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lociConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/lociConfigVersion.cmake
-              ${CMAKE_CURRENT_LIST_DIR}/loci_installed_data_dir.cpp
         DESTINATION ${LOCI_INSTALL_CMAKEDIR})
 
 # loci-c.pc: the C API's libraries in link order, then what they link, for C programs

@@ -19,8 +19,8 @@
 
 #include "engine/base/error.h"
 
-// Defined (weakly) by cmake/loci_installed_data_dir.cpp, which loci::engine adds to the
-// sources of every program built against an installed package; absent elsewhere.
+// Defined (weakly) by a source lociConfig.cmake writes and adds to every program built
+// against an installed package (cmake/lociConfig.cmake.in); absent elsewhere.
 extern "C" const char* loci_installed_data_dir() __attribute__((weak));
 
 namespace loci {

@@ -28,11 +28,12 @@ TEST(ExitCodes, UsageErrorsExitTwo) {
   expectUsageError("", "subcommand");
   expectUsageError("frobnicate", "frobnicate");
   expectUsageError("check --no-such-flag " + kAxioms, "--no-such-flag");
-  expectUsageError("search --no-such-flag", "--no-such-flag");
+  expectUsageError("search plan x.json --no-such-flag", "--no-such-flag");
   expectUsageError("search plan", "required");
   expectUsageError("infer", "required");
-  expectUsageError("infer x.uai --method nosuch", "nosuch");
-  expectUsageError("infer x.uai --damping", "--damping");
+  // The model file exists (CLI11 checks that first); the option is what is wrong.
+  expectUsageError("infer " + kAxioms + " --method nosuch", "nosuch");
+  expectUsageError("infer " + kAxioms + " --damping", "--damping");
   expectUsageError("search plan x.json --depth many", "many");
 }
 

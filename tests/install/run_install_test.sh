@@ -21,6 +21,11 @@ prefix=$(cd "$tmp/moved" && pwd -P)
 unset LOCI_DATA_DIR
 generator=()
 command -v ninja >/dev/null && generator=(-G Ninja)
+# ccache, when there, makes reruns cheap: paths under $tmp are hashed relative to it.
+if command -v ccache >/dev/null; then
+  generator+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+  export CCACHE_BASEDIR=$tmp
+fi
 
 # Configures and builds an outside project (no build type: -O0), printing its log on failure.
 build_outside() {
