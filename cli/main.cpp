@@ -27,7 +27,13 @@ int main(int argc, char** argv) {
     if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);  // --help, --version
     const auto used = app.get_subcommands();
     const std::string help = used.empty() ? "loci --help" : "loci " + used.front()->get_name() + " --help";
-    std::cerr << "loci: error: " << e.what() << "\n(see '" << help << "')\n";
+    // CLI11 reports a misspelt subcommand (or a flag before any) as a missing subcommand;
+    // name what was given.
+    const auto extra = app.remaining();
+    std::string what = e.what();
+    if (used.empty() && !extra.empty())
+      what = (extra.front().rfind('-', 0) == 0 ? "unknown option '" : "unknown subcommand '") + extra.front() + "'";
+    std::cerr << "loci: error: " << what << "\n(see '" << help << "')\n";
     return kUsageError;
   } catch (const loci::Error& e) {
     std::cerr << "loci: error: " << e.what() << "\n";

@@ -26,7 +26,8 @@ void expectUsageError(const std::string& args, const std::string& mention) {
 
 TEST(ExitCodes, UsageErrorsExitTwo) {
   expectUsageError("", "subcommand");
-  expectUsageError("frobnicate", "frobnicate");
+  expectUsageError("frobnicate", "unknown subcommand 'frobnicate'");
+  expectUsageError("--no-such-flag", "unknown option '--no-such-flag'");
   expectUsageError("check --no-such-flag " + kAxioms, "--no-such-flag");
   expectUsageError("search plan x.json --no-such-flag", "--no-such-flag");
   expectUsageError("search plan", "required");
