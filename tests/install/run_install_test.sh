@@ -8,9 +8,9 @@
 set -euo pipefail
 build=$1
 cmake=${2:-cmake}
-here=$(cd "$(dirname "$0")" && pwd)
 command -v "$cmake" >/dev/null || { echo "skipped: no cmake"; exit 77; }
 command -v pkg-config >/dev/null || { echo "skipped: no pkg-config"; exit 77; }
+here=$(cd "$(dirname "$0")" && pwd)
 fail() { echo "FAILED: $*" >&2; exit 1; }
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/loci-install-XXXXXX")
