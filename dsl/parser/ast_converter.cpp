@@ -1,21 +1,16 @@
 #include "dsl/parser/ast_converter.h"
 
+#include <algorithm>
+
 namespace loci::dsl::parser {
 
 SourcePos AstConverter::at(iterator_type it) const {
-  SourcePos p;
-  p.file = file_;
-  p.line = 1;
-  p.column = 1;
-  for (iterator_type i = text_.begin(); i != it && i != text_.end(); ++i) {
-    if (*i == '\n') {
-      ++p.line;
-      p.column = 1;
-    } else {
-      ++p.column;
-    }
-  }
-  return p;
+  const auto lc = lines_.at(static_cast<std::size_t>(it - text_.begin()));
+  return SourcePos{file_, lc.line, lc.column};
+}
+
+void AstConverter::requireLevel(std::size_t level, const x3::position_tagged& node) const {
+  if (level > limits_.maxNesting) throw ParseError(pos(node), nestingLimitMessage(limits_), text_);
 }
 
 SourcePos AstConverter::pos(const x3::position_tagged& node) const {
@@ -54,37 +49,40 @@ std::vector<Binder> AstConverter::binders(const std::vector<ast::Binder>& bs) co
 
 Atom AstConverter::atom(const ast::Atom& a) const { return Atom{a.name, a.args, pos(a)}; }
 
-Formula AstConverter::chain(const ast::Chain& c) const {
-  if (c.rest.empty()) return operand(c.first);
+Formula AstConverter::nestedChain(const ast::Chain& c, std::size_t level) const {
+  const std::size_t n = c.rest.size();
+  // The operators sit at levels level .. level + n - 1: name the first one too deep.
+  if (level + n > limits_.maxNesting)
+    throw ParseError(pos(c.rest[std::min(n - 1, limits_.maxNesting + 1 - level)]), nestingLimitMessage(limits_), text_);
+  const Formula::Kind kind = c.rest.front().op == "->" ? Formula::Kind::Implies : Formula::Kind::Iff;
+  auto node = [kind](Formula lhs, Formula rhs) {
+    Formula f;
+    f.kind = kind;
+    f.pos = lhs.pos;
+    f.children.reserve(2);
+    f.children.push_back(std::move(lhs));
+    f.children.push_back(std::move(rhs));
+    return f;
+  };
+  if (kind == Formula::Kind::Implies) {
+    // Right associative: a -> b -> c is a -> (b -> c); parts[k] sits at level + k + 1.
+    Formula acc = operand(c.rest.back().operand, level + n);
+    for (std::size_t k = n; k-- > 0;)
+      acc = node(operand(k == 0 ? c.first : c.rest[k - 1].operand, level + k + 1), std::move(acc));
+    return acc;
+  }
+  // Left associative: ((a <-> b) <-> c); the first operand sits deepest.
+  Formula acc = operand(c.first, level + n);
+  for (std::size_t k = 0; k < n; ++k) acc = node(std::move(acc), operand(c.rest[k].operand, level + n - k));
+  return acc;
+}
+
+Formula AstConverter::chain(const ast::Chain& c, std::size_t level) const {
+  if (c.rest.empty()) return operand(c.first, level);
   const std::string& op = c.rest.front().op;
-  if (op == "->") {
-    // Right associative: a -> b -> c is a -> (b -> c).
-    std::vector<Formula> parts{operand(c.first)};
-    for (const auto& t : c.rest) parts.push_back(operand(t.operand));
-    Formula acc = parts.back();
-    for (std::size_t i = parts.size() - 1; i-- > 0;) {
-      Formula f;
-      f.kind = Formula::Kind::Implies;
-      f.pos = parts[i].pos;
-      f.children = {parts[i], acc};
-      acc = f;
-    }
-    return acc;
-  }
-  if (op == "<->") {
-    Formula acc = operand(c.first);
-    for (const auto& t : c.rest) {
-      Formula f;
-      f.kind = Formula::Kind::Iff;
-      f.pos = acc.pos;
-      f.children = {acc, operand(t.operand)};
-      acc = f;
-    }
-    return acc;
-  }
+  if (op == "->" || op == "<->") return nestedChain(c, level);
   Formula f;
   f.kind = (op == "&" || op == "and") ? Formula::Kind::And : Formula::Kind::Or;
-  f.pos = pos(c);
   auto add = [&](Formula g) {
     if (g.kind == f.kind) {
       for (auto& k : g.children) f.children.push_back(std::move(k));
@@ -92,16 +90,17 @@ Formula AstConverter::chain(const ast::Chain& c) const {
       f.children.push_back(std::move(g));
     }
   };
-  add(operand(c.first));
-  for (const auto& t : c.rest) add(operand(t.operand));
+  add(operand(c.first, level + 1));
+  for (const auto& t : c.rest) add(operand(t.operand, level + 1));
   f.pos = f.children.front().pos;
   return f;
 }
 
-Formula AstConverter::operand(const ast::Operand& o) const {
+Formula AstConverter::operand(const ast::Operand& o, std::size_t level) const {
+  requireLevel(level, o);
   struct Visitor {
     const AstConverter& c;
-    const ast::Operand& node;
+    std::size_t level;
     Formula operator()(const ast::Comparison& cmp) const {
       Formula f;
       f.kind = cmp.op == "==" ? Formula::Kind::Equal : Formula::Kind::NotEqual;
@@ -129,7 +128,7 @@ Formula AstConverter::operand(const ast::Operand& o) const {
       Formula f;
       f.kind = Formula::Kind::Not;
       f.pos = c.pos(u);
-      f.children.push_back(c.operand(u.operand));
+      f.children.push_back(c.operand(u.operand, level + 1));
       return f;
     }
     Formula operator()(const ast::Quantified& q) const {
@@ -137,16 +136,16 @@ Formula AstConverter::operand(const ast::Operand& o) const {
       f.kind = q.quantifier == "forall" ? Formula::Kind::Forall : Formula::Kind::Exists;
       f.pos = c.pos(q);
       f.binders = c.binders(q.binders);
-      f.children.push_back(c.chain(q.body));
+      f.children.push_back(c.chain(q.body, level + 1));
       if (q.condition) {
         f.hasCondition = true;
-        f.children.push_back(c.chain(*q.condition));
+        f.children.push_back(c.chain(*q.condition, level + 1));
       }
       return f;
     }
-    Formula operator()(const ast::Chain& ch) const { return c.chain(ch); }
+    Formula operator()(const ast::Chain& ch) const { return c.chain(ch, level); }  // parentheses
   };
-  return boost::apply_visitor(Visitor{*this, o}, o.get());
+  return boost::apply_visitor(Visitor{*this, level}, o.get());
 }
 
 bool AstConverter::isBoolLiteral(const ast::Atom& a) const {
@@ -157,27 +156,36 @@ bool AstConverter::isBoolLiteral(const ast::Atom& a) const {
 
 std::optional<Formula> AstConverter::optionalChain(const boost::optional<ast::Chain>& c) const {
   if (!c) return std::nullopt;
-  return chain(*c);
+  return chain(*c, 0);
+}
+
+DomainDecl AstConverter::domain(const ast::Domain& d) const {
+  DomainDecl out;
+  out.name = d.name;
+  out.pos = pos(d);
+  if (const auto* r = boost::get<ast::Range>(&d.body.get())) {
+    out.isRange = true;
+    out.lo = r->lo;
+    out.hi = r->hi;
+    // The semantic pass refuses an empty or too large range (rangeSpan: no overflow).
+    if (r->lo <= r->hi && rangeSpan(r->lo, r->hi) < limits_.maxRangeStates) {
+      out.states.reserve(static_cast<std::size_t>(rangeSpan(r->lo, r->hi)) + 1);
+      for (long v = r->lo;; ++v) {
+        out.states.push_back(std::to_string(v));
+        if (v == r->hi) break;
+      }
+    }
+  } else {
+    out.states = boost::get<std::vector<std::string>>(d.body.get());
+  }
+  return out;
 }
 
 Statement AstConverter::statement(const ast::Statement& s) const {
   struct Visitor {
     const AstConverter& c;
     Statement operator()(const ast::Include& i) const { return IncludeDecl{i.path, c.pos(i)}; }
-    Statement operator()(const ast::Domain& d) const {
-      DomainDecl out;
-      out.name = d.name;
-      out.pos = c.pos(d);
-      if (const auto* r = boost::get<ast::Range>(&d.body.get())) {
-        out.isRange = true;
-        out.lo = r->lo;
-        out.hi = r->hi;
-        for (long v = r->lo; v <= r->hi && v - r->lo < 100000; ++v) out.states.push_back(std::to_string(v));
-      } else {
-        out.states = boost::get<std::vector<std::string>>(d.body.get());
-      }
-      return out;
-    }
+    Statement operator()(const ast::Domain& d) const { return c.domain(d); }
     Statement operator()(const ast::TypeDecl&) const { return IncludeDecl{}; }  // expanded by caller
     Statement operator()(const ast::Relation& r) const { return RelationDecl{r.name, r.types, c.pos(r)}; }
     Statement operator()(const ast::Const& k) const { return ConstDecl{k.name, c.value(k.value), c.pos(k)}; }
@@ -228,7 +236,7 @@ Statement AstConverter::statement(const ast::Statement& s) const {
         out.weight.kind = Value::Kind::Name;  // no value given: the semantic pass checks
         out.weight.pos = out.pos;
       }
-      out.body = c.chain(f.body);
+      out.body = c.chain(f.body, 0);
       return out;
     }
   };

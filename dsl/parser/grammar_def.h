@@ -1,19 +1,21 @@
 // The model-language grammar (Boost.Spirit X3). The rule names are what a syntax error
-// says was expected. docs/model-language.md gives the same grammar in EBNF.
+// says was expected, so every operand of an expectation (`a > b`) is a named rule or a
+// literal (X3 names anything else by its mangled C++ type). docs/model-language.md
+// gives the same grammar in EBNF.
 #pragma once
 
 #include <boost/spirit/home/x3.hpp>
 
 #include "dsl/parser/ast.h"
 #include "dsl/parser/ast_adapted.h"
+#include "dsl/parser/byte_class.h"
 #include "dsl/parser/error_handler.h"
 #include "dsl/parser/grammar.h"
+#include "dsl/parser/nesting_guard.h"
 
 namespace loci::dsl::parser {
 
 namespace x3 = boost::spirit::x3;
-using x3::alnum;
-using x3::alpha;
 using x3::char_;
 using x3::lexeme;
 using x3::lit;
@@ -25,7 +27,7 @@ struct NumberPolicies : x3::real_policies<double> {
   template <typename Iterator, typename Attribute>
   static bool parse_inf(Iterator&, Iterator const&, Attribute&) { return false; }
 };
-const x3::real_parser<double, NumberPolicies> number = {};
+const x3::real_parser<double, NumberPolicies> real = {};
 
 // A keyword: the word, not followed by an identifier character.
 inline auto kw(const char* word) { return lexeme[lit(word) >> !(alnum | '_')]; }
@@ -38,6 +40,13 @@ struct Reserved : x3::symbols<> {
 const Reserved reserved;
 
 struct IdentifierClass;
+struct IdentifiersClass;
+struct TypeNamesClass;
+struct StatesClass;
+struct NumberClass;
+struct IntegerClass;
+struct ValueListClass;
+struct AtomListClass;
 struct NameClass;
 struct StateClass;
 struct QuotedClass;
@@ -83,6 +92,13 @@ struct StatementClass : Annotate {};
 struct ProgramClass : ErrorHandler {};
 
 const x3::rule<IdentifierClass, std::string> identifier = "identifier";
+const x3::rule<IdentifiersClass, std::vector<std::string>> identifiers = "identifier";
+const x3::rule<TypeNamesClass, std::vector<std::string>> type_names = "type name";
+const x3::rule<StatesClass, std::vector<std::string>> states = "state name";
+const x3::rule<NumberClass, double> number = "a number";
+const x3::rule<IntegerClass, long> integer = "a 64-bit integer";
+const x3::rule<ValueListClass, std::vector<ast::Value>> value_list = "value (number, constant or param(\"path\"))";
+const x3::rule<AtomListClass, std::vector<ast::Atom>> atom_list = "atom name(args)";
 const x3::rule<NameClass, std::string> name = "name";
 const x3::rule<StateClass, std::string> state = "state name";
 const x3::rule<QuotedClass, std::string> quoted = "quoted string";
@@ -128,7 +144,14 @@ const x3::rule<StatementClass, ast::Statement> statement = "statement";
 const program_type program = "model";
 
 const auto identifier_def = lexeme[(alpha | char_('_')) >> *(alnum | char_('_'))] - lexeme[reserved >> !(alnum | '_')];
+const auto identifiers_def = identifier % ',';
+const auto type_names_def = identifier % ',';
 const auto state_def = lexeme[+(alnum | char_('_'))];
+const auto states_def = state % ',';
+const auto number_def = real;
+const auto integer_def = x3::long_;
+const auto value_list_def = value % ',';
+const auto atom_list_def = atom % ',';
 const auto quoted_def = lexeme['"' > *(char_ - '"' - x3::eol) > '"'];
 const auto param_ref_def = kw("param") > '(' > quoted > -(',' > number) > ')';
 // A name in a value may be a reserved word: function tables map to `true`/`false`.
@@ -145,7 +168,8 @@ const auto comparison_def = term >> (x3::string("==") | x3::string("!=")) > stat
 const auto primary_def = ('(' > formula > ')') | bool_lit | comparison | atom;
 const auto unary_def = (x3::string("!") | kwString("not")) > operand;
 const auto quantified_def = (kwString("forall") | kwString("exists")) > binders > -(kw("where") > formula) > '.' > formula;
-const auto operand_def = unary | quantified | primary;
+// Every formula level passes here: `(`, negations and quantifiers each nest one deeper.
+const auto operand_def = nested[unary | quantified | primary];
 const auto and_tail_def = (x3::string("&") | kwString("and")) > operand;
 const auto conj_def = operand >> *and_tail;
 const auto or_tail_def = (x3::string("|") | kwString("or")) > conj;
@@ -156,22 +180,22 @@ const auto iff_tail_def = x3::string("<->") > implies;
 const auto formula_def = implies >> *iff_tail;
 
 const auto include_def = kw("include") > quoted > x3::attr(std::string()) > ';';
-const auto range_def = x3::long_ >> ".." > x3::long_;
-const auto domain_body_def = range | ('{' > (state % ',') > '}');
+const auto range_def = integer >> ".." > integer;
+const auto domain_body_def = range | ('{' > states > '}');
 const auto domain_def = kw("domain") > identifier > '=' > domain_body > ';';
-const auto type_decl_def = kw("type") > (identifier % ',') > x3::attr(std::string()) > ';';
-const auto relation_def = kw("relation") > identifier > '(' > (identifier % ',') > ')' > ';';
+const auto type_decl_def = kw("type") > identifiers > x3::attr(std::string()) > ';';
+const auto relation_def = kw("relation") > identifier > '(' > type_names > ')' > ';';
 const auto constant_def = kw("const") > identifier > '=' > value > ';';
 const auto domain_ref_def = identifier >> x3::attr(std::string());
 const auto params_def = '(' > -(binder % ',') > ')';
 const auto var_def = kw("var") > identifier > params > ':' > domain_ref > -(kw("where") > formula) > ';';
 const auto evidence_def = kw("evidence") > identifier > params > "->" > atom > ';';
-const auto key_def = ('(' > (state % ',') > ')') | x3::repeat(1)[state];
-const auto values_def = ('[' > (value % ',') > ']') | x3::repeat(1)[value];
+const auto key_def = ('(' > states > ')') | x3::repeat(1)[state];
+const auto values_def = ('[' > value_list > ']') | x3::repeat(1)[value];
 const auto entry_def = -(&(key >> ':') >> key >> ':') >> values >> -(lit(',') | ';');
 const auto factor_kind_def =
     kwString("cpt") | kwString("poisson") | kwString("function") | kwString("potential");
-const auto factor_def = factor_kind > identifier > ':' > (atom % ',') > -('|' > (atom % ',')) >
+const auto factor_def = factor_kind > identifier > ':' > atom_list > -('|' > atom_list) >
                         -(kw("for") > binders) > -(kw("where") > formula) > '{' > *entry > '}';
 const auto weight_def = (kwString("hard") | kwString("weight") | kwString("prob")) > -value;
 const auto formula_decl_def = kw("formula") > identifier > weight > ':' > formula > ';';
@@ -179,7 +203,7 @@ const auto statement_def =
     include | domain | type_decl | relation | constant | var | evidence | factor | formula_decl;
 const auto program_def = *statement;
 
-BOOST_SPIRIT_DEFINE(identifier, name, state, quoted, param_ref, value, binder, binders, atom, bool_lit, term, comparison,
+BOOST_SPIRIT_DEFINE(identifier, identifiers, type_names, state, states, number, integer, value_list, atom_list, name, quoted, param_ref, value, binder, binders, atom, bool_lit, term, comparison,
                     primary, unary, quantified, operand, and_tail, conj, or_tail, disj, implies_tail, implies,
                     iff_tail, formula, include, range, domain_body, domain, type_decl, relation, constant,
                     domain_ref, params, var, evidence, key, values, entry, factor_kind, factor, weight,

@@ -5,17 +5,22 @@
 #include <string>
 #include <vector>
 
+#include "dsl/parser/dsl_limits.h"
 #include "dsl/parser/program.h"
 
 namespace loci::dsl {
 
 // Parses one model text. Throws ParseError (file:line:column, the line, a caret, and
-// what was expected) on a syntax error. Includes are not followed here.
-Program parseModel(const std::string& text, const std::string& fileName);
+// what was expected) on a syntax error or past a limit (a text longer than
+// maxFileBytes, a formula nested deeper than maxNesting, a range domain with more than
+// maxRangeStates states). Includes are not followed here.
+Program parseModel(const std::string& text, const std::string& fileName, const DslLimits& limits = {});
 
 // Reads and parses model files, following `include "path";` (relative to the including
-// file; each file is read once). Throws loci::Error when a file cannot be read, and
-// ParseError as parseModel does or for an included file that does not exist.
-Program loadModels(const std::vector<std::string>& paths);
+// file; each file is read once). Only regular files of at most maxFileBytes are read:
+// loci::FileError for a model file that is not one, and a ParseError at the include
+// for an included file that is not (or is missing, or is nested deeper than
+// maxIncludeDepth); otherwise as parseModel.
+Program loadModels(const std::vector<std::string>& paths, const DslLimits& limits = {});
 
 }  // namespace loci::dsl

@@ -12,6 +12,11 @@ std::string toString(FactorDecl::Kind k) {
   return "?";
 }
 
+std::uint64_t rangeSpan(long lo, long hi) {
+  // Unsigned subtraction is modular, so it is exact for any lo <= hi.
+  return static_cast<std::uint64_t>(hi) - static_cast<std::uint64_t>(lo);
+}
+
 std::string joinKey(const std::vector<std::string>& key) {
   std::string s = "(";
   for (std::size_t i = 0; i < key.size(); ++i) s += (i ? ", " : "") + key[i];

@@ -3,6 +3,7 @@
 // SourcePos. The grammar is documented in docs/model-language.md.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <variant>
@@ -71,6 +72,10 @@ struct DomainDecl {
   long lo = 0, hi = 0;
   SourcePos pos;
 };
+
+// hi - lo for lo <= hi, exact over the whole range of long (the number of states of
+// lo..hi is one more, which overflows only for the full range).
+std::uint64_t rangeSpan(long lo, long hi);
 
 struct TypeDecl {
   std::string name;

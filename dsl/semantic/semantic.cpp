@@ -1,8 +1,8 @@
 // The semantic pass. Checks run in declaration order; the first problem throws.
 #include "dsl/semantic/semantic.h"
 
+#include <algorithm>
 #include <cmath>
-#include <functional>
 #include <set>
 
 #include "dsl/semantic/table_checker.h"
@@ -21,7 +21,8 @@ using Scope = std::map<std::string, std::string>;  // bound variable -> type
 
 class Checker {
  public:
-  Checker(Model& m, const ParameterSet* params) : m_(m), params_(params), tables_(m, params) {}
+  Checker(Model& m, const ParameterSet* params, const DslLimits& limits)
+      : m_(m), params_(params), limits_(limits), tables_(m, params, limits) {}
 
   [[noreturn]] void fail(const SourcePos& pos, const std::string& msg) const {
     throw SemanticError(pos, msg, m_.source(pos.file));
@@ -80,8 +81,11 @@ class Checker {
   }
 
   // condition: only relations and comparisons of instances (known at grounding time).
-  void formula(const Formula& f, const Scope& scope, bool condition) const {
+  // `depth` is f's level in its formula; the parser bounds it too, but a Program may be
+  // built by hand, and the grounder's passes recurse as deep.
+  void formula(const Formula& f, const Scope& scope, bool condition, std::size_t depth = 0) const {
     using K = Formula::Kind;
+    if (depth > limits_.maxNesting) fail(f.pos, nestingLimitMessage(limits_));
     switch (f.kind) {
       case K::True:
       case K::False: return;
@@ -126,12 +130,12 @@ class Checker {
       case K::Forall:
       case K::Exists: {
         Scope inner = bind(f.binders, scope, "quantifier");
-        if (f.hasCondition) formula(f.children[1], inner, true);
-        formula(f.children[0], inner, condition);
+        if (f.hasCondition) formula(f.children[1], inner, true, depth + 1);
+        formula(f.children[0], inner, condition, depth + 1);
         return;
       }
       default:
-        for (const auto& c : f.children) formula(c, scope, condition);
+        for (const auto& c : f.children) formula(c, scope, condition, depth + 1);
     }
   }
 
@@ -146,8 +150,14 @@ class Checker {
 
   void statement(const DomainDecl& d) {
     declare(d.name, d.pos, "domain");
-    if (d.isRange && d.lo > d.hi) fail(d.pos, "empty range " + std::to_string(d.lo) + ".." + std::to_string(d.hi));
-    if (d.isRange && d.hi - d.lo >= 100000) fail(d.pos, "range " + std::to_string(d.lo) + ".." + std::to_string(d.hi) + " is too large");
+    const std::string range = std::to_string(d.lo) + ".." + std::to_string(d.hi);
+    if (d.isRange && d.lo > d.hi) fail(d.pos, "empty range " + range);
+    if (d.isRange && rangeSpan(d.lo, d.hi) >= limits_.maxRangeStates)
+      fail(d.pos, "range " + range + " is too large: more than the limit of " + std::to_string(limits_.maxRangeStates) +
+                      " states (DslLimits::maxRangeStates)");
+    if (d.isRange && d.states.size() != rangeSpan(d.lo, d.hi) + 1)
+      fail(d.pos, "range " + range + " has " + std::to_string(rangeSpan(d.lo, d.hi) + 1) + " states, its domain lists " +
+                      std::to_string(d.states.size()));
     std::set<std::string> seen;
     for (const auto& s : d.states) {
       if (s == "default") fail(d.pos, "'default' is reserved and cannot name a state");
@@ -219,16 +229,33 @@ class Checker {
     m_.formulas.push_back(f);
   }
 
+  // Depth-first over the template edges, with an explicit stack: a chain of templates
+  // may be as long as the model.
   void checkCycles() const {
     std::map<std::string, std::vector<const Edge*>> out;
     for (const auto& e : edges_) out[e.from].push_back(&e);
-    std::map<std::string, int> state;  // 0 new, 1 on stack, 2 done
-    std::vector<const Edge*> path;
-    std::function<void(const std::string&)> dfs = [&](const std::string& v) {
-      state[v] = 1;
-      for (const Edge* e : out[v]) {
-        path.push_back(e);
+    std::map<std::string, int> state;  // 0 new, 1 on the path, 2 done
+    struct Frame {
+      const std::string* vertex;
+      std::size_t next = 0;  // the next edge of vertex to follow
+    };
+    for (const auto& root : edges_) {
+      if (state[root.from] != 0) continue;
+      std::vector<Frame> stack{{&root.from}};
+      std::vector<const Edge*> path;  // the edges from root to stack.back()
+      state[root.from] = 1;
+      while (!stack.empty()) {
+        const std::string& v = *stack.back().vertex;
+        const auto& edges = out[v];
+        if (stack.back().next == edges.size()) {
+          state[v] = 2;
+          stack.pop_back();
+          if (!path.empty()) path.pop_back();
+          continue;
+        }
+        const Edge* e = edges[stack.back().next++];
         if (state[e->to] == 1) {
+          path.push_back(e);
           std::string cyc = e->to;
           std::size_t start = 0;
           for (std::size_t i = 0; i < path.size(); ++i)
@@ -236,13 +263,13 @@ class Checker {
           for (std::size_t i = start; i < path.size(); ++i) cyc += " -> " + path[i]->to;
           fail(e->pos, "directed cycle: " + cyc);
         }
-        if (state[e->to] == 0) dfs(e->to);
-        path.pop_back();
+        if (state[e->to] == 0) {
+          state[e->to] = 1;
+          path.push_back(e);
+          stack.push_back({&e->to});
+        }
       }
-      state[v] = 2;
-    };
-    for (const auto& e : edges_)
-      if (state[e.from] == 0) dfs(e.from);
+    }
   }
 
  private:
@@ -252,6 +279,7 @@ class Checker {
   };
   Model& m_;
   const ParameterSet* params_;
+  const DslLimits& limits_;
   TableChecker tables_;
   std::map<std::string, SourcePos> names_;
   std::vector<Edge> edges_;
@@ -259,10 +287,10 @@ class Checker {
 
 }  // namespace
 
-Model checkModel(Program program, const ParameterSet* parameters) {
+Model checkModel(Program program, const ParameterSet* parameters, const DslLimits& limits) {
   Model m;
   m.program = std::move(program);
-  Checker(m, parameters).statements();
+  Checker(m, parameters, limits).statements();
   return m;
 }
 

@@ -3,14 +3,16 @@
 // unknown name, wrong arity, type mismatch, wrong table shape, unnormalised CPT row,
 // unknown state, directed cycle, quantifier over an undeclared type, duplicate
 // definition, bad weight. Parameter references are checked only when a
-// ParameterSet is given (values in it are then also range-checked).
+// ParameterSet is given (values in it are then also range-checked). Past a limit of
+// `limits` (formula depth, range size, table size) it throws a SemanticError too.
 #pragma once
 
-#include "dsl/semantic/model.h"
 #include "dsl/ground/parameter_set.h"
+#include "dsl/parser/dsl_limits.h"
+#include "dsl/semantic/model.h"
 
 namespace loci::dsl {
 
-Model checkModel(Program program, const ParameterSet* parameters = nullptr);
+Model checkModel(Program program, const ParameterSet* parameters = nullptr, const DslLimits& limits = {});
 
 }  // namespace loci::dsl

@@ -7,26 +7,25 @@
 
 namespace loci::dsl {
 
-std::optional<double> knownNumber(const Model& m, const ParameterSet* params, const Value& v) {
-  switch (v.kind) {
-    case Value::Kind::Number: return v.number;
-    case Value::Kind::Name: {
-      auto it = m.constants.find(v.text);
-      if (it == m.constants.end())
-        throw SemanticError(v.pos, "unknown name '" + v.text + "': no constant of that name", m.source(v.pos.file));
-      return knownNumber(m, params, it->second.value);
-    }
-    case Value::Kind::Param: {
-      if (!params) return std::nullopt;
-      if (v.text.find('{') != std::string::npos) return std::nullopt;  // depends on a binding
-      auto x = params->lookup(v.text);
-      if (!x && v.hasFallback) return v.number;
-      if (!x)
-        throw SemanticError(v.pos, "unknown parameter '" + v.text + "': " + params->explainMissing(v.text), m.source(v.pos.file));
-      return x;
-    }
+std::optional<double> knownNumber(const Model& m, const ParameterSet* params, const Value& value) {
+  const Value* named = &value;
+  // A constant may name a constant (declared before it): follow the chain in a loop.
+  while (named->kind == Value::Kind::Name) {
+    auto it = m.constants.find(named->text);
+    if (it == m.constants.end())
+      throw SemanticError(named->pos, "unknown name '" + named->text + "': no constant of that name",
+                          m.source(named->pos.file));
+    named = &it->second.value;
   }
-  return std::nullopt;
+  const Value& v = *named;
+  if (v.kind == Value::Kind::Number) return v.number;
+  if (!params) return std::nullopt;
+  if (v.text.find('{') != std::string::npos) return std::nullopt;  // depends on a binding
+  auto x = params->lookup(v.text);
+  if (!x && v.hasFallback) return v.number;
+  if (!x)
+    throw SemanticError(v.pos, "unknown parameter '" + v.text + "': " + params->explainMissing(v.text), m.source(v.pos.file));
+  return x;
 }
 
 std::string cptRowSumProblem(const Entry& e, double sum) {
@@ -46,15 +45,25 @@ void TableChecker::check(const FactorDecl& f, const std::vector<const VarDecl*>&
   if (single && children.size() != 1)
     fail(f.pos, "wrong table shape: a " + toString(f.kind) + " has one child variable, given " + std::to_string(children.size()));
   if (f.entries.empty()) fail(f.pos, "wrong table shape: " + toString(f.kind) + " '" + f.name + "' has no entries");
+  std::vector<const VarDecl*> all = children;
+  all.insert(all.end(), parents.begin(), parents.end());
+  configurations(f, all);  // first: every check below may walk the table
   switch (f.kind) {
     case FactorDecl::Kind::Cpt: checkCpt(f, children, parents); break;
     case FactorDecl::Kind::Poisson: checkPoisson(f, children, parents); break;
     case FactorDecl::Kind::Function: checkFunction(f, children, parents); break;
     case FactorDecl::Kind::Potential: checkPotential(f, children, parents); break;
   }
-  std::vector<const VarDecl*> tableVars = children;
-  tableVars.insert(tableVars.end(), parents.begin(), parents.end());
-  checkStateParameters(f, tableVars);
+  checkStateParameters(f, all);
+}
+
+std::size_t TableChecker::configurations(const FactorDecl& f, const std::vector<const VarDecl*>& vars) const {
+  std::size_t n = 1;
+  for (const auto* v : vars)
+    if (__builtin_mul_overflow(n, card(*v), &n) || n > limits_.maxTableEntries)
+      fail(f.pos, "table of " + toString(f.kind) + " '" + f.name + "' has more than the limit of " +
+                      std::to_string(limits_.maxTableEntries) + " entries (DslLimits::maxTableEntries)");
+  return n;
 }
 
 void TableChecker::checkCpt(const FactorDecl& f, const std::vector<const VarDecl*>& children,
@@ -108,8 +117,7 @@ void TableChecker::checkPotential(const FactorDecl& f, const std::vector<const V
                                   const std::vector<const VarDecl*>& parents) const {
   std::vector<const VarDecl*> all = children;
   all.insert(all.end(), parents.begin(), parents.end());
-  std::size_t configs = 1;
-  for (const auto* v : all) configs *= card(*v);
+  const std::size_t configs = configurations(f, all);
   if (f.entries.size() == 1 && f.entries[0].key.empty()) {
     if (f.entries[0].values.size() != configs)
       fail(f.entries[0].pos, "wrong table shape: potential '" + f.name + "' needs " + std::to_string(configs) +
@@ -130,8 +138,7 @@ void TableChecker::checkPotential(const FactorDecl& f, const std::vector<const V
 }
 
 void TableChecker::checkKeys(const FactorDecl& f, const std::vector<const VarDecl*>& vars, bool allowDefault) const {
-  std::size_t configs = 1;
-  for (const auto* v : vars) configs *= card(*v);
+  const std::size_t configs = configurations(f, vars);
   std::set<std::vector<std::string>> seen;
   bool hasDefault = false;
   for (const auto& e : f.entries) {

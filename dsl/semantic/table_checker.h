@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dsl/ground/parameter_set.h"
+#include "dsl/parser/dsl_limits.h"
 #include "dsl/semantic/model.h"
 
 namespace loci::dsl {
@@ -23,16 +24,20 @@ std::string cptRowSumProblem(const Entry& e, double sum);
 
 class TableChecker {
  public:
-  TableChecker(const Model& m, const ParameterSet* params) : m_(m), params_(params) {}
+  TableChecker(const Model& m, const ParameterSet* params, const DslLimits& limits)
+      : m_(m), params_(params), limits_(limits) {}
 
   // The table of f, whose children and parents are the templates given. Throws a
   // SemanticError for a wrong shape, an unknown or missing key, a value out of range,
-  // an unnormalised cpt row, or (with a ParameterSet) a missing parameter.
+  // an unnormalised cpt row, (with a ParameterSet) a missing parameter, or a table with
+  // more than limits.maxTableEntries entries.
   void check(const FactorDecl& f, const std::vector<const VarDecl*>& children,
              const std::vector<const VarDecl*>& parents) const;
 
  private:
   [[noreturn]] void fail(const SourcePos& pos, const std::string& msg) const;
+  // The number of configurations of vars (checked against overflow and the limit).
+  std::size_t configurations(const FactorDecl& f, const std::vector<const VarDecl*>& vars) const;
   std::size_t card(const VarDecl& v) const { return m_.domains.at(v.domain).states.size(); }
   std::optional<double> number(const Value& v) const { return knownNumber(m_, params_, v); }
   // The tables of each kind: a cpt's rows are distributions over the child, a poisson
@@ -59,6 +64,7 @@ class TableChecker {
 
   const Model& m_;
   const ParameterSet* params_;
+  const DslLimits& limits_;
 };
 
 }  // namespace loci::dsl
