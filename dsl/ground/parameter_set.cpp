@@ -2,10 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <fstream>
-#include <sstream>
-
 #include "engine/base/error.h"
+#include "engine/base/input_file.h"
+#include "engine/base/yaml_structure.h"
 
 namespace loci::dsl {
 
@@ -62,17 +61,17 @@ ParameterSet ParameterSet::fromFiles(const std::vector<std::string>& files) {
   ParameterSet s;
   s.docs_ = std::make_shared<Docs>();
   for (const auto& f : files) {
-    std::ifstream in(f);
-    if (!in) throw loci::Error("cannot read parameter file '" + f + "'");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    auto one = fromText(ss.str(), f);
+    auto one = fromText(readRegularFile(f, YamlLimits{}.maxFileBytes, "parameter file"), f);
     s.docs_->roots.push_back(one.docs_->roots.front());
   }
   return s;
 }
 
 ParameterSet ParameterSet::fromText(const std::string& yaml, const std::string& name) {
+  // A cycle through an alias or a huge expansion is refused here, as the knowledge
+  // base refuses it, though a lookup walks only one path.
+  if (const auto problem = findYamlStructureProblem(yaml, YamlLimits{}))
+    throw loci::FormatError(name, problem->line, (problem->path.empty() ? "(top)" : problem->path) + ": " + problem->message);
   ParameterSet s;
   s.docs_ = std::make_shared<Docs>();
   try {

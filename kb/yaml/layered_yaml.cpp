@@ -1,9 +1,9 @@
 #include "kb/yaml/layered_yaml.h"
 
-#include <fstream>
-#include <sstream>
+#include <algorithm>
 
 #include "engine/base/error.h"
+#include "engine/base/input_file.h"
 #include "kb/yaml/knowledge_error.h"
 
 namespace loci {
@@ -48,7 +48,7 @@ std::size_t LayeredYaml::Node::lineOf(const YAML::Node& n) {
   return m.line >= 0 ? static_cast<std::size_t>(m.line) + 1 : 0;
 }
 
-LayeredYaml::LayeredYaml(Rules rules) : rules_(std::move(rules)) {}
+LayeredYaml::LayeredYaml(Rules rules, YamlLimits limits) : rules_(std::move(rules)), limits_(limits) {}
 
 bool LayeredYaml::matches(std::string_view pattern, std::string_view path) {
   const auto p = split(pattern);
@@ -72,14 +72,12 @@ bool LayeredYaml::isNameList(const std::string& path) const {
 }
 
 void LayeredYaml::addFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw FormatError(path, 0, "cannot open knowledge file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  addText(ss.str(), path);
+  addText(readRegularFile(path, limits_.maxFileBytes, "knowledge file"), path);
 }
 
 void LayeredYaml::addText(const std::string& text, const std::string& name) {
+  if (const auto problem = findYamlStructureProblem(text, limits_))
+    throw KnowledgeError(name, problem->line, problem->path, problem->message);
   YAML::Node doc;
   try {
     doc = YAML::Load(text);
@@ -100,10 +98,14 @@ void LayeredYaml::addDocument(const YAML::Node& doc, const std::string& name) {
   base.layer = layer;
   root_.origin = base;
   root_.origin.line = Node::lineOf(doc);
+  std::vector<std::string> inThisFile;
   for (const auto& kv : doc) {
     if (!kv.first.IsScalar() || kv.first.Scalar().empty())
       throw KnowledgeError(name, Node::lineOf(kv.first), "", "top-level keys must be names");
     const std::string key = kv.first.Scalar();
+    if (std::find(inThisFile.begin(), inThisFile.end(), key) != inThisFile.end())
+      throw KnowledgeError(name, Node::lineOf(kv.first), key, "key '" + key + "' is given twice");
+    inThisFile.push_back(key);
     Node* c = root_.child(key);
     if (!c) {
       root_.children.push_back(Node{});

@@ -9,6 +9,9 @@
 //    new, keeping the earlier ones and their origins.
 // Paths are the mapping keys joined by '/', without a leading slash: "connectivity/default".
 // This class knows no schema; kb/default/default_knowledge_reader.h gives it meaning.
+// A file is read only when it is a regular file within limits.maxFileBytes, and merged
+// only when its structure is within YamlLimits (no alias cycle, bounded depth and size
+// with aliases expanded, engine/base/yaml_structure.h): the merge recurses over it.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -17,6 +20,7 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/base/yaml_structure.h"
 #include "kb/yaml/value_origin.h"
 
 namespace loci {
@@ -43,10 +47,11 @@ class LayeredYaml {
     static std::size_t lineOf(const YAML::Node& n);
   };
 
-  explicit LayeredYaml(Rules rules = {});
+  explicit LayeredYaml(Rules rules = {}, YamlLimits limits = {});
 
   // Throws FormatError naming the file (and line) when it cannot be read or parsed, or
-  // when its top level is not a mapping.
+  // when its top level is not a mapping; KnowledgeError (file, line, YAML path) past a
+  // limit of its structure.
   void addFile(const std::string& path);
   // As addFile, from text; `name` stands for the file name in origins and errors.
   void addText(const std::string& text, const std::string& name);
@@ -65,6 +70,7 @@ class LayeredYaml {
   bool isNameList(const std::string& path) const;
 
   Rules rules_;
+  YamlLimits limits_;
   Node root_;
   std::vector<std::string> files_;
 };
