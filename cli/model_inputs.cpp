@@ -15,6 +15,11 @@ void ModelInputs::addOptions(CLI::App& cmd, bool withInstances) {
       ->check(CLI::ExistingFile);
   if (withInstances)
     cmd.add_option("--instances", instances, "Instances JSON (docs/instances-json.md)")->required()->check(CLI::ExistingFile);
+  cmd.add_option("--max-nesting", limits.maxNesting, "Deepest formula nesting accepted")->capture_default_str();
+  cmd.add_option("--max-model-bytes", limits.maxFileBytes, "Largest model file accepted, in bytes")->capture_default_str();
+  cmd.add_option("--max-include-depth", limits.maxIncludeDepth, "Longest chain of included files")->capture_default_str();
+  cmd.add_option("--max-range-states", limits.maxRangeStates, "Most states of a range domain lo..hi")->capture_default_str();
+  cmd.add_option("--max-table-entries", limits.maxTableEntries, "Most entries of one table template")->capture_default_str();
 }
 
 std::unique_ptr<dsl::ParameterSet> ModelInputs::parameters() const {
@@ -24,12 +29,12 @@ std::unique_ptr<dsl::ParameterSet> ModelInputs::parameters() const {
 
 dsl::Model ModelInputs::check() const {
   auto ps = parameters();
-  return dsl::checkModel(dsl::loadModels(models), ps.get());
+  return dsl::checkModel(dsl::loadModels(models, limits), ps.get(), limits);
 }
 
 dsl::GroundModel ModelInputs::ground() const {
   auto ps = parameters();
-  const dsl::Model model = dsl::checkModel(dsl::loadModels(models), ps.get());
+  const dsl::Model model = dsl::checkModel(dsl::loadModels(models, limits), ps.get(), limits);
   return dsl::Grounder().ground(model, dsl::Instances::fromFile(instances), ps.get());
 }
 

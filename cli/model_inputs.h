@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dsl/ground/ground_model.h"
+#include "dsl/parser/dsl_limits.h"
 #include "dsl/semantic/model.h"
 #include "dsl/ground/parameter_set.h"
 
@@ -18,8 +19,10 @@ struct ModelInputs {
   std::vector<std::string> models;
   std::vector<std::string> kb;  // parameter / knowledge-base YAML files, later ones override
   std::string instances;
+  dsl::DslLimits limits;  // raised by --max-nesting, --max-model-bytes, ... (docs/limits.md)
 
-  // Registers MODEL... and --kb on `cmd` (and --instances when `withInstances`).
+  // Registers MODEL..., --kb and the limit flags on `cmd` (and --instances when
+  // `withInstances`).
   void addOptions(CLI::App& cmd, bool withInstances);
   // Parses, follows includes and runs the semantic pass (checking parameter paths
   // when --kb is given).
