@@ -1,7 +1,12 @@
-# C API (static library loci_c) and the Python module `loci` (pybind11).
+# C API (static library loci_c), built always, and the Python module `loci` (pybind11),
+# built with LOCI_BUILD_PYTHON (the C API's tests do not depend on it).
 add_library(loci_c STATIC c/loci_c_api.cpp c/loci_map_c_api.cpp)
 target_include_directories(loci_c PUBLIC ${LOCI_ROOT})
 target_link_libraries(loci_c PUBLIC loci_sim loci_map loci_scene loci_perception loci_geometry loci_kb loci_engine)
+
+if(NOT LOCI_BUILD_PYTHON)
+  return()
+endif()
 
 # Debian's interpreter, which matches Debian's python3-dev headers.
 if(EXISTS /usr/bin/python3 AND NOT Python_EXECUTABLE)
