@@ -1,0 +1,3 @@
+categories: [office]
+objects:
+  a/b: 1

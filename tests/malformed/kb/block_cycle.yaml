@@ -1,0 +1,4 @@
+categories: [office]
+rooms: &r
+  office:
+    next: *r

@@ -1,0 +1,3 @@
+categories: [office, kitchen]
+connectivity: &row
+  default: *row

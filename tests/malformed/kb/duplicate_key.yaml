@@ -1,0 +1,4 @@
+categories: [office]
+shape:
+  values: [a, b]
+  values: [c]

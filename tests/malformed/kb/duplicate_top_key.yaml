@@ -1,0 +1,2 @@
+categories: [office]
+categories: [kitchen]

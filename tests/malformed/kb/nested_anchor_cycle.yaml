@@ -1,0 +1,3 @@
+a: &outer
+  b: &inner
+    c: *outer

@@ -1,0 +1,2 @@
+- office
+- kitchen

@@ -1,0 +1,155 @@
+// The malformed-input corpus: every case of every tests/malformed/*/cases.json runs the
+// CLI in a child process under a 4 GB address-space limit and a 20 s deadline, and must
+// exit with its code (1) and print its expected position or path. A reader adds its
+// cases in a folder of its own; this runner needs no change (tests/malformed/README.md).
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "tests/support/temp_dir.h"
+
+namespace loci::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr rlim_t kAddressSpace = rlim_t{4} << 30;
+constexpr auto kDeadline = std::chrono::seconds(20);
+
+struct Outcome {
+  int exitCode = -1;       // -1: killed by a signal, or past the deadline
+  bool timedOut = false;
+  std::string err;
+};
+
+std::string readAll(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Runs the CLI with `args`, its stderr into `errPath`, within the limits.
+Outcome runLimited(const std::vector<std::string>& args, const fs::path& errPath) {
+  std::vector<char*> argv;
+  std::string cli = LOCI_CLI;
+  argv.push_back(cli.data());
+  std::vector<std::string> copy = args;
+  for (auto& a : copy) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const rlimit as{kAddressSpace, kAddressSpace};
+    setrlimit(RLIMIT_AS, &as);
+    const int out = open("/dev/null", O_WRONLY);
+    const int err = open(errPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int in = open("/dev/null", O_RDONLY);
+    dup2(in, 0);
+    dup2(out, 1);
+    dup2(err, 2);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  Outcome o;
+  const auto start = std::chrono::steady_clock::now();
+  int status = 0;
+  while (waitpid(pid, &status, WNOHANG) == 0) {
+    if (std::chrono::steady_clock::now() - start > kDeadline) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      o.timedOut = true;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  o.exitCode = !o.timedOut && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  o.err = readAll(errPath);
+  return o;
+}
+
+// A case's input: a file of the corpus, or one generated as prefix + repeat * count +
+// suffix (for inputs too large to keep in the tree).
+fs::path input(const nlohmann::json& c, const fs::path& dir, const TempDir& scratch) {
+  if (c.contains("file")) return dir / c.at("file").get<std::string>();
+  if (!c.contains("generate")) return {};
+  const auto& g = c.at("generate");
+  std::string text = g.value("prefix", "");
+  const std::string unit = g.at("repeat").get<std::string>();
+  for (std::size_t i = 0, n = g.at("count").get<std::size_t>(); i < n; ++i) text += unit;
+  text += g.value("suffix", "");
+  return scratch.write(g.at("name").get<std::string>(), text);
+}
+
+// {file}: the case's input; {dir}: its reader's folder of the corpus.
+std::string expand(std::string s, const fs::path& file, const fs::path& dir) {
+  for (const auto& [key, value] : {std::pair<std::string, std::string>{"{file}", file.string()}, {"{dir}", dir.string()}})
+    for (std::size_t at; (at = s.find(key)) != std::string::npos;) s.replace(at, key.size(), value);
+  return s;
+}
+
+struct Case {
+  std::string name;  // READER_NAME: the folder and the case's name
+  fs::path dir;      // the reader's folder
+  nlohmann::json spec;
+};
+
+std::vector<Case> allCases() {
+  std::vector<Case> out;
+  const fs::path root = fs::path(LOCI_SOURCE_DIR) / "tests/malformed";
+  for (const auto& reader : fs::directory_iterator(root)) {
+    const fs::path manifest = reader.path() / "cases.json";
+    if (!reader.is_directory() || !fs::exists(manifest)) continue;
+    for (const auto& c : nlohmann::json::parse(readAll(manifest)))
+      out.push_back({reader.path().filename().string() + "_" + c.at("name").get<std::string>(), reader.path(), c});
+  }
+  std::sort(out.begin(), out.end(), [](const Case& a, const Case& b) { return a.name < b.name; });
+  return out;
+}
+
+class Malformed : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Malformed, EndsInTimeWithItsExitCodeAndPosition) {
+  const Case& c = GetParam();
+  const TempDir scratch("loci-malformed-" + c.name);
+  const fs::path file = input(c.spec, c.dir, scratch);
+  std::vector<std::string> args;
+  for (const auto& a : c.spec.at("args")) args.push_back(expand(a.get<std::string>(), file, c.dir));
+  const Outcome o = runLimited(args, scratch.path() / "stderr");
+  EXPECT_FALSE(o.timedOut) << "still running after 20 s";
+  EXPECT_EQ(o.exitCode, c.spec.value("exit", 1)) << o.err;
+  // "expect": one text, or a list of texts, each of which the message holds.
+  const nlohmann::json& e = c.spec.at("expect");
+  for (const auto& part : e.is_array() ? e : nlohmann::json::array({e})) {
+    const std::string expect = expand(part.get<std::string>(), file, c.dir);
+    EXPECT_NE(o.err.find(expect), std::string::npos) << "expected '" << expect << "' in: " << o.err;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, Malformed, ::testing::ValuesIn(allCases()),
+                         [](const ::testing::TestParamInfo<Case>& param) { return param.param.name; });
+
+TEST(MalformedCorpus, HasTheCasesOfTheModelLanguageAndTheKnowledgeBase) {
+  std::size_t model = 0, kb = 0;
+  for (const auto& c : allCases()) {
+    model += c.dir.filename() == "model";
+    kb += c.dir.filename() == "kb";
+  }
+  EXPECT_GE(model + kb, 40u);
+  EXPECT_GE(kb, 10u);
+}
+
+}  // namespace
+}  // namespace loci::testing
