@@ -16,7 +16,7 @@ namespace loci::search {
 namespace {
 
 using Json = nlohmann::json;
-using namespace json_access;
+using json_access::Node;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -24,6 +24,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 std::string keyPath(const std::string& path, const std::string& key) {
   return (Json::json_pointer(path) / key).to_string();
 }
+
+// JSON paths for the checks after reading: an array element, an object member.
+std::string at(const std::string& path, std::size_t i) { return path + "/" + std::to_string(i); }
+std::string at(const std::string& path, const std::string& key) { return keyPath(path, key); }
 
 // name -> index; a repeated or empty name is a DataError at prefix/i[/suffix].
 std::map<std::string, std::size_t> uniqueIndex(const std::vector<std::string>& names, const std::string& prefix,
@@ -182,63 +186,49 @@ void Problem::index() {
   }
 }
 
-Problem Problem::fromJson(const Json& doc) {
-  allowKeys(doc, "", {"target", "start", "rooms", "travel", "absent", "stop_threshold", "future_cost",
-                      "configurations", "actions"});
+Problem Problem::fromJson(const Json& j) {
+  const Node doc(j);
+  doc.allowKeys({"target", "start", "rooms", "travel", "absent", "stop_threshold", "future_cost", "configurations",
+                 "actions"});
   ProblemData d;
-  d.target = string(member(doc, "", "target"), "/target");
-  d.start = string(member(doc, "", "start"), "/start");
-  const Json& rooms = member(doc, "", "rooms");
-  requireArray(rooms, "/rooms");
-  for (std::size_t i = 0; i < rooms.size(); ++i) d.rooms.push_back(string(rooms[i], at("/rooms", i)));
+  d.target = doc["target"].string();
+  d.start = doc["start"].string();
+  for (const Node& r : doc["rooms"].elements()) d.rooms.push_back(r.string());
   std::map<std::string, std::size_t> places = uniqueIndex(d.rooms, "/rooms", "", "room");
   const std::map<std::string, std::size_t> roomIds = places;
   places.emplace(d.start, d.rooms.size());
 
-  const Json& travel = member(doc, "", "travel");
-  requireArray(travel, "/travel");
-  for (std::size_t k = 0; k < travel.size(); ++k) {
-    const std::string p = at("/travel", k);
-    const Json& t = travel[k];
-    if (!t.is_array() || t.size() != 3) throw DataError(p, "a travel pair is [place, place, cost]");
-    const std::size_t a = lookup(places, string(t[0], at(p, 0)), at(p, 0), "place (not the start or a room)");
-    const std::size_t b = lookup(places, string(t[1], at(p, 1)), at(p, 1), "place (not the start or a room)");
-    d.travel.push_back({a, b, number(t[2], at(p, 2))});
+  for (const Node& t : doc["travel"].elements()) {
+    if (!t.json().is_array() || t.json().size() != 3) throw DataError(t.path(), "a travel pair is [place, place, cost]");
+    const std::vector<Node> e = t.elements(3);
+    const std::size_t a = lookup(places, e[0].string(), e[0].path(), "place (not the start or a room)");
+    const std::size_t b = lookup(places, e[1].string(), e[1].path(), "place (not the start or a room)");
+    d.travel.push_back({a, b, e[2].number()});
   }
-  d.absent = number(member(doc, "", "absent"), "/absent");
-  d.stopThreshold = number(member(doc, "", "stop_threshold"), "/stop_threshold");
-  d.futureCost = number(member(doc, "", "future_cost"), "/future_cost");
+  d.absent = doc["absent"].number();
+  d.stopThreshold = doc["stop_threshold"].number();
+  d.futureCost = doc["future_cost"].number();
 
-  const Json& configs = member(doc, "", "configurations");
-  requireArray(configs, "/configurations");
-  for (std::size_t c = 0; c < configs.size(); ++c) {
-    const std::string p = at("/configurations", c);
-    allowKeys(configs[c], p, {"id", "room", "p"});
+  for (const Node& c : doc["configurations"].elements()) {
+    c.allowKeys({"id", "room", "p"});
     Configuration x;
-    x.id = string(member(configs[c], p, "id"), at(p, "id"));
-    x.room = lookup(roomIds, string(member(configs[c], p, "room"), at(p, "room")), at(p, "room"), "room");
-    x.p = number(member(configs[c], p, "p"), at(p, "p"));
+    x.id = c["id"].string();
+    x.room = lookup(roomIds, c["room"].string(), c["room"].path(), "room");
+    x.p = c["p"].number();
     d.configurations.push_back(std::move(x));
   }
   const auto configIds = uniqueIndex(idsOf(d.configurations), "/configurations", "/id", "configuration");
 
-  const Json& actions = member(doc, "", "actions");
-  requireArray(actions, "/actions");
-  for (std::size_t a = 0; a < actions.size(); ++a) {
-    const std::string p = at("/actions", a);
-    const Json& j = actions[a];
-    allowKeys(j, p, {"id", "room", "cost_success", "cost_failure", "detect", "after_failed"});
+  const std::vector<Node> actions = doc["actions"].elements();
+  for (const Node& a : actions) {
+    a.allowKeys({"id", "room", "cost_success", "cost_failure", "detect", "after_failed"});
     Action x;
-    x.id = string(member(j, p, "id"), at(p, "id"));
-    x.room = lookup(roomIds, string(member(j, p, "room"), at(p, "room")), at(p, "room"), "room");
-    x.costSuccess = number(member(j, p, "cost_success"), at(p, "cost_success"));
-    x.costFailure = number(member(j, p, "cost_failure"), at(p, "cost_failure"));
-    const Json& det = member(j, p, "detect");
-    requireObject(det, at(p, "detect"));
-    for (const auto& [key, value] : det.items()) {
-      const std::string q = keyPath(at(p, "detect"), key);
-      x.detect.push_back({lookup(configIds, key, q, "configuration"), number(value, q)});
-    }
+    x.id = a["id"].string();
+    x.room = lookup(roomIds, a["room"].string(), a["room"].path(), "room");
+    x.costSuccess = a["cost_success"].number();
+    x.costFailure = a["cost_failure"].number();
+    for (const auto& [key, value] : a["detect"].members())
+      x.detect.push_back({lookup(configIds, key, value.path(), "configuration"), value.number()});
     std::sort(x.detect.begin(), x.detect.end(),
               [](const Detection& l, const Detection& r) { return l.configuration < r.configuration; });
     d.actions.push_back(std::move(x));
@@ -246,18 +236,14 @@ Problem Problem::fromJson(const Json& doc) {
   // after_failed names actions, so it is read once every action id is known.
   const auto actionIds = uniqueIndex(idsOf(d.actions), "/actions", "/id", "action");
   for (std::size_t a = 0; a < actions.size(); ++a) {
-    const Json* after = optionalMember(actions[a], "after_failed");
+    const auto after = actions[a].find("after_failed");
     if (!after) continue;
-    const std::string p = at(at("/actions", a), "after_failed");
-    requireArray(*after, p);
-    for (std::size_t k = 0; k < after->size(); ++k) {
-      const std::string q = at(p, k);
-      const Json& f = (*after)[k];
-      allowKeys(f, q, {"action", "cost_success", "cost_failure"});
+    for (const Node& f : after->elements()) {
+      f.allowKeys({"action", "cost_success", "cost_failure"});
       CostAfterFailure x;
-      x.action = lookup(actionIds, string(member(f, q, "action"), at(q, "action")), at(q, "action"), "action");
-      x.costSuccess = number(member(f, q, "cost_success"), at(q, "cost_success"));
-      x.costFailure = number(member(f, q, "cost_failure"), at(q, "cost_failure"));
+      x.action = lookup(actionIds, f["action"].string(), f["action"].path(), "action");
+      x.costSuccess = f["cost_success"].number();
+      x.costFailure = f["cost_failure"].number();
       d.actions[a].afterFailed.push_back(x);
     }
   }
