@@ -71,7 +71,7 @@ void runMap(const RunOptions& o) {
   try {
     updates = readInstanceFile(o.instances, &kb.knowledge());
   } catch (const DataError& e) {
-    throw e.inFile(o.instances);
+    throw e.file().empty() ? e.inFile(o.instances) : e;  // a repeated key names the file already
   }
   ConceptualMap map(kb.knowledge());
   UpdateReport u;

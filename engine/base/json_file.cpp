@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <fstream>
+#include <set>
 #include <sstream>
+#include <vector>
 
 #include "engine/base/error.h"
 
@@ -16,9 +18,63 @@ nlohmann::json readJsonFile(const std::string& path, const std::string& what) {
   return parseJsonText(buf.str(), path, what);
 }
 
+namespace {
+
+// Follows the parser's events to find a key given twice in one object: nlohmann keeps
+// the last, so a repeated "position" or evidence key would change the answer silently.
+class DuplicateKeyCheck {
+ public:
+  bool operator()(int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+    using Event = nlohmann::json::parse_event_t;
+    switch (event) {
+      case Event::object_start:
+      case Event::array_start:
+        stack_.push_back(Frame{event == Event::object_start, "", 0, {}});
+        break;
+      case Event::key: {
+        Frame& f = stack_.back();
+        f.key = parsed.get<std::string>();
+        if (!f.keys.insert(f.key).second) throw DataError(path(), "key '" + f.key + "' is given twice");
+        break;
+      }
+      case Event::object_end:
+      case Event::array_end:
+        stack_.pop_back();
+        elementDone();
+        break;
+      case Event::value:
+        elementDone();
+        break;
+    }
+    return true;
+  }
+
+ private:
+  struct Frame {
+    bool object = false;
+    std::string key;          // an object: the last key
+    std::size_t index = 0;    // an array: the element being read
+    std::set<std::string> keys;
+  };
+  void elementDone() {
+    if (!stack_.empty() && !stack_.back().object) ++stack_.back().index;
+  }
+  std::string path() const {
+    nlohmann::json::json_pointer p;
+    for (const Frame& f : stack_) p = f.object ? p / f.key : p / f.index;
+    return p.to_string();
+  }
+
+  std::vector<Frame> stack_;
+};
+
+}  // namespace
+
 nlohmann::json parseJsonText(const std::string& text, const std::string& name, const std::string& what) {
   try {
-    return nlohmann::json::parse(text);
+    return nlohmann::json::parse(text, DuplicateKeyCheck{});
+  } catch (const DataError& e) {
+    throw e.inFile(name);
   } catch (const nlohmann::json::parse_error& e) {
     const std::size_t upto = std::min<std::size_t>(e.byte, text.size());
     const auto line = 1 + static_cast<std::size_t>(

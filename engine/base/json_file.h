@@ -1,6 +1,7 @@
 // Reading a JSON document from a file, the one way every loci input does it: a file
 // that cannot be opened or is not JSON is a FormatError naming the file (and the line
-// of a syntax error). What the document means is checked by its reader, which names
+// of a syntax error); a key given twice in one object is a DataError naming its path
+// ("FILE: /objects/0/position: key 'position' is given twice"). What the document means is checked by its reader, which names
 // JSON paths (DataError).
 #pragma once
 

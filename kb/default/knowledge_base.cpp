@@ -6,6 +6,8 @@
 
 #include "engine/base/data_files.h"
 #include "engine/base/error.h"
+#include "engine/base/input_file.h"
+#include "engine/base/yaml_structure.h"
 #include "kb/default/default_knowledge_reader.h"
 
 namespace loci {
@@ -65,10 +67,13 @@ std::string KnowledgeBase::defaultFile() { return DataFiles::find("kb/default/co
 
 bool KnowledgeBase::isKnowledgeFile(const std::string& file) {
   YAML::Node doc;
+  // Through readRegularFile: a device such as /dev/zero would never end.
+  const std::string text = readRegularFile(file, YamlLimits{}.maxFileBytes, "knowledge or parameter file");
+  // Before the load, which fails without a position on nesting past yaml-cpp's own limit.
+  if (const auto problem = findYamlStructureProblem(text, YamlLimits{}))
+    throw FormatError(file, problem->line, (problem->path.empty() ? "(top)" : problem->path) + ": " + problem->message);
   try {
-    doc = YAML::LoadFile(file);
-  } catch (const YAML::BadFile&) {
-    throw FormatError(file, 0, "cannot open the file");
+    doc = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw FormatError(file, e.mark.line >= 0 ? static_cast<std::size_t>(e.mark.line) + 1 : 0, e.msg);
   }

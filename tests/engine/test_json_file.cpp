@@ -27,5 +27,25 @@ TEST(JsonFile, NamesTheFileAndTheLineOfASyntaxError) {
   EXPECT_THROW(readJsonFile(path, "test file"), FormatError);
 }
 
+// nlohmann keeps the last of repeated keys; every reader's document is refused instead,
+// at the repeated key's path, at any depth and inside arrays.
+TEST(JsonFile, AKeyGivenTwiceInOneObjectIsADataErrorAtItsPath) {
+  const auto duplicate = [](const std::string& text) -> std::string {
+    try {
+      parseJsonText(text, "doc.json", "test document");
+    } catch (const DataError& e) {
+      EXPECT_EQ(e.file(), "doc.json");
+      return e.path();
+    }
+    return "";
+  };
+  EXPECT_EQ(duplicate(R"({"a": 1, "a": 2})"), "/a");
+  EXPECT_EQ(duplicate(R"({"objects": [{"id": 1}, {"id": 2, "pose": [0, [1]], "id": 3}]})"), "/objects/1/id");
+  EXPECT_EQ(duplicate(R"([[1, 2], {"x/y": {"k": 0, "k": 1}}])"), "/1/x~1y/k");
+  // The same key in different objects, and keys in the order a reader gets them, are fine.
+  EXPECT_EQ(duplicate(R"({"a": {"k": 1}, "b": {"k": 2}, "c": [{"k": 1}, {"k": 2}]})"), "");
+  EXPECT_EQ(parseJsonText(R"({"b": 1, "a": [1, {"b": 2}]})", "doc.json", "test document")["a"][1]["b"], 2);
+}
+
 }  // namespace
 }  // namespace loci
