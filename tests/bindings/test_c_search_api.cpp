@@ -104,7 +104,7 @@ TEST(CSearchApi, GivenBeliefAndErrors) {
 
   loci_search_problem* bad = nullptr;
   EXPECT_EQ(loci_search_problem_from_json(R"({"target": "book"})", &bad), LOCI_ERR_DATA);
-  EXPECT_NE(std::string(loci_last_error()).find("missing 'start'"), std::string::npos) << loci_last_error();
+  EXPECT_NE(std::string(loci_last_error()).find("/start: required member missing"), std::string::npos) << loci_last_error();
   EXPECT_EQ(loci_search_problem_from_json("{", &bad), LOCI_ERR_FORMAT);
   EXPECT_EQ(loci_search_problem_from_file("/nonexistent/problem.json", &bad), LOCI_ERR_FORMAT);
   EXPECT_EQ(loci_search_problem_from_json(nullptr, &bad), LOCI_ERR_INVALID_ARGUMENT);
