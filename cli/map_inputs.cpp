@@ -11,7 +11,7 @@ std::unique_ptr<ConceptualMap> loadMap(const KnowledgeBase& kb, const std::strin
   try {
     updates = readInstanceFile(instances, &kb.knowledge());
   } catch (const DataError& e) {
-    throw e.inFile(instances);
+    throw e.file().empty() ? e.inFile(instances) : e;  // a repeated key names the file already
   }
   auto map = std::make_unique<ConceptualMap>(kb.knowledge());
   try {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dsl/ground/ground_model.h"
+#include "dsl/parser/dsl_limits.h"
 #include "dsl/semantic/model.h"
 #include "dsl/semantic/parameter_set.h"
 
@@ -21,8 +22,10 @@ struct ModelInputs {
   // (ConceptualMapGrounding::parameters).
   std::vector<std::string> kb;
   std::string instances;
+  dsl::DslLimits limits;  // raised by --max-nesting, --max-model-bytes, ... (docs/limits.md)
 
-  // Registers MODEL... and --kb on `cmd` (and --instances when `withInstances`).
+  // Registers MODEL..., --kb and the limit flags on `cmd` (and --instances when
+  // `withInstances`).
   void addOptions(CLI::App& cmd, bool withInstances);
   // Parses, follows includes and runs the semantic pass (checking parameter paths
   // when --kb is given).

@@ -3,10 +3,9 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <fstream>
-#include <sstream>
-
 #include "engine/base/error.h"
+#include "engine/base/input_file.h"
+#include "engine/base/yaml_structure.h"
 
 namespace loci::dsl {
 
@@ -113,16 +112,16 @@ std::string joined(const std::vector<std::string>& parts) {
 ParameterSet ParameterSet::fromFiles(const std::vector<std::string>& files) {
   ParameterSet s;
   for (const auto& f : files) {
-    std::ifstream in(f);
-    if (!in) throw loci::Error("cannot read parameter file '" + f + "'");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    s.layer(fromText(ss.str(), f));
+    s.layer(fromText(readRegularFile(f, YamlLimits{}.maxFileBytes, "parameter file"), f));
   }
   return s;
 }
 
 ParameterSet ParameterSet::fromText(const std::string& yaml, const std::string& name) {
+  // A cycle through an alias or a huge expansion is refused here, as the knowledge
+  // base refuses it, though a lookup walks only one path.
+  if (const auto problem = findYamlStructureProblem(yaml, YamlLimits{}))
+    throw loci::FormatError(name, problem->line, (problem->path.empty() ? "(top)" : problem->path) + ": " + problem->message);
   auto layer = std::make_shared<Layer>();
   try {
     layer->yaml = YAML::Load(yaml);
