@@ -53,7 +53,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lociConfig.cmake ${CMAKE_CURRENT_BINAR
 # loci-c.pc: the C API's libraries in link order, then what they link, for C programs
 # (tests/install/c checks that this list links).
 if(TARGET loci_c)
-  set(LOCI_PC_LIBS "-lloci_c -lloci_search -lloci_map -lloci_dsl -lloci_perception -lloci_geometry -lloci_kb -lloci_engine")
+  set(LOCI_PC_LIBS "-lloci_c -lloci_search -lloci_map -lloci_scene -lloci_dsl -lloci_perception -lloci_geometry -lloci_kb -lloci_engine")
   string(APPEND LOCI_PC_LIBS " -lyaml-cpp -lqhullcpp -lqhull_r -lnlopt -lamd -lcamd -lsuitesparseconfig -l${CMAKE_DL_LIBS} -lstdc++ -lm")
   file(RELATIVE_PATH LOCI_PC_TO_PREFIX /root/${CMAKE_INSTALL_LIBDIR}/pkgconfig /root)
   configure_file(${CMAKE_CURRENT_LIST_DIR}/loci-c.pc.in ${CMAKE_CURRENT_BINARY_DIR}/loci-c.pc @ONLY)
