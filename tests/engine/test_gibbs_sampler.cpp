@@ -56,8 +56,8 @@ TEST_P(GibbsAgainstBruteForce, ClampedMarginalsMatch) {
   s.clamp(1, 1);
   s.clamp(3, 0);
   const auto m = empirical(s, g, 20000);
-  EXPECT_DOUBLE_EQ(m[1][1], 1.0);
-  EXPECT_DOUBLE_EQ(m[3][0], 1.0);
+  EXPECT_NEAR(m[1][1], 1.0, 1e-9);  // a mean of 20000 ones, up to rounding
+  EXPECT_NEAR(m[3][0], 1.0, 1e-9);
   EXPECT_LT(maxMarginalDiff(m, exact.marginals), 0.025);
   // The conditional of a free variable is normalised and agrees with the tables.
   const std::vector<double> c = s.conditional(2);

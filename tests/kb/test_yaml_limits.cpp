@@ -4,7 +4,7 @@
 // (ParameterSet).
 #include <gtest/gtest.h>
 
-#include "dsl/ground/parameter_set.h"
+#include "dsl/semantic/parameter_set.h"
 #include "kb/yaml/knowledge_error.h"
 #include "kb/yaml/layered_yaml.h"
 
