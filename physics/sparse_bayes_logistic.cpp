@@ -64,6 +64,19 @@ bool laplace(const Eigen::MatrixXd& phiA, const Eigen::VectorXd& t, const Eigen:
   return sigma.allFinite() && w.allFinite();
 }
 
+// The active set's columns of phi and its precisions.
+void selectActive(const Eigen::MatrixXd& phi, const Eigen::VectorXd& alphaAll, const std::vector<std::size_t>& active,
+                  Eigen::MatrixXd& phiA, Eigen::VectorXd& alpha) {
+  const auto k = static_cast<Eigen::Index>(active.size());
+  phiA.resize(phi.rows(), k);
+  alpha.resize(k);
+  for (Eigen::Index i = 0; i < k; ++i) {
+    const auto j = static_cast<Eigen::Index>(active[static_cast<std::size_t>(i)]);
+    phiA.col(i) = phi.col(j);
+    alpha(i) = alphaAll(j);
+  }
+}
+
 }  // namespace
 
 std::string sparseBayesStopName(SparseBayesStop s) {
@@ -126,12 +139,9 @@ SparseBayesFit SparseBayesLogistic::attempt(const Eigen::MatrixXd& phi, const Ei
   Eigen::VectorXd y;
   for (out.iterations = 1; out.iterations <= params_.maxIterations; ++out.iterations) {
     const auto k = static_cast<Eigen::Index>(active.size());
-    Eigen::MatrixXd phiA(phi.rows(), k);
-    Eigen::VectorXd alpha(k);
-    for (Eigen::Index i = 0; i < k; ++i) {
-      phiA.col(i) = phi.col(static_cast<Eigen::Index>(active[static_cast<std::size_t>(i)]));
-      alpha(i) = alphaAll(static_cast<Eigen::Index>(active[static_cast<std::size_t>(i)]));
-    }
+    Eigen::MatrixXd phiA;
+    Eigen::VectorXd alpha;
+    selectActive(phi, alphaAll, active, phiA, alpha);
     if (!laplace(phiA, t, alpha, params_, w, sigma, y)) {
       out.stop = SparseBayesStop::Failed;
       break;
@@ -191,12 +201,9 @@ SparseBayesFit SparseBayesLogistic::attempt(const Eigen::MatrixXd& phi, const Ei
   if (out.stop == SparseBayesStop::Failed) return out;
   // The posterior of the final active set (an action may have followed the last one).
   const auto k = static_cast<Eigen::Index>(active.size());
-  Eigen::MatrixXd phiA(phi.rows(), k);
-  Eigen::VectorXd alpha(k);
-  for (Eigen::Index i = 0; i < k; ++i) {
-    phiA.col(i) = phi.col(static_cast<Eigen::Index>(active[static_cast<std::size_t>(i)]));
-    alpha(i) = alphaAll(static_cast<Eigen::Index>(active[static_cast<std::size_t>(i)]));
-  }
+  Eigen::MatrixXd phiA;
+  Eigen::VectorXd alpha;
+  selectActive(phi, alphaAll, active, phiA, alpha);
   if (!laplace(phiA, t, alpha, params_, w, sigma, y)) {
     out.stop = SparseBayesStop::Failed;
     return out;
