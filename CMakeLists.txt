@@ -92,6 +92,7 @@ add_subdirectory(sim)
 add_subdirectory(cli)
 add_subdirectory(bindings)  # the C API always; the Python module with LOCI_BUILD_PYTHON
 include(cmake/LociInstall.cmake)
+include(cmake/LociApiDocs.cmake)
 if(LOCI_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -7,7 +7,7 @@ packages=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libqhull-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   pybind11-dev python3-dev libpng-dev libcairo2-dev graphviz
-  libbullet-dev
+  libbullet-dev doxygen
 )
 missing=()
 for p in "${packages[@]}"; do

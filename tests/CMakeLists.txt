@@ -5,7 +5,7 @@ include(GoogleTest)
 # the folder's .cpp files (tests/install holds outside projects, built by its script). Tests that read ../shared skip when it is absent.
 file(GLOB areas CONFIGURE_DEPENDS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(area ${areas})
-  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${area} AND NOT area STREQUAL "support" AND NOT area STREQUAL "golden" AND NOT area STREQUAL "data" AND NOT area STREQUAL "install")
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${area} AND NOT area STREQUAL "support" AND NOT area STREQUAL "golden" AND NOT area STREQUAL "data" AND NOT area STREQUAL "install" AND NOT area STREQUAL "docs")
     file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
     if(srcs)
       set(exe loci_tests_${area})
@@ -28,6 +28,9 @@ find_program(LOCI_PYTHON3 python3)
 if(LOCI_PYTHON3)
   add_test(NAME layout.rules COMMAND ${LOCI_PYTHON3} ${LOCI_ROOT}/scripts/check_layout.py ${LOCI_ROOT})
   set_tests_properties(layout.rules PROPERTIES LABELS layout)
+  # The filter that lets Doxygen read the headers' // comments (cmake/LociApiDocs.cmake).
+  add_test(NAME docs.doxygen_filter COMMAND ${LOCI_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_doxygen_filter.py ${LOCI_ROOT})
+  set_tests_properties(docs.doxygen_filter PROPERTIES LABELS docs)
 endif()
 
 # The Python module, tested with plain Python against its own enumeration.
