@@ -161,8 +161,12 @@ const InferenceResult& ConceptualMap::result() const {
   const std::size_t np = knowledge_.properties().size();
   for (AreaId a : cat_.areas()) {
     r.marginals[g.categoryVar(a)] = categoryBelief(a);
-    for (std::size_t l = 0; l < tables_.numLeaves(); ++l)
-      r.marginals[l < np ? g.propertyVar(a, l) : g.countVar(a, l - np)] = leafBelief(a, l);
+    const std::vector<double> L = linkProduct(a);
+    const AreaLeaves& leaves = leaves_.at(a);
+    for (PlaceId p : state_.segmentation().area(a).places)
+      for (std::size_t l = 0; l < np; ++l) r.marginals[g.propertyVar(p, l)] = leaves.propertyBelief(tables_, l, p, L);
+    for (std::size_t c = 0; c < knowledge_.objectClasses().size(); ++c)
+      r.marginals[g.countVar(a, c)] = leaves.countBelief(tables_, c, L);
   }
   if (catResult_.logZ) {
     double lz = *catResult_.logZ;
@@ -190,19 +194,18 @@ std::vector<double> ConceptualMap::linkProduct(AreaId a) const {
   return L;
 }
 
-std::vector<double> ConceptualMap::leafBelief(AreaId a, std::size_t leaf) const {
-  const std::vector<double> L = linkProduct(a);  // throws InvalidArgument for an unknown area
-  return leaves_.at(a).leafBelief(tables_, leaf, L);
-}
-
 std::size_t ConceptualMap::propertyIndex(const std::string& property) const {
   for (std::size_t p = 0; p < knowledge_.properties().size(); ++p)
     if (knowledge_.properties()[p].name() == property) return p;
   throw InvalidArgument("conceptual map: unknown property '" + property + "'");
 }
 
-std::vector<double> ConceptualMap::propertyBelief(AreaId a, const std::string& property) const {
-  return leafBelief(a, propertyIndex(property));
+std::vector<double> ConceptualMap::propertyBelief(PlaceId p, const std::string& property) const {
+  const std::size_t l = propertyIndex(property);
+  const auto a = state_.segmentation().areaOf(p);
+  if (!a) throw InvalidArgument("conceptual map: place " + std::to_string(p) + " is in no area (unknown or a door)");
+  const std::vector<double> L = linkProduct(*a);  // throws InvalidArgument for an area without beliefs
+  return leaves_.at(*a).propertyBelief(tables_, l, p, L);
 }
 
 std::size_t ConceptualMap::classIndex(const std::string& objectClass) const {
@@ -212,7 +215,9 @@ std::size_t ConceptualMap::classIndex(const std::string& objectClass) const {
 }
 
 std::vector<double> ConceptualMap::countBelief(AreaId a, const std::string& objectClass) const {
-  return leafBelief(a, knowledge_.properties().size() + classIndex(objectClass));
+  const std::size_t c = classIndex(objectClass);
+  const std::vector<double> L = linkProduct(a);  // throws InvalidArgument for an unknown area
+  return leaves_.at(a).countBelief(tables_, c, L);
 }
 
 double ConceptualMap::presence(AreaId a, const std::string& objectClass) const {

@@ -3,7 +3,7 @@
 // date incrementally as instance updates arrive.
 //
 // Inference runs on the category graph (map/category_graph.h): each area's leaves
-// (properties, object counts) are summed out exactly into a unary on its category
+// (its places' properties, its object counts) are summed out exactly into a unary on its category
 // (map/area_leaves.h), so BP works on one variable per area and its door links. Its
 // fixed points are those of BP on the full graph; the leaves' beliefs follow in closed
 // form from their category's cavity. The full graph (graph()) and its InferenceResult
@@ -115,7 +115,8 @@ class ConceptualMap {
   const InferenceResult& result() const;
 
   std::vector<double> categoryBelief(AreaId a) const;
-  std::vector<double> propertyBelief(AreaId a, const std::string& property) const;
+  // P(property at place p); p must be a place of an area (not a door).
+  std::vector<double> propertyBelief(PlaceId p, const std::string& property) const;
   std::vector<double> countBelief(AreaId a, const std::string& objectClass) const;
   // P(at least one object of the class in the area).
   double presence(AreaId a, const std::string& objectClass) const;
@@ -130,7 +131,6 @@ class ConceptualMap {
   void sumOut(AreaId a);
   void runBP(UpdateReport& r);
   std::vector<double> linkProduct(AreaId a) const;
-  std::vector<double> leafBelief(AreaId a, std::size_t leaf) const;
   std::size_t classIndex(const std::string& objectClass) const;
   std::size_t propertyIndex(const std::string& property) const;
 

@@ -31,6 +31,12 @@ const ConceptualMapGraph::AreaSlot& ConceptualMapGraph::at(AreaId a) const {
   return it->second;
 }
 
+const ConceptualMapGraph::PlaceSlot& ConceptualMapGraph::atPlace(PlaceId p) const {
+  auto it = placeSlot_.find(p);
+  if (it == placeSlot_.end()) throw InvalidArgument("conceptual map: no place " + std::to_string(p) + " in an area");
+  return it->second;
+}
+
 std::optional<std::size_t> ConceptualMapGraph::factorIndex(const std::string& key) const {
   auto it = byKey_.find(key);
   if (it == byKey_.end()) return std::nullopt;
@@ -44,11 +50,22 @@ std::size_t ConceptualMapGraph::add(Factor f, std::string key) {
   return i;
 }
 
-Factor ConceptualMapGraph::propertyEvidence(const DefaultKnowledge& k, const MapState& m, AreaId a,
-                                            std::size_t property, VarId v) {
+std::map<PlaceId, std::vector<double>> ConceptualMapGraph::placeEvidence(const DefaultKnowledge& k, const MapState& m,
+                                                                         AreaId a, std::size_t property) {
   const PropertyModel& pm = k.properties().at(property);
-  const AreaPropertyEvidence ev = m.propertyEvidence(a, pm);
-  return Factor({v}, {pm.numValues()}, scaledFromLog(ev.logLikelihood(pm.numValues())));
+  // MapState lists the area's observations place by place: group them per place.
+  std::map<PlaceId, AreaPropertyEvidence> byPlace;
+  for (PlaceFactor& f : m.propertyEvidence(a, pm).factors) byPlace[f.place].factors.push_back(std::move(f));
+  std::map<PlaceId, std::vector<double>> out;
+  for (const auto& [p, ev] : byPlace) out.emplace(p, scaledFromLog(ev.logLikelihood(pm.numValues())));
+  return out;
+}
+
+Factor ConceptualMapGraph::placeEvidenceFactor(const std::map<PlaceId, std::vector<double>>& evidence, PlaceId p,
+                                               VarId v, std::size_t numValues) {
+  const auto it = evidence.find(p);
+  if (it == evidence.end()) return Factor::constant({v}, {numValues}, 1.0);
+  return Factor({v}, {numValues}, it->second);
 }
 
 Factor ConceptualMapGraph::detectionEvidence(const DefaultKnowledge& k, const MapState& m, AreaId a,
@@ -76,10 +93,17 @@ ConceptualMapGraph ConceptualMapGraph::build(const DefaultKnowledge& k, const Ma
     s.category = out.graph_.addVariable(Variable(categoryName(a), k.categories()));
     for (std::size_t pi = 0; pi < k.properties().size(); ++pi) {
       const PropertyModel& pm = k.properties()[pi];
-      const VarId v = out.graph_.addVariable(Variable(propertyName(pm.name(), a), pm.values()));
-      s.properties.push_back(v);
-      out.add(Factor({s.category, v}, {nc, pm.numValues()}, tables.property[pi]), pm.name() + "_given_category(" + an + ")");
-      s.propertyEvidence.push_back(out.add(propertyEvidence(k, m, a, pi, v), "evidence:" + propertyName(pm.name(), a)));
+      const auto evidence = placeEvidence(k, m, a, pi);
+      for (PlaceId place : area.places) {
+        PlaceSlot& ps = out.placeSlot_[place];
+        const std::string var = propertyName(pm.name(), place);
+        const VarId v = out.graph_.addVariable(Variable(var, pm.values()));
+        ps.properties.push_back(v);
+        out.add(Factor({s.category, v}, {nc, pm.numValues()}, tables.property[pi]),
+                pm.name() + "_given_category(" + placeName(place) + ")");
+        ps.propertyEvidence.push_back(
+            out.add(placeEvidenceFactor(evidence, place, v, pm.numValues()), "evidence:" + var));
+      }
     }
     for (std::size_t ci = 0; ci < k.objectClasses().size(); ++ci) {
       const ObjectClassModel& oc = k.objectClasses()[ci];

@@ -6,17 +6,17 @@
 // for export and cross-checks. map/conceptual_map_grounding.h grounds the shipped
 // models themselves; the tests check that both give the same graph.
 //
-// Per area a (named "area<id>"), for K = the knowledge's categories:
-//   category(a)              states: categories
-//   P(a)                     per property P (shape, size, appearance, ...), its values
+// Per area a (named "area<id>") and per place p of a (named "place<id>"; door places
+// belong to no area and have no variables):
+//   category(a)              states: the knowledge's categories
+//   P(p)                     per property P (shape, size, appearance, ...), its values
 //   count(k,a)               per object class k, states 0..maxCount (the last: "or more")
-// Factors, each with a stable key (its template name and bindings, as the grounder
-// writes them), so messages can be carried over to a rebuilt graph:
-//   P_given_category(a)      p(P(a) | category(a))                         (cpt)
+// Factors, each with a stable key (its template name and bindings):
+//   P_given_category(p)      p(P(p) | category(a)), a the area of p            (cpt)
 //   objects(k,a)             Poisson p(count(k,a) | category(a)), tail in the last state
 //   connectivity(a,b)        phi(category(a), category(b)) for each door link a < b
-//   evidence:P(a)            the product of the place observations of P in a (unary)
-//   evidence:count(k,a)      P(detection reports of k in a | count(k,a))      (unary)
+//   evidence:P(p)            the product of the observations of P made at p     (unary)
+//   evidence:count(k,a)      P(detection reports of k in a | count(k,a))         (unary)
 // Evidence unaries are always present (all ones without evidence), so that new evidence
 // is a setFactor, not a change of structure. They are scaled to a largest entry of 1
 // (from the log domain), so a long product of observations does not underflow.
@@ -47,14 +47,20 @@ class ConceptualMapGraph {
 
   static std::string areaName(AreaId a) { return "area" + std::to_string(a); }
   static std::string categoryName(AreaId a) { return "category(" + areaName(a) + ")"; }
-  static std::string propertyName(const std::string& property, AreaId a) { return property + "(" + areaName(a) + ")"; }
+  static std::string placeName(PlaceId p) { return "place" + std::to_string(p); }
+  static std::string propertyName(const std::string& property, PlaceId p) { return property + "(" + placeName(p) + ")"; }
   static std::string countName(const std::string& objectClass, AreaId a) {
     return "count(" + objectClass + "," + areaName(a) + ")";
   }
 
-  // The evidence unaries as the map state gives them now.
-  static Factor propertyEvidence(const DefaultKnowledge& k, const MapState& m, AreaId a, std::size_t property,
-                                 VarId v);
+  // The evidence as the map state gives it now. Per place of area a with observations
+  // of the property: their product, scaled to a largest entry of 1 (all zero when
+  // impossible); places without observations are not listed (their unary is all ones).
+  static std::map<PlaceId, std::vector<double>> placeEvidence(const DefaultKnowledge& k, const MapState& m, AreaId a,
+                                                              std::size_t property);
+  // The unary on v (place p's property variable) from placeEvidence's answer.
+  static Factor placeEvidenceFactor(const std::map<PlaceId, std::vector<double>>& evidence, PlaceId p, VarId v,
+                                    std::size_t numValues);
   static Factor detectionEvidence(const DefaultKnowledge& k, const MapState& m, AreaId a, std::size_t objectClass,
                                   VarId v, std::size_t maxCount);
 
@@ -68,9 +74,12 @@ class ConceptualMapGraph {
   const Params& params() const { return params_; }
 
   VarId categoryVar(AreaId a) const { return at(a).category; }
-  VarId propertyVar(AreaId a, std::size_t property) const { return at(a).properties.at(property); }
+  // Place p's property variable and its evidence factor (p must be a place of an area).
+  VarId propertyVar(PlaceId p, std::size_t property) const { return atPlace(p).properties.at(property); }
+  std::size_t propertyEvidenceFactor(PlaceId p, std::size_t property) const {
+    return atPlace(p).propertyEvidence.at(property);
+  }
   VarId countVar(AreaId a, std::size_t objectClass) const { return at(a).counts.at(objectClass); }
-  std::size_t propertyEvidenceFactor(AreaId a, std::size_t property) const { return at(a).propertyEvidence.at(property); }
   std::size_t detectionFactor(AreaId a, std::size_t objectClass) const { return at(a).detections.at(objectClass); }
   // The connectivity factors, as (a, b, factor index).
   struct Link {
@@ -82,10 +91,15 @@ class ConceptualMapGraph {
  private:
   struct AreaSlot {
     VarId category = 0;
-    std::vector<VarId> properties, counts;
-    std::vector<std::size_t> propertyEvidence, detections;
+    std::vector<VarId> counts;
+    std::vector<std::size_t> detections;
+  };
+  struct PlaceSlot {
+    std::vector<VarId> properties;
+    std::vector<std::size_t> propertyEvidence;
   };
   const AreaSlot& at(AreaId a) const;
+  const PlaceSlot& atPlace(PlaceId p) const;
   std::size_t add(Factor f, std::string key);
 
   Params params_;
@@ -94,6 +108,7 @@ class ConceptualMapGraph {
   std::unordered_map<std::string, std::size_t> byKey_;
   std::vector<AreaId> areas_;
   std::map<AreaId, AreaSlot> slot_;
+  std::map<PlaceId, PlaceSlot> placeSlot_;
   std::vector<Link> links_;
 };
 

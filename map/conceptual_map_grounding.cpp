@@ -60,7 +60,13 @@ dsl::Model ConceptualMapGrounding::loadModel(const DefaultKnowledge& k, const st
 
 dsl::Instances ConceptualMapGrounding::instances(const DefaultKnowledge& k, const MapSegmentation& s) {
   dsl::Instances in;
-  for (const MapArea& a : s.areas()) in.addInstance("Area", ConceptualMapGraph::areaName(a.id));
+  for (const MapArea& a : s.areas()) {
+    in.addInstance("Area", ConceptualMapGraph::areaName(a.id));
+    for (PlaceId p : a.places) {
+      in.addInstance("Place", ConceptualMapGraph::placeName(p));
+      in.addRelation("in_area", {ConceptualMapGraph::placeName(p), ConceptualMapGraph::areaName(a.id)});
+    }
+  }
   for (const ObjectClassModel& o : k.objectClasses()) in.addInstance("ObjectClass", o.name());
   for (const AreaLink& l : s.links())
     in.addRelation("adjacent", {ConceptualMapGraph::areaName(l.a), ConceptualMapGraph::areaName(l.b)});
@@ -83,8 +89,12 @@ dsl::GroundModel ConceptualMapGrounding::ground(const DefaultKnowledge& k, const
       gm.provenance.push_back({evidenceDecl, var, dsl::FactorRole::Evidence});
     };
     for (std::size_t p = 0; p < k.properties().size(); ++p) {
-      const std::string var = ConceptualMapGraph::propertyName(k.properties()[p].name(), area.id);
-      add(ConceptualMapGraph::propertyEvidence(k, m, area.id, p, gm.graph.id(var)), var);
+      const auto evidence = ConceptualMapGraph::placeEvidence(k, m, area.id, p);
+      for (PlaceId place : area.places) {
+        const std::string var = ConceptualMapGraph::propertyName(k.properties()[p].name(), place);
+        add(ConceptualMapGraph::placeEvidenceFactor(evidence, place, gm.graph.id(var), k.properties()[p].numValues()),
+            var);
+      }
     }
     for (std::size_t c = 0; c < k.objectClasses().size(); ++c) {
       const std::string var = ConceptualMapGraph::countName(k.objectClasses()[c].name(), area.id);

@@ -12,7 +12,8 @@
 //                                  default filled in, so the model's 0.1 fallback is unused)
 //      P/given_category/C/i        p(value i of P | C)
 //      objects/lambda/C/K          lambda of class K in category C
-//  - instances: the areas of the segmentation ("area<id>"), the knowledge's object
+//  - instances: the areas of the segmentation ("area<id>"), their places ("place<id>",
+//    with in_area(p, a); door places belong to no area), the knowledge's object
 //    classes, and adjacent(a, b) for each door link.
 // The evidence unaries of ConceptualMapGraph are then appended (role Evidence).
 // This is the full-rebuild path and the cross-check of ConceptualMapGraph, which builds

@@ -93,6 +93,16 @@ void bindMap(py::module_& m) {
             return map.applyAll(updates);
           },
           py::arg("path"))
+      .def(
+          "mark_door",
+          [](ConceptualMap& map, PlaceId place, bool door) {
+            py::gil_scoped_release release;
+            return map.apply(MarkDoor{place, door});
+          },
+          py::arg("place"), py::arg("door") = true,
+          "Marks a known place as a door (door=False: a door place that turns out not to be one, which\n"
+          "joins the areas on both sides); returns the update's report. Same as apply_json with\n"
+          "{\"doors\": [{\"place\": P, \"door\": false}]}.")
       .def_property_readonly("areas", &ConceptualMap::areas)
       .def(
           "area_places",
@@ -110,6 +120,12 @@ void bindMap(py::module_& m) {
           "category_belief",
           [](const ConceptualMap& map, AreaId a) { return named(map.knowledge().categories(), map.categoryBelief(a)); },
           py::arg("area"), "P(category(area)) as {category: p}.")
+      .def(
+          "property_belief",
+          [](const ConceptualMap& map, PlaceId p, const std::string& property) {
+            return named(map.knowledge().property(property).values(), map.propertyBelief(p, property));
+          },
+          py::arg("place"), py::arg("property"), "P(property at the place) as {value: p}; the place must be in an area.")
       .def("count_belief", &ConceptualMap::countBelief, py::arg("area"), py::arg("object_class"),
            "P(count = 0, 1, ..., the last: that many or more).")
       .def("presence", &ConceptualMap::presence, py::arg("area"), py::arg("object_class"),

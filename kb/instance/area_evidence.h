@@ -1,7 +1,7 @@
-// Evidence accumulated over the places of an area, as in the reference: every place's
-// property observation becomes one factor on the area's property variable (so the area's
-// total likelihood is their product, kept in the log domain), and the object detections
-// of the area's places add up.
+// Evidence gathered over the places of an area: every property observation is one
+// factor, listed with its place (the conceptual map puts it on that place's property
+// variable; logLikelihood sums the logs of the factors it holds), and the object
+// detections of the area's places add up.
 //
 // Object counts: count reports at different places are taken to be of different objects
 // (the robot reports an object where it finds it), so the area's reported count is their

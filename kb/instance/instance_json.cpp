@@ -101,7 +101,7 @@ std::vector<InstanceUpdate> readInstanceUpdates(const Json& j, const DefaultKnow
 
 std::vector<InstanceUpdate> readInstanceUpdates(const Json& j, const DefaultKnowledge* k, const InstanceKnowledge* known) {
   const Node doc(j);
-  doc.allowKeys({"places", "edges", "observations", "detections"});
+  doc.allowKeys({"places", "edges", "doors", "observations", "detections"});
   std::vector<InstanceUpdate> out;
   std::set<PlaceId> places;
   if (known)
@@ -122,6 +122,15 @@ std::vector<InstanceUpdate> readInstanceUpdates(const Json& j, const DefaultKnow
   }
   for (const auto& [a, b] : readPlaceEdges(doc, [&](PlaceId id) { return places.count(id) > 0; }))
     out.emplace_back(AddEdge{a, b});
+  // Door marks on known places: a door place that turns out not to be one, or the reverse.
+  if (const auto ds = doc.find("doors"))
+    for (const Node& d : ds->elements()) {
+      d.allowKeys({"place", "door"});
+      const Node place = d["place"];
+      const PlaceId id = place.id();
+      if (!places.count(id)) place.fail("unknown place " + std::to_string(id));
+      out.emplace_back(MarkDoor{id, d["door"].boolean()});
+    }
   if (const auto os = doc.find("observations"))
     for (const Node& o : os->elements()) out.emplace_back(ObserveProperty{readObservation(o, places, k)});
   if (const auto ds = doc.find("detections"))

@@ -1,6 +1,7 @@
 // The instance file (docs/map-instances-json.md): places, travelled edges, door places,
-// property observations and object detections, as JSON. Read into the update stream a
-// MapState applies (places, then edges, observations, detections, in file order).
+// door marks, property observations and object detections, as JSON. Read into the
+// update stream a MapState applies (places, then edges, door marks, observations,
+// detections, in file order).
 // Errors are DataError naming the JSON path, e.g. "/observations/3/label".
 #pragma once
 

@@ -63,6 +63,49 @@ def check_map(src, cli):
     return 5
 
 
+def check_unmark_door(src, cli):
+    """Un-marking door place 7 (mark_door and a "doors" document) joins its two areas, as a
+    file where place 7 was never a door gives them through the CLI."""
+    import os
+    import tempfile
+    files = [loci.KnowledgeBase.default_file(), f"{src}/examples/map/site-example.yaml"]
+    kb = loci.KnowledgeBase(files)
+    instances = f"{src}/examples/map/instances-example.json"
+    doc = json.load(open(instances))
+    for p in doc["places"]:
+        if p["id"] == 7:
+            p["door"] = False
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "no-door-7.json")
+        json.dump(doc, open(path, "w"))
+        want = cli_json(cli, "map", "run", "--kb", files[0], "--kb", files[1], "--instances", path)
+    assert len(want["areas"]) == 2
+
+    by_call, by_json = loci.ConceptualMap(kb), loci.ConceptualMap(kb)
+    for m in (by_call, by_json):
+        m.apply_file(instances)
+        assert len(m.areas) == 3
+    expect_raises(loci.InvalidArgument, lambda: by_call.property_belief(7, "appearance"), "no area")
+    r = by_call.mark_door(7, False)
+    assert r.kind == "structural" and r.areas == 2, r.as_dict()
+    r = by_json.apply_json('{"doors": [{"place": 7, "door": false}]}')
+    assert r.kind == "structural" and r.areas == 2, r.as_dict()
+    expect_raises(loci.DataError, lambda: by_json.apply_json('{"doors": [{"place": 70, "door": false}]}'),
+                  "/doors/0/place")
+    for m in (by_call, by_json):
+        area = {p: a for a in m.areas for p in m.area_places(a)}
+        assert area[3] == area[7] == area[8]
+        # Area ids differ from a fresh run's: each CLI area must match one area's beliefs.
+        got = [m.category_belief(a) for a in m.areas]
+        for row in want["areas"]:
+            assert any(all(abs(g[c] - p) < 1e-6 for c, p in row["category"].items()) for g in got), row
+        b = m.property_belief(7, "appearance")
+        assert abs(sum(b.values()) - 1.0) < 1e-9
+    # And back to a door: three areas again.
+    assert by_call.mark_door(7).areas == 3
+    return 1
+
+
 def check_scene(src, cli):
     path = f"{src}/examples/scenes/book_in_box_on_table.json"
     text = open(path).read()
@@ -110,7 +153,7 @@ def check_planner_example(src):
 
 def main():
     src, cli = sys.argv[1], sys.argv[2]
-    n = check_map(src, cli) + check_scene(src, cli) + check_planner_example(src)
+    n = check_map(src, cli) + check_unmark_door(src, cli) + check_scene(src, cli) + check_planner_example(src)
     print(f"python map and scene bindings: {n} check groups passed")
     return 0
 

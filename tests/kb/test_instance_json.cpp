@@ -114,5 +114,39 @@ TEST(InstanceJson, AContinuationMayReferToKnownPlaces) {
   EXPECT_NO_THROW(readInstanceUpdates(Json::parse(R"({"edges": []})"), &knowledge(), &known));
 }
 
+// "doors" re-marks places: un-marking the door place 2 of kGood joins its two areas.
+TEST(InstanceJson, DoorMarksUnmarkADoor) {
+  const InstanceKnowledge known = instanceFromUpdates(readInstanceUpdates(Json::parse(kGood), &knowledge()));
+  const auto us = readInstanceUpdates(Json::parse(R"({"doors": [{"place": 2, "door": false}]})"), &knowledge(), &known);
+  ASSERT_EQ(us.size(), 1u);
+  EXPECT_TRUE(us[0].equals(MarkDoor{2, false}));
+  MapState m(&knowledge());
+  m.applyAll(readInstanceUpdates(Json::parse(kGood), &knowledge()));
+  ASSERT_EQ(m.segmentation().areas().size(), 2u);
+  const MapChange c = m.applyAll(us);
+  EXPECT_EQ(m.segmentation().areas().size(), 1u);
+  EXPECT_EQ(c.merged.size(), 1u);
+  EXPECT_TRUE(m.segmentation().areaOf(2).has_value());
+  // In one file the marks follow the places: place 2, listed as a door, is none.
+  std::string one = kGood;
+  one.replace(one.find(R"("edges")"), 7, R"("doors": [{"place": 2, "door": false}], "edges")");
+  MapState m2(&knowledge());
+  m2.applyAll(readInstanceUpdates(Json::parse(one), &knowledge()));
+  EXPECT_EQ(m2.segmentation().areas().size(), 1u);
+  // Errors name the path.
+  auto path = [&](const char* doc) {
+    try {
+      readInstanceUpdates(Json::parse(doc), &knowledge(), &known);
+    } catch (const DataError& e) {
+      return e.path();
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_EQ(path(R"({"doors": [{"place": 9, "door": false}]})"), "/doors/0/place");
+  EXPECT_EQ(path(R"({"doors": [{"place": 2, "door": "no"}]})"), "/doors/0/door");
+  EXPECT_EQ(path(R"({"doors": [{"place": 2, "door": false, "colour": 1}]})"), "/doors/0/colour");
+  EXPECT_EQ(path(R"({"doors": [{"place": 2}]})").rfind("/doors/0", 0), 0u);
+}
+
 }  // namespace
 }  // namespace loci

@@ -80,12 +80,16 @@ TEST(ConceptualMapCategoryGraph, ImpossibleEvidenceNamesTheVariable) {
   ConceptualMap m(kb.knowledge());
   m.applyAll({place(1, 0, 0), place(2, 1, 0), edge(1, 2), label(1, "shape", "square", 0.9)});
   const AreaId a = m.areas().at(0);
+  // Certain labels that disagree at two places are no contradiction (each place has
+  // its own shape); at one place they are.
+  ASSERT_EQ(m.apply(label(2, "shape", "elongated", 1.0)).kind, UpdateReport::Kind::Evidence);
+  ASSERT_EQ(m.apply(label(1, "shape", "elongated", 1.0)).kind, UpdateReport::Kind::Evidence);
+  EXPECT_EQ(m.areas(), std::vector<AreaId>{a});
   try {
-    m.apply(label(2, "shape", "elongated", 1.0));
     m.apply(label(1, "shape", "square", 1.0));
     FAIL() << "contradictory certain labels were accepted";
   } catch (const InconsistentEvidence& e) {
-    EXPECT_NE(std::string(e.what()).find("shape(area" + std::to_string(a) + ")"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("shape(place1)"), std::string::npos) << e.what();
   }
   // The map is not left half-updated: the next update rebuilds, and still refuses.
   EXPECT_THROW(m.apply(label(2, "size", "small", 0.7)), InconsistentEvidence);

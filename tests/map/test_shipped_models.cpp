@@ -31,9 +31,14 @@ TEST(ShippedModels, ObjectPropertiesGroundWithTheKnowledgeParameters) {
   in.addInstance("Area", "a2");
   in.addInstance("ObjectClass", "computer");
   in.addRelation("adjacent", {"a1", "a2"});
+  for (const char* p : {"p1", "p2", "p3"}) in.addInstance("Place", p);
+  in.addRelation("in_area", {"p1", "a1"});
+  in.addRelation("in_area", {"p2", "a1"});
+  in.addRelation("in_area", {"p3", "a2"});
   GroundModel g = Grounder().ground(model, in, &ps);
-  // 2 areas x (category, shape, size, appearance) + 2 counts.
-  EXPECT_EQ(g.graph.numVariables(), 10u);
+  // 2 categories + 3 places x (shape, size, appearance) + 2 counts.
+  EXPECT_EQ(g.graph.numVariables(), 13u);
+  EXPECT_EQ(g.report.find("shape_given_category")->factors, 3u);
   EXPECT_EQ(g.report.find("connectivity")->factors, 1u);
   EXPECT_EQ(g.report.find("objects")->factors, 2u);
   EXPECT_EQ(g.report.find("(chain normalisers)"), nullptr);  // every cpt child is its own component
