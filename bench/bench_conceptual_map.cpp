@@ -1,12 +1,12 @@
 // Conceptual-map update latency on a synthetic 100-area building, incremental
 // (warm-started BP on the category graph, link messages carried over) against three
 // baselines measured in the same run: a full rebuild (every area summed out again, a
-// fresh category graph, cold BP), the full graph (properties and counts as variables,
-// about 10x the variables) built and solved by cold BP, and grounding the shipped models
+// fresh category graph, cold BP), the full graph (the places' properties and the areas'
+// counts as variables) built and solved by cold BP, and grounding the shipped models
 // then cold BP. The ratios and the 5 ms target are printed at the end.
 //
 //   build/bench/bench_conceptual_map                      # latency benchmarks + ratios
-//   build/bench/bench_conceptual_map --accuracy-seeds=20  # demo accuracy over seeds 1..20
+//   build/bench/bench_conceptual_map --accuracy-seeds=60  # demo accuracy over seeds 1..60
 //   build/bench/bench_conceptual_map --bp-schedule=sequential --bp-tol=1e-9   # other BP settings
 //
 // Structural updates are timed by the map's own UpdateReport (a new room behind a new
