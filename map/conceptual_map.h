@@ -23,7 +23,8 @@
 //    a fresh graph and a cold BP run, the baseline the benchmark compares against.
 // Each call reports its wall time (including MapState's own work) in an UpdateReport.
 //
-// Queries: P(category(a)), P(count(k, a)), P(count(k, a) >= 1) from the BP beliefs;
+// Queries: P(category(a)), P(property at place p), P(count(k, a)), P(count(k, a) >= 1)
+// from the BP beliefs;
 // P(k present | category) = 1 - exp(-lambda) from the knowledge; the MAP labelling of
 // the areas' categories (marginal MAP: properties and counts summed out, which is exact
 // because they hang off their category alone), by the junction tree on the category
