@@ -3,7 +3,7 @@
 // date incrementally as instance updates arrive.
 //
 // Inference runs on the category graph (map/category_graph.h): each area's leaves
-// (properties, object counts) are summed out exactly into a unary on its category
+// (its places' properties, its object counts) are summed out exactly into a unary on its category
 // (map/area_leaves.h), so BP works on one variable per area and its door links. Its
 // fixed points are those of BP on the full graph; the leaves' beliefs follow in closed
 // form from their category's cavity. The full graph (graph()) and its InferenceResult
@@ -23,7 +23,8 @@
 //    a fresh graph and a cold BP run, the baseline the benchmark compares against.
 // Each call reports its wall time (including MapState's own work) in an UpdateReport.
 //
-// Queries: P(category(a)), P(count(k, a)), P(count(k, a) >= 1) from the BP beliefs;
+// Queries: P(category(a)), P(property at place p), P(count(k, a)), P(count(k, a) >= 1)
+// from the BP beliefs;
 // P(k present | category) = 1 - exp(-lambda) from the knowledge; the MAP labelling of
 // the areas' categories (marginal MAP: properties and counts summed out, which is exact
 // because they hang off their category alone), by the junction tree on the category
@@ -115,7 +116,8 @@ class ConceptualMap {
   const InferenceResult& result() const;
 
   std::vector<double> categoryBelief(AreaId a) const;
-  std::vector<double> propertyBelief(AreaId a, const std::string& property) const;
+  // P(property at place p); p must be a place of an area (not a door).
+  std::vector<double> propertyBelief(PlaceId p, const std::string& property) const;
   std::vector<double> countBelief(AreaId a, const std::string& objectClass) const;
   // P(at least one object of the class in the area).
   double presence(AreaId a, const std::string& objectClass) const;
@@ -130,7 +132,6 @@ class ConceptualMap {
   void sumOut(AreaId a);
   void runBP(UpdateReport& r);
   std::vector<double> linkProduct(AreaId a) const;
-  std::vector<double> leafBelief(AreaId a, std::size_t leaf) const;
   std::size_t classIndex(const std::string& objectClass) const;
   std::size_t propertyIndex(const std::string& property) const;
 
