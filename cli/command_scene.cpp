@@ -1,14 +1,18 @@
-// `loci scene FILE.json [--json] [--method auto|exact|approximate]`: reasoning on a
+// `loci scene FILE.json [--json] [--method auto|exact|approximate] [--kb FILE.yaml ...]`: reasoning on a
 // perception JSON scene (issue 4). Perceived On/In values (observation, else geometry)
 // become unary factors of the grounded spatial axioms; the output is the MAP world's
 // qualitative description, every grounded relation's perceived value, marginal P(true)
-// and MAP value, and which method ran (exact or approximate).
+// and MAP value, and which method ran (exact or approximate). With --kb (knowledge
+// files, layered), objects with a "class" get the knowledge's class-pair priors
+// (models/spatial_classes.loci, eq. (15) of the reference).
 #include <iostream>
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "cli/command_registry.h"
+#include "kb/default/knowledge_base.h"
 #include "perception/perception_json.h"
 #include "scene/scene_reasoner.h"
 
@@ -19,13 +23,16 @@ struct SceneOptions {
   std::string file;
   bool json = false;
   SceneMethod method = SceneMethod::Auto;
+  std::vector<std::string> kb;
 };
 
 void runScene(const SceneOptions& o) {
   const Scene scene = loadPerceptionFile(o.file);
   SceneReasonerParams p;
   p.method = o.method;
-  const SceneReasoning result = SceneReasoner(p).run(scene);
+  const SceneReasoner reasoner = o.kb.empty() ? SceneReasoner(p)
+                                             : SceneReasoner(p, KnowledgeBase::load(o.kb).knowledge().relations());
+  const SceneReasoning result = reasoner.run(scene);
   if (o.json) std::cout << result.toJson().dump(2) << "\n";
   else result.print(std::cout);
 }
@@ -43,6 +50,9 @@ const CommandRegistrar registrar([](CLI::App& app) {
                   "constrained enumeration), approximate (loopy BP + local search)")
       ->transform(CLI::CheckedTransformer(methods, CLI::ignore_case))
       ->default_str("auto");
+  cmd->add_option("--kb", opts->kb,
+                  "knowledge file (schema: loci-knowledge/1; repeatable, later ones override): its class-pair priors "
+                  "(relations) apply to objects with a \"class\" (models/spatial_classes.loci)");
   cmd->callback([opts]() { runScene(*opts); });
 });
 

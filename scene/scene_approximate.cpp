@@ -42,9 +42,9 @@ std::optional<RelationValues> supportForest(const Scene& scene, const SceneGroun
   const std::size_t n = scene.objects.size();
   std::vector<std::vector<double>> pOn(n, std::vector<double>(n, 0.5));
   for (const GroundedRelation& r : grounding.relations()) {
-    if (!r.perceived) continue;
-    if (r.relation == SpatialRelation::In && *r.perceived >= 1.0) return std::nullopt;
-    if (r.relation == SpatialRelation::On) pOn[r.trajector][r.landmark] = *r.perceived;
+    if (!r.weight) continue;
+    if (r.relation == SpatialRelation::In && *r.weight >= 1.0) return std::nullopt;
+    if (r.relation == SpatialRelation::On) pOn[r.trajector][r.landmark] = *r.weight;
   }
   std::vector<std::optional<std::size_t>> parent(n);
   std::vector<bool> attached(n, false);
@@ -283,7 +283,7 @@ void certify(const Scene& scene, const SceneGrounding& grounding, const SceneRea
   SpatialWorldEnumerationParams wp;
   wp.maxNodes = params.largeSceneWorldMaxNodes;
   wp.pruneBelow = params.certifiedPruneBelow;
-  wp.knownLogWeight = known;
+  wp.knownLogWeight = known - grounding.foldedLogConstant();  // in the folded weights' terms
   const auto w = enumerateWorlds(scene, grounding, wp);
   if (!w || !(w->droppedMass <= params.certifiedMaxError)) return;
   s = SceneSolution::fromWorlds(*w, grounding);

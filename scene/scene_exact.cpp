@@ -95,7 +95,7 @@ std::vector<bool> baseFlags(const Scene& scene) {
 std::vector<PerceivedRelation> perceivedOf(const SceneGrounding& grounding) {
   std::vector<PerceivedRelation> perceived;
   for (const GroundedRelation& r : grounding.relations())
-    if (r.perceived) perceived.push_back(PerceivedRelation{r.relation, r.trajector, r.landmark, r.perceived, r.source});
+    if (r.weight) perceived.push_back(PerceivedRelation{r.relation, r.trajector, r.landmark, r.weight, r.source});
   return perceived;
 }
 

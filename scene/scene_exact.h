@@ -18,8 +18,8 @@
 
 namespace loci {
 
-// The forest solvers' inputs: which objects are base objects, and the perceived values
-// the grounding holds.
+// The forest solvers' inputs: which objects are base objects, and the weights the
+// grounding holds (the perceived values, folded with the class priors if any).
 std::vector<bool> baseFlags(const Scene& scene);
 std::vector<PerceivedRelation> perceivedOf(const SceneGrounding& grounding);
 

@@ -1,6 +1,8 @@
 #include "scene/scene_grounding.h"
 
+#include <cmath>
 #include <map>
+#include <set>
 #include <string>
 #include <tuple>
 
@@ -17,13 +19,22 @@ std::string atomName(SpatialRelation r, const std::string& x, const std::string&
 }  // namespace
 
 SceneGrounding::SceneGrounding(const Scene& scene, const std::vector<PerceivedRelation>& perceived,
-                               const dsl::Model& model, const dsl::GrounderParams& params)
+                               const dsl::Model& model, const dsl::GrounderParams& params,
+                               const dsl::ParameterSet* parameters)
     : objects_(scene.objects.size()) {
   dsl::Instances in;
   for (const SceneObject& o : scene.objects) {
     in.addInstance("Object", o.id);
     if (o.base) in.addRelation("base", {o.id});
     else ++nonBase_;
+  }
+  if (model.types.count("ObjectClass")) {
+    std::set<std::string> classes;
+    for (const SceneObject& o : scene.objects)
+      if (!o.objectClass.empty() && classes.insert(o.objectClass).second)
+        in.addInstance("ObjectClass", classInstance(o.objectClass));
+    for (const SceneObject& o : scene.objects)
+      if (!o.objectClass.empty()) in.addRelation("class_of", {o.id, classInstance(o.objectClass)});
   }
   std::map<std::tuple<SpatialRelation, std::size_t, std::size_t>, const PerceivedRelation*> byPair;
   for (const PerceivedRelation& p : perceived) {
@@ -32,18 +43,20 @@ SceneGrounding::SceneGrounding(const Scene& scene, const std::vector<PerceivedRe
     const std::string evidence = p.relation == SpatialRelation::On ? "perceived_On" : "perceived_In";
     in.addObservation(evidence, {scene.objects[p.trajector].id, scene.objects[p.landmark].id}, *p.p);
   }
-  ground_ = dsl::Grounder(params).ground(model, in);
+  ground_ = dsl::Grounder(params).ground(model, in, parameters);
 
   for (std::size_t x = 0; x < scene.objects.size(); ++x) {
     for (std::size_t y = 0; y < scene.objects.size(); ++y) {
       for (SpatialRelation r : {SpatialRelation::On, SpatialRelation::In, SpatialRelation::OnT}) {
         const auto v = ground_.graph.find(atomName(r, scene.objects[x].id, scene.objects[y].id));
         if (!v) continue;  // x == y or a base trajector: the atom does not exist
-        GroundedRelation g{r, x, y, *v, std::nullopt, PerceptionSource::None};
+        GroundedRelation g{r, x, y, *v, std::nullopt, PerceptionSource::None, std::nullopt, std::nullopt};
         if (auto it = byPair.find({r, x, y}); it != byPair.end()) {
           g.perceived = it->second->p;
           g.source = it->second->source;
         }
+        g.weight = g.perceived;
+        if (r != SpatialRelation::OnT) foldModelUnaries(g, scene);
         relations_.push_back(g);
       }
     }
@@ -54,6 +67,31 @@ SceneGrounding::SceneGrounding(const Scene& scene, const std::vector<PerceivedRe
   if (relations_.size() != expected)
     throw InvalidArgument("scene grounding: the model grounded " + std::to_string(relations_.size()) +
                           " On/In/On_t variables, expected " + std::to_string(expected));
+}
+
+void SceneGrounding::foldModelUnaries(GroundedRelation& g, const Scene& scene) {
+  double a0 = 1.0, a1 = 1.0;  // the product of the model's unaries on g.var
+  for (std::size_t fi : ground_.graph.factorsOf(g.var)) {
+    const Factor& f = ground_.graph.factor(fi);
+    if (f.arity() != 1 || ground_.provenance[fi].role != dsl::FactorRole::Model) continue;
+    const bool log = f.space() == Space::Log;
+    a0 *= log ? std::exp(f[0]) : f[0];
+    a1 *= log ? std::exp(f[1]) : f[1];
+  }
+  if (a0 == a1) {  // constant: no information about the pair
+    foldedLogConstant_ += std::log(a0);
+    return;
+  }
+  g.prior = a1 / (a0 + a1);
+  hasPriors_ = true;
+  const double w0 = g.perceived ? (1.0 - *g.perceived) * a0 : a0;
+  const double w1 = g.perceived ? *g.perceived * a1 : a1;
+  if (!(w0 + w1 > 0.0))
+    throw InconsistentEvidence("scene grounding: the perceived value and the class prior of " +
+                               atomName(g.relation, scene.objects[g.trajector].id, scene.objects[g.landmark].id) +
+                               " exclude both of its values");
+  g.weight = w1 / (w0 + w1);
+  foldedLogConstant_ += std::log(w0 + w1);
 }
 
 RelationValues SceneGrounding::truth(const std::vector<std::size_t>& assignment) const {

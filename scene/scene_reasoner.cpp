@@ -54,10 +54,17 @@ SceneReasoning SceneReasoner::run(const Scene& scene) const {
 SceneReasoning SceneReasoner::run(const Scene& scene, const std::vector<PerceivedRelation>& perceived) const {
   requireBaseObject(scene);
   const Stopwatch clock;
-  const SceneGrounding grounding(scene, perceived, spatialAxiomModel(), params_.grounding);
+  bool classed = false;
+  for (const SceneObject& o : scene.objects) classed = classed || !o.objectClass.empty();
+  const bool withClasses = classPriors_ && classed;
+  const dsl::ParameterSet priors = withClasses ? classPriorParameters(*classPriors_) : dsl::ParameterSet{};
+  const SceneGrounding grounding(scene, perceived, withClasses ? spatialClassModel() : spatialAxiomModel(),
+                                 params_.grounding, withClasses ? &priors : nullptr);
   const double groundingSeconds = clock.seconds();
   SceneReasoning out = infer(scene, grounding);
   out.groundingSeconds = groundingSeconds;
+  out.model = withClasses ? "spatial_classes" : "spatial_axioms";
+  out.classPriorsUsed = grounding.hasPriors();
   return out;
 }
 

@@ -73,6 +73,7 @@
 #include "dsl/ground/grounder.h"
 #include "engine/approx/local_search_map.h"
 #include "engine/approx/loopy_bp.h"
+#include "kb/default/relation_priors.h"
 #include "perception/perception_params.h"
 #include "perception/scene.h"
 #include "scene/scene_grounding.h"
@@ -152,6 +153,10 @@ class SceneReasoner {
  public:
   SceneReasoner() = default;
   explicit SceneReasoner(SceneReasonerParams p) : params_(std::move(p)) {}
+  // With class-pair priors (eq. (15)): scenes with a classed object are grounded with
+  // models/spatial_classes.loci and these priors as its parameters.
+  SceneReasoner(SceneReasonerParams p, RelationPriors classPriors)
+      : params_(std::move(p)), classPriors_(std::move(classPriors)) {}
 
   // Perceives (observations, else geometry), grounds the shipped axiom model and infers.
   SceneReasoning run(const Scene& scene) const;
@@ -164,6 +169,7 @@ class SceneReasoner {
 
  private:
   SceneReasonerParams params_;
+  std::optional<RelationPriors> classPriors_;
 };
 
 }  // namespace loci

@@ -24,6 +24,7 @@ nlohmann::ordered_json SceneReasoning::toJson() const {
     e["relation"] = relationName(r.relation);
     e["args"] = {objectIds[r.trajector], objectIds[r.landmark]};
     e["perceived"] = optionalNumber(r.perceived);
+    if (model == "spatial_classes") e["prior"] = optionalNumber(r.prior);
     e["marginal"] = r.marginal;
     e["map"] = feasible ? nlohmann::ordered_json(r.map) : nlohmann::ordered_json(nullptr);
     j["relations"].push_back(e);
@@ -35,6 +36,8 @@ nlohmann::ordered_json SceneReasoning::toJson() const {
   j["marginal_error_bound"] = optionalNumber(marginalErrorBound);
   j["solver"] = solver;
   j["reason"] = reason;
+  j["model"] = model;
+  j["class_priors"] = classPriorsUsed;
   j["iterations"] = iterations;
   j["map_log_score"] = optionalNumber(mapLogScore);
   j["log_z"] = optionalNumber(logZ);
@@ -63,18 +66,30 @@ void SceneReasoning::print(std::ostream& os) const {
     os << "MAP log probability: " << std::fixed << std::setprecision(6) << lp << std::defaultfloat
        << std::setprecision(4) << " (P = " << std::exp(lp) << ")\n" << std::setprecision(6);
   }
+  os << "model: " << model
+     << (model == "spatial_classes"
+             ? (classPriorsUsed ? " (class-pair priors of the knowledge base, eq. (15))"
+                                : " (no class pair of the scene has a prior in the knowledge base)")
+             : "")
+     << "\n";
   os << "grounding: " << variables << " variables (" << auxiliaryVariables << " auxiliary), " << factors
      << " factors\n\n";
-  os << std::left << std::setw(32) << "relation" << std::setw(11) << "perceived" << std::setw(11) << "marginal"
-     << "map\n";
+  const bool priors = model == "spatial_classes";
+  os << std::left << std::setw(32) << "relation" << std::setw(11) << "perceived";
+  if (priors) os << std::setw(11) << "prior";
+  os << std::setw(11) << "marginal" << "map\n";
   for (const SceneRelation& r : relations) {
     std::ostringstream name, p;
     name << relationName(r.relation) << "(" << objectIds[r.trajector] << ", " << objectIds[r.landmark] << ")";
     if (r.perceived) p << std::fixed << std::setprecision(4) << *r.perceived;
     else p << "-";
-    std::ostringstream m;
+    std::ostringstream m, q;
     m << std::fixed << std::setprecision(4) << r.marginal;
-    os << std::setw(32) << name.str() << std::setw(11) << p.str() << std::setw(11) << m.str()
+    if (r.prior) q << std::fixed << std::setprecision(4) << *r.prior;
+    else q << "-";
+    os << std::setw(32) << name.str() << std::setw(11) << p.str();
+    if (priors) os << std::setw(11) << q.str();
+    os << std::setw(11) << m.str()
        << (feasible ? (r.map ? "true" : "false") : "-") << "\n";
   }
 }

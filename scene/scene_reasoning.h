@@ -23,6 +23,7 @@ struct SceneRelation {
   std::size_t landmark = 0;
   std::optional<double> perceived;
   PerceptionSource source = PerceptionSource::None;
+  std::optional<double> prior;  // the class-pair prior's factor [1 - q, q], if any
   double marginal = 0.0;  // P(true), exact or approximate as SceneReasoning::method says
   bool map = false;       // value in the MAP world
 };
@@ -36,6 +37,12 @@ struct SceneReasoning {
   // "+certified-forest-enumeration" (scene/scene_reasoner.h).
   std::string solver;
   std::string reason;  // why this method (the automatic rule's decision)
+  // The model grounded: "spatial_axioms" (models/spatial_axioms.loci) or
+  // "spatial_classes" (models/spatial_classes.loci: the axioms with class-pair priors,
+  // when the reasoner has priors and some object a class); classPriorsUsed: some
+  // relation got a class prior (a listed class pair occurs in the scene).
+  std::string model = "spatial_axioms";
+  bool classPriorsUsed = false;
   std::vector<std::string> objectIds;
   std::vector<SceneRelation> relations;  // one per grounded relation variable
   RelationValues mapWorld;

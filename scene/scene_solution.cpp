@@ -11,7 +11,7 @@ SceneSolution SceneSolution::fromWorlds(const SpatialWorlds& w, const SceneGroun
   SceneSolution s;
   s.marginals.assign(grounding.graph().numVariables(), {1.0, 0.0});
   s.setRelationMarginals(w, grounding);
-  s.logZ = w.logZ;
+  s.logZ = w.logZ + grounding.foldedLogConstant();
   MapResult m;
   m.assignment = grounding.assignment(w.map);
   m.feasible = true;
@@ -56,6 +56,7 @@ void SceneSolution::fill(const Scene& scene, const SceneGrounding& grounding, Sc
     s.landmark = gr.landmark;
     s.perceived = gr.perceived;
     s.source = gr.source;
+    s.prior = gr.prior;
     s.marginal = marginals.at(gr.var).at(1);
     s.map = out.feasible && out.mapWorld.get(gr.relation, gr.trajector, gr.landmark);
     out.relations.push_back(s);
