@@ -47,7 +47,7 @@ TEST(SceneClasses, ExactSolversEqualBruteForceOnTheGroundModel) {
   std::mt19937_64 rng(515);
   int compared = 0, withPriors = 0;
   for (int trial = 0; trial < 8; ++trial) {
-    Scene s = randomScene(3 + trial % 2, 1 + trial % 2, 0.6, rng);
+    Scene s = testing::randomScene(3 + trial % 2, 1 + trial % 2, 0.6, rng);
     std::uniform_int_distribution<std::size_t> pick(0, kClasses.size());  // kClasses.size(): no class
     for (SceneObject& o : s.objects) {
       const std::size_t c = pick(rng);
