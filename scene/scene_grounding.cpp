@@ -78,7 +78,7 @@ void SceneGrounding::foldModelUnaries(GroundedRelation& g, const Scene& scene) {
     a0 *= log ? std::exp(f[0]) : f[0];
     a1 *= log ? std::exp(f[1]) : f[1];
   }
-  if (a0 == a1) {  // constant: no information about the pair
+  if (a0 == a1 && a0 > 0.0) {  // constant: no information about the pair
     foldedLogConstant_ += std::log(a0);
     return;
   }
