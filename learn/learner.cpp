@@ -55,9 +55,8 @@ class Objective {
 };
 
 // EM: E-steps and NLopt M-steps until the marginal log-likelihood stops rising.
-OptimiserResult runEm(Objective& objective, Likelihood& lik, const Parameterisation& par, const LearnerParams& p,
-                      const Stopwatch& clock, LearnResult& res) {
-  std::vector<double> u = par.initial();
+OptimiserResult runEm(Objective& objective, Likelihood& lik, const Parameterisation& par, std::vector<double> u,
+                      const LearnerParams& p, const Stopwatch& clock, LearnResult& res) {
   double previous = -std::numeric_limits<double>::infinity();
   OptimiserResult last;
   last.x = u;
@@ -135,10 +134,33 @@ LearnResult Learner::learn(const dsl::Model& model, const dsl::Instances* defaul
   return learn(set);
 }
 
+namespace {
+
+// The coordinates of learned potential values no record observes: their maximum is at
+// 0, so they sit on their lower bound (Likelihood::unobservedPotentials).
+std::vector<std::size_t> unobservedCoordinates(const Parameterisation& par, const Likelihood& lik) {
+  const std::vector<bool> unobserved = lik.unobservedPotentials();
+  std::vector<std::size_t> out;
+  for (std::size_t v = 0; v < par.numValues(); ++v) {
+    const LearnedValueInfo& info = par.values()[v];
+    if (info.status != ValueStatus::Learned || info.role != dsl::ParamRole::Potential) continue;
+    bool all = true;
+    for (std::size_t p : info.paths) all = all && unobserved[p];
+    if (all)
+      for (std::size_t k : par.coordinatesOf(v)) out.push_back(k);
+  }
+  return out;
+}
+
+}  // namespace
+
 LearnResult Learner::learn(TrainingSet& set) const {
   const Stopwatch clock;
   const Parameterisation par(set, params_.parameters);
   Likelihood lik(set, par.pathValues(par.initial()), params_.likelihood);
+  const std::vector<std::size_t> unobserved = unobservedCoordinates(par, lik);
+  std::vector<double> start = par.initial();
+  for (std::size_t k : unobserved) start[k] = par.lower()[k];
   Objective objective(par, lik, params_, clock);
   LearnResult res;
   res.method = params_.method;
@@ -146,13 +168,14 @@ LearnResult Learner::learn(TrainingSet& set) const {
   res.incompleteRecords = lik.numIncomplete();
   OptimiserResult opt;
   if (params_.method == LearnMethod::EM) {
-    opt = runEm(objective, lik, par, params_, clock, res);
+    opt = runEm(objective, lik, par, start, params_, clock, res);
   } else {
     opt = Optimiser(params_.optimiser)
-              .maximise(objective.forOptimiser(params_.method, nullptr, "optimise", res.evaluations), par.initial(),
+              .maximise(objective.forOptimiser(params_.method, nullptr, "optimise", res.evaluations), start,
                         par.lower(), par.upper());
     res.evaluations = opt.evaluations;
   }
+  for (std::size_t k : unobserved) opt.x[k] = par.lower()[k];  // the optimiser stops short of the flat end
   const std::vector<double>& u = opt.x;
   res.stop = opt.stop;
   res.message = opt.message;

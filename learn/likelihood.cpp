@@ -35,6 +35,21 @@ std::size_t Likelihood::numIncomplete() const {
   return n;
 }
 
+std::vector<bool> Likelihood::unobservedPotentials() const {
+  std::vector<bool> potential(values_.size(), true), observed(values_.size(), false);
+  for (const Group& s : groups_)
+    for (const dsl::ParamUse& u : s.uses())
+      for (std::size_t v : u.values) {
+        if (v == dsl::ParamUse::kLiteral || s.g->toValue[v] == TrainingGroup::kUnread) continue;
+        const std::size_t path = s.g->toValue[v];
+        if (u.role != dsl::ParamRole::Potential) potential[path] = false;
+        else if (!s.incomplete.empty() || s.counts[u.factor][u.entries.front()] > 0.0) observed[path] = true;
+      }
+  std::vector<bool> out(values_.size());
+  for (std::size_t k = 0; k < out.size(); ++k) out[k] = potential[k] && !observed[k];
+  return out;
+}
+
 void Likelihood::setValues(const std::vector<double>& values) {
   LOCI_REQUIRE(values.size() == set_.paths().size(), "likelihood: one value per parameter path");
   values_ = values;
@@ -134,9 +149,11 @@ void Likelihood::prepare(Group& s) {
     BoundRecord& r = s.g->records[i];
     const std::string where = LearningData::recordPath(r.index);
     if (!r.complete() && s.onlyAuxiliaryHidden(r)) s.completeAuxiliaries(r, where);
-    if (r.complete()) {
-      if (completeScore(s, r.states, &s.counts) == kNegInf)
-        throw DataError(where, "the record contradicts the model: " + s.zeroFactor(r.states) + " is 0 at its states");
+    // Hidden only in barren parts: complete on the rest, counted without inference.
+    const std::vector<bool> skip = r.complete() ? std::vector<bool>() : s.barrenFactors(r);
+    if (r.complete() || !skip.empty()) {
+      if (completeScore(s, r.states, skip, &s.counts) == kNegInf)
+        throw DataError(where, "the record contradicts the model: " + s.zeroFactor(r.states, skip) + " is 0 at its states");
       continue;
     }
     s.incomplete.push_back(i);
@@ -148,11 +165,12 @@ void Likelihood::prepare(Group& s) {
   }
 }
 
-double Likelihood::completeScore(const Group& s, const std::vector<std::size_t>& x,
+double Likelihood::completeScore(const Group& s, const std::vector<std::size_t>& x, const std::vector<bool>& skip,
                                  std::vector<std::vector<double>>* counts) const {
   const FactorGraph& graph = s.g->model.graph;
   double score = 0.0;
   for (std::size_t a = 0; a < graph.numFactors(); ++a) {
+    if (!skip.empty() && skip[a]) continue;
     const Factor& f = graph.factor(a);
     std::size_t idx = 0;
     for (VarId v : f.vars()) idx += x[v] * f.stride(v);

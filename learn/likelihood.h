@@ -27,7 +27,10 @@
 // Construction checks the records against the model at the given values: a complete
 // record of probability zero, or an incomplete one whose observed states have
 // probability zero, is a DataError naming /records/i. A record that leaves out only
-// auxiliary variables has them completed (they are functions of the others).
+// auxiliary variables has them completed (they are functions of the others). A record
+// whose hidden variables all lie in barren parts (chain components that are a single
+// cpt, poisson or function, hidden with all their descendants) counts as complete on
+// the other factors: summing a barren part out gives 1 (Group::barrenFactors).
 #pragma once
 
 #include <cstddef>
@@ -72,6 +75,11 @@ class Likelihood {
   // through the groups): the pseudo-likelihood's per-record gradients.
   std::vector<std::vector<double>> pseudoRecordGradients();
 
+  // Per path: whether it is read only as potential entries that no record observes (no
+  // complete record's counts touch them, and its groups hold no incomplete record).
+  // The likelihood only falls as such a value grows: its maximum is at 0.
+  std::vector<bool> unobservedPotentials() const;
+
   std::size_t numRecords() const;
   std::size_t numIncomplete() const;
   // Inference runs so far that used loopy BP, and those of them that did not converge.
@@ -86,8 +94,10 @@ class Likelihood {
   // coef * the factor marginals into `weights` (when given; wanted factors only).
   double posterior(Group& s, const std::vector<std::size_t>* states, double coef, std::vector<std::vector<double>>* weights);
   InferenceResult infer(const FactorGraph& g);
-  // sum over a complete record's factors of log f_a(x_a), and counts += 1 at its entries.
-  double completeScore(const Group& s, const std::vector<std::size_t>& x, std::vector<std::vector<double>>* counts) const;
+  // sum over a complete record's factors of log f_a(x_a), and counts += 1 at its
+  // entries; factors marked in `skip` (may be empty: none) are left out.
+  double completeScore(const Group& s, const std::vector<std::size_t>& x, const std::vector<bool>& skip,
+                       std::vector<std::vector<double>>* counts) const;
   // log p(x_i | x_-i) summed over i, weights as above.
   double pseudoRecord(const Group& s, const std::vector<std::size_t>& x, std::vector<std::vector<double>>* weights) const;
   std::vector<std::vector<double>> zeroWeights(const Group& s) const;

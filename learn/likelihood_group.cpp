@@ -29,6 +29,16 @@ Likelihood::Group::Group(TrainingGroup& group) : g(&group) {
     normalised.push_back(&c);
     wanted[*c.normaliser] = true;
   }
+  const auto& comps = g->model.components;
+  componentOf.assign(graph.numVariables(), 0);
+  childComponents.assign(comps.size(), {});
+  for (std::size_t c = 0; c < comps.size(); ++c)
+    for (VarId v : comps[c].variables) componentOf[v] = c;
+  for (std::size_t c = 0; c < comps.size(); ++c)
+    for (VarId p : comps[c].parents) {
+      std::vector<std::size_t>& kids = childComponents[componentOf[p]];
+      if (kids.empty() || kids.back() != c) kids.push_back(c);
+    }
   logTables.resize(nf);
   for (std::size_t a = 0; a < nf; ++a)
     for (double x : graph.factor(a).values())
@@ -63,9 +73,30 @@ void Likelihood::Group::completeAuxiliaries(BoundRecord& r, const std::string& w
   r.states = cg.expand(m->assignment);
 }
 
-std::string Likelihood::Group::zeroFactor(const std::vector<std::size_t>& x) const {
+std::vector<bool> Likelihood::Group::barrenFactors(const BoundRecord& r) const {
+  const auto& comps = g->model.components;
+  std::vector<bool> barren(comps.size(), false);
+  // Children come after their parents' components: decide them first.
+  for (std::size_t c = comps.size(); c-- > 0;) {
+    const dsl::ChainComponent& cc = comps[c];
+    bool b = cc.selfNormalised;
+    for (VarId v : cc.variables) b = b && r.states[v] == BoundRecord::kHidden;
+    for (std::size_t k : childComponents[c]) b = b && barren[k];
+    barren[c] = b;
+  }
+  for (VarId v = 0; v < r.states.size(); ++v)
+    if (r.states[v] == BoundRecord::kHidden && !barren[componentOf[v]]) return {};
+  std::vector<bool> skip(g->model.graph.numFactors(), false);
+  for (std::size_t c = 0; c < comps.size(); ++c)
+    if (barren[c])
+      for (std::size_t a : comps[c].factors) skip[a] = true;
+  return skip;
+}
+
+std::string Likelihood::Group::zeroFactor(const std::vector<std::size_t>& x, const std::vector<bool>& skip) const {
   const FactorGraph& graph = g->model.graph;
   for (std::size_t a = 0; a < graph.numFactors(); ++a) {
+    if (!skip.empty() && skip[a]) continue;
     const Factor& f = graph.factor(a);
     std::size_t idx = 0;
     for (VarId v : f.vars()) idx += x[v] * f.stride(v);
