@@ -1,8 +1,10 @@
 // Learning time against the number of records and of parameters.
 //   BM_LearnConnectivity/N   phi_rc (11 x 11 symmetric, 65 free values) by ML from N
-//                            labelled demo floor plans (sim/labelled_floor_plans.h),
-//                            standard errors included; N = 100 is the baseline for the
-//                            ratio, the target is under 10 s at N = 1000.
+//                            labelled demo floor plans (sim/labelled_floor_plans.h) with
+//                            models/room_topology.loci, standard errors included; N = 100
+//                            is the baseline for the ratio, the target is under 10 s at
+//                            N = 1000 (records are complete: counted once, so the time
+//                            hardly grows with N).
 //   BM_LearnPotentials/K     a pairwise potential over K states (K^2 values, one fixed)
 //                            on a chain of 6 instances, 1000 sampled records, ML.
 // Records are generated outside the timed loop. Counters: records, values, evaluations.
@@ -15,7 +17,6 @@
 #include "kb/default/knowledge_base.h"
 #include "learn/learner.h"
 #include "learn/model_sampler.h"
-#include "map/conceptual_map_grounding.h"
 #include "sim/labelled_floor_plans.h"
 
 namespace {
@@ -40,10 +41,12 @@ void BM_LearnConnectivity(benchmark::State& state) {
   lp.plans = static_cast<std::size_t>(state.range(0));
   lp.properties = false;
   const learn::LearningData data = LabelledFloorPlans::generate(plan, kb.knowledge(), sensors, lp);
-  const dsl::Model model = ConceptualMapGrounding::loadModel(kb.knowledge());
-  const dsl::Instances in = LabelledFloorPlans::instances(plan, kb.knowledge());
+  const dsl::Model model = dsl::checkModel(dsl::loadModels({std::string(LOCI_SOURCE_DIR) + "/models/room_topology.loci"}));
+  nlohmann::json instances = LabelledFloorPlans::instancesJson(plan, kb.knowledge());
+  instances["instances"].erase("ObjectClass");  // room_topology.loci has areas only
+  const dsl::Instances in = dsl::Instances::fromJson(instances);
   dsl::ParameterSet start;
-  start.set("connectivity/hallway/hallway", 1.0);
+  start.set("connectivity/hallway/hallway", 0.5);
   learn::LearnerParams p;
   p.grounding.placeholderParameters = true;
   p.parameters.symmetric = {"connectivity"};
