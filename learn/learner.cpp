@@ -126,16 +126,6 @@ void standardErrors(Objective& objective, Likelihood& lik, const Parameterisatio
                                   "differences of its gradient), delta method to the values";
 }
 
-}  // namespace
-
-LearnResult Learner::learn(const dsl::Model& model, const dsl::Instances* defaults, const dsl::ParameterSet* initial,
-                           const LearningData& data) const {
-  TrainingSet set = TrainingSet::build(model, defaults, initial, data, params_.grounding);
-  return learn(set);
-}
-
-namespace {
-
 // The coordinates of learned potential values no record observes: their maximum is at
 // 0, so they sit on their lower bound (Likelihood::unobservedPotentials).
 std::vector<std::size_t> unobservedCoordinates(const Parameterisation& par, const Likelihood& lik) {
@@ -153,6 +143,12 @@ std::vector<std::size_t> unobservedCoordinates(const Parameterisation& par, cons
 }
 
 }  // namespace
+
+LearnResult Learner::learn(const dsl::Model& model, const dsl::Instances* defaults, const dsl::ParameterSet* initial,
+                           const LearningData& data) const {
+  TrainingSet set = TrainingSet::build(model, defaults, initial, data, params_.grounding);
+  return learn(set);
+}
 
 LearnResult Learner::learn(TrainingSet& set) const {
   const Stopwatch clock;
