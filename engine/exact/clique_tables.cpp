@@ -5,6 +5,8 @@
 #include <limits>
 #include <utility>
 
+#include "engine/base/thread_pool.h"
+
 namespace loci::jt {
 
 CliqueTables::CliqueTables(const FactorGraph& g, const CliqueTree& tree) : g_(g), nodes_(tree.nodes()) {
@@ -47,6 +49,34 @@ CliqueTables::CliqueTables(const FactorGraph& g, const CliqueTree& tree) : g_(g)
     const double v = g.factor(a).toLog()[0];
     constantsZero_ = constantsZero_ || v == kNegInf;
     constantsLog_ += v == kNegInf ? 0.0 : v;
+  }
+}
+
+void CliqueTables::forEachLevel(bool byHeight, ThreadPool& pool,
+                                const std::function<void(std::size_t, std::size_t)>& fn) const {
+  const std::size_t n = nodes_.size();
+  std::vector<std::size_t> level(n, 0);
+  std::size_t top = 0;
+  if (byHeight) {
+    for (std::size_t c = 0; c < n; ++c)  // children before parents
+      if (nodes_[c].parent != CliqueTree::kNone) level[nodes_[c].parent] = std::max(level[nodes_[c].parent], level[c] + 1);
+  } else {
+    for (std::size_t c = n; c-- > 0;)
+      if (nodes_[c].parent != CliqueTree::kNone) level[c] = level[nodes_[c].parent] + 1;
+  }
+  for (std::size_t l : level) top = std::max(top, l);
+  std::vector<std::vector<std::size_t>> levels(n == 0 ? 0 : top + 1);
+  for (std::size_t c = 0; c < n; ++c) levels[level[c]].push_back(c);
+  for (const auto& cl : levels) {
+    // A few contiguous chunks per thread: cheap to hand out, and uneven cliques balance.
+    const std::size_t chunks = std::min(cl.size(), 4 * pool.threads());
+    if (chunks <= 1) {
+      for (std::size_t c : cl) fn(c, 0);
+      continue;
+    }
+    pool.run(chunks, [&](std::size_t k, std::size_t w) {
+      for (std::size_t i = k * cl.size() / chunks; i < (k + 1) * cl.size() / chunks; ++i) fn(cl[i], w);
+    });
   }
 }
 

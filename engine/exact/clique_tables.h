@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 #include "engine/exact/clique_groups.h"
@@ -19,6 +20,10 @@
 #include "engine/exact/table_walk.h"
 #include "engine/graph/factor_graph.h"
 
+namespace loci {
+class ThreadPool;
+}
+
 namespace loci::jt {
 
 class CliqueTables {
@@ -27,22 +32,39 @@ class CliqueTables {
   CliqueTables(const FactorGraph& g, const CliqueTree& tree);
 
   // Sum-product: after it every table is its clique's normalised joint marginal. Returns
-  // false when Z = 0.
-  bool sumProduct(double& logZ);
+  // false when Z = 0. With a pool of more than one thread, the cliques of one height
+  // (collect) or depth (distribute) run in parallel: they are roots of disjoint
+  // subtrees, each writes only its own tables (distribute: its children's), and every
+  // clique does the same arithmetic as serially, so the result is the same bit for bit.
+  bool sumProduct(double& logZ, ThreadPool* pool = nullptr);
   // Max-product collect and traceback. Returns false when every assignment is impossible.
   bool maxProduct(std::vector<std::size_t>& assignment);
   // Marginals over each target's scope (after sumProduct), clique by clique in table
   // order: the tables of the cliques already served become scratch space. Destroys the
   // tables.
   void marginals(std::vector<std::vector<MarginalTarget*>>& perNode);
+  // Clique c's table (after sumProduct, before marginals): its joint marginal, laid out
+  // as CliqueTree documents. Safe to read from several threads at once.
+  const double* cliqueTable(std::size_t c) const { return pool_.data() + offset_[c]; }
 
  private:
   double* table(std::size_t c) { return pool_.data() + offset_[c]; }
   double* separator(std::size_t c) { return seps_.data() + sepOffset_[c]; }
 
+  // Scratch of one thread in the sum-product passes.
+  struct Scratch {
+    std::vector<double> box;  // a group of messages
+    HugeBuffer fresh;         // one separator
+  };
+  // Calls fn(c, worker) for every clique, level by level (byHeight: leaves first;
+  // otherwise by depth, roots first), the cliques of a level in parallel on pool.
+  void forEachLevel(bool byHeight, ThreadPool& pool, const std::function<void(std::size_t, std::size_t)>& fn) const;
+
   // Sum-product steps (clique_tables_sum_product.cpp).
-  bool collect(double& logZ, std::vector<double>& rootTotal, std::vector<double>& box);
-  void distribute(const std::vector<double>& rootTotal, std::vector<double>& box);
+  bool collect(std::vector<double>& rootTotal, std::vector<Scratch>& scratch, ThreadPool* pool);
+  bool collectNode(std::size_t c, std::vector<double>& rootTotal, Scratch& s);
+  void distribute(const std::vector<double>& rootTotal, std::vector<Scratch>& scratch, ThreadPool* pool);
+  void distributeNode(std::size_t p, const std::vector<double>& rootTotal, Scratch& s);
   bool fusable(std::size_t c) const;
   bool initFused(std::size_t c);
   bool initSum(std::size_t c);

@@ -1,9 +1,11 @@
 // Sum-product on the clique tables (Hugin style): collect, children before parents,
 // then distribute, parents before children; the equations are in junction_tree.h.
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 
+#include "engine/base/thread_pool.h"
 #include "engine/exact/clique_tables.h"
 
 namespace loci::jt {
@@ -19,39 +21,58 @@ constexpr double kRescaleBelow = 1e-100;
 
 }  // namespace
 
-bool CliqueTables::sumProduct(double& logZ) {
+bool CliqueTables::sumProduct(double& logZ, ThreadPool* pool) {
   logZ = constantsLog_;
   if (constantsZero_) return false;
   scale_.assign(nodes_.size(), 0.0);
   sepMax_.assign(nodes_.size(), 1.0);
   sepRange_.assign(nodes_.size(), 0.0);
   std::vector<double> rootTotal(nodes_.size(), 0.0);
-  std::vector<double> box(maxInbox_);
-  if (!collect(logZ, rootTotal, box)) return false;
-  distribute(rootTotal, box);
+  if (pool && pool->threads() < 2) pool = nullptr;
+  std::size_t maxSep = 0;
+  for (std::size_t c = 0; c < nodes_.size(); ++c) maxSep = std::max(maxSep, sepOffset_[c + 1] - sepOffset_[c]);
+  std::vector<Scratch> scratch(pool ? pool->threads() : 1);
+  for (Scratch& s : scratch) {
+    s.box.resize(maxInbox_);
+    s.fresh = HugeBuffer(maxSep);
+  }
+  if (!collect(rootTotal, scratch, pool)) return false;
+  for (std::size_t c = 0; c < nodes_.size(); ++c)  // roots in order, at any thread count
+    if (nodes_[c].parent == CliqueTree::kNone) logZ += scale_[c] + std::log(rootTotal[c]);
+  distribute(rootTotal, scratch, pool);
   return true;
 }
 
-// Collect: children come first, so a node's messages are ready at its turn. Large
-// cliques whose tables cannot underflow take their factors and messages in one fused
-// pass; the others one piece and one group of messages at a time.
-bool CliqueTables::collect(double& logZ, std::vector<double>& rootTotal, std::vector<double>& box) {
-  for (std::size_t c = 0; c < nodes_.size(); ++c) {
-    const auto& node = nodes_[c];
-    const bool fused = fusable(c);
-    if (fused ? !initFused(c) : !initSum(c)) return false;
-    if (!fused && !absorbChildren(c, box)) return false;
-    if (node.parent != CliqueTree::kNone) {
-      if (!sendUp(c)) return false;
-      continue;
-    }
-    const double* b = table(c);
-    double t = 0.0;
-    for (std::size_t i = 0; i < node.size; ++i) t += b[i];
-    if (!(t > 0.0)) return false;
-    rootTotal[c] = t;
-    logZ += scale_[c] + std::log(t);
+// Collect: children come first, so a node's messages are ready at its turn.
+bool CliqueTables::collect(std::vector<double>& rootTotal, std::vector<Scratch>& scratch, ThreadPool* pool) {
+  if (!pool) {
+    for (std::size_t c = 0; c < nodes_.size(); ++c)
+      if (!collectNode(c, rootTotal, scratch[0])) return false;
+    return true;
   }
+  std::vector<std::uint8_t> ok(nodes_.size(), 1);
+  bool failed = false;
+  forEachLevel(true, *pool, [&](std::size_t c, std::size_t w) {
+    ok[c] = collectNode(c, rootTotal, scratch[w]) ? 1 : 0;
+  });
+  for (std::uint8_t o : ok) failed = failed || !o;
+  return !failed;
+}
+
+// One clique of the collect pass. Large cliques whose tables cannot underflow take their
+// factors and messages in one fused pass; the others one piece and one group of
+// messages at a time. A root keeps its total (its component's Z, scaled).
+bool CliqueTables::collectNode(std::size_t c, std::vector<double>& rootTotal, Scratch& s) {
+  const auto& node = nodes_[c];
+  const bool fused = fusable(c);
+  if (fused ? !initFused(c) : !initSum(c)) return false;
+  if (!fused && !absorbChildren(c, s.box)) return false;
+  if (node.parent != CliqueTree::kNone) return sendUp(c);
+  const double* b = table(c);
+  double t = 0.0;
+  for (std::size_t i = 0; i < node.size; ++i) t += b[i];
+  if (!(t > 0.0)) return false;
+  rootTotal[c] = t;
   return true;
 }
 
@@ -183,36 +204,41 @@ bool CliqueTables::sendUp(std::size_t c) {
   return true;
 }
 
-// Distribute: parents before children; a group's children share one pass over the
-// parent (its marginal onto the group's variables) and each child then sums that.
-void CliqueTables::distribute(const std::vector<double>& rootTotal, std::vector<double>& box) {
-  std::size_t maxSep = 0;
-  for (std::size_t c = 0; c < nodes_.size(); ++c) maxSep = std::max(maxSep, sepOffset_[c + 1] - sepOffset_[c]);
-  HugeBuffer freshBuf(maxSep);
-  double* fresh = freshBuf.data();
+// Distribute: parents before children.
+void CliqueTables::distribute(const std::vector<double>& rootTotal, std::vector<Scratch>& scratch, ThreadPool* pool) {
+  if (!pool) {
+    for (std::size_t p = nodes_.size(); p-- > 0;) distributeNode(p, rootTotal, scratch[0]);
+    return;
+  }
+  forEachLevel(false, *pool, [&](std::size_t p, std::size_t w) { distributeNode(p, rootTotal, scratch[w]); });
+}
+
+// Clique p to its children: a group's children share one pass over the parent (its
+// marginal onto the group's variables) and each child then sums that.
+void CliqueTables::distributeNode(std::size_t p, const std::vector<double>& rootTotal, Scratch& s) {
   auto plus = [](double acc, double x) { return acc + x; };
-  for (std::size_t p = nodes_.size(); p-- > 0;) {
-    double* b = table(p);
-    if (nodes_[p].parent == CliqueTree::kNone) {
-      const double inv = 1.0 / rootTotal[p];
-      for (std::size_t i = 0; i < nodes_[p].size; ++i) b[i] *= inv;
+  double* b = table(p);
+  double* fresh = s.fresh.data();
+  std::vector<double>& box = s.box;
+  if (nodes_[p].parent == CliqueTree::kNone) {
+    const double inv = 1.0 / rootTotal[p];
+    for (std::size_t i = 0; i < nodes_[p].size; ++i) b[i] *= inv;
+  }
+  for (const Inbox& in : inbox_[p]) {
+    if (in.children.size() == 1) {
+      const std::size_t c = in.children[0];
+      std::fill(fresh, fresh + nodes_[c].separatorSize(), 0.0);
+      gather(up_[c], b, fresh, plus);
+      update(c, fresh);
+      continue;
     }
-    for (const Inbox& in : inbox_[p]) {
-      if (in.children.size() == 1) {
-        const std::size_t c = in.children[0];
-        std::fill(fresh, fresh + nodes_[c].separatorSize(), 0.0);
-        gather(up_[c], b, fresh, plus);
-        update(c, fresh);
-        continue;
-      }
-      std::fill(box.begin(), box.begin() + static_cast<std::ptrdiff_t>(in.size), 0.0);
-      gather(in.intoClique, b, box.data(), plus);
-      for (std::size_t k = 0; k < in.children.size(); ++k) {
-        const std::size_t c = in.children[k];
-        std::fill(fresh, fresh + nodes_[c].separatorSize(), 0.0);
-        gather(in.fromChild[k], box.data(), fresh, plus);
-        update(c, fresh);
-      }
+    std::fill(box.begin(), box.begin() + static_cast<std::ptrdiff_t>(in.size), 0.0);
+    gather(in.intoClique, b, box.data(), plus);
+    for (std::size_t k = 0; k < in.children.size(); ++k) {
+      const std::size_t c = in.children[k];
+      std::fill(fresh, fresh + nodes_[c].separatorSize(), 0.0);
+      gather(in.fromChild[k], box.data(), fresh, plus);
+      update(c, fresh);
     }
   }
 }

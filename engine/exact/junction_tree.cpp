@@ -9,6 +9,7 @@
 
 #include "engine/base/error.h"
 #include "engine/base/stopwatch.h"
+#include "engine/base/thread_pool.h"
 #include "engine/exact/clique_tables.h"
 #include "engine/exact/clique_tree.h"
 #include "engine/exact/marginal_server.h"
@@ -35,18 +36,6 @@ EliminationOrder orderFor(const FactorGraph& model, const JunctionTreeParams& pa
   EliminationOrderParams op = params.ordering;
   op.giveUpAboveEntries = std::min(op.giveUpAboveEntries, params.maxCliqueEntries);
   return EliminationOrder::compute(InteractionGraph(model), model.cards(), op);
-}
-
-void checkLimits(const EliminationOrder& order, const JunctionTreeParams& params) {
-  const EliminationCost& cost = order.cost();
-  if (cost.maxCliqueEntries > params.maxCliqueEntries)
-    throw ModelTooLarge("junction tree: the largest clique table would have " + sci(cost.maxCliqueEntries) +
-                        " entries (induced width " + std::to_string(cost.width) + ", " + toString(order.method()) +
-                        " order), above the limit of " + sci(params.maxCliqueEntries) + " entries");
-  if (cost.totalEntries > params.maxTotalEntries)
-    throw ModelTooLarge("junction tree: the clique tables would have " + sci(cost.totalEntries) +
-                        " entries in total (largest " + sci(cost.maxCliqueEntries) + ", induced width " +
-                        std::to_string(cost.width) + "), above the limit of " + sci(params.maxTotalEntries));
 }
 
 // Variable and factor marginals (after sumProduct) into r. Every marginal comes from the
@@ -96,6 +85,18 @@ void serveMarginals(const FactorGraph& g, const Evidence& e, const FactorGraph& 
 
 }  // namespace
 
+void JunctionTree::checkLimits(const EliminationOrder& order) const {
+  const EliminationCost& cost = order.cost();
+  if (cost.maxCliqueEntries > params_.maxCliqueEntries)
+    throw ModelTooLarge("junction tree: the largest clique table would have " + sci(cost.maxCliqueEntries) +
+                        " entries (induced width " + std::to_string(cost.width) + ", " + toString(order.method()) +
+                        " order), above the limit of " + sci(params_.maxCliqueEntries) + " entries");
+  if (cost.totalEntries > params_.maxTotalEntries)
+    throw ModelTooLarge("junction tree: the clique tables would have " + sci(cost.totalEntries) +
+                        " entries in total (largest " + sci(cost.maxCliqueEntries) + ", induced width " +
+                        std::to_string(cost.width) + "), above the limit of " + sci(params_.maxTotalEntries));
+}
+
 EliminationOrder JunctionTree::plan(const FactorGraph& g, const Evidence& e) const {
   const FactorGraph gc = e.empty() ? FactorGraph() : condition(g, e);
   return orderFor(e.empty() ? g : gc, params_);
@@ -108,7 +109,7 @@ InferenceResult JunctionTree::run(const FactorGraph& g, const Evidence& e) const
   const FactorGraph& gc = conditioned ? *conditioned : g;
 
   const EliminationOrder order = orderFor(gc, params_);
-  checkLimits(order, params_);
+  checkLimits(order);
   const CliqueTree tree(gc, order);
   jt::CliqueTables tables(gc, tree);
   InferenceResult r;
@@ -116,7 +117,9 @@ InferenceResult JunctionTree::run(const FactorGraph& g, const Evidence& e) const
   r.stop = StopReason::Exact;
   if (params_.marginals) {
     double logZ = 0.0;
-    if (!tables.sumProduct(logZ)) inconsistent(g, e);
+    std::optional<ThreadPool> pool;
+    if (ThreadPool::resolve(params_.threads) > 1) pool.emplace(params_.threads);
+    if (!tables.sumProduct(logZ, pool ? &*pool : nullptr)) inconsistent(g, e);
     r.logZ = logZ;
     serveMarginals(g, e, gc, tree, tables, params_.factorMarginals, r);
   }

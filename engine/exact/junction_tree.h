@@ -23,6 +23,13 @@
 // then a traceback from each root: the root's best entry fixes its variables, and each
 // child picks its best own states given its already-fixed separator.
 //
+// Threads (Params::threads): collect runs the cliques of one height (leaves 0), and
+// distribute those of one depth (roots 0), in parallel; they root disjoint subtrees.
+// Each clique does the same arithmetic in the same order as serially and log Z sums
+// the roots in index order, so marginals and log Z are bit-identical at any thread
+// count. The gain needs a bushy tree (many independent subtrees); a chain of large
+// cliques gains nothing. Max-product and the marginal pass stay serial.
+//
 // Evidence goes through condition(), so clamped variables stay in their delta unary and
 // do not widen cliques. Before any table is built the order's largest clique table and
 // total entries are checked against the limits (ModelTooLarge names size and width).
@@ -44,6 +51,9 @@ struct JunctionTreeParams {
   bool marginals = true;         // sum-product: variable marginals and log Z
   bool factorMarginals = true;   // marginal over each factor's scope (needs marginals)
   bool map = false;              // max-product MAP assignment
+  // Sum-product threads (0: one per hardware thread): cliques of disjoint subtrees are
+  // processed in parallel, level by level; the result is the same at any thread count.
+  std::size_t threads = 1;
 };
 
 class JunctionTree {
@@ -59,6 +69,8 @@ class JunctionTree {
 
   // The order run() would use on g given e, with its cost (no tables built).
   EliminationOrder plan(const FactorGraph& g, const Evidence& e = {}) const;
+  // Throws ModelTooLarge when the order's tables would exceed the limits.
+  void checkLimits(const EliminationOrder& order) const;
 
   const Params& params() const { return params_; }
 
