@@ -2,8 +2,11 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 
 #include "cli/command_registry.h"
+#include "engine/approx/gibbs_marginals.h"
+#include "engine/approx/trw_bp.h"
 #include "engine/base/error.h"
 #include "engine/inference.h"
 #include "engine/io/model_file.h"
@@ -13,9 +16,15 @@
 namespace loci::cli {
 namespace {
 
+// The engine's methods (infer()) and the two run here because their results carry more
+// than an InferenceResult: TRW's log Z is a bound, Gibbs has standard errors.
+enum class CliMethod { JunctionTree, LoopyBP, BruteForce, TreeReweighted, Gibbs };
+
 struct InferArgs {
   std::string model, evidence, answers;
-  Method method = Method::JunctionTree;
+  CliMethod method = CliMethod::JunctionTree;
+  TreeReweightedBPParams trw;
+  GibbsMarginalsParams gibbs;
   BPSchedule schedule = BPSchedule::Sequential;
   BPFallback fallback = BPFallback::None;
   Ordering ordering = Ordering::Best;
@@ -24,11 +33,41 @@ struct InferArgs {
   bool map = false, json = false, logDomain = false;
 };
 
+InferenceResult runTreeReweighted(const InferArgs& a, const FactorGraph& g, const Evidence& e) {
+  TreeReweightedBPParams p = a.trw;
+  p.damping = a.damping;
+  p.tolerance = a.tol;
+  p.maxIterations = a.maxIter;
+  if (a.maxSeconds > 0) p.maxSeconds = a.maxSeconds;
+  return TreeReweightedBP(g, e, p).run();
+}
+
+// Per variable, the Monte-Carlo standard error of each marginal entry.
+void printStdErrors(std::ostream& os, const GibbsMarginalsResult& mc, const GibbsMarginalsParams& p,
+                    const FactorGraph& g) {
+  os << "Monte-Carlo standard errors (batch means over " << p.chains << " chains x " << p.batches << " batches, "
+     << mc.samplesPerChain << " samples per chain):\n";
+  for (VarId v = 0; v < mc.stdError.size(); ++v) {
+    os << "  " << g.variable(v).name() << ":";
+    for (double se : mc.stdError[v]) os << " " << se;
+    os << "\n";
+  }
+}
+
+nlohmann::ordered_json stdErrorsJson(const GibbsMarginalsResult& mc, const FactorGraph& g) {
+  nlohmann::ordered_json se = nlohmann::ordered_json::object();
+  for (VarId v = 0; v < mc.stdError.size(); ++v) se[g.variable(v).name()] = mc.stdError[v];
+  return se;
+}
+
 void runInfer(const InferArgs& a) {
   const FactorGraph g = readModelFile(a.model);
   const Evidence e = a.evidence.empty() ? Evidence{} : readEvidenceFile(a.evidence, g);
   InferOptions o;
-  o.method = a.method;
+  o.method = a.method == CliMethod::LoopyBP ? Method::LoopyBP
+             : a.method == CliMethod::BruteForce ? Method::BruteForce
+                                                 : Method::JunctionTree;
+  o.jt.threads = a.threads;
   o.map = a.map;
   o.jt.ordering.method = a.ordering;
   o.jt.maxCliqueEntries = a.maxClique;
@@ -41,7 +80,7 @@ void runInfer(const InferArgs& a) {
   o.bp.threads = a.threads;
   if (a.maxSeconds > 0) o.bp.maxSeconds = a.maxSeconds;
   double shownAt = 0.0;
-  if (a.method == Method::LoopyBP && !a.json) {
+  if (a.method == CliMethod::LoopyBP && !a.json) {
     std::cerr << "loci: running loopy BP on " << g.numVariables() << " variables, " << g.numFactors()
               << " factors...\n";
     // A line a second while it runs; quick runs print none.
@@ -52,7 +91,21 @@ void runInfer(const InferArgs& a) {
                 << "), " << static_cast<long>(p.seconds) << " s\n";
     };
   }
-  const InferenceResult r = infer(g, e, o);
+  std::optional<GibbsMarginalsResult> mc;
+  InferenceResult r;
+  const bool trw = a.method == CliMethod::TreeReweighted;
+  if ((trw || a.method == CliMethod::Gibbs) && a.map)
+    throw InvalidArgument("--map needs --method jt, bp or brute (trw and gibbs give marginals only)");
+  if (trw) {
+    r = runTreeReweighted(a, g, e);
+  } else if (a.method == CliMethod::Gibbs) {
+    GibbsMarginalsParams p = a.gibbs;
+    p.threads = a.threads;
+    mc = GibbsMarginals(p).run(g, e);
+    r = mc->inference;
+  } else {
+    r = infer(g, e, o);
+  }
   if (!a.answers.empty()) {
     std::ofstream mar(a.answers + ".MAR");
     UaiAnswers::writeMar(mar, r.marginals);
@@ -67,12 +120,24 @@ void runInfer(const InferArgs& a) {
     if (!mar) throw Error("cannot write " + a.answers + ".MAR");
   }
   if (a.json) {
-    std::cout << resultToJson(r, g).dump(2) << "\n";
+    nlohmann::ordered_json j = resultToJson(r, g);
+    if (trw) j["log_z_is_upper_bound"] = r.converged();  // the TRW bound holds at a fixed point
+    if (mc) {
+      j["marginal_std_errors"] = stdErrorsJson(*mc, g);
+      j["std_error_method"] = "batch means";
+      j["samples_per_chain"] = mc->samplesPerChain;
+      j["chains"] = a.gibbs.chains;
+    }
+    std::cout << j.dump(2) << "\n";
   } else {
     std::cout << a.model << ": " << g.numVariables() << " variables, " << g.numFactors() << " factors";
     if (!e.empty()) std::cout << ", evidence " << e.describe(g);
     std::cout << "\n";
     r.print(std::cout, &g);
+    if (trw)
+      std::cout << (r.converged() ? "log Z above: the TRW upper bound\n"
+                                  : "log Z above: TRW value at the last iterate (not converged: no bound)\n");
+    if (mc) printStdErrors(std::cout, *mc, a.gibbs, g);
   }
   if (r.map && !r.map->feasible)
     std::cerr << "loci: warning: the MAP assignment found has probability zero (infeasible)\n";
@@ -84,11 +149,16 @@ const CommandRegistrar registrar([](CLI::App& app) {
   cmd->add_option("FILE", args->model, "Model file (.uai or .fg)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--evidence", args->evidence, "Evidence: UAI .evid, or JSON {\"variable\": state}")
       ->check(CLI::ExistingFile);
-  const std::map<std::string, Method> methods{{"jt", Method::JunctionTree}, {"bp", Method::LoopyBP},
-                                              {"brute", Method::BruteForce}};
-  cmd->add_option("--method", args->method, "jt (exact junction tree), bp (loopy BP) or brute (enumeration)")
+  const std::map<std::string, CliMethod> methods{{"jt", CliMethod::JunctionTree},
+                                                 {"bp", CliMethod::LoopyBP},
+                                                 {"brute", CliMethod::BruteForce},
+                                                 {"trw", CliMethod::TreeReweighted},
+                                                 {"gibbs", CliMethod::Gibbs}};
+  cmd->add_option("--method", args->method,
+                  "jt (exact junction tree), bp (loopy BP), brute (enumeration), trw (tree-reweighted BP: "
+                  "marginals and an upper bound on log Z) or gibbs (Gibbs sampling with standard errors)")
       ->transform(CLI::CheckedTransformer(methods, CLI::ignore_case).description(""))
-      ->type_name("jt|bp|brute")
+      ->type_name("jt|bp|brute|trw|gibbs")
       ->default_str("jt");
   const std::map<std::string, BPSchedule> schedules{{"parallel", BPSchedule::Parallel},
                                                     {"sequential", BPSchedule::Sequential},
@@ -105,17 +175,37 @@ const CommandRegistrar registrar([](CLI::App& app) {
       ->transform(CLI::CheckedTransformer(fallbacks, CLI::ignore_case).description(""))
       ->type_name("none|damping|residual")
       ->default_str("none");
-  cmd->add_option("--threads", args->threads, "BP parallel schedule: threads (0: one per hardware thread)")
+  cmd->add_option("--threads", args->threads,
+                  "Threads for BP's parallel schedule, the junction tree's subtrees and Gibbs chains (0: one per "
+                  "hardware thread)")
       ->capture_default_str();
-  cmd->add_option("--damping", args->damping, "BP damping: weight of the old message, in [0, 1)")
+  cmd->add_option("--damping", args->damping, "BP and TRW damping: weight of the old message, in [0, 1)")
       ->check(CLI::Range(0.0, 0.999999))
       ->capture_default_str();
-  cmd->add_option("--tol", args->tol, "BP tolerance on the largest message change")
+  cmd->add_option("--tol", args->tol, "BP and TRW tolerance on the largest message change")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  cmd->add_option("--max-iter", args->maxIter, "BP iteration (pass) limit")->capture_default_str();
-  cmd->add_option("--max-time", args->maxSeconds, "BP time limit in seconds (0: none)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--max-iter", args->maxIter, "BP and TRW iteration (pass) limit")->capture_default_str();
+  cmd->add_option("--max-time", args->maxSeconds, "BP and TRW time limit in seconds (0: none)")->check(CLI::NonNegativeNumber);
   cmd->add_flag("--log-domain", args->logDomain, "BP messages in the log domain");
+  cmd->add_option("--trees", args->trw.spanningTrees, "TRW: random spanning trees averaged into the edge weights")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--samples", args->gibbs.samples, "Gibbs: samples per chain after the burn-in")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--burn-in", args->gibbs.burnIn, "Gibbs: sweeps before a chain's first sample")->capture_default_str();
+  cmd->add_option("--thinning", args->gibbs.thinning, "Gibbs: sweeps between samples")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--chains", args->gibbs.chains, "Gibbs: independent chains")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--batches", args->gibbs.batches, "Gibbs: batches per chain for the batch-means standard error")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--seed", args->gibbs.seed, "Gibbs (chain c: seed + c) and TRW (spanning trees): random seed")
+      ->capture_default_str();
   const std::map<std::string, Ordering> orderings{{"best", Ordering::Best},         {"amd", Ordering::Amd},
                                                   {"camd", Ordering::Camd},         {"minfill", Ordering::MinFill},
                                                   {"mindegree", Ordering::MinDegree}, {"minweight", Ordering::MinWeight}};
@@ -129,7 +219,10 @@ const CommandRegistrar registrar([](CLI::App& app) {
   cmd->add_flag("--map", args->map, "Also compute a MAP assignment");
   cmd->add_flag("--json", args->json, "Print one JSON object");
   cmd->add_option("--uai-answers", args->answers, "Also write PREFIX.MAR, PREFIX.PR (log10 Z) and PREFIX.MAP");
-  cmd->callback([args] { runInfer(*args); });
+  cmd->callback([args] {
+    args->trw.seed = args->gibbs.seed;
+    runInfer(*args);
+  });
 });
 
 }  // namespace
