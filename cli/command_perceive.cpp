@@ -1,17 +1,19 @@
-// `loci perceive FILE.json [--json] [--all]`: the perceived values of On and In for the
-// ordered pairs with a non-base trajector (observation, geometric model, or none), as
-// scene reasoning will use them. A debugging aid for perception input. Pairs that
+// `loci perceive FILE.json [--json] [--all] [--model M.yaml...]`: the perceived values of
+// On and In for the ordered pairs with a non-base trajector (observation, geometric
+// model, or none), as scene reasoning will use them; --model puts learned models in
+// place of the hand-coded ON / IN (docs/physics.md). A debugging aid for perception input. Pairs that
 // geometry gives exactly 0 are counted, not listed, unless --all.
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "cli/command_registry.h"
-#include "perception/perceive_relations.h"
+#include "perception/learned_perception.h"
 #include "perception/perception_json.h"
 
 namespace loci::cli {
@@ -21,11 +23,14 @@ struct PerceiveOptions {
   std::string file;
   bool json = false;
   bool all = false;
+  std::vector<std::string> models;
 };
 
 void runPerceive(const PerceiveOptions& o) {
   const Scene scene = loadPerceptionFile(o.file);
-  const auto relations = o.all ? perceiveRelations(scene) : perceiveSparse(scene);
+  const LearnedPerception learned = LearnedPerception::from(LearnedRelationModel::loadAll(o.models));
+  const auto relations =
+      o.all ? perceiveLearned(scene, PerceptionParams{}, learned) : perceiveLearnedSparse(scene, PerceptionParams{}, learned);
   std::size_t pairs = 0;
   for (const auto& ob : scene.objects) pairs += ob.base ? 0 : 2 * (scene.objects.size() - 1);
   const std::size_t omitted = pairs - relations.size();
@@ -65,6 +70,9 @@ const CommandRegistrar registrar([](CLI::App& app) {
   cmd->add_option("file", opts->file, "perception JSON file (docs/perception-json.md)")->required();
   cmd->add_flag("--json", opts->json, "print JSON instead of a table");
   cmd->add_flag("--all", opts->all, "list every pair, also those geometry gives exactly 0");
+  cmd->add_option("--model", opts->models,
+                  "learned relation models (loci physics learn) in place of the hand-coded ON (FOR, else SUP) and IN "
+                  "(CON, else PRO)");
   cmd->callback([opts]() { runPerceive(*opts); });
 });
 

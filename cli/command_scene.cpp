@@ -2,13 +2,16 @@
 // perception JSON scene (issue 4). Perceived On/In values (observation, else geometry)
 // become unary factors of the grounded spatial axioms; the output is the MAP world's
 // qualitative description, every grounded relation's perceived value, marginal P(true)
-// and MAP value, and which method ran (exact or approximate).
+// and MAP value, and which method ran (exact or approximate). --model puts learned
+// relation models in place of the hand-coded ON / IN (docs/physics.md).
 #include <iostream>
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "cli/command_registry.h"
+#include "perception/learned_perception.h"
 #include "perception/perception_json.h"
 #include "scene/scene_reasoner.h"
 
@@ -19,13 +22,15 @@ struct SceneOptions {
   std::string file;
   bool json = false;
   SceneMethod method = SceneMethod::Auto;
+  std::vector<std::string> models;
 };
 
 void runScene(const SceneOptions& o) {
   const Scene scene = loadPerceptionFile(o.file);
   SceneReasonerParams p;
   p.method = o.method;
-  const SceneReasoning result = SceneReasoner(p).run(scene);
+  const LearnedPerception learned = LearnedPerception::from(LearnedRelationModel::loadAll(o.models));
+  const SceneReasoning result = SceneReasoner(p).run(scene, perceiveLearned(scene, p.perception, learned));
   if (o.json) std::cout << result.toJson().dump(2) << "\n";
   else result.print(std::cout);
 }
@@ -43,6 +48,9 @@ const CommandRegistrar registrar([](CLI::App& app) {
                   "constrained enumeration), approximate (loopy BP + local search)")
       ->transform(CLI::CheckedTransformer(methods, CLI::ignore_case))
       ->default_str("auto");
+  cmd->add_option("--model", opts->models,
+                  "learned relation models (loci physics learn) in place of the hand-coded ON (FOR, else SUP) and IN "
+                  "(CON, else PRO)");
   cmd->callback([opts]() { runScene(*opts); });
 });
 

@@ -7,6 +7,7 @@
 
 #include "geometry/box_pairs.h"
 #include "geometry/world_shape.h"
+#include "perception/learned_perception.h"
 
 namespace loci {
 
@@ -69,8 +70,8 @@ std::vector<PairKey> candidatePairs(const Scene& scene, const std::vector<std::o
 
 }  // namespace
 
-std::vector<PerceivedRelation> perceiveSparse(const Scene& scene, const PerceptionParams& params,
-                                              PerceptionStats* stats) {
+std::vector<PerceivedRelation> perceiveLearnedSparse(const Scene& scene, const PerceptionParams& params,
+                                                     const LearnedPerception& learned, PerceptionStats* stats) {
   const std::size_t n = scene.objects.size();
   // Place every shape once; the pairwise loop then only evaluates the models.
   std::vector<std::optional<WorldShape>> shapes;
@@ -83,6 +84,14 @@ std::vector<PerceivedRelation> perceiveSparse(const Scene& scene, const Percepti
 
   const OnModel on(params.on);
   const InModel in(params.in);
+  // Learned models: the features of a pair, from each object placed once for them.
+  const RelationFeatures featureModel(learned.features);
+  std::vector<std::optional<FeatureBody>> bodies(n);
+  auto features = [&](std::size_t x, std::size_t y) {
+    for (std::size_t i : {x, y})
+      if (!bodies[i]) bodies[i] = featureModel.prepare(*scene.objects[i].geometry, *scene.objects[i].pose);
+    return featureModel.compute(*bodies[x], *bodies[y]);
+  };
   PerceptionStats local;
   PerceptionStats& st = stats ? *stats : local;
   st = PerceptionStats{};
@@ -98,6 +107,12 @@ std::vector<PerceivedRelation> perceiveSparse(const Scene& scene, const Percepti
       return gap > 0.0 && on.distanceTerm(gap) < params.on.negligible;
     }();
     std::optional<std::vector<SignedDistance>> pairs;  // shared by ON and IN of the pair
+    std::optional<RelationFeatures::Vector> pairFeatures;  // shared by the learned models
+    bool counted = false;
+    auto evaluated = [&] {
+      if (!counted) ++st.evaluatedPairs;
+      counted = true;
+    };
     for (SpatialRelation r : {SpatialRelation::On, SpatialRelation::In}) {
       PerceivedRelation pr{r, x, y, std::nullopt, PerceptionSource::None};
       if (const auto it = observed.find(2 * key + (r == SpatialRelation::On ? 0 : 1)); it != observed.end()) {
@@ -105,11 +120,16 @@ std::vector<PerceivedRelation> perceiveSparse(const Scene& scene, const Percepti
         pr.source = PerceptionSource::Observation;
       } else if (far) {
         continue;  // a geometric zero
+      } else if (const LearnedRelationModel* model =
+                     geometric ? (r == SpatialRelation::On ? learned.on : learned.in).get() : nullptr) {
+        if (!pairFeatures) pairFeatures = features(x, y);
+        evaluated();
+        pr.p = model->value(*pairFeatures);
+        pr.source = PerceptionSource::Geometry;
+        if (*pr.p == 0.0) continue;
       } else if (geometric) {
-        if (!pairs) {
-          pairs = partDistances(*shapes[x], *shapes[y]);
-          ++st.evaluatedPairs;
-        }
+        if (!pairs) pairs = partDistances(*shapes[x], *shapes[y]);
+        evaluated();
         const double v = r == SpatialRelation::On ? on.evaluate(*shapes[x], *shapes[y], on.contactOf(*pairs)).value
                                                   : in.evaluate(*shapes[x], *shapes[y], nearest(*pairs)).value;
         pr.p = std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.0;
@@ -122,8 +142,18 @@ std::vector<PerceivedRelation> perceiveSparse(const Scene& scene, const Percepti
   return out;
 }
 
+std::vector<PerceivedRelation> perceiveSparse(const Scene& scene, const PerceptionParams& params,
+                                              PerceptionStats* stats) {
+  return perceiveLearnedSparse(scene, params, LearnedPerception{}, stats);
+}
+
 std::vector<PerceivedRelation> perceiveRelations(const Scene& scene, const PerceptionParams& params) {
-  const std::vector<PerceivedRelation> sparse = perceiveSparse(scene, params);
+  return perceiveLearned(scene, params, LearnedPerception{});
+}
+
+std::vector<PerceivedRelation> perceiveLearned(const Scene& scene, const PerceptionParams& params,
+                                               const LearnedPerception& learned) {
+  const std::vector<PerceivedRelation> sparse = perceiveLearnedSparse(scene, params, learned);
   std::vector<PerceivedRelation> out;
   std::size_t next = 0;
   for (std::size_t x = 0; x < scene.objects.size(); ++x) {

@@ -108,6 +108,19 @@ std::vector<std::size_t> RelationDataset::rowsWithout(const std::vector<BodyType
   return out;
 }
 
+std::vector<std::size_t> RelationDataset::rowsOfScenesWithout(const std::vector<BodyType>& types) const {
+  std::set<std::uint32_t> dropped;
+  const std::vector<std::size_t> kept = rowsWithout(types);
+  std::vector<bool> keep(pairs.size(), false);
+  for (std::size_t i : kept) keep[i] = true;
+  for (std::size_t i = 0; i < pairs.size(); ++i)
+    if (!keep[i]) dropped.insert(pairs[i].scene);
+  std::vector<std::size_t> out;
+  for (std::size_t i : kept)
+    if (!dropped.count(pairs[i].scene)) out.push_back(i);
+  return out;
+}
+
 void RelationDataset::append(const RelationDataset& other) {
   pairs.insert(pairs.end(), other.pairs.begin(), other.pairs.end());
   Eigen::MatrixXd f(features.rows() + other.features.rows(), static_cast<Eigen::Index>(RelationFeatures::kCount));

@@ -53,6 +53,9 @@ class RelationDataset {
   Eigen::VectorXd targets(FunctionalRelation r, double threshold = 0.5) const;
   // The rows whose pair involves none of `types` (neither o nor o').
   std::vector<std::size_t> rowsWithout(const std::vector<BodyType>& types) const;
+  // The rows of the scenes none of whose pairs involves one of `types`: a depleted data
+  // set of scenes lacking those types, as the reference's generalisation test.
+  std::vector<std::size_t> rowsOfScenesWithout(const std::vector<BodyType>& types) const;
   // Appends rows of another data set (scene numbers are kept).
   void append(const RelationDataset& other);
 

@@ -109,14 +109,15 @@ void LinePlot::writePng(const std::string& path, const std::vector<LineSeries>& 
       cairo_line_to(cr, x + 3, Y(s.y[i] + s.spread[i]));
     }
     cairo_stroke(cr);
-    cairo_set_line_width(cr, 2.4);
-    for (std::size_t i = 0; i < s.x.size(); ++i)
+    cairo_set_line_width(cr, p.markers ? 2.4 : 1.6);
+    for (std::size_t i = 0; p.lines && i < s.x.size(); ++i)
       (i ? cairo_line_to : cairo_move_to)(cr, X(s.x[i]), Y(s.y[i]));
     cairo_stroke(cr);
-    for (std::size_t i = 0; i < s.x.size(); ++i) {
+    for (std::size_t i = 0; p.markers && i < s.x.size(); ++i) {
       cairo_arc(cr, X(s.x[i]), Y(s.y[i]), 3.8, 0, 2 * std::numbers::pi);
       cairo_fill(cr);
     }
+    if (static_cast<int>(k) >= p.legendRows) continue;
     const double ly = t + 14 + 22.0 * static_cast<double>(k), lx = r + 16;
     cairo_set_line_width(cr, 3);
     cairo_move_to(cr, lx, ly - 4);

@@ -1,7 +1,8 @@
 // A PNG line plot: one or more named series of (x, y) points on shared axes, each with a
 // marker per point, optional error bars (y +- spread) and a legend; e.g. the expected
 // search cost against look-ahead depth per policy (the object-search paper's Fig. 1,
-// loci search simulate --png). Colours from category_palette.h. Takes plain data.
+// loci search simulate --png), ROC curves per fold and feature weights with their
+// spread (loci physics evaluate --png-dir). Colours from category_palette.h. Takes plain data.
 #pragma once
 
 #include <string>
@@ -23,6 +24,9 @@ struct LinePlotParams {
   std::string xLabel = "x";
   std::string yLabel = "y";
   bool integerX = false;  // ticks at whole numbers only (depths, counts)
+  bool lines = true;      // join each series' points (off: a scatter, e.g. weights per feature)
+  bool markers = true;    // a dot per point (off for dense curves such as ROC curves)
+  int legendRows = 20;    // legend entries for the first this many series only
 };
 
 class LinePlot {
