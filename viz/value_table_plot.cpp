@@ -2,6 +2,7 @@
 
 #include <cairo.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "engine/base/error.h"
@@ -19,8 +20,10 @@ void ValueTablePlot::writePng(const std::string& path, const ValueTable& t, cons
   LOCI_REQUIRE(p.rowHeight > 8 && p.columnWidth > 20 && p.labelWidth >= 0 && p.margin >= 0 && p.headerHeight > 20,
                "value table: bad layout parameters");
   const int cols = static_cast<int>(t.columns.size()), rows = static_cast<int>(t.rows.size());
-  const CairoCanvas canvas(2 * p.margin + p.labelWidth + cols * p.columnWidth,
-                           p.margin + p.headerHeight + rows * p.rowHeight, "value table");
+  // Wide enough for the title too (about 9 pixels a character at its size).
+  const int width = std::max(2 * p.margin + p.labelWidth + cols * p.columnWidth,
+                             2 * p.margin + 9 * static_cast<int>(t.title.size()));
+  const CairoCanvas canvas(width, p.margin + p.headerHeight + rows * p.rowHeight, "value table");
   cairo_t* cr = canvas.cr();
   const double x0 = p.margin + p.labelWidth, y0 = p.margin + p.headerHeight;
   canvas.colour(0, 0, 0);

@@ -132,13 +132,17 @@ TEST(PerceiveSparse, LearnedModelsReplaceTheHandCodedOnAndIn) {
     }
     if (r.relation == SpatialRelation::In)  // IN stays hand-coded
       for (const auto& h : hand)
-        if (h.relation == r.relation && h.trajector == r.trajector && h.landmark == r.landmark) EXPECT_EQ(*h.p, *r.p);
+        if (h.relation == r.relation && h.trajector == r.trajector && h.landmark == r.landmark) {
+          EXPECT_EQ(*h.p, *r.p);
+        }
   }
   EXPECT_TRUE(sawOn);
   // The dense list: the same values, every pair; none learned is perceiveRelations.
   for (const auto& r : perceiveLearned(s, PerceptionParams{}, p))
     for (const auto& q : learned)
-      if (q.relation == r.relation && q.trajector == r.trajector && q.landmark == r.landmark) EXPECT_EQ(*q.p, *r.p);
+      if (q.relation == r.relation && q.trajector == r.trajector && q.landmark == r.landmark) {
+        EXPECT_EQ(*q.p, *r.p);
+      }
   const auto plain = perceiveRelations(s), none = perceiveLearned(s, PerceptionParams{}, LearnedPerception{});
   ASSERT_EQ(plain.size(), none.size());
   for (std::size_t i = 0; i < plain.size(); ++i) EXPECT_EQ(*plain[i].p, *none[i].p);
