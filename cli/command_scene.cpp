@@ -4,7 +4,8 @@
 // qualitative description, every grounded relation's perceived value, marginal P(true)
 // and MAP value, and which method ran (exact or approximate). With --kb (knowledge
 // files, layered), objects with a "class" get the knowledge's class-pair priors
-// (models/spatial_classes.loci, eq. (15) of the reference).
+// (models/spatial_classes.loci, eq. (15) of the reference). --model puts learned
+// relation models in place of the hand-coded ON / IN (docs/physics.md).
 #include <iostream>
 #include <map>
 #include <memory>
@@ -13,6 +14,7 @@
 
 #include "cli/command_registry.h"
 #include "kb/default/knowledge_base.h"
+#include "perception/learned_perception.h"
 #include "perception/perception_json.h"
 #include "scene/scene_reasoner.h"
 
@@ -24,6 +26,7 @@ struct SceneOptions {
   bool json = false;
   SceneMethod method = SceneMethod::Auto;
   std::vector<std::string> kb;
+  std::vector<std::string> models;
 };
 
 void runScene(const SceneOptions& o) {
@@ -32,7 +35,9 @@ void runScene(const SceneOptions& o) {
   p.method = o.method;
   const SceneReasoner reasoner = o.kb.empty() ? SceneReasoner(p)
                                              : SceneReasoner(p, KnowledgeBase::load(o.kb).knowledge().relations());
-  const SceneReasoning result = reasoner.run(scene);
+  const LearnedPerception learned = LearnedPerception::from(LearnedRelationModel::loadAll(o.models));
+  const SceneReasoning result =
+      o.models.empty() ? reasoner.run(scene) : reasoner.run(scene, perceiveLearned(scene, p.perception, learned));
   if (o.json) std::cout << result.toJson().dump(2) << "\n";
   else result.print(std::cout);
 }
@@ -53,6 +58,9 @@ const CommandRegistrar registrar([](CLI::App& app) {
   cmd->add_option("--kb", opts->kb,
                   "knowledge file (schema: loci-knowledge/1; repeatable, later ones override): its class-pair priors "
                   "(relations) apply to objects with a \"class\" (models/spatial_classes.loci)");
+  cmd->add_option("--model", opts->models,
+                  "learned relation models (loci physics learn) in place of the hand-coded ON (FOR, else SUP) and IN "
+                  "(CON, else PRO)");
   cmd->callback([opts]() { runScene(*opts); });
 });
 
