@@ -12,12 +12,18 @@
 
 #include "cli/command_registry.h"
 #include "engine/base/error.h"
+#include "engine/base/json_file.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"loci: probabilistic inference for spatial knowledge"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "loci 0.1.0");
   for (const auto& setup : loci::cli::commandSetups()) setup(app);
+  // Before the command: every JSON reader takes its byte limit from here (docs/limits.md).
+  app.add_option_function<std::size_t>(
+         "--max-json-bytes", [](std::size_t n) { loci::setDefaultJsonLimits(loci::JsonLimits{n}); },
+         "Largest JSON file any command reads, in bytes (default " +
+             std::to_string(loci::JsonLimits{}.maxFileBytes) + "); give it before the command");
   constexpr int kInputError = 1, kUsageError = 2, kInternalError = 3;
   try {
     app.parse(argc, argv);

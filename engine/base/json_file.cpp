@@ -1,21 +1,40 @@
 #include "engine/base/json_file.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <set>
-#include <sstream>
 #include <vector>
 
 #include "engine/base/error.h"
+#include "engine/base/input_file.h"
 
 namespace loci {
 
+namespace {
+JsonLimits& processJsonLimits() {
+  static JsonLimits limits;
+  return limits;
+}
+}  // namespace
+
+const JsonLimits& defaultJsonLimits() { return processJsonLimits(); }
+void setDefaultJsonLimits(const JsonLimits& limits) { processJsonLimits() = limits; }
+
 nlohmann::json readJsonFile(const std::string& path, const std::string& what) {
-  std::ifstream in(path);
-  if (!in) throw FormatError(path, 0, "cannot open " + what);
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return parseJsonText(buf.str(), path, what);
+  return readJsonFile(path, what, defaultJsonLimits());
+}
+
+nlohmann::json readJsonFile(const std::string& path, const std::string& what, const JsonLimits& limits) {
+  if (!std::ifstream(path)) throw FormatError(path, 0, "cannot open " + what);
+  // The size is checked before the text is read (and again while reading, by
+  // readRegularFile), so a huge file is refused without allocating for it.
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > limits.maxFileBytes)
+    throw FileError(path, what, "it has " + std::to_string(size) + " bytes, more than the limit of " +
+                                    std::to_string(limits.maxFileBytes) + " (--max-json-bytes raises it)");
+  return parseJsonText(readRegularFile(path, limits.maxFileBytes, what), path, what);
 }
 
 namespace {

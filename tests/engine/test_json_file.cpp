@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "engine/base/error.h"
+#include "engine/base/input_file.h"
 
 namespace loci {
 namespace {
@@ -45,6 +46,35 @@ TEST(JsonFile, AKeyGivenTwiceInOneObjectIsADataErrorAtItsPath) {
   // The same key in different objects, and keys in the order a reader gets them, are fine.
   EXPECT_EQ(duplicate(R"({"a": {"k": 1}, "b": {"k": 2}, "c": [{"k": 1}, {"k": 2}]})"), "");
   EXPECT_EQ(parseJsonText(R"({"b": 1, "a": [1, {"b": 2}]})", "doc.json", "test document")["a"][1]["b"], 2);
+}
+
+// A file past the byte limit is refused before it is read, naming the file, the size and
+// the flag; the limit is a parameter, and the process default can be raised.
+TEST(JsonFile, AFilePastTheByteLimitIsRefusedBeforeReadingNamingTheFile) {
+  const std::string path = "/tmp/loci-json-limit-" + std::to_string(::getpid()) + ".json";
+  std::ofstream(path) << "{\"a\": [" << std::string(100, '1') << "]}";
+  const auto refusal = [&](const JsonLimits& limits) -> std::string {
+    try {
+      readJsonFile(path, "test file", limits);
+    } catch (const FileError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string message = refusal(JsonLimits{50});
+  EXPECT_NE(message.find(path + ":0: cannot read test file: it has 109 bytes, more than the limit of 50"),
+            std::string::npos) << message;
+  EXPECT_NE(message.find("--max-json-bytes"), std::string::npos) << message;
+  EXPECT_EQ(refusal(JsonLimits{109}), "");
+  EXPECT_EQ(refusal(JsonLimits{}), "");
+  const JsonLimits saved = defaultJsonLimits();
+  setDefaultJsonLimits(JsonLimits{10});
+  EXPECT_THROW(readJsonFile(path, "test file"), FileError);
+  setDefaultJsonLimits(saved);
+  EXPECT_EQ(readJsonFile(path, "test file")["a"].size(), 1u);
+  std::remove(path.c_str());
+  // A directory is not read as a document.
+  EXPECT_THROW(readJsonFile("/tmp", "test file"), FileError);
 }
 
 }  // namespace
