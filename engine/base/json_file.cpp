@@ -87,6 +87,34 @@ class DuplicateKeyCheck {
   std::vector<Frame> stack_;
 };
 
+// The byte at which a parse stops, for errors that do not carry it: a number too large
+// for a double (1e400) is an out_of_range exception without a position, while the SAX
+// interface reports the position of every error.
+struct ErrorPosition : nlohmann::json_sax<nlohmann::json> {
+  std::size_t byte = 0;
+  bool null() override { return true; }
+  bool boolean(bool) override { return true; }
+  bool number_integer(number_integer_t) override { return true; }
+  bool number_unsigned(number_unsigned_t) override { return true; }
+  bool number_float(number_float_t, const string_t&) override { return true; }
+  bool string(string_t&) override { return true; }
+  bool binary(binary_t&) override { return true; }
+  bool start_object(std::size_t) override { return true; }
+  bool key(string_t&) override { return true; }
+  bool end_object() override { return true; }
+  bool start_array(std::size_t) override { return true; }
+  bool end_array() override { return true; }
+  bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception&) override {
+    byte = position;
+    return false;
+  }
+};
+
+std::size_t lineOfByte(const std::string& text, std::size_t byte) {
+  const std::size_t upto = std::min(byte, text.size());
+  return 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(upto), '\n'));
+}
+
 }  // namespace
 
 nlohmann::json parseJsonText(const std::string& text, const std::string& name, const std::string& what) {
@@ -95,10 +123,11 @@ nlohmann::json parseJsonText(const std::string& text, const std::string& name, c
   } catch (const DataError& e) {
     throw e.inFile(name);
   } catch (const nlohmann::json::parse_error& e) {
-    const std::size_t upto = std::min<std::size_t>(e.byte, text.size());
-    const auto line = 1 + static_cast<std::size_t>(
-                              std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(upto), '\n'));
-    throw FormatError(name, line, what + " is not valid JSON: " + e.what());
+    throw FormatError(name, lineOfByte(text, e.byte), what + " is not valid JSON: " + e.what());
+  } catch (const nlohmann::json::exception& e) {
+    ErrorPosition at;
+    nlohmann::json::sax_parse(text, &at);
+    throw FormatError(name, lineOfByte(text, at.byte), what + " is not valid JSON: " + e.what());
   }
 }
 

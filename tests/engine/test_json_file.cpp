@@ -48,6 +48,19 @@ TEST(JsonFile, AKeyGivenTwiceInOneObjectIsADataErrorAtItsPath) {
   EXPECT_EQ(parseJsonText(R"({"b": 1, "a": [1, {"b": 2}]})", "doc.json", "test document")["a"][1]["b"], 2);
 }
 
+// A number too large for a double is a syntax error at its line, not an internal error
+// (nlohmann reports it as out_of_range, without a position).
+TEST(JsonFile, ANumberOutOfRangeIsAFormatErrorAtItsLine) {
+  try {
+    parseJsonText("{\n  \"a\": [1,\n 1e400]\n}", "doc.json", "test document");
+    FAIL() << "expected FormatError";
+  } catch (const FormatError& e) {
+    EXPECT_EQ(e.line(), 3u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("doc.json:3: test document is not valid JSON"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("1e400"), std::string::npos) << e.what();
+  }
+}
+
 // A file past the byte limit is refused before it is read, naming the file, the size and
 // the flag; the limit is a parameter, and the process default can be raised.
 TEST(JsonFile, AFilePastTheByteLimitIsRefusedBeforeReadingNamingTheFile) {

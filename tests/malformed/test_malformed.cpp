@@ -151,5 +151,15 @@ TEST(MalformedCorpus, HasTheCasesOfTheModelLanguageAndTheKnowledgeBase) {
   EXPECT_GE(kb, 10u);
 }
 
+// The bar: at least 100 cases, and every JSON reader among them (the json/
+// folder names each case after its reader).
+TEST(MalformedCorpus, HasAHundredCasesAcrossTheReaders) {
+  const std::vector<Case> cases = allCases();
+  EXPECT_GE(cases.size(), 100u);
+  for (const std::string reader : {"json_perception_", "json_instances_", "json_map_instances_", "json_search_"})
+    EXPECT_GE(std::count_if(cases.begin(), cases.end(), [&](const Case& c) { return c.name.rfind(reader, 0) == 0; }), 4)
+        << reader;
+}
+
 }  // namespace
 }  // namespace loci::testing
