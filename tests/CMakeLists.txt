@@ -5,7 +5,7 @@ include(GoogleTest)
 # the folder's .cpp files (tests/install holds outside projects, built by its script). Tests that read ../shared skip when it is absent.
 file(GLOB areas CONFIGURE_DEPENDS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(area ${areas})
-  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${area} AND NOT area STREQUAL "support" AND NOT area STREQUAL "golden" AND NOT area STREQUAL "data" AND NOT area STREQUAL "install")
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${area} AND NOT area STREQUAL "support" AND NOT area STREQUAL "golden" AND NOT area STREQUAL "data" AND NOT area STREQUAL "install" AND NOT area STREQUAL "fuzz")
     file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
     if(srcs)
       set(exe loci_tests_${area})
@@ -21,6 +21,9 @@ foreach(area ${areas})
     endif()
   endif()
 endforeach()
+
+# The fuzz targets, one per reader (tests/fuzz/CMakeLists.txt).
+add_subdirectory(fuzz)
 
 # The layout rules of docs/architecture.md (includes follow the rooms' links, file and
 # function sizes, header comments), checked on the source tree.

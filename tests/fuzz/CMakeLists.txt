@@ -1,0 +1,31 @@
+# One fuzz target per reader (targets.txt), linked with its reader's library. With LOCI_BUILD_FUZZ (clang) each is a
+# libFuzzer binary, fuzz_NAME, run by scripts/fuzz.sh; otherwise it is linked with
+# replay_main.cpp and a test replays its seed corpus, so every build compiles the
+# targets and checks that the seeds are read or refused cleanly.
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/targets.txt lines REGEX "^[a-z]")
+foreach(line ${lines})
+  string(REGEX REPLACE "[ ]+" ";" fields "${line}")
+  list(POP_FRONT fields name library)
+  set(exe fuzz_${name})
+  if(LOCI_BUILD_FUZZ)
+    add_executable(${exe} fuzz_${name}.cpp)
+    target_link_options(${exe} PRIVATE -fsanitize=fuzzer)
+  else()
+    add_executable(${exe} fuzz_${name}.cpp replay_main.cpp)
+  endif()
+  target_include_directories(${exe} PRIVATE ${LOCI_ROOT})
+  target_compile_definitions(${exe} PRIVATE LOCI_SOURCE_DIR="${LOCI_ROOT}")
+  target_link_libraries(${exe} PRIVATE ${library})
+  set(seeds)
+  foreach(pattern ${fields})
+    file(GLOB found CONFIGURE_DEPENDS ${LOCI_ROOT}/${pattern})
+    list(APPEND seeds ${found})
+  endforeach()
+  if(LOCI_BUILD_FUZZ)
+    # One pass over the seeds (no mutation): what the replay test checks in other builds.
+    add_test(NAME fuzz.seeds.${name} COMMAND ${exe} -runs=0 ${seeds})
+  else()
+    add_test(NAME fuzz.seeds.${name} COMMAND ${exe} ${seeds})
+  endif()
+  set_tests_properties(fuzz.seeds.${name} PROPERTIES LABELS fuzz)
+endforeach()
