@@ -21,10 +21,22 @@ find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
 find_package(pybind11 CONFIG REQUIRED)
 file(GLOB loci_python_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/*.cpp)
 pybind11_add_module(loci_python NO_EXTRAS ${loci_python_srcs})
-set_target_properties(loci_python PROPERTIES OUTPUT_NAME loci)
+# The package `loci` is laid out in build/python/loci as it is installed (setup.py copies
+# it from here): the extension loci._loci, the Python files of python/loci and, for the
+# wheel, share/loci. From build/python/loci/_loci.so the data root build/share/loci is
+# two levels up, where engine/base/data_files.h looks.
+set(LOCI_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
+file(MAKE_DIRECTORY ${LOCI_PYTHON_DIR}/loci)
+set_target_properties(loci_python PROPERTIES OUTPUT_NAME _loci LIBRARY_OUTPUT_DIRECTORY ${LOCI_PYTHON_DIR}/loci)
+file(GLOB loci_python_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/loci/*)
+foreach(f IN LISTS loci_python_files)
+  get_filename_component(name ${f} NAME)
+  file(CREATE_LINK ${f} ${LOCI_PYTHON_DIR}/loci/${name} SYMBOLIC)
+endforeach()
 target_include_directories(loci_python PRIVATE ${LOCI_ROOT})
-# Only what the module binds: engine, map (with the knowledge base), scene reasoning and
-# object search; no sim/ or viz/ (and so no cairo).
-target_link_libraries(loci_python PRIVATE loci_search loci_map loci_scene loci_perception loci_geometry loci_kb loci_engine)
-set(LOCI_PYTHON_DIR $<TARGET_FILE_DIR:loci_python> PARENT_SCOPE)
+# Only what the module binds: engine, the model language, map (with the knowledge base),
+# scene reasoning and object search; no sim/ or viz/ (and so no cairo).
+target_link_libraries(loci_python PRIVATE loci_search loci_map loci_scene loci_perception loci_geometry loci_kb loci_dsl loci_engine)
+set(LOCI_PYTHON_DIR ${LOCI_PYTHON_DIR} PARENT_SCOPE)
 set(LOCI_PYTHON_EXECUTABLE ${Python_EXECUTABLE} CACHE INTERNAL "")
+target_compile_definitions(loci_python PRIVATE LOCI_VERSION="${PROJECT_VERSION}")

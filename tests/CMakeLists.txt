@@ -33,15 +33,15 @@ endif()
 # The Python module, tested with plain Python against its own enumeration.
 if(TARGET loci_python)
   add_test(NAME python.bindings COMMAND ${LOCI_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bindings/test_python.py)
-  set_tests_properties(python.bindings PROPERTIES ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:loci_python>" LABELS bindings)
+  set_tests_properties(python.bindings PROPERTIES ENVIRONMENT "PYTHONPATH=${LOCI_PYTHON_DIR}" LABELS bindings)
   add_test(NAME python.map_and_scene
            COMMAND ${LOCI_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bindings/test_python_map_scene.py ${LOCI_ROOT}
                    $<TARGET_FILE:loci>)
-  set_tests_properties(python.map_and_scene PROPERTIES ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:loci_python>" LABELS bindings)
+  set_tests_properties(python.map_and_scene PROPERTIES ENVIRONMENT "PYTHONPATH=${LOCI_PYTHON_DIR}" LABELS bindings)
   add_test(NAME python.search
            COMMAND ${LOCI_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bindings/test_python_search.py ${LOCI_ROOT}
                    $<TARGET_FILE:loci>)
-  set_tests_properties(python.search PROPERTIES ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:loci_python>" LABELS bindings)
+  set_tests_properties(python.search PROPERTIES ENVIRONMENT "PYTHONPATH=${LOCI_PYTHON_DIR}" LABELS bindings)
 endif()
 
 # The installed package from a moved prefix, used by outside C++ and C projects.

@@ -67,7 +67,11 @@ void bindMap(py::module_& m) {
             d["via_default"] = o.viaDefault;
             return d;
           },
-          py::arg("key"), "Where a value came from, e.g. provenance('connectivity/hallway/kitchen').");
+          py::arg("key"), "Where a value came from, e.g. provenance('connectivity/hallway/kitchen').")
+      .def("__repr__", [](const KnowledgeBase& k) {
+        return reprOf("KnowledgeBase", std::to_string(k.files().size()) + " files, " +
+                                           std::to_string(k.knowledge().categories().size()) + " categories");
+      });
 
   py::class_<ConceptualMap>(m, "ConceptualMap",
                             "The conceptual map: feed it instance JSON, query its beliefs. Updates are incremental.")
@@ -75,14 +79,15 @@ void bindMap(py::module_& m) {
            py::keep_alive<1, 2>())
       .def(
           "apply_json",
-          [](ConceptualMap& map, const std::string& text) {
-            const nlohmann::json j = parseJsonText(text, "<instances>", "instance document");
+          [](ConceptualMap& map, const py::object& doc) {
+            const nlohmann::json j = parseJsonText(jsonText(doc), "<instances>", "instance document");
             const auto updates = readInstanceUpdates(j, &map.knowledge(), &map.state().instance());
             py::gil_scoped_release release;
             return map.applyAll(updates);
           },
-          py::arg("text"),
-          "Applies an instance document (places, edges, observations, detections) as one update; returns its report.\n"
+          py::arg("doc"),
+          "Applies an instance document (docs/map-instances-json.md: places, edges, observations,\n"
+          "detections), a dict or JSON text, as one update; returns its report.\n"
           "Later documents may refer to the places of earlier ones.")
       .def(
           "apply_file",
@@ -92,7 +97,7 @@ void bindMap(py::module_& m) {
             py::gil_scoped_release release;
             return map.applyAll(updates);
           },
-          py::arg("path"))
+          py::arg("path"), "apply_json of a JSON file.")
       .def_property_readonly("areas", &ConceptualMap::areas)
       .def(
           "area_places",
@@ -126,15 +131,23 @@ void bindMap(py::module_& m) {
           "The MAP category of every area, {area: category}.")
       .def(
           "report", [](const ConceptualMap& map) { return toPython(MapReport::of(map, nullptr, {}).toJson()); },
-          "The beliefs as `loci map run --json` prints them.");
+          "The beliefs as `loci map run --json` prints them.")
+      .def("__repr__", [](const ConceptualMap& map) {
+        return reprOf("ConceptualMap", std::to_string(map.areas().size()) + " areas, " +
+                                           std::to_string(map.state().instance().places().size()) + " places");
+      });
 
-  py::class_<UpdateReport>(m, "UpdateReport")
+  py::class_<UpdateReport>(m, "UpdateReport", "What one update of the map did and what it cost.")
       .def_property_readonly("kind", [](const UpdateReport& r) { return toString(r.kind); })
       .def_readonly("milliseconds", &UpdateReport::milliseconds)
       .def_readonly("iterations", &UpdateReport::iterations)
       .def_readonly("converged", &UpdateReport::converged)
       .def_readonly("areas", &UpdateReport::areas)
-      .def("as_dict", &reportDict);
+      .def("as_dict", &reportDict, "{kind, milliseconds, bp_milliseconds, iterations, converged, areas}.")
+      .def("__repr__", [](const UpdateReport& r) {
+        return reprOf("UpdateReport", toString(r.kind) + ", " + std::to_string(r.areas) + " areas, " +
+                                          (r.converged ? "converged" : "not converged"));
+      });
 }
 
 }  // namespace loci::python

@@ -1,4 +1,5 @@
-// The Python module's scene part: perception JSON (docs/perception-json.md) in, the
+// The Python module's scene part: a perception document (docs/perception-json.md, a dict or
+// JSON text) in, the
 // qualitative description and relation probabilities out, as `loci scene --json`.
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -17,10 +18,10 @@ namespace loci::python {
 void bindScene(py::module_& m) {
   m.def(
       "reason_scene",
-      [](const std::string& perceptionJson, const std::string& method) {
+      [](const py::object& perception, const std::string& method) {
         const auto mth = parseSceneMethod(method);
         if (!mth) throw InvalidArgument("unknown scene method '" + method + "' (auto, exact, approximate)");
-        const Scene scene = parsePerceptionText(perceptionJson);
+        const Scene scene = parsePerceptionText(jsonText(perception));
         SceneReasonerParams p;
         p.method = *mth;
         nlohmann::ordered_json out;
@@ -30,8 +31,10 @@ void bindScene(py::module_& m) {
         }
         return toPython(out);
       },
-      py::arg("perception_json"), py::arg("method") = "auto",
-      "Scene reasoning on a perception JSON document: {method, relations, description, map_log_probability, ...}.");
+      py::arg("perception"), py::arg("method") = "auto",
+      "Scene reasoning on a perception document (docs/perception-json.md), a dict or JSON text;\n"
+      "method 'auto', 'exact' or 'approximate'. Returns {method, relations, description,\n"
+      "map_log_probability, ...} as `loci scene --json` prints it.");
 }
 
 }  // namespace loci::python

@@ -99,12 +99,12 @@ void bindProblem(py::module_& s) {
       .def_static(
           "from_dict",
           [](const py::dict& d) {
-            return Problem::fromJsonText(py::module_::import("json").attr("dumps")(d).cast<std::string>(), "<dict>");
+            return Problem::fromJsonText(jsonText(d), "<dict>");
           },
           py::arg("doc"), "The same from a dict (as json.loads gives it).")
-      .def_static("from_file", &Problem::fromFile, py::arg("path"))
+      .def_static("from_file", &Problem::fromFile, py::arg("path"), "The same from a JSON file.")
       .def("to_json", [](const Problem& p) { return p.toJson().dump(); }, "The document (exact round trip).")
-      .def("to_dict", [](const Problem& p) { return toPython(p.toJson()); })
+      .def("to_dict", [](const Problem& p) { return toPython(p.toJson()); }, "The document as a dict.")
       .def_property_readonly("target", &Problem::target)
       .def_property_readonly("rooms", &Problem::rooms)
       .def_property_readonly("actions",
@@ -117,6 +117,11 @@ void bindProblem(py::module_& s) {
         std::vector<std::string> out;
         for (std::size_t c = 0; c < p.numConfigurations(); ++c) out.push_back(p.configuration(c).id);
         return out;
+      })
+      .def("__repr__", [](const Problem& p) {
+        return reprOf("search.Problem", "target '" + p.target() + "', " + std::to_string(p.rooms().size()) +
+                                            " rooms, " + std::to_string(p.numActions()) + " actions, " +
+                                            std::to_string(p.numConfigurations()) + " configurations");
       });
 }
 
@@ -163,7 +168,12 @@ void bindState(py::module_& s) {
           py::arg("action"), "(cost of success, cost of failure), travel and after_failed included.")
       .def(
           "fail", [](BeliefState& b, const py::object& a) { b.fail(actionOf(b.problem(), a)); }, py::arg("action"),
-          "Bayes' rule after the action failed (eq. 2); the robot is then in its room.");
+          "Bayes' rule after the action failed (eq. 2); the robot is then in its room.")
+      .def("__repr__", [](const BeliefState& b) {
+        return reprOf("search.BeliefState", "at '" + b.problem().placeName(b.place()) + "', " +
+                                                std::to_string(b.history().size()) + " actions executed, absent " +
+                                                std::to_string(b.absent()));
+      });
 }
 
 }  // namespace
@@ -206,7 +216,11 @@ void bindSearch(py::module_& m) {
             return d;
           },
           py::arg("problem"),
-          "The sequence under repeated failure: {policy, depth, sequence, expected_cost, ms_per_action, stop, steps}.");
+          "The sequence under repeated failure: {policy, depth, sequence, expected_cost, ms_per_action, stop, steps}.")
+      .def("__repr__", [](const Planner& p) {
+        return reprOf("search.Planner", search::toString(p.params().policy) + ", depth " +
+                                            std::to_string(p.params().depth));
+      });
   s.def(
       "expected_cost",
       [](const Problem& problem, const std::vector<std::string>& sequence) {

@@ -32,13 +32,13 @@ ProblemDerivationParams derivationParams(std::size_t views, double cell, const s
   return p;
 }
 
-DerivedProblem derive(const ConceptualMap& map, const std::string& target, const std::map<std::string, std::string>& scenes,
+DerivedProblem derive(const ConceptualMap& map, const std::string& target, const std::map<std::string, py::object>& scenes,
                       const std::optional<std::string>& objects, std::size_t views, double cell,
                       const std::optional<std::string>& start, bool placeholders, double stopThreshold,
                       double explorationCost) {
   std::vector<PerceivedRoom> perceived;
   for (const auto& [room, text] : scenes)
-    perceived.push_back({room, parsePerceptionText(text), "the scene of room '" + room + "'"});
+    perceived.push_back({room, parsePerceptionText(jsonText(text)), "the scene of room '" + room + "'"});
   const ObjectPrototypes proto =
       ObjectPrototypes::fromFile(objects.value_or(ObjectPrototypes::defaultFile()));
   const ProblemDerivationParams p = derivationParams(views, cell, start, placeholders, stopThreshold, explorationCost);
@@ -74,13 +74,17 @@ void bindSearchDerivation(py::module_& s) {
       .def_property_readonly("target_class", [](const DerivedProblem& d) { return d.targetClass; })
       .def_property_readonly("rooms", &roomsOf,
                              "[{id, area, placeholder, target_presence, landmarks, perceived, category_belief}]")
-      .def_property_readonly("notes", [](const DerivedProblem& d) { return d.notes; });
+      .def_property_readonly("notes", [](const DerivedProblem& d) { return d.notes; })
+      .def("__repr__", [](const DerivedProblem& d) {
+        return reprOf("search.DerivedProblem",
+                      "target '" + d.targetClass + "', " + std::to_string(d.rooms.size()) + " rooms");
+      });
   s.def("derive_problem", &derive, py::arg("map"), py::arg("target"),
-        py::arg("scenes") = std::map<std::string, std::string>{}, py::arg("objects") = std::nullopt,
+        py::arg("scenes") = std::map<std::string, py::object>{}, py::arg("objects") = std::nullopt,
         py::arg("views") = 500, py::arg("cell") = 0.1, py::arg("start") = std::nullopt, py::arg("placeholders") = true,
         py::arg("stop_threshold") = 0.05, py::arg("exploration_cost") = 8.0,
         "The explicit problem of finding an object of class `target` with the map (docs/object-search.md, 'Where\n"
-        "the numbers come from'); scenes: {room ('area<A>' or a place id): perception JSON text}.");
+        "the numbers come from'); scenes: {room ('area<A>' or a place id): perception document, a dict or JSON text}.");
 }
 
 }  // namespace loci::python

@@ -1,0 +1,14 @@
+"""loci: probabilistic inference for spatial knowledge.
+
+Factor graphs with numpy tables in and numpy marginals out (FactorGraph, infer), model
+files and the model language (load_model, ground), the conceptual map (KnowledgeBase,
+ConceptualMap), scene reasoning (reason_scene) and object search (loci.search). The
+compiled part is loci._loci; docs/python.md is the guide.
+"""
+import sys as _sys
+
+from ._loci import *  # noqa: F401,F403 (the module's public names are its __all__)
+from ._loci import __all__, __version__, search  # noqa: F401
+
+# `import loci.search` and `from loci.search import Planner` find the compiled submodule.
+_sys.modules[__name__ + ".search"] = search
