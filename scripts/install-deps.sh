@@ -7,6 +7,7 @@ packages=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libqhull-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   pybind11-dev python3-dev libpng-dev libcairo2-dev graphviz
+  python3-numpy python3-venv python3-pip python3-setuptools python3-wheel
   libbullet-dev
 )
 missing=()

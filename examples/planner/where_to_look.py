@@ -5,7 +5,7 @@ Loads the knowledge base and an instance file into a conceptual map, then ranks 
 areas for searching an object class by P(at least one there), discounted by the
 distance from the robot to the area's centre:  score = P(present) * exp(-d / scale).
 
-  PYTHONPATH=build/bindings examples/planner/where_to_look.py cerealbox \\
+  PYTHONPATH=build/python examples/planner/where_to_look.py cerealbox \\
       --instances examples/map/instances-example.json --at 0 0
 """
 import argparse
