@@ -99,7 +99,7 @@ std::string factorText(const FactorGraph* g, const Factor& f) {
 void bindFactor(py::module_& m) {
   py::class_<Factor>(m, "Factor", "A factor: its variables' ids and its table (an n-d array, one axis per variable).")
       .def_property_readonly("variables", &Factor::vars, "The variable ids, one per axis of the table (increasing).")
-      .def_property_readonly("cardinalities", &Factor::cards)
+      .def_property_readonly("cardinalities", &Factor::cards, "The number of states of each variable, one per axis.")
       .def_property_readonly("table", &tableOf, "The table as an n-d numpy array (a copy).")
       .def("__repr__", [](const Factor& f) { return reprOf("Factor", factorText(nullptr, f)); });
 }
@@ -156,8 +156,8 @@ void bindGraph(py::module_& m) {
             return out;
           },
           py::arg("index"), "The names of the factor's variables, one per axis of its table.")
-      .def_property_readonly("num_variables", &FactorGraph::numVariables)
-      .def_property_readonly("num_factors", &FactorGraph::numFactors)
+      .def_property_readonly("num_variables", &FactorGraph::numVariables, "How many variables.")
+      .def_property_readonly("num_factors", &FactorGraph::numFactors, "How many factors.")
       .def("__repr__", [](const FactorGraph& g) {
         return reprOf("FactorGraph", std::to_string(g.numVariables()) + " variables, " +
                                          std::to_string(g.numFactors()) + " factors");

@@ -65,8 +65,12 @@ struct BPSettings {
   void applyTo(LoopyBPParams& p) const {
     if (schedule) {
       const auto s = parseBPSchedule(*schedule);
-      if (!s) throw py::value_error("unknown BP schedule '" + *schedule + "' (expected one of: 'parallel', "
-                                    "'sequential', 'random', 'residual')");
+      if (!s) {
+        std::string known;
+        for (BPSchedule x : {BPSchedule::Parallel, BPSchedule::Sequential, BPSchedule::Random, BPSchedule::Residual})
+          known += (known.empty() ? "'" : ", '") + toString(x) + "'";
+        throw py::value_error("unknown BP schedule '" + *schedule + "' (expected one of: " + known + ")");
+      }
       p.schedule = *s;
     }
     if (damping) p.damping = *damping;
@@ -114,7 +118,8 @@ void bindMapResult(py::module_& m) {
 
 void bindResult(py::module_& m) {
   py::class_<Result>(m, "Result", "What infer() returns: marginals (numpy arrays), log Z, MAP and how the run ended.")
-      .def_property_readonly("method", [](const Result& r) { return r.r.method; })
+      .def_property_readonly(
+          "method", [](const Result& r) { return r.r.method; }, "The method that ran, e.g. 'junction tree'.")
       .def_property_readonly(
           "marginals",
           [](const Result& r) {
@@ -146,9 +151,12 @@ void bindResult(py::module_& m) {
             return out;
           },
           "The MAP assignment as {variable name: state name}.")
-      .def_property_readonly("iterations", [](const Result& r) { return r.r.iterations; })
-      .def_property_readonly("seconds", [](const Result& r) { return r.r.seconds; })
-      .def_property_readonly("converged", [](const Result& r) { return r.r.converged(); })
+      .def_property_readonly(
+          "iterations", [](const Result& r) { return r.r.iterations; }, "BP passes (0 for exact methods).")
+      .def_property_readonly(
+          "seconds", [](const Result& r) { return r.r.seconds; }, "Wall time of the run.")
+      .def_property_readonly(
+          "converged", [](const Result& r) { return r.r.converged(); }, "Exact, or BP converged within the tolerance.")
       .def_property_readonly(
           "stop_reason", [](const Result& r) { return toString(r.r.stop); },
           "Why the run stopped: exact, converged, iteration limit, ...")
@@ -174,9 +182,9 @@ void bindInference(py::module_& m) {
   doc << "Marginals (and the MAP assignment with map=True) given evidence {variable: state}, a variable\n"
          "named by its name or id, a state by its name, its index or an array of likelihood weights.\n"
          "method: 'jt' (junction tree, exact), 'bp' (loopy belief propagation) or 'brute' (enumeration).\n"
-         "Loopy BP's settings (method='bp' only; None keeps the default): schedule 'parallel', 'sequential'\n"
-         "(default), 'random' or 'residual'; damping in [0, 1) (default "
-      << d.damping << "); tolerance (default " << d.tolerance << "); max_iterations (passes, default "
+         "Loopy BP's settings (method='bp' only; None keeps the default): schedule 'parallel', 'sequential',\n"
+         "'random' or 'residual' (default '"
+      << toString(d.schedule) << "'); damping in [0, 1) (default " << d.damping << "); tolerance (default " << d.tolerance << "); max_iterations (passes, default "
       << d.maxIterations << "); log_domain (default False); max_seconds (default no limit).";
   m.def(
       "infer",

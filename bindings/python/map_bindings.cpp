@@ -47,14 +47,16 @@ void bindMap(py::module_& m) {
       .def_static(
           "default_file", []() { return KnowledgeBase::defaultFile(); },
           "The shipped default knowledge (kb/default/conceptual-map.yaml).")
-      .def_property_readonly("files", &KnowledgeBase::files)
-      .def_property_readonly("categories", [](const KnowledgeBase& k) { return k.knowledge().categories(); })
+      .def_property_readonly("files", &KnowledgeBase::files, "The stacked files, lowest first.")
+      .def_property_readonly(
+          "categories", [](const KnowledgeBase& k) { return k.knowledge().categories(); }, "The room categories.")
       .def_property_readonly("object_classes",
                              [](const KnowledgeBase& k) {
                                std::vector<std::string> out;
                                for (const auto& c : k.knowledge().objectClasses()) out.push_back(c.name());
                                return out;
-                             })
+                             },
+                             "The object class names.")
       .def(
           "provenance",
           [](const KnowledgeBase& k, const std::string& key) {
@@ -98,7 +100,7 @@ void bindMap(py::module_& m) {
             return map.applyAll(updates);
           },
           py::arg("path"), "apply_json of a JSON file.")
-      .def_property_readonly("areas", &ConceptualMap::areas)
+      .def_property_readonly("areas", &ConceptualMap::areas, "The area ids, in order.")
       .def(
           "area_places",
           [](const ConceptualMap& map, AreaId a) { return map.state().segmentation().area(a).places; },
@@ -138,11 +140,12 @@ void bindMap(py::module_& m) {
       });
 
   py::class_<UpdateReport>(m, "UpdateReport", "What one update of the map did and what it cost.")
-      .def_property_readonly("kind", [](const UpdateReport& r) { return toString(r.kind); })
-      .def_readonly("milliseconds", &UpdateReport::milliseconds)
-      .def_readonly("iterations", &UpdateReport::iterations)
-      .def_readonly("converged", &UpdateReport::converged)
-      .def_readonly("areas", &UpdateReport::areas)
+      .def_property_readonly(
+          "kind", [](const UpdateReport& r) { return toString(r.kind); }, "none, evidence, structural or rebuild.")
+      .def_readonly("milliseconds", &UpdateReport::milliseconds, "Wall time of the update.")
+      .def_readonly("iterations", &UpdateReport::iterations, "BP passes.")
+      .def_readonly("converged", &UpdateReport::converged, "Whether BP converged.")
+      .def_readonly("areas", &UpdateReport::areas, "The number of areas after the update.")
       .def("as_dict", &reportDict, "{kind, milliseconds, bp_milliseconds, iterations, converged, areas}.")
       .def("__repr__", [](const UpdateReport& r) {
         return reprOf("UpdateReport", toString(r.kind) + ", " + std::to_string(r.areas) + " areas, " +

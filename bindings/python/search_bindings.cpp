@@ -105,19 +105,20 @@ void bindProblem(py::module_& s) {
       .def_static("from_file", &Problem::fromFile, py::arg("path"), "The same from a JSON file.")
       .def("to_json", [](const Problem& p) { return p.toJson().dump(); }, "The document (exact round trip).")
       .def("to_dict", [](const Problem& p) { return toPython(p.toJson()); }, "The document as a dict.")
-      .def_property_readonly("target", &Problem::target)
-      .def_property_readonly("rooms", &Problem::rooms)
+      .def_property_readonly("target", &Problem::target, "The object searched for.")
+      .def_property_readonly("rooms", &Problem::rooms, "The room ids.")
       .def_property_readonly("actions",
                              [](const Problem& p) {
                                std::vector<std::string> out;
                                for (std::size_t a = 0; a < p.numActions(); ++a) out.push_back(p.action(a).id);
                                return out;
-                             })
+                             },
+                             "The action ids.")
       .def_property_readonly("configurations", [](const Problem& p) {
         std::vector<std::string> out;
         for (std::size_t c = 0; c < p.numConfigurations(); ++c) out.push_back(p.configuration(c).id);
         return out;
-      })
+      }, "The configuration ids.")
       .def("__repr__", [](const Problem& p) {
         return reprOf("search.Problem", "target '" + p.target() + "', " + std::to_string(p.rooms().size()) +
                                             " rooms, " + std::to_string(p.numActions()) + " actions, " +
@@ -139,14 +140,20 @@ void bindState(py::module_& s) {
                                  out[b.problem().configuration(c).id] = b.probability(c);
                                out["absent"] = b.absent();
                                return out;
-                             })
-      .def_property_readonly("absent", &BeliefState::absent)
-      .def_property_readonly("place", [](const BeliefState& b) { return b.problem().placeName(b.place()); })
+                             },
+                             "{configuration id: p, 'absent': p}.")
+      .def_property_readonly("absent", &BeliefState::absent, "P(the object is in no configuration).")
+      .def_property_readonly(
+          "place", [](const BeliefState& b) { return b.problem().placeName(b.place()); }, "Where the robot is.")
       .def_property_readonly("executed",
-                             [](const BeliefState& b) { return actionIds(b.problem(), b.history()); })
-      .def_property_readonly("stop_reason", [](const BeliefState& b) { return search::toString(b.stopReason()); })
+                             [](const BeliefState& b) { return actionIds(b.problem(), b.history()); },
+                             "The executed action ids, in order.")
+      .def_property_readonly(
+          "stop_reason", [](const BeliefState& b) { return search::toString(b.stopReason()); },
+          "Why the search stops here, or 'none'.")
       .def_property_readonly("stopped",
-                             [](const BeliefState& b) { return b.stopReason() != search::StopReason::None; })
+                             [](const BeliefState& b) { return b.stopReason() != search::StopReason::None; },
+                             "Whether the search has stopped.")
       .def(
           "room_probability",
           [](const BeliefState& b, const std::string& room) {
@@ -154,7 +161,7 @@ void bindState(py::module_& s) {
             if (!r) throw InvalidArgument("search: no room '" + room + "'");
             return b.roomProbability(*r);
           },
-          py::arg("room"))
+          py::arg("room"), "P(the object is in the room).")
       .def(
           "success_probability",
           [](const BeliefState& b, const py::object& a) { return b.successProbability(actionOf(b.problem(), a)); },
@@ -186,8 +193,10 @@ void bindSearch(py::module_& m) {
   py::class_<Planner>(s, "Planner", "A policy: 'eq7', 'eq8', 'eq9' (decomposed) or 'exhaustive', with a depth.")
       .def(py::init([](const std::string& policy, std::size_t depth) { return Planner({policyNamed(policy), depth}); }),
            py::arg("policy") = "eq8", py::arg("depth") = 3)
-      .def_property_readonly("policy", [](const Planner& p) { return search::toString(p.params().policy); })
-      .def_property_readonly("depth", [](const Planner& p) { return p.params().depth; })
+      .def_property_readonly(
+          "policy", [](const Planner& p) { return search::toString(p.params().policy); }, "The policy's name.")
+      .def_property_readonly(
+          "depth", [](const Planner& p) { return p.params().depth; }, "The look-ahead depth.")
       .def(
           "next_action",
           [](const Planner& p, const BeliefState& b) -> std::optional<std::string> {

@@ -70,11 +70,13 @@ void bindSearchDerivation(py::module_& s) {
   py::class_<DerivedProblem>(s, "DerivedProblem", "An explicit problem derived from a map, with its geometry.")
       .def_property_readonly(
           "problem", [](const DerivedProblem& d) -> const search::Problem& { return d.problem; },
-          py::return_value_policy::reference_internal)
-      .def_property_readonly("target_class", [](const DerivedProblem& d) { return d.targetClass; })
+          py::return_value_policy::reference_internal, "The explicit problem.")
+      .def_property_readonly(
+          "target_class", [](const DerivedProblem& d) { return d.targetClass; }, "The object class searched for.")
       .def_property_readonly("rooms", &roomsOf,
                              "[{id, area, placeholder, target_presence, landmarks, perceived, category_belief}]")
-      .def_property_readonly("notes", [](const DerivedProblem& d) { return d.notes; })
+      .def_property_readonly(
+          "notes", [](const DerivedProblem& d) { return d.notes; }, "What the derivation assumed or left out.")
       .def("__repr__", [](const DerivedProblem& d) {
         return reprOf("search.DerivedProblem",
                       "target '" + d.targetClass + "', " + std::to_string(d.rooms.size()) + " rooms");

@@ -263,6 +263,11 @@ def check_reprs_and_docs(objects):
         assert has_doc(cls) or issubclass(cls, Exception), f"{cls.__name__} has no docstring"
         if not issubclass(cls, Exception):
             assert "__repr__" in vars(cls), f"{cls.__name__} has no __repr__"
+            for name, member in vars(cls).items():
+                if name.startswith("_") or name in ("name", "value") or isinstance(member, cls):
+                    continue  # pybind11's own, an enum's values
+                documented = bool(member.__doc__) if isinstance(member, property) else has_doc(member)
+                assert documented, f"{cls.__name__}.{name} has no docstring"
     for obj in objects:
         text = repr(obj)
         assert text.startswith("<loci.") and " object at 0x" not in text, text
