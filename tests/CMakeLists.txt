@@ -42,7 +42,8 @@ if(TARGET loci_python)
            COMMAND ${LOCI_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bindings/test_python_search.py ${LOCI_ROOT}
                    $<TARGET_FILE:loci>)
   set_tests_properties(python.search PROPERTIES ENVIRONMENT "PYTHONPATH=${LOCI_PYTHON_DIR}" LABELS bindings)
-  # pip install . into a fresh venv and a staged system tree, reusing this build (about 30 s).
+  # pip install . into a fresh venv and a staged system tree, reusing this build (about 10 s
+  # of CPU, mostly pip and the venv; 1-3 minutes of wall time on a loaded machine).
   add_test(NAME python.package
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bindings/run_python_package_test.sh ${CMAKE_BINARY_DIR} ${LOCI_ROOT}
                    ${LOCI_PYTHON_EXECUTABLE})

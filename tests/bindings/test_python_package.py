@@ -118,8 +118,7 @@ def check_numpy_model():
     for schedule in ("parallel", "sequential", "random", "residual"):
         r = loci.infer(g, {"x1": "s2"}, "bp", schedule=schedule, damping=0.2, tolerance=1e-12,
                        max_iterations=5000, log_domain=schedule == "residual")
-        assert r.method.startswith("bp") or "bp" in r.method.lower() or r.converged, r.method
-        assert r.converged, (schedule, r.stop_reason)
+        assert r.method == "bp" and r.converged, (schedule, r.method, r.stop_reason)
         close(r.marginals, want, 0.05)
     one = loci.infer(g, {"x1": "s2"}, "bp", tolerance=1e-15, max_iterations=1)
     assert one.iterations == 1 and not one.converged and one.stop_reason == "iteration limit", one.stop_reason
