@@ -47,14 +47,16 @@ void bindMap(py::module_& m) {
       .def_static(
           "default_file", []() { return KnowledgeBase::defaultFile(); },
           "The shipped default knowledge (kb/default/conceptual-map.yaml).")
-      .def_property_readonly("files", &KnowledgeBase::files)
-      .def_property_readonly("categories", [](const KnowledgeBase& k) { return k.knowledge().categories(); })
+      .def_property_readonly("files", &KnowledgeBase::files, "The stacked files, lowest first.")
+      .def_property_readonly(
+          "categories", [](const KnowledgeBase& k) { return k.knowledge().categories(); }, "The room categories.")
       .def_property_readonly("object_classes",
                              [](const KnowledgeBase& k) {
                                std::vector<std::string> out;
                                for (const auto& c : k.knowledge().objectClasses()) out.push_back(c.name());
                                return out;
-                             })
+                             },
+                             "The object class names.")
       .def(
           "provenance",
           [](const KnowledgeBase& k, const std::string& key) {
@@ -67,7 +69,11 @@ void bindMap(py::module_& m) {
             d["via_default"] = o.viaDefault;
             return d;
           },
-          py::arg("key"), "Where a value came from, e.g. provenance('connectivity/hallway/kitchen').");
+          py::arg("key"), "Where a value came from, e.g. provenance('connectivity/hallway/kitchen').")
+      .def("__repr__", [](const KnowledgeBase& k) {
+        return reprOf("KnowledgeBase", std::to_string(k.files().size()) + " files, " +
+                                           std::to_string(k.knowledge().categories().size()) + " categories");
+      });
 
   py::class_<ConceptualMap>(m, "ConceptualMap",
                             "The conceptual map: feed it instance JSON, query its beliefs. Updates are incremental.")
@@ -75,14 +81,15 @@ void bindMap(py::module_& m) {
            py::keep_alive<1, 2>())
       .def(
           "apply_json",
-          [](ConceptualMap& map, const std::string& text) {
-            const nlohmann::json j = parseJsonText(text, "<instances>", "instance document");
+          [](ConceptualMap& map, const py::object& doc) {
+            const nlohmann::json j = parseJsonText(jsonText(doc), "<instances>", "instance document");
             const auto updates = readInstanceUpdates(j, &map.knowledge(), &map.state().instance());
             py::gil_scoped_release release;
             return map.applyAll(updates);
           },
-          py::arg("text"),
-          "Applies an instance document (places, edges, observations, detections) as one update; returns its report.\n"
+          py::arg("doc"),
+          "Applies an instance document (docs/map-instances-json.md: places, edges, observations,\n"
+          "detections), a dict or JSON text, as one update; returns its report.\n"
           "Later documents may refer to the places of earlier ones.")
       .def(
           "apply_file",
@@ -92,7 +99,7 @@ void bindMap(py::module_& m) {
             py::gil_scoped_release release;
             return map.applyAll(updates);
           },
-          py::arg("path"))
+          py::arg("path"), "apply_json of a JSON file.")
       .def(
           "mark_door",
           [](ConceptualMap& map, PlaceId place, bool door) {
@@ -103,7 +110,7 @@ void bindMap(py::module_& m) {
           "Marks a known place as a door (door=False: a door place that turns out not to be one, which\n"
           "joins the areas on both sides); returns the update's report. Same as apply_json with\n"
           "{\"doors\": [{\"place\": P, \"door\": false}]}.")
-      .def_property_readonly("areas", &ConceptualMap::areas)
+      .def_property_readonly("areas", &ConceptualMap::areas, "The area ids, in order.")
       .def(
           "area_places",
           [](const ConceptualMap& map, AreaId a) { return map.state().segmentation().area(a).places; },
@@ -142,15 +149,24 @@ void bindMap(py::module_& m) {
           "The MAP category of every area, {area: category}.")
       .def(
           "report", [](const ConceptualMap& map) { return toPython(MapReport::of(map, nullptr, {}).toJson()); },
-          "The beliefs as `loci map run --json` prints them.");
+          "The beliefs as `loci map run --json` prints them.")
+      .def("__repr__", [](const ConceptualMap& map) {
+        return reprOf("ConceptualMap", std::to_string(map.areas().size()) + " areas, " +
+                                           std::to_string(map.state().instance().places().size()) + " places");
+      });
 
-  py::class_<UpdateReport>(m, "UpdateReport")
-      .def_property_readonly("kind", [](const UpdateReport& r) { return toString(r.kind); })
-      .def_readonly("milliseconds", &UpdateReport::milliseconds)
-      .def_readonly("iterations", &UpdateReport::iterations)
-      .def_readonly("converged", &UpdateReport::converged)
-      .def_readonly("areas", &UpdateReport::areas)
-      .def("as_dict", &reportDict);
+  py::class_<UpdateReport>(m, "UpdateReport", "What one update of the map did and what it cost.")
+      .def_property_readonly(
+          "kind", [](const UpdateReport& r) { return toString(r.kind); }, "none, evidence, structural or rebuild.")
+      .def_readonly("milliseconds", &UpdateReport::milliseconds, "Wall time of the update.")
+      .def_readonly("iterations", &UpdateReport::iterations, "BP passes.")
+      .def_readonly("converged", &UpdateReport::converged, "Whether BP converged.")
+      .def_readonly("areas", &UpdateReport::areas, "The number of areas after the update.")
+      .def("as_dict", &reportDict, "{kind, milliseconds, bp_milliseconds, iterations, converged, areas}.")
+      .def("__repr__", [](const UpdateReport& r) {
+        return reprOf("UpdateReport", toString(r.kind) + ", " + std::to_string(r.areas) + " areas, " +
+                                          (r.converged ? "converged" : "not converged"));
+      });
 }
 
 }  // namespace loci::python
