@@ -1,6 +1,6 @@
 // The junction tree at several thread counts (the same marginals and log Z), and the
 // calibrated tree's reads: equal to the junction tree's results, and the same when many
-// threads read at once. Built also under ThreadSanitizer (docs/approximate-inference.md).
+// threads read at once. Meant for a ThreadSanitizer run too (docs/approximate-inference.md).
 #include <gtest/gtest.h>
 
 #include <thread>
