@@ -95,7 +95,9 @@ TEST(RelationLearner, RecoversTheSparseRuleThroughStandardisation) {
   ASSERT_TRUE(chosen.count(40) && chosen.count(81)) << ::testing::PrintToString(chosen);
   for (const auto& t : m.terms) {
     // Noise features the learner keeps carry small weights next to the rule's.
-    if (t.index != 40 && t.index != 81) EXPECT_LT(std::abs(t.weight), 0.3) << t.name;
+    if (t.index != 40 && t.index != 81) {
+      EXPECT_LT(std::abs(t.weight), 0.3) << t.name;
+    }
     EXPECT_EQ(t.name, RelationFeatures::names()[t.index - 1]);
     if (t.index == 40) {
       EXPECT_NEAR(t.weight, loci::testing::kTrueSep, 0.5);
