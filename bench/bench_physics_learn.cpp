@@ -5,7 +5,7 @@
 // 5,000 scenes would cost at that rate.
 //
 //   nice -n 19 build/bench/bench_physics_learn [--scenes N] [--seed S] [--threads T]
-//                                              [--data FILE] [--out FILE]
+//                                              [--folds K] [--data FILE] [--out FILE]
 //
 // --data skips the simulation; --out keeps the simulated data. Every relation is
 // measured on the same scenes (the reference simulated 5,000 scenes per relation).
@@ -14,6 +14,7 @@
 #include <cstring>
 #include <string>
 
+#include "engine/base/error.h"
 #include "engine/base/stopwatch.h"
 #include "physics/relation_cross_validation.h"
 #include "physics/relation_simulator.h"
@@ -33,14 +34,16 @@ int main(int argc, char** argv) {
   p.scenes = 100;
   p.seed = 1;
   std::string data, out = "/tmp/bench_physics_learn.jsonl";
+  RelationCrossValidationParams cvp;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--scenes")) p.scenes = std::strtoul(argv[i + 1], nullptr, 10);
     else if (!std::strcmp(argv[i], "--seed")) p.seed = std::strtoull(argv[i + 1], nullptr, 10);
     else if (!std::strcmp(argv[i], "--threads")) p.threads = std::strtoul(argv[i + 1], nullptr, 10);
     else if (!std::strcmp(argv[i], "--data")) data = argv[i + 1];
     else if (!std::strcmp(argv[i], "--out")) out = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--folds")) cvp.folds = std::strtoul(argv[i + 1], nullptr, 10);
     else {
-      std::fprintf(stderr, "usage: bench_physics_learn [--scenes N] [--seed S] [--threads T] [--data FILE] [--out FILE]\n");
+      std::fprintf(stderr, "usage: bench_physics_learn [--scenes N] [--seed S] [--threads T] [--folds K] [--data FILE] [--out FILE]\n");
       return 2;
     }
   }
@@ -60,7 +63,14 @@ int main(int argc, char** argv) {
   bool all = true;
   for (FunctionalRelation r : kFunctionalRelations) {
     const Stopwatch clock;
-    const CrossValidationResult cv = RelationCrossValidation().run(d, r);
+    CrossValidationResult cv;
+    try {
+      cv = RelationCrossValidation(cvp).run(d, r);
+    } catch (const Error& e) {  // too few scenes or positives for the folds: say so, go on
+      std::printf("%-5s not evaluated: %s\n", functionalRelationName(r).c_str(), e.what());
+      all = false;
+      continue;
+    }
     const bool met = cv.meanAuc >= target(r);
     all = all && met;
     std::printf("%-5s %9.0f %9.4f %9.4f %9.4f %9.4f %8.1f %7s %8.1f\n", functionalRelationName(r).c_str(),
