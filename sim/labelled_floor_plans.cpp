@@ -2,17 +2,36 @@
 
 #include "dsl/ground/grounder.h"
 #include "engine/base/error.h"
+#include "map/conceptual_map_graph.h"
 #include "map/conceptual_map_grounding.h"
 #include "sim/exploration_simulator.h"
 
 namespace loci {
 
+namespace {
+
+// The place that carries a room's property values: its first non-door place.
+PlaceId recordedPlace(const FloorPlan& plan, std::size_t room) {
+  const std::vector<PlaceId> places = plan.placesOf(room);
+  LOCI_REQUIRE(!places.empty(), "labelled floor plans: room '" + plan.rooms()[room].id + "' has no place");
+  return places.front();
+}
+
+}  // namespace
+
 nlohmann::json LabelledFloorPlans::instancesJson(const FloorPlan& plan, const DefaultKnowledge& k) {
-  nlohmann::json areas = nlohmann::json::array(), classes = nlohmann::json::array(), adjacent = nlohmann::json::array();
-  for (const PlanRoom& r : plan.rooms()) areas.push_back(r.id);
+  nlohmann::json areas = nlohmann::json::array(), places = nlohmann::json::array(), inArea = nlohmann::json::array(),
+                 classes = nlohmann::json::array(), adjacent = nlohmann::json::array();
+  for (std::size_t r = 0; r < plan.rooms().size(); ++r) {
+    areas.push_back(plan.rooms()[r].id);
+    const std::string place = ConceptualMapGraph::placeName(recordedPlace(plan, r));
+    places.push_back(place);
+    inArea.push_back({place, plan.rooms()[r].id});
+  }
   for (const ObjectClassModel& o : k.objectClasses()) classes.push_back(o.name());
   for (const auto& [a, b] : plan.roomLinks()) adjacent.push_back({plan.rooms()[a].id, plan.rooms()[b].id});
-  return {{"instances", {{"Area", areas}, {"ObjectClass", classes}}}, {"relations", {{"adjacent", adjacent}}}};
+  return {{"instances", {{"Area", areas}, {"Place", places}, {"ObjectClass", classes}}},
+          {"relations", {{"adjacent", adjacent}, {"in_area", inArea}}}};
 }
 
 dsl::Instances LabelledFloorPlans::instances(const FloorPlan& plan, const DefaultKnowledge& k) {
@@ -45,9 +64,12 @@ learn::LearningData LabelledFloorPlans::generate(const FloorPlan& plan, const De
       ExplorationSimulatorParams simp;
       simp.seed = p.seed * 1000003ull + i;
       const ExplorationSimulator sim(labelled, k, sensors, simp);
-      for (const RoomTruth& t : sim.truth()) {
+      for (std::size_t r = 0; r < rooms.size(); ++r) {
+        const RoomTruth& t = sim.truth()[r];
+        LOCI_REQUIRE(t.room == rooms[r].id, "labelled floor plans: the simulator's rooms are out of order");
+        const PlaceId place = recordedPlace(plan, r);
         for (const auto& [prop, value] : t.values)
-          rec.assignment[prop + "(" + t.room + ")"] = k.findProperty(prop)->values()[value];
+          rec.assignment[ConceptualMapGraph::propertyName(prop, place)] = k.findProperty(prop)->values()[value];
         for (std::size_t c = 0; c < t.objectCount.size(); ++c)
           rec.assignment["count(" + k.objectClasses()[c].name() + "," + t.room + ")"] =
               std::to_string(std::min(t.objectCount[c], maxCount));

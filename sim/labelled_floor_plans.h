@@ -4,14 +4,16 @@
 //   - the room categories drawn from the room-topology model under the knowledge's
 //     connectivity phi (a pairwise model over the rooms joined by doors; Gibbs through
 //     learn::ModelSampler);
-//   - each room's property values and object counts drawn by the exploration
+//   - each room's property values, on one place of the room (its first non-door place,
+//     the only place the instances list: the model gives every place its own property
+//     variables), and object counts drawn by the exploration
 //     simulator's ground truth (sim/exploration_simulator.h: p(value | category) and
 //     n ~ Poisson(lambda(category)); a count above the model's Count domain is
 //     recorded as its last state, which holds the tail P(n >= N)).
 // Areas are named by room id, adjacent(a, b) lists each pair of rooms joined by an
 // edge or through a door place once (FloorPlan::roomLinks), and the object classes
 // are the knowledge's. Records name ground variables as `loci ground` does:
-// category(R1), shape(R1), count(book,R1).
+// category(R1), shape(place3), count(book,R1).
 #pragma once
 
 #include <cstddef>
