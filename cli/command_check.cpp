@@ -16,6 +16,7 @@ struct CheckCommand {
   void run() const {
     runReportingModelErrors([&] {
       const dsl::Model m = inputs.check();
+      inputs.timings.stage("write");
       if (json) {
         nlohmann::ordered_json j;
         j["ok"] = true;
@@ -25,12 +26,15 @@ struct CheckCommand {
         j["factors"] = m.factors.size();
         j["formulas"] = m.formulas.size();
         j["parameters_checked"] = !inputs.kb.empty();
+        inputs.timings.addTo(j);
         std::cout << j.dump(2) << "\n";
       } else {
         std::cout << "ok: " << m.program.sources.size() << " file(s), " << m.variables.size()
                   << " variable templates, " << m.factors.size() << " tables, " << m.formulas.size() << " formulas"
                   << (inputs.kb.empty() ? " (parameter references not checked: no --kb)" : "") << "\n";
       }
+      std::cout.flush();
+      inputs.timings.report();
     });
   }
 };

@@ -21,6 +21,7 @@ struct GroundCommand {
   void run() const {
     runReportingModelErrors([&] {
       const dsl::GroundModel g = inputs.ground();
+      inputs.timings.stage("write");
       if (!out.empty()) {
         const auto ext = std::filesystem::path(out).extension().string();
         if (ext != ".fg" && ext != ".uai") throw InvalidArgument("--out: expected a .fg or .uai file name, got '" + out + "'");
@@ -30,14 +31,15 @@ struct GroundCommand {
       }
       if (json) {
         auto j = g.report.toJson();
+        inputs.timings.addTo(j);
         std::cout << j.dump(2) << "\n";
-        return;
-      }
-      if (report) {
+      } else if (report) {
         g.report.print(std::cout);
       } else {
         std::cout << g.graph.numVariables() << " variables, " << g.graph.numFactors() << " factors\n";
       }
+      std::cout.flush();
+      inputs.timings.report();
     });
   }
 };

@@ -1,9 +1,13 @@
-// `loci infer FILE`: marginals, log Z and MAP of a .uai or .fg model.
+// `loci infer FILE`: marginals, log Z and MAP of a .uai or .fg model (of the --query
+// variables only, when given), with the stage times under --timings.
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <map>
+#include <sstream>
 
 #include "cli/command_registry.h"
+#include "cli/timings_option.h"
 #include "engine/base/error.h"
 #include "engine/inference.h"
 #include "engine/io/model_file.h"
@@ -22,11 +26,54 @@ struct InferArgs {
   double damping = 0.0, tol = 1e-9, maxSeconds = 0.0, maxClique = double(std::size_t{1} << 27);
   std::size_t maxIter = 10000, threads = 1;
   bool map = false, json = false, logDomain = false;
+  std::vector<std::string> queries;
+  IoLimits io;
+  TimingsOption timings;
 };
 
+// The variables --query names (a name, else a numeric id); all when none is given.
+std::vector<VarId> queriedIds(const InferArgs& a, const FactorGraph& g) {
+  std::vector<VarId> ids;
+  for (const std::string& q : a.queries) {
+    auto v = g.find(q);
+    if (!v && !q.empty() && q.find_first_not_of("0123456789") == std::string::npos && q.size() < 10 &&
+        std::stoul(q) < g.numVariables())
+      v = static_cast<VarId>(std::stoul(q));
+    if (!v) throw CLI::ValidationError("--query", "the model has no variable named '" + q + "' (nor one of that id)");
+    ids.push_back(*v);
+  }
+  if (ids.empty())
+    for (VarId v = 0; v < g.numVariables(); ++v) ids.push_back(v);
+  return ids;
+}
+
+// The text report; with --query, the summary and the queried variables' lines only.
+void printResult(const InferenceResult& r, const FactorGraph& g, const InferArgs& a, const std::vector<VarId>& ids) {
+  if (a.queries.empty()) {
+    r.print(std::cout, &g);
+    return;
+  }
+  InferenceResult summary = r;
+  summary.marginals.clear();
+  std::ostringstream head;
+  summary.print(head, &g);
+  std::cout << head.str() << std::fixed << std::setprecision(6);
+  for (VarId v : ids) {
+    const Variable& var = g.variable(v);
+    std::cout << "  " << std::left << std::setw(24) << var.name() << std::right;
+    for (std::size_t s = 0; s < var.card() && v < r.marginals.size(); ++s)
+      std::cout << " " << var.states()[s] << "=" << r.marginals[v][s];
+    if (r.map && v < r.map->assignment.size()) std::cout << "   map: " << var.states()[r.map->assignment[v]];
+    std::cout << "\n";
+  }
+  std::cout << std::defaultfloat;
+}
+
 void runInfer(const InferArgs& a) {
-  const FactorGraph g = readModelFile(a.model);
-  const Evidence e = a.evidence.empty() ? Evidence{} : readEvidenceFile(a.evidence, g);
+  a.timings.stage("read");
+  const FactorGraph g = readModelFile(a.model, a.io);
+  const Evidence e = a.evidence.empty() ? Evidence{} : readEvidenceFile(a.evidence, g, a.io);
+  const std::vector<VarId> ids = queriedIds(a, g);
   InferOptions o;
   o.method = a.method;
   o.map = a.map;
@@ -52,7 +99,9 @@ void runInfer(const InferArgs& a) {
                 << "), " << static_cast<long>(p.seconds) << " s\n";
     };
   }
+  a.timings.stage("solve");
   const InferenceResult r = infer(g, e, o);
+  a.timings.stage("write");
   if (!a.answers.empty()) {
     std::ofstream mar(a.answers + ".MAR");
     UaiAnswers::writeMar(mar, r.marginals);
@@ -67,13 +116,19 @@ void runInfer(const InferArgs& a) {
     if (!mar) throw Error("cannot write " + a.answers + ".MAR");
   }
   if (a.json) {
-    std::cout << resultToJson(r, g).dump(2) << "\n";
+    writeResultJson(std::cout, r, g, &ids, [&] {
+      nlohmann::ordered_json j;
+      a.timings.addTo(j);
+      return j;
+    });
   } else {
     std::cout << a.model << ": " << g.numVariables() << " variables, " << g.numFactors() << " factors";
     if (!e.empty()) std::cout << ", evidence " << e.describe(g);
     std::cout << "\n";
-    r.print(std::cout, &g);
+    printResult(r, g, a, ids);
   }
+  std::cout.flush();
+  a.timings.report();
   if (r.map && !r.map->feasible)
     std::cerr << "loci: warning: the MAP assignment found has probability zero (infeasible)\n";
 }
@@ -128,6 +183,14 @@ const CommandRegistrar registrar([](CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--map", args->map, "Also compute a MAP assignment");
   cmd->add_flag("--json", args->json, "Print one JSON object");
+  cmd->add_option("--query", args->queries, "Print only these variables (names, or ids when no name matches)")
+      ->expected(1, -1);
+  cmd->add_option("--max-model-bytes", args->io.maxFileBytes, "Largest model or evidence file read, in bytes")
+      ->capture_default_str();
+  cmd->add_option("--max-model-memory", args->io.maxMemoryBytes,
+                  "Memory budget of the model read (tables and variables), in bytes (docs/limits.md)")
+      ->capture_default_str();
+  args->timings.addTo(*cmd);
   cmd->add_option("--uai-answers", args->answers, "Also write PREFIX.MAR, PREFIX.PR (log10 Z) and PREFIX.MAP");
   cmd->callback([args] { runInfer(*args); });
 });

@@ -49,6 +49,7 @@ struct LearnCommand {
   void run() const {
     runReportingModelErrors([&] {
       learn::LearnerParams p = params();
+      inputs.timings.stage("read");
       const auto ps = inputs.parameters();
       const dsl::Model model = dsl::checkModel(dsl::loadModels(inputs.models), fromScratch ? nullptr : ps.get());
       const learn::LearningData records = learn::LearningData::fromFile(data);
@@ -65,6 +66,7 @@ struct LearnCommand {
         std::cerr << ", " << static_cast<long>(pr.seconds) << " s\n";
       };
       learn::LearnResult r;
+      inputs.timings.stage("solve");
       try {
         r = learn::Learner(p).learn(model, defaults.get(), ps.get(), records);
       } catch (const DataError& e) {
@@ -72,13 +74,18 @@ struct LearnCommand {
         if (e.file().empty() && e.path().rfind("/records", 0) == 0) throw e.inFile(data);
         throw;
       }
+      inputs.timings.stage("write");
       learn::writeLearnedParametersFile(out, r, learn::LearnedParametersSource{inputs.models, data, inputs.kb});
       if (json) {
-        std::cout << r.toJson().dump(2) << "\n";
-        return;
+        auto j = r.toJson();
+        inputs.timings.addTo(j);
+        std::cout << j.dump(2) << "\n";
+      } else {
+        r.print(std::cout);
+        std::cout << "wrote " << out << "\n";
       }
-      r.print(std::cout);
-      std::cout << "wrote " << out << "\n";
+      std::cout.flush();
+      inputs.timings.report();
     });
   }
 };

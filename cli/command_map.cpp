@@ -13,6 +13,7 @@
 
 #include "cli/command_registry.h"
 #include "cli/map_inputs.h"
+#include "cli/timings_option.h"
 #include "kb/default/knowledge_base.h"
 #include "map/conceptual_map.h"
 #include "sim/map_demo.h"
@@ -31,6 +32,7 @@ struct RunOptions {
   std::vector<std::string> kb;
   std::string instances;
   bool json = false;
+  TimingsOption timings;
 };
 
 void runDemo(const DemoOptions& o) {
@@ -65,20 +67,27 @@ void runDemo(const DemoOptions& o) {
 }
 
 void runMap(const RunOptions& o) {
+  o.timings.stage("read");
   const KnowledgeBase kb = KnowledgeBase::load(o.kb);
   UpdateReport u;
+  o.timings.stage("solve");  // reading the instances, grounding and inference together
   const std::unique_ptr<ConceptualMap> loaded = loadMap(kb, o.instances, &u);
   const ConceptualMap& map = *loaded;
+  o.timings.stage("write");
   const MapReport rep = MapReport::of(map, nullptr, {u.milliseconds});
   if (o.json) {
-    std::cout << rep.toJson().dump(2) << "\n";
-    return;
+    auto j = rep.toJson();
+    o.timings.addTo(j);
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << "knowledge: ";
+    for (std::size_t i = 0; i < kb.files().size(); ++i) std::cout << (i ? " + " : "") << kb.files()[i];
+    std::cout << "\ninstances: " << o.instances << " (" << map.state().instance().numPlaces() << " places, "
+              << map.areas().size() << " areas)\n";
+    rep.print(std::cout);
   }
-  std::cout << "knowledge: ";
-  for (std::size_t i = 0; i < kb.files().size(); ++i) std::cout << (i ? " + " : "") << kb.files()[i];
-  std::cout << "\ninstances: " << o.instances << " (" << map.state().instance().numPlaces() << " places, "
-            << map.areas().size() << " areas)\n";
-  rep.print(std::cout);
+  std::cout.flush();
+  o.timings.report();
 }
 
 const CommandRegistrar registrar([](CLI::App& app) {
@@ -97,6 +106,7 @@ const CommandRegistrar registrar([](CLI::App& app) {
   r->add_option("--kb", run->kb, "knowledge files, generic first (later files override)")->required()->expected(1, -1);
   r->add_option("--instances", run->instances, "instance JSON file (docs/map-instances-json.md)")->required();
   r->add_flag("--json", run->json, "print JSON instead of a table");
+  run->timings.addTo(*r);
   r->callback([run]() { runMap(*run); });
 });
 

@@ -34,9 +34,17 @@ struct QueryCommand {
       InferOptions options;
       options.method = method;
       options.map = map;
+      inputs.timings.stage("solve");
       const InferenceResult r = infer(g.graph, Evidence{}, options);
+      inputs.timings.stage("write");
       if (json) {
-        std::cout << resultToJson(r, g.graph, &ids).dump(2) << "\n";
+        writeResultJson(std::cout, r, g.graph, &ids, [&] {
+          nlohmann::ordered_json j;
+          inputs.timings.addTo(j);
+          return j;
+        });
+        std::cout.flush();
+        inputs.timings.report();
         return;
       }
       for (VarId v : ids) {
@@ -48,6 +56,8 @@ struct QueryCommand {
         std::cout << "\n";
       }
       if (r.logZ) std::cout << "log Z = " << std::setprecision(6) << *r.logZ << " (" << r.method << ")\n";
+      std::cout.flush();
+      inputs.timings.report();
     });
   }
 };

@@ -46,6 +46,7 @@ struct SampleCommand {
     runReportingModelErrors([&] {
       const dsl::GroundModel g = inputs.ground();
       const std::set<VarId> leftOut = hidden(g);
+      inputs.timings.stage("solve");
       learn::ModelSamplerParams p;
       p.seed = seed;
       p.gibbs.burnIn = burnIn;
@@ -64,12 +65,14 @@ struct SampleCommand {
           std::cerr << "loci sample: " << i + 1 << "/" << records << " records\n";
         }
       }
+      inputs.timings.stage("write");
       std::ofstream f(out);
       if (!f) throw InvalidArgument("--out: cannot write '" + out + "'");
       f << data.toJson().dump(1) << "\n";
       std::cout << "wrote " << records << " records of " << g.graph.numVariables() - leftOut.size() << " variables to " << out
                 << " (" << sampler.forwardComponents() << " components forward, " << sampler.exactComponents()
                 << " exact, " << sampler.gibbsComponents() << " by Gibbs)\n";
+      inputs.timings.report();
     });
   }
 };

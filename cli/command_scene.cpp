@@ -9,6 +9,7 @@
 #include <string>
 
 #include "cli/command_registry.h"
+#include "cli/timings_option.h"
 #include "perception/perception_json.h"
 #include "scene/scene_reasoner.h"
 
@@ -19,15 +20,26 @@ struct SceneOptions {
   std::string file;
   bool json = false;
   SceneMethod method = SceneMethod::Auto;
+  TimingsOption timings;
 };
 
 void runScene(const SceneOptions& o) {
+  o.timings.stage("read");
   const Scene scene = loadPerceptionFile(o.file);
   SceneReasonerParams p;
   p.method = o.method;
+  o.timings.stage("solve");  // grounding, perception and inference together
   const SceneReasoning result = SceneReasoner(p).run(scene);
-  if (o.json) std::cout << result.toJson().dump(2) << "\n";
-  else result.print(std::cout);
+  o.timings.stage("write");
+  if (o.json) {
+    auto j = result.toJson();
+    o.timings.addTo(j);
+    std::cout << j.dump(2) << "\n";
+  } else {
+    result.print(std::cout);
+  }
+  std::cout.flush();
+  o.timings.report();
 }
 
 const CommandRegistrar registrar([](CLI::App& app) {
@@ -43,6 +55,7 @@ const CommandRegistrar registrar([](CLI::App& app) {
                   "constrained enumeration), approximate (loopy BP + local search)")
       ->transform(CLI::CheckedTransformer(methods, CLI::ignore_case))
       ->default_str("auto");
+  opts->timings.addTo(*cmd);
   cmd->callback([opts]() { runScene(*opts); });
 });
 

@@ -24,6 +24,7 @@ void ModelInputs::addOptions(CLI::App& cmd, bool withInstances) {
   cmd.add_option("--max-include-depth", limits.maxIncludeDepth, "Longest chain of included files")->capture_default_str();
   cmd.add_option("--max-range-states", limits.maxRangeStates, "Most states of a range domain lo..hi")->capture_default_str();
   cmd.add_option("--max-table-entries", limits.maxTableEntries, "Most entries of one table template")->capture_default_str();
+  timings.addTo(cmd);
 }
 
 std::unique_ptr<dsl::ParameterSet> ModelInputs::parameters() const {
@@ -47,13 +48,16 @@ std::unique_ptr<dsl::ParameterSet> ModelInputs::parameters() const {
 }
 
 dsl::Model ModelInputs::check() const {
+  timings.stage("read");
   auto ps = parameters();
   return dsl::checkModel(dsl::loadModels(models, limits), ps.get(), limits);
 }
 
 dsl::GroundModel ModelInputs::ground() const {
+  timings.stage("read");
   auto ps = parameters();
   const dsl::Model model = dsl::checkModel(dsl::loadModels(models, limits), ps.get(), limits);
+  timings.stage("ground");
   return dsl::Grounder().ground(model, dsl::Instances::fromFile(instances), ps.get());
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/timings_option.h"
 #include "dsl/ground/ground_model.h"
 #include "dsl/parser/dsl_limits.h"
 #include "dsl/semantic/model.h"
@@ -23,9 +24,10 @@ struct ModelInputs {
   std::vector<std::string> kb;
   std::string instances;
   dsl::DslLimits limits;  // raised by --max-nesting, --max-model-bytes, ... (docs/limits.md)
+  TimingsOption timings;  // --timings: check() times "read", ground() "read" and "ground"
 
-  // Registers MODEL..., --kb and the limit flags on `cmd` (and --instances when
-  // `withInstances`).
+  // Registers MODEL..., --kb, the limit flags and --timings on `cmd` (and --instances
+  // when `withInstances`).
   void addOptions(CLI::App& cmd, bool withInstances);
   // Parses, follows includes and runs the semantic pass (checking parameter paths
   // when --kb is given).

@@ -1,11 +1,11 @@
 #include "engine/io/fg_format.h"
 
 #include <algorithm>
-#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <fstream>
 #include <istream>
+#include <iterator>
 #include <limits>
 #include <ostream>
 #include <string_view>
@@ -13,35 +13,22 @@
 #include <vector>
 
 #include "engine/base/error.h"
+#include "engine/io/text_tokens.h"
 
 namespace loci {
 
 namespace {
 
-// Whitespace-separated tokens with the line each one is on. Comment lines are only
-// allowed before the first token.
-class TokenReader {
+// Reads sizes and numbers off the shared tokenizer with .fg's messages; an error
+// names the token just read. `what` is built lazily: only an error needs it.
+class FgTokens {
  public:
-  TokenReader(std::istream& in, std::string source) : in_(in), source_(std::move(source)) {}
-
-  // Next token (valid until the next call); throws at end of input, naming what was
-  // expected. `what` is built lazily: only an error needs it.
-  template <class What> std::string_view next(const What& what) {
-    if (!fill())
-      throw FormatError(source_, std::max<std::size_t>(line_, 1), "unexpected end of file, expected " + what());
-    const std::string_view t(line_str_.data() + pos_, tokenEnd() - pos_);
-    pos_ += t.size();
-    tokenLine_ = line_;
-    return t;
-  }
-  bool atEnd() { return !fill(); }
-  std::size_t line() const { return tokenLine_; }
-  const std::string& source() const { return source_; }
-
-  [[noreturn]] void fail(const std::string& what) const { throw FormatError(source_, tokenLine_, what); }
+  explicit FgTokens(TextTokens t) : t_(std::move(t)) {}
+  TextTokens& tokens() { return t_; }
+  [[noreturn]] void fail(const std::string& what) const { t_.failAt(t_.lastPosition(), what); }
 
   template <class What> std::size_t nextSize(const What& what) {
-    const std::string_view t = next(what);
+    const std::string_view t = t_.take([&] { return what(); });
     std::size_t v = 0;
     const auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
     if (ec != std::errc() || p != t.data() + t.size())
@@ -49,7 +36,7 @@ class TokenReader {
     return v;
   }
   template <class What> double nextDouble(const What& what) {
-    const std::string_view t = next(what);
+    const std::string_view t = t_.take([&] { return what(); });
     double v = 0;
     const auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
     if (ec != std::errc() || p != t.data() + t.size())
@@ -58,37 +45,7 @@ class TokenReader {
   }
 
  private:
-  std::size_t tokenEnd() const {
-    std::size_t e = pos_;
-    while (e < line_str_.size() && !std::isspace(static_cast<unsigned char>(line_str_[e]))) ++e;
-    return e;
-  }
-  // Advances to the next token; false at end of input.
-  bool fill() {
-    for (;;) {
-      while (pos_ < line_str_.size() && std::isspace(static_cast<unsigned char>(line_str_[pos_]))) ++pos_;
-      if (pos_ < line_str_.size()) {
-        if (line_str_[pos_] == '#') {
-          if (seenToken_) throw FormatError(source_, line_, "comment after the header ('#' lines must come first)");
-          pos_ = line_str_.size();
-          continue;
-        }
-        seenToken_ = true;
-        return true;
-      }
-      if (!std::getline(in_, line_str_)) return false;
-      ++line_;
-      pos_ = 0;
-    }
-  }
-
-  std::istream& in_;
-  std::string source_;
-  std::string line_str_;
-  std::size_t pos_ = 0;
-  std::size_t line_ = 0;
-  std::size_t tokenLine_ = 0;
-  bool seenToken_ = false;
+  TextTokens t_;
 };
 
 struct RawFactor {
@@ -103,58 +60,66 @@ bool canonicalLabel(const std::string& s) {
   return s == "0" || s[0] != '0';
 }
 
-}  // namespace
+// One factor block: its scope, cardinalities (checked against the other factors')
+// and listed entries, with the table's size charged to the budget before it is made.
+void readFactor(FgTokens& tr, RawFactor& r, std::size_t f,
+                std::unordered_map<std::size_t, std::pair<std::size_t, std::size_t>>& cardOf) {
+  TextTokens& t = tr.tokens();
+  auto fnName = [f] { return "factor " + std::to_string(f); };
+  auto of = [&](const char* what) { return [what, &fnName] { return what + fnName(); }; };
+  const std::size_t k = tr.nextSize(of("the number of variables of "));
+  t.needTokens(k, 2, fnName() + ": the number of variables");
+  r.labels.resize(k);
+  r.cards.resize(k);
+  for (std::size_t i = 0; i < k; ++i) {
+    r.labels[i] = tr.nextSize(of("a variable label of "));
+    for (std::size_t j = 0; j < i; ++j)
+      if (r.labels[j] == r.labels[i]) tr.fail(fnName() + " lists variable " + std::to_string(r.labels[i]) + " twice");
+  }
+  std::size_t size = 1;
+  for (std::size_t i = 0; i < k; ++i) {
+    const std::size_t c = tr.nextSize(of("a cardinality of "));
+    if (c == 0) tr.fail(fnName() + ": variable " + std::to_string(r.labels[i]) + " has cardinality 0");
+    auto [it, fresh] = cardOf.emplace(r.labels[i], std::make_pair(c, t.lastPosition().line));
+    if (!fresh && it->second.first != c)
+      tr.fail(fnName() + ": variable " + std::to_string(r.labels[i]) + " has cardinality " + std::to_string(c) +
+              ", but " + std::to_string(it->second.first) + " on line " + std::to_string(it->second.second));
+    if (size > (std::size_t{1} << 40) / c) tr.fail(fnName() + ": table too large");
+    size *= c;
+    r.cards[i] = c;
+    if (fresh) t.charge(64.0 + 32.0 * static_cast<double>(c), "variable " + std::to_string(r.labels[i]));
+  }
+  // The table and the bitmap of listed entries.
+  t.charge(8.125 * static_cast<double>(size), "the table of " + fnName() + " (" + std::to_string(size) + " entries)");
+  const std::size_t m = tr.nextSize(of("the number of entries of "));
+  if (m > size) tr.fail(fnName() + " lists " + std::to_string(m) + " entries but its table has " + std::to_string(size));
+  t.needTokens(m, 2, fnName() + ": the number of entries");
+  r.values.assign(size, 0.0);
+  std::vector<bool> seen(size, false);
+  for (std::size_t e = 0; e < m; ++e) {
+    const std::size_t idx = tr.nextSize(of("an entry index of "));
+    if (idx >= size)
+      tr.fail(fnName() + ": entry index " + std::to_string(idx) + " out of range (table has " + std::to_string(size) +
+              " entries)");
+    if (seen[idx]) tr.fail(fnName() + ": entry index " + std::to_string(idx) + " listed twice");
+    seen[idx] = true;
+    const double v = tr.nextDouble([&] { return "the value of entry " + std::to_string(idx) + " of " + fnName(); });
+    if (!std::isfinite(v) || v < 0.0) tr.fail(fnName() + ": entry value must be finite and >= 0");
+    r.values[idx] = v;
+  }
+}
 
-FactorGraph readFg(std::istream& in, const std::string& source) {
-  TokenReader tr(in, source);
+FactorGraph readFgTokens(TextTokens tokens) {
+  FgTokens tr(std::move(tokens));
+  TextTokens& t = tr.tokens();
   auto text = [](const char* s) { return [s] { return std::string(s); }; };
   const std::size_t nf = tr.nextSize(text("the number of factors"));
+  t.needTokens(nf, 2, "the number of factors");  // a variable count and an entry count each
   std::vector<RawFactor> raw(nf);
   std::unordered_map<std::size_t, std::pair<std::size_t, std::size_t>> cardOf;  // label -> (card, line)
-  for (std::size_t f = 0; f < nf; ++f) {
-    RawFactor& r = raw[f];
-    auto fnName = [f] { return "factor " + std::to_string(f); };
-    auto of = [&](const char* what) { return [what, &fnName] { return what + fnName(); }; };
-    const std::size_t k = tr.nextSize(of("the number of variables of "));
-    r.labels.resize(k);
-    r.cards.resize(k);
-    for (std::size_t i = 0; i < k; ++i) {
-      r.labels[i] = tr.nextSize(of("a variable label of "));
-      for (std::size_t j = 0; j < i; ++j)
-        if (r.labels[j] == r.labels[i])
-          tr.fail(fnName() + " lists variable " + std::to_string(r.labels[i]) + " twice");
-    }
-    std::size_t size = 1;
-    for (std::size_t i = 0; i < k; ++i) {
-      const std::size_t c = tr.nextSize(of("a cardinality of "));
-      if (c == 0) tr.fail(fnName() + ": variable " + std::to_string(r.labels[i]) + " has cardinality 0");
-      auto [it, fresh] = cardOf.emplace(r.labels[i], std::make_pair(c, tr.line()));
-      if (!fresh && it->second.first != c)
-        tr.fail(fnName() + ": variable " + std::to_string(r.labels[i]) + " has cardinality " + std::to_string(c) +
-                ", but " + std::to_string(it->second.first) + " on line " + std::to_string(it->second.second));
-      if (size > (std::size_t{1} << 40) / c) tr.fail(fnName() + ": table too large");
-      size *= c;
-      r.cards[i] = c;
-    }
-    const std::size_t m = tr.nextSize(of("the number of entries of "));
-    if (m > size)
-      tr.fail(fnName() + " lists " + std::to_string(m) + " entries but its table has " + std::to_string(size));
-    r.values.assign(size, 0.0);
-    std::vector<bool> seen(size, false);
-    for (std::size_t e = 0; e < m; ++e) {
-      const std::size_t idx = tr.nextSize(of("an entry index of "));
-      if (idx >= size)
-        tr.fail(fnName() + ": entry index " + std::to_string(idx) + " out of range (table has " + std::to_string(size) +
-                " entries)");
-      if (seen[idx]) tr.fail(fnName() + ": entry index " + std::to_string(idx) + " listed twice");
-      seen[idx] = true;
-      const double v = tr.nextDouble([&] { return "the value of entry " + std::to_string(idx) + " of " + fnName(); });
-      if (!std::isfinite(v) || v < 0.0) tr.fail(fnName() + ": entry value must be finite and >= 0");
-      r.values[idx] = v;
-    }
-  }
-  if (!tr.atEnd()) {
-    tr.next(text(""));
+  for (std::size_t f = 0; f < nf; ++f) readFactor(tr, raw[f], f, cardOf);
+  if (!t.atEnd()) {
+    t.word("");
     tr.fail("unexpected text after the last factor");
   }
 
@@ -173,10 +138,15 @@ FactorGraph readFg(std::istream& in, const std::string& source) {
   return g;
 }
 
-FactorGraph readFgFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw FormatError(path, 0, "cannot open file");
-  return readFg(in, path);
+}  // namespace
+
+FactorGraph readFg(std::istream& in, const std::string& source, const IoLimits& limits) {
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return readFgTokens(TextTokens(std::move(text), source, limits, true));
+}
+
+FactorGraph readFgFile(const std::string& path, const IoLimits& limits) {
+  return readFgTokens(TextTokens::fromFile(path, limits, true));
 }
 
 void writeFg(std::ostream& out, const FactorGraph& g) {

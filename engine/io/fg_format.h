@@ -14,7 +14,7 @@
 // Reading: variable i of the graph is the i-th smallest label (numerically), named by
 // the label as written ("7"), with states "0", "1", ...; factors keep the file's order.
 // A label's cardinality must agree across factors. Every error throws FormatError
-// naming the file and the line.
+// naming the file, line and column.
 //
 // Writing: a variable's label is its name when every name is a canonical non-negative
 // integer and the names increase with the VarId (the graphs the reader makes);
@@ -27,12 +27,14 @@
 #include <string>
 
 #include "engine/graph/factor_graph.h"
+#include "engine/io/io_limits.h"
 
 namespace loci {
 
-// `source` names the stream in error messages.
-FactorGraph readFg(std::istream& in, const std::string& source);
-FactorGraph readFgFile(const std::string& path);
+// `source` names the stream in error messages. Sizes are checked against the bytes
+// left and `limits` before they are allocated.
+FactorGraph readFg(std::istream& in, const std::string& source, const IoLimits& limits = {});
+FactorGraph readFgFile(const std::string& path, const IoLimits& limits = {});
 
 void writeFg(std::ostream& out, const FactorGraph& g);
 void writeFgFile(const std::string& path, const FactorGraph& g);

@@ -45,10 +45,10 @@ ModelFormat modelFormatOf(const std::string& path) {
   throw FormatError(path, 0, "unknown model format (expected a .uai or .fg file)");
 }
 
-FactorGraph readModelFile(const std::string& path) {
+FactorGraph readModelFile(const std::string& path, const IoLimits& limits) {
   switch (modelFormatOf(path)) {
-    case ModelFormat::Uai: return UaiFormat::read(path).graph;
-    case ModelFormat::Fg: return readFgFile(path);
+    case ModelFormat::Uai: return UaiFormat::read(path, limits).graph;
+    case ModelFormat::Fg: return readFgFile(path, limits);
   }
   throw FormatError(path, 0, "unknown model format");
 }
@@ -60,9 +60,9 @@ void writeModelFile(const std::string& path, const FactorGraph& g) {
   }
 }
 
-Evidence readEvidenceFile(const std::string& path, const FactorGraph& g) {
+Evidence readEvidenceFile(const std::string& path, const FactorGraph& g, const IoLimits& limits) {
   if (endsWith(path, ".json")) return readJsonEvidence(path, g);
-  return UaiFormat::readEvidence(path, g);
+  return UaiFormat::readEvidence(path, g, limits);
 }
 
 }  // namespace loci

@@ -9,6 +9,7 @@
 
 #include "engine/graph/evidence.h"
 #include "engine/graph/factor_graph.h"
+#include "engine/io/io_limits.h"
 
 namespace loci {
 
@@ -16,8 +17,8 @@ enum class ModelFormat { Uai, Fg };
 
 // Throws FormatError for an unknown extension or a malformed file.
 ModelFormat modelFormatOf(const std::string& path);
-FactorGraph readModelFile(const std::string& path);
+FactorGraph readModelFile(const std::string& path, const IoLimits& limits = {});
 void writeModelFile(const std::string& path, const FactorGraph& g);
-Evidence readEvidenceFile(const std::string& path, const FactorGraph& g);
+Evidence readEvidenceFile(const std::string& path, const FactorGraph& g, const IoLimits& limits = {});
 
 }  // namespace loci

@@ -1,9 +1,12 @@
 // The JSON form of an inference result, shared by `loci infer` and `loci query`:
 // { "method", "log_z" (natural log or null), "marginals": {name: [p...]},
 //   "map": {name: state index} (when present), "map_log_probability", "map_feasible",
-//   "converged", "stop_reason", "iterations", "max_diff", "seconds" }.
+//   "converged", "stop_reason", "iterations", "max_diff", "updates" (when counted),
+//   "stages" (when several), "seconds" }, variables in VarId order.
 #pragma once
 
+#include <functional>
+#include <iosfwd>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -16,5 +19,12 @@ namespace loci {
 // Variables listed in `only` (ids) when given, all otherwise.
 nlohmann::ordered_json resultToJson(const InferenceResult& r, const FactorGraph& g,
                                     const std::vector<VarId>* only = nullptr);
+
+// The same object written as resultToJson(...).dump(2) would print it, streamed: time
+// and memory linear in the output, however many variables. The members `tail` returns
+// (called once the rest is written, so it may time the writing) come last.
+void writeResultJson(std::ostream& os, const InferenceResult& r, const FactorGraph& g,
+                     const std::vector<VarId>* only = nullptr,
+                     const std::function<nlohmann::ordered_json()>& tail = {});
 
 }  // namespace loci

@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "engine/base/error.h"
-#include "engine/io/uai_tokens.h"
+#include "engine/io/text_tokens.h"
 
 namespace loci {
 
@@ -25,13 +25,13 @@ std::string slurp(const std::string& path) {
   return ss.str();
 }
 
-void header(UaiTokens& t, const std::string& expected) {
+void header(TextTokens& t, const std::string& expected) {
   const std::size_t line = t.line();
   const std::string w(t.word(expected.c_str()));
   if (w != expected) throw FormatError(t.name(), line, "expected '" + expected + "', found '" + w + "'");
 }
 
-void noTrailing(UaiTokens& t) {
+void noTrailing(TextTokens& t) {
   if (t.atEnd()) return;
   const std::size_t line = t.line();
   throw FormatError(t.name(), line, "unexpected text after the answer: '" + std::string(t.word("")) + "'");
@@ -68,14 +68,16 @@ double UaiAnswers::readPrLog10(const std::string& path) { return parsePrLog10(sl
 std::vector<std::size_t> UaiAnswers::readMap(const std::string& path) { return parseMap(slurp(path), path); }
 
 std::vector<std::vector<double>> UaiAnswers::parseMar(const std::string& text, const std::string& name) {
-  UaiTokens t(text, name);
+  TextTokens t(text, name);
   header(t, "MAR");
   const std::size_t n = t.count("the number of variables", kMax);
+  t.needTokens(n, 2, "the number of variables");
   std::vector<std::vector<double>> out(n);
   for (auto& m : out) {
     const std::size_t line = t.line();
     const std::size_t card = t.count("a cardinality", kMax);
     if (card == 0) throw FormatError(name, line, "a variable has cardinality 0");
+    t.needTokens(card, 1, "a cardinality");
     m.resize(card);
     for (double& p : m) {
       const std::size_t pl = t.line();
@@ -88,7 +90,7 @@ std::vector<std::vector<double>> UaiAnswers::parseMar(const std::string& text, c
 }
 
 double UaiAnswers::parsePrLog10(const std::string& text, const std::string& name) {
-  UaiTokens t(text, name);
+  TextTokens t(text, name);
   header(t, "PR");
   // log10 Z is -inf for Z = 0; strtod reads "-inf" as well as numbers.
   const std::size_t line = t.line();
@@ -102,9 +104,10 @@ double UaiAnswers::parsePrLog10(const std::string& text, const std::string& name
 }
 
 std::vector<std::size_t> UaiAnswers::parseMap(const std::string& text, const std::string& name) {
-  UaiTokens t(text, name);
+  TextTokens t(text, name);
   header(t, "MAP");
   const std::size_t n = t.count("the number of variables", kMax);
+  t.needTokens(n, 1, "the number of variables");
   std::vector<std::size_t> out(n);
   for (auto& s : out) s = t.count("a state", kMax);
   noTrailing(t);

@@ -6,10 +6,9 @@
 #include <iomanip>
 #include <limits>
 #include <ostream>
-#include <sstream>
 
 #include "engine/base/error.h"
-#include "engine/io/uai_tokens.h"
+#include "engine/io/text_tokens.h"
 
 namespace loci {
 
@@ -34,92 +33,108 @@ double cptError(const Factor& f, std::size_t childPos) {
   return worst;
 }
 
+// Bytes a variable of `card` states is charged (its name and state names).
+double variableBytes(std::size_t card) { return 64.0 + 32.0 * static_cast<double>(card); }
+
 }  // namespace
 
-UaiModel UaiFormat::read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FormatError(path, 0, "cannot open the file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse(ss.str(), path);
+UaiModel UaiFormat::read(const std::string& path, const IoLimits& limits) {
+  return parseTokens(TextTokens::fromFile(path, limits));
 }
 
-UaiModel UaiFormat::parse(const std::string& text, const std::string& name) {
-  UaiTokens t(text, name);
+UaiModel UaiFormat::parse(const std::string& text, const std::string& name, const IoLimits& limits) {
+  return parseTokens(TextTokens(text, name, limits));
+}
+
+UaiModel UaiFormat::parseTokens(TextTokens&& t) {
   UaiModel m;
   {
-    const std::size_t line = t.line();
+    const auto at = t.position();
     const std::string type(t.word("the network type"));
     if (type == "MARKOV") m.type = UaiNetwork::Markov;
     else if (type == "BAYES") m.type = UaiNetwork::Bayes;
-    else throw FormatError(name, line, "expected MARKOV or BAYES, found '" + type + "'");
+    else t.failAt(at, "expected MARKOV or BAYES, found '" + type + "'");
   }
   const std::size_t n = t.count("the number of variables", std::numeric_limits<VarId>::max() - 1);
+  t.needTokens(n, 1, "the number of variables");
   std::vector<std::size_t> cards(n);
   for (std::size_t v = 0; v < n; ++v) {
-    const std::size_t line = t.line();
+    const auto at = t.position();
     cards[v] = t.count("a cardinality", kMaxCount);
-    if (cards[v] == 0) throw FormatError(name, line, "variable " + std::to_string(v) + " has cardinality 0");
+    if (cards[v] == 0) t.failAt(at, "variable " + std::to_string(v) + " has cardinality 0");
+    t.charge(variableBytes(cards[v]), "variable " + std::to_string(v) + " of cardinality " + std::to_string(cards[v]));
     m.graph.addVariable(Variable(std::to_string(v), cards[v]));
   }
   const std::size_t nf = t.count("the number of factors", kMaxCount);
-  std::vector<std::vector<VarId>> scopes(nf);
-  std::vector<std::size_t> scopeLines(nf);
-  for (std::size_t a = 0; a < nf; ++a) {
-    scopeLines[a] = t.line();
-    const std::size_t k = t.count("a scope size", n);
-    for (std::size_t i = 0; i < k; ++i) {
-      const std::size_t line = t.line();
-      const std::size_t v = t.count("a variable index", kMaxCount);
-      if (v >= n)
-        throw FormatError(name, line, "factor " + std::to_string(a) + " uses variable " + std::to_string(v) +
-                                          ", but there are only " + std::to_string(n) + " variables");
-      if (std::find(scopes[a].begin(), scopes[a].end(), v) != scopes[a].end())
-        throw FormatError(name, line, "factor " + std::to_string(a) + " lists variable " + std::to_string(v) + " twice");
-      scopes[a].push_back(static_cast<VarId>(v));
-    }
-    if (m.type == UaiNetwork::Bayes && k == 0)
-      throw FormatError(name, scopeLines[a], "BAYES factor " + std::to_string(a) + " has an empty scope");
-  }
-  for (std::size_t a = 0; a < nf; ++a) {
-    std::vector<std::size_t> fc;
-    for (VarId v : scopes[a]) fc.push_back(cards[v]);
-    std::size_t expected = 1;
-    for (std::size_t c : fc) {
-      if (expected > kMaxCount / c) t.fail("factor " + std::to_string(a) + " is too large");
-      expected *= c;
-    }
-    const std::size_t line = t.line();
-    const std::size_t count = t.count("a table entry count", kMaxCount);
-    if (count != expected)
-      throw FormatError(name, line, "factor " + std::to_string(a) + " has " + std::to_string(count) +
-                                        " entries, its scope needs " + std::to_string(expected));
-    std::vector<double> values(count);
-    for (double& x : values) {
-      const std::size_t vl = t.line();
-      x = t.real("a table entry");
-      if (x < 0) throw FormatError(name, vl, "factor " + std::to_string(a) + " has a negative entry");
-    }
-    // UAI's last-variable-fastest layout is first-variable-fastest on the reversed scope.
-    std::vector<VarId> rev(scopes[a].rbegin(), scopes[a].rend());
-    std::vector<std::size_t> revCards(fc.rbegin(), fc.rend());
-    Factor f(rev, revCards, std::move(values));
-    if (m.type == UaiNetwork::Bayes) {
-      const VarId child = scopes[a].back();
-      const double err = cptError(f, f.position(child));
-      if (err > 1e-3)
-        throw FormatError(name, line, "BAYES factor " + std::to_string(a) + " is not a conditional table of variable " +
-                                          std::to_string(child) + " (a row sums to 1 " +
-                                          (err > 0 ? "+/- " + std::to_string(err) : "") + ")");
-      m.cptChild.push_back(child);
-    }
-    m.graph.addFactor(std::move(f));
-  }
+  t.needTokens(nf, 2, "the number of factors");  // a scope size and an entry count each
+  const auto scopes = readScopes(t, m.type, n, nf);
+  for (std::size_t a = 0; a < nf; ++a) readTable(t, m, cards, scopes[a], a);
   if (!t.atEnd()) {
-    const std::size_t line = t.line();
-    throw FormatError(name, line, "unexpected text after the last factor table: '" + std::string(t.word("")) + "'");
+    const auto at = t.position();
+    t.failAt(at, "unexpected text after the last factor table: '" + std::string(t.word("")) + "'");
   }
   return m;
+}
+
+std::vector<std::vector<VarId>> UaiFormat::readScopes(TextTokens& t, UaiNetwork type, std::size_t n, std::size_t nf) {
+  std::vector<std::vector<VarId>> scopes(nf);
+  for (std::size_t a = 0; a < nf; ++a) {
+    const auto scopeAt = t.position();
+    const std::size_t k = t.count("a scope size", n);
+    t.needTokens(k, 1, "a scope size");
+    scopes[a].reserve(k);
+    for (std::size_t i = 0; i < k; ++i) {
+      const auto at = t.position();
+      const std::size_t v = t.count("a variable index", kMaxCount);
+      if (v >= n)
+        t.failAt(at, "factor " + std::to_string(a) + " uses variable " + std::to_string(v) + ", but there are only " +
+                         std::to_string(n) + " variables");
+      if (std::find(scopes[a].begin(), scopes[a].end(), v) != scopes[a].end())
+        t.failAt(at, "factor " + std::to_string(a) + " lists variable " + std::to_string(v) + " twice");
+      scopes[a].push_back(static_cast<VarId>(v));
+    }
+    if (type == UaiNetwork::Bayes && k == 0)
+      t.failAt(scopeAt, "BAYES factor " + std::to_string(a) + " has an empty scope");
+  }
+  return scopes;
+}
+
+void UaiFormat::readTable(TextTokens& t, UaiModel& m, const std::vector<std::size_t>& cards,
+                          const std::vector<VarId>& scope, std::size_t a) {
+  std::vector<std::size_t> fc;
+  fc.reserve(scope.size());
+  for (VarId v : scope) fc.push_back(cards[v]);
+  std::size_t expected = 1;
+  for (std::size_t c : fc) {
+    if (expected > kMaxCount / c) t.fail("factor " + std::to_string(a) + " is too large");
+    expected *= c;
+  }
+  const auto at = t.position();
+  const std::size_t count = t.count("a table entry count", kMaxCount);
+  if (count != expected)
+    t.failAt(at, "factor " + std::to_string(a) + " has " + std::to_string(count) + " entries, its scope needs " +
+                     std::to_string(expected));
+  t.needTokens(count, 1, "factor " + std::to_string(a) + ": a table entry count");
+  t.charge(8.0 * static_cast<double>(count), "the table of factor " + std::to_string(a));
+  std::vector<double> values(count);
+  for (double& x : values) {
+    x = t.real("a table entry");
+    if (x < 0) t.failAt(t.lastPosition(), "factor " + std::to_string(a) + " has a negative entry");
+  }
+  // UAI's last-variable-fastest layout is first-variable-fastest on the reversed scope.
+  std::vector<VarId> rev(scope.rbegin(), scope.rend());
+  std::vector<std::size_t> revCards(fc.rbegin(), fc.rend());
+  Factor f(std::move(rev), std::move(revCards), std::move(values));
+  if (m.type == UaiNetwork::Bayes) {
+    const VarId child = scope.back();
+    const double err = cptError(f, f.position(child));
+    if (err > 1e-3)
+      t.failAt(at, "BAYES factor " + std::to_string(a) + " is not a conditional table of variable " +
+                       std::to_string(child) + " (a row sums to 1 " + (err > 0 ? "+/- " + std::to_string(err) : "") +
+                       ")");
+    m.cptChild.push_back(child);
+  }
+  m.graph.addFactor(std::move(f));
 }
 
 void UaiFormat::write(std::ostream& os, const FactorGraph& g, UaiNetwork type, const std::vector<VarId>& cptChild) {
@@ -194,45 +209,45 @@ void UaiFormat::writeFile(const std::string& path, const FactorGraph& g, UaiNetw
   if (!out) throw Error("writing " + path + " failed");
 }
 
-Evidence UaiFormat::readEvidence(const std::string& path, const FactorGraph& g) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FormatError(path, 0, "cannot open the file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parseEvidence(ss.str(), g, path);
+Evidence UaiFormat::readEvidence(const std::string& path, const FactorGraph& g, const IoLimits& limits) {
+  return parseEvidenceTokens(TextTokens::fromFile(path, limits), g);
 }
 
-Evidence UaiFormat::parseEvidence(const std::string& text, const FactorGraph& g, const std::string& name) {
-  UaiTokens t(text, name);
+Evidence UaiFormat::parseEvidence(const std::string& text, const FactorGraph& g, const std::string& name,
+                                  const IoLimits& limits) {
+  return parseEvidenceTokens(TextTokens(text, name, limits), g);
+}
+
+Evidence UaiFormat::parseEvidenceTokens(TextTokens&& t, const FactorGraph& g) {
   Evidence e;
   if (t.atEnd()) return e;  // an empty file: no evidence
   // `k v x ...` has an odd number of tokens; the multi-sample form `1 k v x ...` even.
-  if (t.remaining() % 2 == 0) {
-    const std::size_t line = t.line();
+  const std::size_t tokens = t.remaining();
+  if (tokens % 2 == 0) {
+    const auto at = t.position();
     const std::size_t samples = t.count("the number of evidence samples", kMaxCount);
-    if (samples != 1)
-      throw FormatError(name, line, "expected one evidence sample, found " + std::to_string(samples));
+    if (samples != 1) t.failAt(at, "expected one evidence sample, found " + std::to_string(samples));
   }
-  const std::size_t line = t.line();
+  const auto at = t.position();
   const std::size_t k = t.count("the number of observed variables", g.numVariables());
-  if (t.remaining() != 2 * k)
-    throw FormatError(name, line, std::to_string(k) + " observed variables announced, but " +
-                                      std::to_string(t.remaining()) + " numbers follow (expected " +
-                                      std::to_string(2 * k) + ")");
+  const std::size_t left = tokens - (tokens % 2 == 0 ? 2 : 1);
+  if (left != 2 * k)
+    t.failAt(at, std::to_string(k) + " observed variables announced, but " + std::to_string(left) +
+                     " numbers follow (expected " + std::to_string(2 * k) + ")");
   for (std::size_t i = 0; i < k; ++i) {
-    const std::size_t vl = t.line();
+    const auto vAt = t.position();
     const std::size_t v = t.count("a variable index", kMaxCount);
     if (v >= g.numVariables())
-      throw FormatError(name, vl, "evidence on variable " + std::to_string(v) + ", but the model has " +
-                                      std::to_string(g.numVariables()) + " variables");
-    const std::size_t sl = t.line();
+      t.failAt(vAt, "evidence on variable " + std::to_string(v) + ", but the model has " +
+                        std::to_string(g.numVariables()) + " variables");
+    const auto sAt = t.position();
     const std::size_t s = t.count("a state", kMaxCount);
     const std::size_t card = g.variable(static_cast<VarId>(v)).card();
     if (s >= card)
-      throw FormatError(name, sl, "evidence state " + std::to_string(s) + " of variable " + std::to_string(v) +
-                                      " is out of range (" + std::to_string(card) + " states)");
+      t.failAt(sAt, "evidence state " + std::to_string(s) + " of variable " + std::to_string(v) +
+                        " is out of range (" + std::to_string(card) + " states)");
     if (e.hard().count(static_cast<VarId>(v)) && e.hard().at(static_cast<VarId>(v)) != s)
-      throw FormatError(name, vl, "variable " + std::to_string(v) + " is observed twice with different states");
+      t.failAt(vAt, "variable " + std::to_string(v) + " is observed twice with different states");
     e.clamp(static_cast<VarId>(v), s);
   }
   return e;

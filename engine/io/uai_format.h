@@ -21,8 +21,12 @@
 
 #include "engine/graph/evidence.h"
 #include "engine/graph/factor_graph.h"
+#include "engine/io/io_limits.h"
+
 
 namespace loci {
+
+class TextTokens;
 
 enum class UaiNetwork { Markov, Bayes };
 
@@ -34,9 +38,10 @@ struct UaiModel {
 
 class UaiFormat {
  public:
-  // Throw FormatError naming the file and line.
-  static UaiModel read(const std::string& path);
-  static UaiModel parse(const std::string& text, const std::string& name = "<uai>");
+  // Throw FormatError naming the file, line and column. Sizes are checked against the
+  // bytes left and `limits` before they are allocated.
+  static UaiModel read(const std::string& path, const IoLimits& limits = {});
+  static UaiModel parse(const std::string& text, const std::string& name = "<uai>", const IoLimits& limits = {});
 
   // Writes g (linear-space values, 17 significant digits). For BAYES, cptChild gives
   // each factor's child; when empty, the child is the scope variable (the highest id
@@ -47,10 +52,18 @@ class UaiFormat {
                         const std::vector<VarId>& cptChild = {});
 
   // Hard evidence for g's variables (indices and states checked against g).
-  static Evidence readEvidence(const std::string& path, const FactorGraph& g);
-  static Evidence parseEvidence(const std::string& text, const FactorGraph& g, const std::string& name = "<evid>");
+  static Evidence readEvidence(const std::string& path, const FactorGraph& g, const IoLimits& limits = {});
+  static Evidence parseEvidence(const std::string& text, const FactorGraph& g, const std::string& name = "<evid>",
+                                const IoLimits& limits = {});
   // Writes the hard clamps of e; soft evidence has no UAI form (InvalidArgument).
   static void writeEvidence(std::ostream& os, const Evidence& e);
+
+ private:
+  static UaiModel parseTokens(TextTokens&& t);
+  static std::vector<std::vector<VarId>> readScopes(TextTokens& t, UaiNetwork type, std::size_t n, std::size_t nf);
+  static void readTable(TextTokens& t, UaiModel& m, const std::vector<std::size_t>& cards,
+                        const std::vector<VarId>& scope, std::size_t a);
+  static Evidence parseEvidenceTokens(TextTokens&& t, const FactorGraph& g);
 };
 
 }  // namespace loci

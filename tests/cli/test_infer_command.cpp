@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "engine/exact/brute_force.h"
 #include "engine/io/fg_format.h"
@@ -129,6 +131,69 @@ TEST_F(InferCommand, RejectsUnknownOptionValues) {
   EXPECT_NE(testing::runCommand(testing::cli() + " infer " + uai + " --schedule sideways").exitCode, 0);
   EXPECT_NE(testing::runCommand(testing::cli() + " infer " + uai + " --damping 1.5").exitCode, 0);
   EXPECT_NE(testing::runCommand(testing::cli() + " infer /nonexistent.uai").exitCode, 0);
+}
+
+// --query prints only the named variables (by name, or by id when no name matches), in
+// both outputs, with the same marginals as the full run; an unknown name is a usage error.
+TEST_F(InferCommand, QueryPrintsOnlyTheNamedVariables) {
+  testing::RandomModels rm(11);
+  const std::string fg = (dir_ / "tree.fg").string();
+  writeFgFile(fg, rm.tree(6));
+  const FactorGraph g = readFgFile(fg);
+  const std::string first = g.variable(0).name(), last = g.variable(5).name();
+  const auto all = testing::runCommand(testing::cli() + " infer " + fg + " --json");
+  ASSERT_EQ(all.exitCode, 0) << all.err;
+  const auto full = nlohmann::json::parse(all.out);
+  const auto r = testing::runCommand(testing::cli() + " infer " + fg + " --json --query " + last + " " + first);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto j = nlohmann::ordered_json::parse(r.out);
+  ASSERT_EQ(j["marginals"].size(), 2u);
+  EXPECT_EQ(j["marginals"].begin().key(), last);  // the order asked for
+  EXPECT_EQ(nlohmann::json(j["marginals"][first]), full["marginals"][first]);
+  EXPECT_EQ(nlohmann::json(j["marginals"][last]), full["marginals"][last]);
+  const auto text = testing::runCommand(testing::cli() + " infer " + fg + " --query " + first);
+  ASSERT_EQ(text.exitCode, 0) << text.err;
+  EXPECT_NE(text.out.find("  " + first + " "), std::string::npos) << text.out;
+  EXPECT_EQ(text.out.find("  " + last + " "), std::string::npos) << text.out;
+  // A UAI model's variables are named by their ids.
+  const std::string uai = write("one.uai", "MARKOV\n2\n2 2\n1\n2 0 1\n4\n1 2 3 4\n");
+  const auto byId = testing::runCommand(testing::cli() + " infer " + uai + " --json --query 1");
+  ASSERT_EQ(byId.exitCode, 0) << byId.err;
+  EXPECT_EQ(nlohmann::json::parse(byId.out)["marginals"].size(), 1u);
+  const auto bad = testing::runCommand(testing::cli() + " infer " + fg + " --query nosuchvar");
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_NE(bad.err.find("'nosuchvar'"), std::string::npos) << bad.err;
+}
+
+// --timings: read, solve and write on stderr, and under "timings" in the JSON, which
+// is otherwise the library's resultToJson.
+TEST_F(InferCommand, TimingsOnStderrAndInTheJson) {
+  const std::string uai = write("one.uai", "MARKOV\n2\n2 2\n1\n2 0 1\n4\n1 2 3 4\n");
+  const auto r = testing::runCommand(testing::cli() + " infer " + uai + " --json --timings");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("loci: timings: read "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(" solve "), std::string::npos) << r.err;
+  const auto j = nlohmann::ordered_json::parse(r.out);
+  std::vector<std::string> stages;
+  for (const auto& [k, v] : j["timings"].items()) {
+    stages.push_back(k);
+    EXPECT_GE(v.get<double>(), 0.0);
+  }
+  EXPECT_EQ(stages, (std::vector<std::string>{"read", "solve", "write", "total"}));
+  const auto plain = testing::runCommand(testing::cli() + " infer " + uai + " --json");
+  EXPECT_FALSE(nlohmann::json::parse(plain.out).contains("timings"));
+  EXPECT_EQ(plain.err.find("timings"), std::string::npos);
+}
+
+// --max-model-memory lowers the budget: a model past it is refused at the table.
+TEST_F(InferCommand, MemoryBudgetFlag) {
+  const std::string uai = write("one.uai", "MARKOV\n2\n2 2\n1\n2 0 1\n4\n1 2 3 4\n");
+  EXPECT_EQ(testing::runCommand(testing::cli() + " infer " + uai + " --max-model-memory 1000").exitCode, 0);
+  const auto r = testing::runCommand(testing::cli() + " infer " + uai + " --max-model-memory 270");
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find(uai + ":6:1: the table of factor 0 would take the model past the memory budget of 270"),
+            std::string::npos)
+      << r.err;
 }
 
 }  // namespace

@@ -154,5 +154,34 @@ TEST(ReferenceMarginals, ReadsHeaderAndRows) {
   }
 }
 
+TEST(FgFormat, SizesAreCheckedBeforeAllocation) {
+  auto fails = [](const std::string& text, const IoLimits& limits = {}) -> std::string {
+    try {
+      std::istringstream in(text);
+      readFg(in, "t.fg", limits);
+    } catch (const FormatError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(fails("1\n\n1\n0\n2\n1\n0  x\n"), "t.fg:7:4: expected the value of entry 0 of factor 0 (a number), got 'x'");
+  EXPECT_NE(fails("1099511627776\n\n1\n0\n2\n0\n").find("t.fg:1:1: the number of factors 1099511627776 needs"),
+            std::string::npos);
+  // Only nonzero entries are listed, so a huge table is stopped by the budget.
+  EXPECT_NE(fails("1\n\n2\n0 1\n1048576 1048576\n0\n")
+                .find("t.fg:5:9: the table of factor 0 (1099511627776 entries) would take the model past"),
+            std::string::npos);
+  EXPECT_NE(fails("1\n\n1\n0\n1099511627776\n0\n").find("t.fg:5:1: variable 0 would take the model past"),
+            std::string::npos);
+  EXPECT_NE(fails("1\n\n1\n0\n2\n1099511627776\n0 1\n").find("t.fg:6:1: factor 0 lists 1099511627776 entries"),
+            std::string::npos);
+  IoLimits tight;
+  tight.maxMemoryBytes = 1000;
+  const std::string big = "1\n\n1\n0\n200\n1\n0 1\n";
+  EXPECT_EQ(fails(big), "");
+  EXPECT_NE(fails(big, tight).find("t.fg:5:1: variable 0 would take the model past the memory budget of 1000"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace loci

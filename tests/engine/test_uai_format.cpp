@@ -9,6 +9,7 @@
 
 #include "engine/exact/brute_force.h"
 #include "engine/base/error.h"
+#include "engine/io/positioned_format_error.h"
 #include "engine/io/uai_answers.h"
 #include "tests/support/random_models.h"
 
@@ -240,6 +241,48 @@ TEST(UaiAnswers, RoundTripsAndErrors) {
   EXPECT_EQ(line([] { UaiAnswers::parseMap("MAP\n2 0\n"); }), 2u);
   EXPECT_EQ(line([] { UaiAnswers::parseMap("MAR\n2 0 1\n"); }), 1u);
   EXPECT_EQ(UaiAnswers::parsePrLog10("PR\n-inf\n"), -std::numeric_limits<double>::infinity());
+}
+
+// Errors name the column too; sizes are checked against the bytes left and the memory
+// budget (IoLimits) before they are allocated.
+TEST(UaiFormat, SizesAreCheckedBeforeAllocation) {
+  auto fails = [](const std::string& text, const IoLimits& limits = {}) -> std::string {
+    try {
+      UaiFormat::parse(text, "m.uai", limits);
+    } catch (const FormatError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(fails("MARKOV\n2\n2  x\n0\n"), "m.uai:3:4: expected a cardinality (a non-negative integer), found 'x'");
+  EXPECT_NE(fails("MARKOV\n1000000000\n2 2\n").find("m.uai:2:1: the number of variables 1000000000 needs at least"),
+            std::string::npos);
+  EXPECT_NE(fails("MARKOV\n1\n2\n1099511627776\n").find("m.uai:4:1: the number of factors"), std::string::npos);
+  EXPECT_NE(fails("MARKOV\n1\n1099511627776\n0\n").find("m.uai:3:1: variable 0 of cardinality 1099511627776 would "
+                                                     "take the model past the memory budget"),
+            std::string::npos);
+  EXPECT_NE(fails("MARKOV\n2\n1048576 1048576\n1\n2 0 1\n1099511627776\n1\n")
+                .find("m.uai:6:1: factor 0: a table entry count 1099511627776 needs at least"),
+            std::string::npos);
+  // The budget is configurable: two binary variables (64 + 2 * 32 bytes each) and a
+  // four-entry table (32 bytes) take 288.
+  const std::string ok = "MARKOV\n2\n2 2\n1\n2 0 1\n4\n1 2 3 4\n";
+  IoLimits tight;
+  tight.maxMemoryBytes = 288;
+  EXPECT_EQ(fails(ok, tight), "");
+  tight.maxMemoryBytes = 287;
+  EXPECT_NE(fails(ok, tight).find("m.uai:6:1: the table of factor 0 would take the model past the memory budget of 287"),
+            std::string::npos);
+  FactorGraph g;
+  for (int i = 0; i < 3; ++i) g.addVariable(Variable(std::to_string(i), 2));
+  try {
+    UaiFormat::parseEvidence("2\n0 1\n 7 0\n", g, "e.evid");
+    FAIL();
+  } catch (const PositionedFormatError& e) {
+    EXPECT_EQ(e.line(), 3u);
+    EXPECT_EQ(e.column(), 2u);
+    EXPECT_EQ(std::string(e.what()).rfind("e.evid:3:2: ", 0), 0u) << e.what();
+  }
 }
 
 }  // namespace
