@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cli/command_registry.h"
+#include "cli/timings_option.h"
 #include "kb/default/knowledge_base.h"
 #include "perception/learned_perception.h"
 #include "perception/perception_json.h"
@@ -27,19 +28,30 @@ struct SceneOptions {
   SceneMethod method = SceneMethod::Auto;
   std::vector<std::string> kb;
   std::vector<std::string> models;
+  TimingsOption timings;
 };
 
 void runScene(const SceneOptions& o) {
+  o.timings.stage("read");
   const Scene scene = loadPerceptionFile(o.file);
   SceneReasonerParams p;
   p.method = o.method;
+  o.timings.stage("solve");  // grounding, perception and inference together
   const SceneReasoner reasoner = o.kb.empty() ? SceneReasoner(p)
                                              : SceneReasoner(p, KnowledgeBase::load(o.kb).knowledge().relations());
   const LearnedPerception learned = LearnedPerception::from(LearnedRelationModel::loadAll(o.models));
   const SceneReasoning result =
       o.models.empty() ? reasoner.run(scene) : reasoner.run(scene, perceiveLearned(scene, p.perception, learned));
-  if (o.json) std::cout << result.toJson().dump(2) << "\n";
-  else result.print(std::cout);
+  o.timings.stage("write");
+  if (o.json) {
+    auto j = result.toJson();
+    o.timings.addTo(j);
+    std::cout << j.dump(2) << "\n";
+  } else {
+    result.print(std::cout);
+  }
+  std::cout.flush();
+  o.timings.report();
 }
 
 const CommandRegistrar registrar([](CLI::App& app) {
@@ -61,6 +73,7 @@ const CommandRegistrar registrar([](CLI::App& app) {
   cmd->add_option("--model", opts->models,
                   "learned relation models (loci physics learn) in place of the hand-coded ON (FOR, else SUP) and IN "
                   "(CON, else PRO)");
+  opts->timings.addTo(*cmd);
   cmd->callback([opts]() { runScene(*opts); });
 });
 
