@@ -68,6 +68,37 @@ TEST_F(InferCommand, JsonMatchesBruteForceForEveryMethod) {
   }
 }
 
+// The convergent alternatives through the CLI: TRW-BP is exact on a tree, with its
+// bound marked; Gibbs lies within a few of its reported standard errors of exact.
+TEST_F(InferCommand, TreeReweightedAndGibbsThroughTheCli) {
+  testing::RandomModels rm(11);
+  const std::string uai = (dir_ / "tree.uai").string();
+  UaiFormat::writeFile(uai, rm.tree(7));
+  const FactorGraph back = UaiFormat::read(uai).graph;
+  const InferenceResult exact = BruteForce().run(back, Evidence{});
+  const auto trw = testing::runCommand(testing::cli() + " infer " + uai + " --method trw --json");
+  ASSERT_EQ(trw.exitCode, 0) << trw.err;
+  const auto t = nlohmann::json::parse(trw.out);
+  EXPECT_TRUE(t["log_z_is_upper_bound"].get<bool>());
+  EXPECT_NEAR(t["log_z"].get<double>(), *exact.logZ, 1e-7);
+  const auto gibbs = testing::runCommand(testing::cli() + " infer " + uai +
+                                         " --method gibbs --samples 20000 --chains 2 --seed 3 --json");
+  ASSERT_EQ(gibbs.exitCode, 0) << gibbs.err;
+  const auto g = nlohmann::json::parse(gibbs.out);
+  for (VarId v = 0; v < back.numVariables(); ++v) {
+    const std::string name = back.variable(v).name();
+    const auto& m = g["marginals"][name.empty() ? std::to_string(v) : name];
+    const auto& se = g["marginal_std_errors"][back.variable(v).name()];
+    ASSERT_EQ(m.size(), back.variable(v).card());
+    ASSERT_EQ(se.size(), back.variable(v).card());
+    for (std::size_t s = 0; s < m.size(); ++s) {
+      EXPECT_NEAR(t["marginals"][std::to_string(v)][s].get<double>(), exact.marginals[v][s], 1e-7);
+      EXPECT_NEAR(m[s].get<double>(), exact.marginals[v][s], 5 * se[s].get<double>() + 1e-3) << v << "," << s;
+    }
+  }
+  EXPECT_NE(testing::runCommand(testing::cli() + " infer " + uai + " --method gibbs --map").exitCode, 0);
+}
+
 TEST_F(InferCommand, ReadsFgFilesByLabel) {
   testing::RandomModels rm(8);
   const FactorGraph g = rm.tree(5);
@@ -127,7 +158,7 @@ TEST_F(InferCommand, InconsistentEvidenceIsReported) {
 
 TEST_F(InferCommand, RejectsUnknownOptionValues) {
   const std::string uai = write("one.uai", "MARKOV\n1\n2\n1\n1 0\n2\n1 1\n");
-  EXPECT_NE(testing::runCommand(testing::cli() + " infer " + uai + " --method gibbs").exitCode, 0);
+  EXPECT_NE(testing::runCommand(testing::cli() + " infer " + uai + " --method sideways").exitCode, 0);
   EXPECT_NE(testing::runCommand(testing::cli() + " infer " + uai + " --schedule sideways").exitCode, 0);
   EXPECT_NE(testing::runCommand(testing::cli() + " infer " + uai + " --damping 1.5").exitCode, 0);
   EXPECT_NE(testing::runCommand(testing::cli() + " infer /nonexistent.uai").exitCode, 0);
