@@ -14,22 +14,13 @@
 #include "learn/learner.h"
 #include "map/conceptual_map_grounding.h"
 #include "sim/labelled_floor_plans.h"
+#include "tests/support/map_demo_inputs.h"
 
 namespace loci {
 namespace {
 
-const std::string kDir = std::string(LOCI_SOURCE_DIR) + "/examples/map";
 
-struct Demo {
-  KnowledgeBase kb = KnowledgeBase::load({KnowledgeBase::defaultFile()});
-  FloorPlan plan = FloorPlan::fromFile(kDir + "/floorplan.json", &kb.knowledge());
-  SensorModel sensors = SensorModel::fromFile(kDir + "/sensors.json", &kb.knowledge());
-};
-
-const Demo& demo() {
-  static const Demo d;
-  return d;
-}
+const testing::MapDemoInputs& demo() { return testing::mapDemo(); }
 
 struct Tally {
   std::size_t checked = 0, within2 = 0;
@@ -53,7 +44,7 @@ struct Learned {
 // models from placeholders), the scale of phi (not identifiable: the categories are one
 // undirected component) fixed by hallway/hallway at its truth.
 Learned learnFromPlans(std::size_t plans, bool properties) {
-  const Demo& d = demo();
+  const testing::MapDemoInputs& d = demo();
   LabelledFloorPlansParams lp;
   lp.plans = plans;
   lp.properties = properties;
@@ -143,7 +134,7 @@ TEST(LearnFromFloorPlans, PropertyModelsRecoverTheKnowledge) {
 // a value fixed at 0 makes that pair impossible) is a DataError naming its record,
 // also when the record leaves the barren property variables out.
 TEST(LearnFromFloorPlans, ImpossibleLabelsNameTheRecord) {
-  const Demo& d = demo();
+  const testing::MapDemoInputs& d = demo();
   LabelledFloorPlansParams lp;
   lp.plans = 5;
   lp.properties = false;

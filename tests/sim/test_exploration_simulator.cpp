@@ -9,22 +9,13 @@
 #include "engine/base/error.h"
 #include "kb/default/knowledge_base.h"
 #include "kb/instance/map_state.h"
+#include "tests/support/map_demo_inputs.h"
 
 namespace loci {
 namespace {
 
-const std::string kDir = std::string(LOCI_SOURCE_DIR) + "/examples/map";
 
-struct Demo {
-  KnowledgeBase kb = KnowledgeBase::load({KnowledgeBase::defaultFile()});
-  FloorPlan plan = FloorPlan::fromFile(kDir + "/floorplan.json", &kb.knowledge());
-  SensorModel sensors = SensorModel::fromFile(kDir + "/sensors.json", &kb.knowledge());
-};
-
-const Demo& demo() {
-  static const Demo d;
-  return d;
-}
+const testing::MapDemoInputs& demo() { return testing::mapDemo(); }
 
 std::string dump(const std::vector<SimulationStep>& steps) {
   std::ostringstream os;
@@ -35,7 +26,7 @@ std::string dump(const std::vector<SimulationStep>& steps) {
 }
 
 TEST(FloorPlan, ShippedPlanIsADemoBuilding) {
-  const Demo& d = demo();
+  const testing::MapDemoInputs& d = demo();
   EXPECT_GE(d.plan.rooms().size(), 15u);
   std::set<std::string> cats;
   for (const auto& r : d.plan.rooms()) cats.insert(r.category);
@@ -71,7 +62,7 @@ TEST(FloorPlan, ErrorsNameTheJsonPath) {
 }
 
 TEST(ExplorationSimulator, DrawsMissingPropertiesFromTheKnowledge) {
-  const Demo& d = demo();
+  const testing::MapDemoInputs& d = demo();
   const DefaultKnowledge& k = d.kb.knowledge();
   // One kitchen without properties, given values for the hallway.
   const FloorPlan plan = FloorPlan::fromJson(nlohmann::json::parse(R"({
@@ -102,7 +93,7 @@ TEST(ExplorationSimulator, DrawsMissingPropertiesFromTheKnowledge) {
 }
 
 TEST(ExplorationSimulator, DeterministicPerSeed) {
-  const Demo& d = demo();
+  const testing::MapDemoInputs& d = demo();
   ExplorationSimulatorParams p;
   p.seed = 42;
   const std::string a = dump(ExplorationSimulator(d.plan, d.kb.knowledge(), d.sensors, p).run());
@@ -113,7 +104,7 @@ TEST(ExplorationSimulator, DeterministicPerSeed) {
 }
 
 TEST(ExplorationSimulator, StreamSegmentsIntoThePlansRooms) {
-  const Demo& d = demo();
+  const testing::MapDemoInputs& d = demo();
   for (auto doors : {ExplorationSimulatorParams::DoorReport::OnAddPlace, ExplorationSimulatorParams::DoorReport::MarkDoor}) {
     ExplorationSimulatorParams p;
     p.doorReport = doors;
@@ -146,7 +137,7 @@ TEST(ExplorationSimulator, StreamSegmentsIntoThePlansRooms) {
 }
 
 TEST(ExplorationSimulator, ObservationsFollowTheConfusionMatrices) {
-  const Demo& d = demo();
+  const testing::MapDemoInputs& d = demo();
   // counts[property][truth][observed]
   std::map<std::string, std::vector<std::vector<double>>> counts;
   for (const auto& m : d.sensors.matrices())
@@ -187,7 +178,7 @@ TEST(ExplorationSimulator, ObservationsFollowTheConfusionMatrices) {
 }
 
 TEST(ExplorationSimulator, ObjectReportsFollowThePoissonAndDetectorModels) {
-  const Demo& d = demo();
+  const testing::MapDemoInputs& d = demo();
   const DefaultKnowledge& k = d.kb.knowledge();
   const std::size_t seeds = 300;
   double trueTotal = 0, expectTrue = 0, reported = 0, expectReported = 0, var = 0;
