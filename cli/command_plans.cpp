@@ -42,7 +42,11 @@ struct PlansCommand {
     p.properties = !categoriesOnly;
     write(data, LabelledFloorPlans::generate(plan, k, sensorModel, p).toJson(), "--data");
     nlohmann::json in = LabelledFloorPlans::instancesJson(plan, k);
-    if (categoriesOnly) in["instances"].erase("ObjectClass");  // for models/room_topology.loci
+    if (categoriesOnly) {  // for models/room_topology.loci, which has no places or classes
+      in["instances"].erase("ObjectClass");
+      in["instances"].erase("Place");
+      in["relations"].erase("in_area");
+    }
     write(instances, in, "--instances");
     std::cout << "wrote " << records << " labelled plans of " << plan.rooms().size() << " rooms to " << data
               << " and their instances to " << instances << "\n";

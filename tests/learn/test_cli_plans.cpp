@@ -45,6 +45,23 @@ TEST(LearnPlansCli, PlansThenLearnThenStack) {
   EXPECT_EQ(check.status, 0) << check.out;
 }
 
+// --categories-only writes data and instances for models/room_topology.loci alone.
+TEST(LearnPlansCli, CategoriesOnlyLearnsConnectivityWithTheTopologyModel) {
+  const TempDir dir("loci-learn-plans-categories");
+  const std::string data = (dir.path() / "plans.json").string(), in = (dir.path() / "plan.json").string(),
+                    out = (dir.path() / "params.yaml").string(), kb = kSrc + "/kb/default/conceptual-map.yaml";
+  const CliRun plans =
+      runCli("plans --records 200 --seed 2 --categories-only --data " + data + " --instances " + in);
+  ASSERT_EQ(plans.status, 0) << plans.out;
+  const CliRun learn = runCli("learn " + kSrc + "/models/room_topology.loci --instances " + in + " --data " + data +
+                              " --kb " + kb + " --symmetric connectivity --fix connectivity/hallway/hallway --out " + out);
+  ASSERT_EQ(learn.status, 0) << learn.out;
+  const YAML::Node y = YAML::LoadFile(out);
+  EXPECT_EQ(y["provenance"]["records"].as<int>(), 200);
+  EXPECT_GT(y["connectivity"]["hallway"]["singleoffice"].as<double>(), 0.0);
+  EXPECT_FALSE(y["shape"]) << "the topology model has no property values";
+}
+
 TEST(LearnPlansCli, BadOutputPathIsAnError) {
   const CliRun r = runCli("plans --records 2 --data /nonexistent/dir/p.json --instances /nonexistent/dir/i.json");
   EXPECT_NE(r.status, 0);
