@@ -9,6 +9,7 @@
 #include "engine/base/input_file.h"
 #include "engine/base/yaml_structure.h"
 #include "kb/default/default_knowledge_reader.h"
+#include "kb/default/learned_layer.h"
 
 namespace loci {
 
@@ -49,7 +50,9 @@ KnowledgeBase build(AddLayers add, const std::string& lastName,
 
 KnowledgeBase KnowledgeBase::load(const std::vector<std::string>& files) {
   LOCI_REQUIRE(!files.empty(), "no knowledge files given");
-  return build([&](LayeredYaml& l) { for (const auto& f : files) l.addFile(f); }, files.back(), &KnowledgeBase::make);
+  // A learned layer (loci learn --out) stacks like a site file, in the knowledge's layout.
+  return build([&](LayeredYaml& l) { for (const auto& f : files) l.addFile(f, &LearnedLayer::asKnowledge); },
+               files.back(), &KnowledgeBase::make);
 }
 
 KnowledgeBase KnowledgeBase::fromTexts(const std::vector<std::pair<std::string, std::string>>& namedTexts) {

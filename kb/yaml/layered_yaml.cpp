@@ -71,21 +71,24 @@ bool LayeredYaml::isNameList(const std::string& path) const {
   return false;
 }
 
-void LayeredYaml::addFile(const std::string& path) {
-  addText(readRegularFile(path, limits_.maxFileBytes, "knowledge file"), path);
+void LayeredYaml::addFile(const std::string& path) { addFile(path, {}); }
+
+void LayeredYaml::addFile(const std::string& path, const Translation& translate) {
+  const YAML::Node doc = parse(readRegularFile(path, limits_.maxFileBytes, "knowledge file"), path);
+  addDocument(translate ? translate(doc, path) : doc, path);
 }
 
-void LayeredYaml::addText(const std::string& text, const std::string& name) {
+void LayeredYaml::addText(const std::string& text, const std::string& name) { addDocument(parse(text, name), name); }
+
+YAML::Node LayeredYaml::parse(const std::string& text, const std::string& name) const {
   if (const auto problem = findYamlStructureProblem(text, limits_))
     throw KnowledgeError(name, problem->line, problem->path, problem->message);
-  YAML::Node doc;
   try {
-    doc = YAML::Load(text);
+    return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw FormatError(name, e.mark.line >= 0 ? static_cast<std::size_t>(e.mark.line) + 1 : 0,
                       "YAML syntax: " + e.msg);
   }
-  addDocument(doc, name);
 }
 
 void LayeredYaml::addDocument(const YAML::Node& doc, const std::string& name) {

@@ -16,6 +16,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -55,6 +56,10 @@ class LayeredYaml {
   void addFile(const std::string& path);
   // As addFile, from text; `name` stands for the file name in origins and errors.
   void addText(const std::string& text, const std::string& name);
+  // A file in another layout: `translate` turns the parsed document into this one's
+  // layout (keeping the original nodes, and so their lines, where it can) before the merge.
+  using Translation = std::function<YAML::Node(const YAML::Node& doc, const std::string& name)>;
+  void addFile(const std::string& path, const Translation& translate);
 
   const Node& root() const { return root_; }
   // The node at a '/'-joined path, or nullptr.
@@ -64,6 +69,7 @@ class LayeredYaml {
   static bool matches(std::string_view pattern, std::string_view path);
 
  private:
+  YAML::Node parse(const std::string& text, const std::string& name) const;
   void addDocument(const YAML::Node& doc, const std::string& name);
   void merge(Node& into, const YAML::Node& y, const std::string& path, const ValueOrigin& base);
   bool isAtomic(const std::string& path) const;

@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include "tests/support/run_command.h"
@@ -43,6 +44,13 @@ TEST(LearnPlansCli, PlansThenLearnThenStack) {
   // The layer stacks over the knowledge like any parameter file.
   const CliRun check = runCli("check " + model + " --kb " + kb + " --kb " + out);
   EXPECT_EQ(check.status, 0) << check.out;
+  // And in the knowledge base itself (so the map uses it): loci kb traces the value to it.
+  const CliRun traced = runCli("kb --kb " + kb + " --kb " + out + " --json --key connectivity/hallway/singleoffice");
+  ASSERT_EQ(traced.status, 0) << traced.out;
+  const auto origin = nlohmann::json::parse(traced.out)["provenance"]["connectivity/hallway/singleoffice"];
+  EXPECT_EQ(origin["file"], out);
+  EXPECT_EQ(origin["layer"], 1);
+  EXPECT_NEAR(std::stod(origin["value"].get<std::string>()), v, 1e-9 * v);
 }
 
 // --categories-only writes data and instances for models/room_topology.loci alone.
