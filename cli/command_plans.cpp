@@ -41,13 +41,7 @@ struct PlansCommand {
     p.plans = records;
     p.properties = !categoriesOnly;
     write(data, LabelledFloorPlans::generate(plan, k, sensorModel, p).toJson(), "--data");
-    nlohmann::json in = LabelledFloorPlans::instancesJson(plan, k);
-    if (categoriesOnly) {  // for models/room_topology.loci, which has no places or classes
-      in["instances"].erase("ObjectClass");
-      in["instances"].erase("Place");
-      in["relations"].erase("in_area");
-    }
-    write(instances, in, "--instances");
+    write(instances, LabelledFloorPlans::instancesJson(plan, k, categoriesOnly), "--instances");
     std::cout << "wrote " << records << " labelled plans of " << plan.rooms().size() << " rooms to " << data
               << " and their instances to " << instances << "\n";
   }

@@ -19,19 +19,23 @@ PlaceId recordedPlace(const FloorPlan& plan, std::size_t room) {
 
 }  // namespace
 
-nlohmann::json LabelledFloorPlans::instancesJson(const FloorPlan& plan, const DefaultKnowledge& k) {
-  nlohmann::json areas = nlohmann::json::array(), places = nlohmann::json::array(), inArea = nlohmann::json::array(),
-                 classes = nlohmann::json::array(), adjacent = nlohmann::json::array();
+nlohmann::json LabelledFloorPlans::instancesJson(const FloorPlan& plan, const DefaultKnowledge& k, bool topologyOnly) {
+  nlohmann::json areas = nlohmann::json::array(), adjacent = nlohmann::json::array();
+  for (const PlanRoom& r : plan.rooms()) areas.push_back(r.id);
+  for (const auto& [a, b] : plan.roomLinks()) adjacent.push_back({plan.rooms()[a].id, plan.rooms()[b].id});
+  nlohmann::json out = {{"instances", {{"Area", areas}}}, {"relations", {{"adjacent", adjacent}}}};
+  if (topologyOnly) return out;
+  nlohmann::json places = nlohmann::json::array(), inArea = nlohmann::json::array(), classes = nlohmann::json::array();
   for (std::size_t r = 0; r < plan.rooms().size(); ++r) {
-    areas.push_back(plan.rooms()[r].id);
     const std::string place = ConceptualMapGraph::placeName(recordedPlace(plan, r));
     places.push_back(place);
     inArea.push_back({place, plan.rooms()[r].id});
   }
   for (const ObjectClassModel& o : k.objectClasses()) classes.push_back(o.name());
-  for (const auto& [a, b] : plan.roomLinks()) adjacent.push_back({plan.rooms()[a].id, plan.rooms()[b].id});
-  return {{"instances", {{"Area", areas}, {"Place", places}, {"ObjectClass", classes}}},
-          {"relations", {{"adjacent", adjacent}, {"in_area", inArea}}}};
+  out["instances"]["Place"] = places;
+  out["instances"]["ObjectClass"] = classes;
+  out["relations"]["in_area"] = inArea;
+  return out;
 }
 
 dsl::Instances LabelledFloorPlans::instances(const FloorPlan& plan, const DefaultKnowledge& k) {

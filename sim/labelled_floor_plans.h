@@ -39,9 +39,10 @@ struct LabelledFloorPlansParams {
 
 class LabelledFloorPlans {
  public:
-  // The instances of a plan's rooms (see above).
+  // The instances of a plan's rooms (see above); with topologyOnly, only the areas and
+  // their adjacency (models/room_topology.loci has no places or object classes).
   static dsl::Instances instances(const FloorPlan& plan, const DefaultKnowledge& k);
-  static nlohmann::json instancesJson(const FloorPlan& plan, const DefaultKnowledge& k);
+  static nlohmann::json instancesJson(const FloorPlan& plan, const DefaultKnowledge& k, bool topologyOnly = false);
   // `plans` records, each with the categories (and, with p.properties, the property
   // values and counts) of every room.
   static learn::LearningData generate(const FloorPlan& plan, const DefaultKnowledge& k, const SensorModel& sensors,

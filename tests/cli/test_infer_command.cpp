@@ -87,12 +87,12 @@ TEST_F(InferCommand, TreeReweightedAndGibbsThroughTheCli) {
   const auto g = nlohmann::json::parse(gibbs.out);
   for (VarId v = 0; v < back.numVariables(); ++v) {
     const std::string name = back.variable(v).name();
-    const auto& m = g["marginals"][name.empty() ? std::to_string(v) : name];
-    const auto& se = g["marginal_std_errors"][back.variable(v).name()];
+    const auto& m = g["marginals"][name];
+    const auto& se = g["marginal_std_errors"][name];
     ASSERT_EQ(m.size(), back.variable(v).card());
     ASSERT_EQ(se.size(), back.variable(v).card());
     for (std::size_t s = 0; s < m.size(); ++s) {
-      EXPECT_NEAR(t["marginals"][std::to_string(v)][s].get<double>(), exact.marginals[v][s], 1e-7);
+      EXPECT_NEAR(t["marginals"][name][s].get<double>(), exact.marginals[v][s], 1e-7);
       EXPECT_NEAR(m[s].get<double>(), exact.marginals[v][s], 5 * se[s].get<double>() + 1e-3) << v << "," << s;
     }
   }
