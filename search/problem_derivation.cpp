@@ -6,27 +6,13 @@
 
 #include "engine/base/error.h"
 #include "engine/base/json_file.h"
+#include "search/room_landmarks.h"
 #include "search/strategy_actions.h"
 
 namespace loci {
 namespace {
 
 using search::ProblemData;
-
-// The landmark classes the relation priors list from the target on, up to maxLinks
-// links away, in name order (the target's own class excluded).
-std::vector<std::string> landmarkClasses(const RelationPriors& priors, const std::string& target, std::size_t maxLinks) {
-  std::set<std::string> found, frontier{target};
-  for (std::size_t depth = 0; depth < maxLinks && !frontier.empty(); ++depth) {
-    std::set<std::string> next;
-    for (const std::string& t : frontier)
-      for (const auto& list : {priors.onLandmarks(t), priors.inLandmarks(t)})
-        for (const std::string& l : list)
-          if (l != target && found.insert(l).second) next.insert(l);
-    frontier = std::move(next);
-  }
-  return {found.begin(), found.end()};
-}
 
 bool fits(const ChainObject& o, const SearchRegion& region) {
   try {
@@ -49,7 +35,7 @@ class Deriver {
   }
 
   DerivedProblem run(const std::vector<PerceivedRoom>& scenes) {
-    const std::map<AreaId, const PerceivedRoom*> byArea = resolveScenes(scenes);
+    const std::map<AreaId, const PerceivedRoom*> byArea = perceivedRoomsByArea(map_, scenes);
     std::map<AreaId, Scene> shapes;
     for (const auto& [a, s] : byArea) shapes.emplace(a, s->scene);
     const MapRooms rooms(map_, shapes, params_.rooms);
@@ -86,58 +72,14 @@ class Deriver {
   }
 
  private:
-  std::map<AreaId, const PerceivedRoom*> resolveScenes(const std::vector<PerceivedRoom>& scenes) const {
-    std::map<AreaId, const PerceivedRoom*> out;
-    for (const PerceivedRoom& s : scenes) {
-      const auto a = MapRooms::resolveArea(map_, s.room);
-      LOCI_REQUIRE(a.has_value(), "search problem: no room '" + s.room + "' in the map for the scene " + s.source);
-      LOCI_REQUIRE(out.emplace(*a, &s).second, "search problem: a second scene for room '" + s.room + "' (" + s.source + ")");
-    }
-    return out;
-  }
-
   // P(at least one object of the class in the room).
   double presenceOf(const SearchRoom& r, const std::string& cls) const {
     return r.area ? map_.presence(*r.area, cls) : presenceUnderBelief(knowledge_, r.categoryBelief, cls);
   }
 
-  RelationMarginals marginalsOf(const PerceivedRoom& s) const {
-    SceneReasoning reasoning;
-    try {
-      reasoning = SceneReasoner(params_.scene).run(s.scene);
-    } catch (const DataError& e) {
-      throw e.inFile(s.source);
-    }
-    if (!reasoning.feasible)
-      throw InconsistentEvidence(s.source + ": the scene has no world that satisfies the spatial axioms");
-    RelationMarginals out;
-    for (const SceneRelation& r : reasoning.relations)
-      if (r.relation != SpatialRelation::OnT)
-        out[{r.relation, reasoning.objectIds[r.trajector], reasoning.objectIds[r.landmark]}] = r.marginal;
-    return out;
-  }
-
-  std::vector<RoomLandmark> perceivedLandmarks(const Scene& scene) const {
-    std::vector<RoomLandmark> out;
-    for (const SceneObject& o : scene.objects) {
-      if (!o.hasShape() || o.objectClass.empty() || o.objectClass == target_) continue;
-      RoomLandmark l;
-      l.object.id = o.id;
-      l.object.geometry = *o.geometry;
-      l.object.orientation = o.pose->orientation;
-      l.object.pose = *o.pose;
-      l.object.located = true;
-      l.object.placement = o.base ? RoomPlacement::floor() : RoomPlacement::anywhere();
-      l.objectClass = o.objectClass;
-      l.perceived = true;
-      out.push_back(std::move(l));
-    }
-    return out;
-  }
-
   std::vector<RoomLandmark> classLandmarks(const DerivedRoom& d) {
     std::vector<RoomLandmark> out;
-    for (const std::string& cls : landmarkClasses(knowledge_.relations(), target_, params_.prior.maxLinks)) {
+    for (const std::string& cls : RoomLandmarks::classesFor(knowledge_.relations(), target_, params_.prior.maxLinks)) {
       if (!prototypes_.has(cls)) {
         note("landmark class '" + cls + "' has no object prototype: left out");
         continue;
@@ -163,8 +105,8 @@ class Deriver {
     RelationMarginals marginals;
     if (d.perceived) {
       const PerceivedRoom& s = *byArea.at(*d.room.area);
-      landmarks = perceivedLandmarks(s.scene);
-      marginals = marginalsOf(s);
+      landmarks = RoomLandmarks::perceived(s.scene, target_);
+      marginals = RoomLandmarks::marginals(s, params_.scene);
     } else {
       landmarks = classLandmarks(d);
     }

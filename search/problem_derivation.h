@@ -33,17 +33,11 @@
 #include "search/derived_problem.h"
 #include "search/map_rooms.h"
 #include "search/object_prototypes.h"
+#include "search/perceived_room.h"
 #include "search/strategy_evaluator.h"
 #include "search/view_sampler.h"
 
 namespace loci {
-
-// A scene perceived in one room, its poses in the map's frame.
-struct PerceivedRoom {
-  std::string room;    // "area<A>", or a place id of the room
-  Scene scene;
-  std::string source;  // where it came from (a file name), for messages
-};
 
 struct ProblemDerivationParams {
   MapRoomsParams rooms;
