@@ -8,6 +8,7 @@
 #include "dsl/semantic/semantic.h"
 #include "kb/default/knowledge_base.h"
 #include "map/conceptual_map_grounding.h"
+#include "scene/spatial_axiom_model.h"
 
 namespace loci::cli {
 
@@ -41,8 +42,13 @@ std::unique_ptr<dsl::ParameterSet> ModelInputs::parameters() const {
   std::size_t seen = 0;
   for (std::size_t i = 0; i < kb.size(); ++i) {
     if (!isKnowledge[i]) ps->layer(dsl::ParameterSet::fromFiles({kb[i]}));
-    else if (++seen == knowledge.size())
-      ps->layer(ConceptualMapGrounding::parameters(KnowledgeBase::load(knowledge).knowledge()));
+    else if (++seen == knowledge.size()) {
+      const KnowledgeBase kbase = KnowledgeBase::load(knowledge);
+      ps->layer(ConceptualMapGrounding::parameters(kbase.knowledge()));
+      // The class-pair priors at the paths models/spatial_classes.loci reads, as `loci
+      // scene --kb` sets them (the two sets of paths do not overlap).
+      ps->layer(classPriorParameters(kbase.knowledge().relations()));
+    }
   }
   return ps;
 }

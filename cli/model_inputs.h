@@ -20,7 +20,8 @@ struct ModelInputs {
   std::vector<std::string> models;
   // Parameter YAML files and knowledge files (schema: loci-knowledge/1), later ones
   // override; the knowledge files together give the knowledge base's parameters
-  // (ConceptualMapGrounding::parameters).
+  // (ConceptualMapGrounding::parameters) and its class-pair priors at the paths of
+  // models/spatial_classes.loci (classPriorParameters, as `loci scene --kb`).
   std::vector<std::string> kb;
   std::string instances;
   dsl::DslLimits limits;  // raised by --max-nesting, --max-model-bytes, ... (docs/limits.md)

@@ -2,7 +2,8 @@
 // exact solvers against brute force over the ground model on small random scenes with
 // classes, the priors moving the answer the way the knowledge says (a book near a
 // bookcase, a cup near a cupboard; the cup's prior from a layered site file, with its
-// provenance), and `loci scene --kb` saying which model it used.
+// provenance), `loci scene --kb` saying which model it used, and `loci query
+// models/spatial_classes.loci --kb` layering the same priors as parameters.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,6 +19,7 @@
 #include "scene/spatial_axiom_model.h"
 #include "sim/random_scenes.h"
 #include "tests/support/run_command.h"
+#include "tests/support/temp_dir.h"
 
 namespace loci {
 namespace {
@@ -156,6 +158,64 @@ TEST(SceneClasses, CliSaysWhichModelItUsed) {
   const testing::CliRun none = testing::runCli("scene " + dir + "book_and_cup.json --json");
   ASSERT_EQ(none.status, 0) << none.out;
   EXPECT_EQ(nlohmann::json::parse(none.out)["model"], "spatial_axioms");
+}
+
+// The scene as the instances of models/spatial_classes.loci (docs/instances-json.md):
+// objects, base objects, class instances "class:C" with class_of, the perceived values.
+nlohmann::json sceneInstances(const Scene& s) {
+  nlohmann::json j;
+  j["instances"]["Object"] = nlohmann::json::array();
+  j["instances"]["ObjectClass"] = nlohmann::json::array();
+  j["relations"]["base"] = nlohmann::json::array();
+  j["relations"]["class_of"] = nlohmann::json::array();
+  for (const SceneObject& o : s.objects) {
+    j["instances"]["Object"].push_back(o.id);
+    if (o.base) j["relations"]["base"].push_back(o.id);
+    if (o.objectClass.empty()) continue;
+    const std::string c = SceneGrounding::classInstance(o.objectClass);
+    if (std::find(j["instances"]["ObjectClass"].begin(), j["instances"]["ObjectClass"].end(), c) ==
+        j["instances"]["ObjectClass"].end())
+      j["instances"]["ObjectClass"].push_back(c);
+    j["relations"]["class_of"].push_back({o.id, c});
+  }
+  j["evidence"]["perceived_On"] = nlohmann::json::array();
+  j["evidence"]["perceived_In"] = nlohmann::json::array();
+  for (const PerceivedRelation& r : perceiveRelations(s))
+    if (r.p)
+      j["evidence"][r.relation == SpatialRelation::On ? "perceived_On" : "perceived_In"].push_back(
+          {{"args", {s.objects[r.trajector].id, s.objects[r.landmark].id}}, {"p", *r.p}});
+  return j;
+}
+
+TEST(SceneClasses, QueryWithKnowledgeLayersTheClassPriorsAsLociSceneDoes) {
+  const std::string dir = std::string(LOCI_SOURCE_DIR) + "/examples/scenes/";
+  const std::string scene = dir + "book_and_cup.json";
+  const testing::TempDir tmp("loci-query-classes");
+  const std::string instances = tmp.write("instances.json", sceneInstances(loadPerceptionFile(scene)).dump());
+  const std::string kb = " --kb " + std::string(LOCI_SOURCE_DIR) + "/kb/default/conceptual-map.yaml --kb " + dir +
+                         "kitchen-site.yaml";
+  const std::string model = std::string(LOCI_SOURCE_DIR) + "/models/spatial_classes.loci";
+  const testing::CliRun reasoned = testing::runCli("scene " + scene + " --json --method exact" + kb);
+  ASSERT_EQ(reasoned.status, 0) << reasoned.out;
+  const testing::CliRun queried = testing::runCli("query " + model + " --instances " + instances + " --json" + kb);
+  ASSERT_EQ(queried.status, 0) << queried.out;
+  const testing::CliRun bare = testing::runCli("query " + model + " --instances " + instances + " --json");
+  ASSERT_EQ(bare.status, 0) << bare.out;
+  const auto r = nlohmann::json::parse(reasoned.out), q = nlohmann::json::parse(queried.out)["marginals"],
+             b = nlohmann::json::parse(bare.out)["marginals"];
+  ASSERT_TRUE(r["class_priors"].get<bool>());
+  std::size_t compared = 0, moved = 0;
+  for (const auto& rel : r["relations"]) {
+    if (rel["relation"] == "On_t") continue;
+    const std::string name = rel["relation"].get<std::string>() + "(" + rel["args"][0].get<std::string>() + "," +
+                             rel["args"][1].get<std::string>() + ")";
+    ASSERT_TRUE(q.contains(name)) << name;
+    EXPECT_NEAR(q[name][1].get<double>(), rel["marginal"].get<double>(), 1e-9) << name;
+    ++compared;
+    if (std::abs(b[name][1].get<double>() - rel["marginal"].get<double>()) > 1e-3) ++moved;
+  }
+  EXPECT_GE(compared, 8u);
+  EXPECT_GE(moved, 2u);  // without the knowledge the priors are absent, and the answer differs
 }
 
 }  // namespace
