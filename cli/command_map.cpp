@@ -2,10 +2,13 @@
 // floor plan (sim/map_demo.h): per room the ground truth, the MAP category with its
 // probability and the accuracy; writes beliefs.png, areas.dot (and areas.png with
 // Graphviz) into DIR.
-// `loci map run --kb FILE.yaml... --instances FILE.json [--json]`: loads a layered
-// knowledge base and an instance file (docs/map-instances-json.md), updates the
-// conceptual map once with all of it and prints the beliefs.
-// JSON form: map/map_report.h.
+// `loci map run --kb FILE.yaml... --instances FILE.json [--scene AREA=SCENE.json]...
+// [--query "book ON table IN area3"]... [--json]`: loads a layered knowledge base and an
+// instance file (docs/map-instances-json.md), updates the conceptual map once with all of
+// it, then once with the scenes' object classes as detections of their areas
+// (search/scene_detections.h), and prints the beliefs, the scenes' detections and the
+// queries' probabilities (search/relation_query.h).
+// JSON form: map/map_report.h, plus "scenes" and "queries".
 #include <iostream>
 #include <memory>
 #include <string>
@@ -14,10 +17,13 @@
 #include "cli/command_registry.h"
 #include "cli/map_inputs.h"
 #include "cli/timings_option.h"
+#include "engine/base/error.h"
 #include "kb/default/knowledge_base.h"
 #include "map/conceptual_map.h"
 #include "sim/map_demo.h"
 #include "map/map_report.h"
+#include "search/relation_query.h"
+#include "search/scene_detections.h"
 
 namespace loci::cli {
 namespace {
@@ -31,9 +37,24 @@ struct DemoOptions {
 struct RunOptions {
   std::vector<std::string> kb;
   std::string instances;
+  std::vector<std::string> scenes;   // AREA=PERCEPTION.json
+  std::vector<std::string> queries;  // "book ON table IN area3"
   bool json = false;
   TimingsOption timings;
 };
+
+// Malformed queries are usage errors, found before any work.
+std::vector<RelationQuery> parseQueries(const std::vector<std::string>& texts) {
+  std::vector<RelationQuery> out;
+  for (const std::string& t : texts) {
+    try {
+      out.push_back(RelationQuery::parse(t));
+    } catch (const InvalidArgument& e) {
+      throw CLI::ValidationError("--query", e.what());
+    }
+  }
+  return out;
+}
 
 void runDemo(const DemoOptions& o) {
   const KnowledgeBase kb = MapDemo::knowledgeBase();
@@ -67,24 +88,36 @@ void runDemo(const DemoOptions& o) {
 }
 
 void runMap(const RunOptions& o) {
+  const std::vector<RelationQuery> queries = parseQueries(o.queries);
   o.timings.stage("read");
   const KnowledgeBase kb = KnowledgeBase::load(o.kb);
+  const std::vector<PerceivedRoom> scenes = readPerceivedRooms(o.scenes);
   UpdateReport u;
   o.timings.stage("solve");  // reading the instances, grounding and inference together
-  const std::unique_ptr<ConceptualMap> loaded = loadMap(kb, o.instances, &u);
-  const ConceptualMap& map = *loaded;
+  const std::unique_ptr<ConceptualMap> map = loadMap(kb, o.instances, &u);
+  std::vector<double> updateMs{u.milliseconds};
+  const std::vector<SceneDetections> detections = SceneDetections::of(*map, scenes);
+  if (!detections.empty()) updateMs.push_back(map->applyAll(SceneDetections::updates(detections)).milliseconds);
+  std::vector<RelationAnswer> answers;
+  for (const RelationQuery& q : queries) answers.push_back(q.probability(*map, scenes));
   o.timings.stage("write");
-  const MapReport rep = MapReport::of(map, nullptr, {u.milliseconds});
+  const MapReport rep = MapReport::of(*map, nullptr, updateMs);
   if (o.json) {
     auto j = rep.toJson();
+    j["scenes"] = nlohmann::ordered_json::array();
+    for (const SceneDetections& d : detections) j["scenes"].push_back(d.toJson());
+    j["queries"] = nlohmann::ordered_json::array();
+    for (const RelationAnswer& a : answers) j["queries"].push_back(a.toJson());
     o.timings.addTo(j);
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << "knowledge: ";
     for (std::size_t i = 0; i < kb.files().size(); ++i) std::cout << (i ? " + " : "") << kb.files()[i];
-    std::cout << "\ninstances: " << o.instances << " (" << map.state().instance().numPlaces() << " places, "
-              << map.areas().size() << " areas)\n";
+    std::cout << "\ninstances: " << o.instances << " (" << map->state().instance().numPlaces() << " places, "
+              << map->areas().size() << " areas)\n";
+    for (const SceneDetections& d : detections) d.print(std::cout);
     rep.print(std::cout);
+    for (const RelationAnswer& a : answers) a.print(std::cout);
   }
   std::cout.flush();
   o.timings.report();
@@ -105,6 +138,12 @@ const CommandRegistrar registrar([](CLI::App& app) {
   CLI::App* r = map->add_subcommand("run", "Beliefs of a layered knowledge base and an instance file");
   r->add_option("--kb", run->kb, "knowledge files, generic first (later files override)")->required()->expected(1, -1);
   r->add_option("--instances", run->instances, "instance JSON file (docs/map-instances-json.md)")->required();
+  r->add_option("--scene", run->scenes,
+                 "AREA=PERCEPTION.json: a scene perceived in an area (area<A> or a place id); its object classes "
+                 "are count detections of that area (repeatable)");
+  r->add_option("--query", run->queries,
+                "a relation query, e.g. \"book ON table IN area3\" or \"book IN box ON table IN 7\": prints "
+                "P(the area holds the target and it is ON|IN the landmarks named) (repeatable)");
   r->add_flag("--json", run->json, "print JSON instead of a table");
   run->timings.addTo(*r);
   r->callback([run]() { runMap(*run); });

@@ -3,6 +3,9 @@
 #include "engine/base/error.h"
 #include "engine/base/json_file.h"
 #include "kb/instance/instance_json.h"
+#include "perception/perception_json.h"
+
+#include <CLI/CLI.hpp>
 
 namespace loci::cli {
 
@@ -21,6 +24,26 @@ std::unique_ptr<ConceptualMap> loadMap(const KnowledgeBase& kb, const std::strin
     throw Error(instances + ": " + e.what());
   }
   return map;
+}
+
+std::vector<PerceivedRoom> readPerceivedRooms(const std::vector<std::string>& specs, const std::string& option) {
+  std::vector<PerceivedRoom> out;
+  for (const std::string& s : specs) {
+    const std::size_t eq = s.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == s.size())
+      throw CLI::ValidationError(option, "'" + s + "': expected ROOM=PERCEPTION.json (ROOM: area<A> or a place id)");
+    const std::string file = s.substr(eq + 1);
+    PerceivedRoom r;
+    r.room = s.substr(0, eq);
+    r.source = file;
+    try {
+      r.scene = loadPerceptionFile(file);
+    } catch (const DataError& e) {
+      throw e.file().empty() ? e.inFile(file) : e;
+    }
+    out.push_back(std::move(r));
+  }
+  return out;
 }
 
 }  // namespace loci::cli

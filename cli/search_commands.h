@@ -29,8 +29,7 @@ struct DeriveOptions {
   void addOptions(CLI::App& cmd);
   KnowledgeBase knowledge() const;
   ObjectPrototypes prototypes() const;
-  // Each --scene read (a file's errors name it); throws InvalidArgument for a value
-  // that is not ROOM=FILE.
+  // Each --scene read (readPerceivedRooms, cli/map_inputs.h).
   std::vector<PerceivedRoom> perceivedRooms() const;
   ProblemDerivationParams derivationParams() const;
 };

@@ -1,8 +1,8 @@
 #include "cli/search_commands.h"
 
+#include "cli/map_inputs.h"
+
 #include "engine/base/error.h"
-#include "engine/base/json_file.h"
-#include "perception/perception_json.h"
 
 namespace loci::cli {
 
@@ -34,25 +34,7 @@ ObjectPrototypes DeriveOptions::prototypes() const {
   return ObjectPrototypes::fromFile(objects.empty() ? ObjectPrototypes::defaultFile() : objects);
 }
 
-std::vector<PerceivedRoom> DeriveOptions::perceivedRooms() const {
-  std::vector<PerceivedRoom> out;
-  for (const std::string& s : scenes) {
-    const std::size_t eq = s.find('=');
-    if (eq == std::string::npos || eq == 0 || eq + 1 == s.size())
-      throw InvalidArgument("--scene '" + s + "': expected ROOM=PERCEPTION.json");
-    const std::string file = s.substr(eq + 1);
-    PerceivedRoom r;
-    r.room = s.substr(0, eq);
-    r.source = file;
-    try {
-      r.scene = loadPerceptionFile(file);
-    } catch (const DataError& e) {
-      throw e.inFile(file);
-    }
-    out.push_back(std::move(r));
-  }
-  return out;
-}
+std::vector<PerceivedRoom> DeriveOptions::perceivedRooms() const { return readPerceivedRooms(scenes); }
 
 ProblemDerivationParams DeriveOptions::derivationParams() const {
   ProblemDerivationParams p = params;

@@ -18,11 +18,10 @@ struct Parent {
 
 class ChainBuilder {
  public:
-  ChainBuilder(const ChainObject& target, const std::string& targetClass, const std::vector<RoomLandmark>& landmarks,
-               const RelationPriors& priors, const RelationMarginals& marginals, const std::string& room,
-               std::size_t maxLinks)
-      : target_(target), targetClass_(targetClass), landmarks_(landmarks), priors_(priors), marginals_(marginals),
-        room_(room), maxLinks_(maxLinks) {
+  ChainBuilder(const RoomLandmark& target, const std::vector<RoomLandmark>& landmarks, const RelationPriors& priors,
+               const RelationMarginals& marginals, const std::string& room, std::size_t maxLinks)
+      : target_(target.object), targetClass_(target.objectClass), targetPerceived_(target.perceived),
+        landmarks_(landmarks), priors_(priors), marginals_(marginals), room_(room), maxLinks_(maxLinks) {
     for (const RoomLandmark& l : landmarks_) ++classCount_[l.objectClass];
   }
 
@@ -38,7 +37,7 @@ class ChainBuilder {
   std::vector<Parent> parents(const std::vector<ChainLink>& links, const std::vector<bool>& used) const {
     const bool isTarget = links.empty();
     const std::string& cls = isTarget ? targetClass_ : lastLandmark().objectClass;
-    const bool perceived = !isTarget && lastLandmark().perceived;
+    const bool perceived = isTarget ? targetPerceived_ : lastLandmark().perceived;
     const std::string& id = isTarget ? target_.id : links.back().landmark.id;
     std::vector<Parent> out;
     double sum = 0;
@@ -94,6 +93,7 @@ class ChainBuilder {
 
   const ChainObject& target_;
   const std::string& targetClass_;
+  bool targetPerceived_;
   const std::vector<RoomLandmark>& landmarks_;
   const RelationPriors& priors_;
   const RelationMarginals& marginals_;
@@ -132,13 +132,20 @@ std::vector<WeightedChain> ConfigurationPrior::chains(const ChainObject& target,
                                                       const std::vector<RoomLandmark>& landmarks,
                                                       const RelationPriors& priors, const RelationMarginals& marginals,
                                                       const std::string& room, const Params& params) {
-  std::set<std::string> ids{target.id};
+  return chains(RoomLandmark{target, targetClass, 1.0, false}, landmarks, priors, marginals, room, params);
+}
+
+std::vector<WeightedChain> ConfigurationPrior::chains(const RoomLandmark& target,
+                                                      const std::vector<RoomLandmark>& landmarks,
+                                                      const RelationPriors& priors, const RelationMarginals& marginals,
+                                                      const std::string& room, const Params& params) {
+  std::set<std::string> ids{target.object.id};
   for (const RoomLandmark& l : landmarks) {
     LOCI_REQUIRE(l.presence >= 0 && l.presence <= 1,
                  "ConfigurationPrior: landmark '" + l.object.id + "' needs a presence in [0, 1]");
     LOCI_REQUIRE(ids.insert(l.object.id).second, "ConfigurationPrior: object id '" + l.object.id + "' twice");
   }
-  return ChainBuilder(target, targetClass, landmarks, priors, marginals, room, params.maxLinks).run();
+  return ChainBuilder(target, landmarks, priors, marginals, room, params.maxLinks).run();
 }
 
 }  // namespace loci

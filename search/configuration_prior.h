@@ -71,6 +71,12 @@ class ConfigurationPrior {
                                            const std::vector<RoomLandmark>& landmarks, const RelationPriors& priors,
                                            const RelationMarginals& marginals, const std::string& room,
                                            const Params& params = {});
+  // The same for a target that may have been perceived itself (target.perceived: its
+  // links to perceived landmarks are read from the marginals too; its presence is not
+  // used). Relation queries ask about perceived objects (search/relation_query.h).
+  static std::vector<WeightedChain> chains(const RoomLandmark& target, const std::vector<RoomLandmark>& landmarks,
+                                           const RelationPriors& priors, const RelationMarginals& marginals,
+                                           const std::string& room, const Params& params = {});
 };
 
 }  // namespace loci

@@ -40,19 +40,6 @@ class PlacePaths {
   std::map<PlaceId, std::size_t> index_;
 };
 
-PlaceId entryPlace(const InstanceKnowledge& k, const MapArea& a) {
-  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-  for (PlaceId p : a.places) mean += Eigen::Vector2d(k.place(p).x, k.place(p).y);
-  mean /= static_cast<double>(a.places.size());
-  PlaceId best = a.places.front();
-  double bestD = std::numeric_limits<double>::infinity();
-  for (PlaceId p : a.places) {  // sorted, so ties keep the smaller id
-    const double d = (Eigen::Vector2d(k.place(p).x, k.place(p).y) - mean).norm();
-    if (d < bestD) bestD = d, best = p;
-  }
-  return best;
-}
-
 SearchRegion areaRegion(const std::string& id, const InstanceKnowledge& k, const MapArea& a, const Scene* scene,
                         const MapRoomsParams& params) {
   Eigen::Vector3d lo(std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), 0.0);
@@ -90,7 +77,7 @@ MapRooms::MapRooms(const ConceptualMap& map, const std::map<AreaId, Scene>& scen
     SearchRoom r{"area" + std::to_string(a.id), a.id, std::nullopt, SearchRegion::room("-", 1, 1, 1), {}, {}};
     const auto s = scenes.find(a.id);
     r.region = areaRegion(r.id, k, a, s == scenes.end() ? nullptr : &s->second, params);
-    entries.push_back(entryPlace(k, a));
+    entries.push_back(MapRooms::entryPlace(k, a));
     r.entry = Eigen::Vector2d(k.place(entries.back()).x, k.place(entries.back()).y);
     r.categoryBelief = map.categoryBelief(a.id);
     rooms_.push_back(std::move(r));
@@ -138,6 +125,23 @@ std::optional<AreaId> MapRooms::resolveArea(const ConceptualMap& map, const std:
   }
   if (const auto p = number(name)) return seg.areaOf(*p);
   return std::nullopt;
+}
+
+PlaceId MapRooms::nearestPlace(const InstanceKnowledge& k, const MapArea& a, const Eigen::Vector2d& point) {
+  LOCI_REQUIRE(!a.places.empty(), "MapRooms: area" + std::to_string(a.id) + " has no places");
+  PlaceId best = a.places.front();
+  double bestD = std::numeric_limits<double>::infinity();
+  for (PlaceId p : a.places) {  // sorted, so ties keep the smaller id
+    const double d = (Eigen::Vector2d(k.place(p).x, k.place(p).y) - point).norm();
+    if (d < bestD) bestD = d, best = p;
+  }
+  return best;
+}
+
+PlaceId MapRooms::entryPlace(const InstanceKnowledge& k, const MapArea& a) {
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (PlaceId p : a.places) mean += Eigen::Vector2d(k.place(p).x, k.place(p).y);
+  return nearestPlace(k, a, mean / static_cast<double>(std::max<std::size_t>(a.places.size(), 1)));
 }
 
 }  // namespace loci

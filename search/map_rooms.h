@@ -72,6 +72,10 @@ class MapRooms {
   // The area a room name stands for: "area<A>", or a place id (the area holding that
   // non-door place). None when neither fits.
   static std::optional<AreaId> resolveArea(const ConceptualMap& map, const std::string& name);
+  // The area's place nearest `point` (ties: the smaller id), and its entry: the place
+  // nearest the mean of its places.
+  static PlaceId nearestPlace(const InstanceKnowledge& k, const MapArea& a, const Eigen::Vector2d& point);
+  static PlaceId entryPlace(const InstanceKnowledge& k, const MapArea& a);
 
  private:
   std::vector<SearchRoom> rooms_;

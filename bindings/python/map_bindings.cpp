@@ -1,5 +1,7 @@
 // The Python module's conceptual-map part: a layered knowledge base, the map fed with
-// instance JSON (docs/map-instances-json.md), and the planner's queries.
+// instance JSON (docs/map-instances-json.md) and with perceived scenes (their classes as
+// detections, search/scene_detections.h), the planner's queries and relation queries
+// (search/relation_query.h).
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
@@ -15,6 +17,9 @@
 #include "kb/default/knowledge_base.h"
 #include "map/conceptual_map.h"
 #include "map/map_report.h"
+#include "perception/perception_json.h"
+#include "search/relation_query.h"
+#include "search/scene_detections.h"
 
 namespace py = pybind11;
 
@@ -35,6 +40,13 @@ py::dict reportDict(const UpdateReport& r) {
 std::map<std::string, double> named(const std::vector<std::string>& names, const std::vector<double>& p) {
   std::map<std::string, double> out;
   for (std::size_t i = 0; i < names.size(); ++i) out[names[i]] = p.at(i);
+  return out;
+}
+
+std::vector<PerceivedRoom> perceivedRooms(const std::map<std::string, py::object>& scenes) {
+  std::vector<PerceivedRoom> out;
+  for (const auto& [room, doc] : scenes)
+    out.push_back({room, parsePerceptionText(jsonText(doc)), "the scene of room '" + room + "'"});
   return out;
 }
 
@@ -110,6 +122,33 @@ void bindMap(py::module_& m) {
           "Marks a known place as a door (door=False: a door place that turns out not to be one, which\n"
           "joins the areas on both sides); returns the update's report. Same as apply_json with\n"
           "{\"doors\": [{\"place\": P, \"door\": false}]}.")
+      .def(
+          "apply_scene",
+          [](ConceptualMap& map, const std::string& room, const py::object& scene) {
+            const std::vector<PerceivedRoom> rooms = perceivedRooms({{room, scene}});
+            const SceneDetections d = SceneDetections::of(map, rooms.front());
+            {
+              py::gil_scoped_release release;
+              map.applyAll(SceneDetections::updates({d}));
+            }
+            return toPython(d.toJson());
+          },
+          py::arg("room"), py::arg("scene"),
+          "Applies a scene perceived in a room ('area<A>' or a place id; a perception document, a dict\n"
+          "or JSON text): one count detection per object class of the scene, as `loci map run --scene`.\n"
+          "Returns {room, source, area, place, detections, notes}.")
+      .def(
+          "relation_probability",
+          [](const ConceptualMap& map, const std::string& query, const std::map<std::string, py::object>& scenes) {
+            const RelationQuery q = RelationQuery::parse(query);
+            const std::vector<PerceivedRoom> rooms = perceivedRooms(scenes);
+            return toPython(q.probability(map, rooms).toJson());
+          },
+          py::arg("query"), py::arg("scenes") = std::map<std::string, py::object>{},
+          "P(query), e.g. 'book ON table IN area3' (docs/object-search.md, 'Relation queries'); scenes:\n"
+          "{room: perception document} of the rooms perceived (apply_scene them first for their\n"
+          "detections). Returns {query, area, target_class, target_object, perceived_room, presence,\n"
+          "chain, p, notes}.")
       .def_property_readonly("areas", &ConceptualMap::areas, "The area ids, in order.")
       .def(
           "area_places",

@@ -151,9 +151,36 @@ def check_planner_example(src):
     return 1
 
 
+def check_scene_in_map(src, cli):
+    """apply_scene and relation_probability against `loci map run --scene --query --json`."""
+    ex = f"{src}/examples/search"
+    files = [loci.KnowledgeBase.default_file(), f"{ex}/landmarks.yaml"]
+    scene = open(f"{ex}/office_scene_book.json").read()
+    queries = ["book ON table IN 7", "book IN box ON table IN 12"]
+    args = ["map", "run", "--kb", files[0], "--kb", files[1], "--instances", f"{ex}/office_map.json",
+            "--scene", f"7={ex}/office_scene_book.json"]
+    for q in queries:
+        args += ["--query", q]
+    want = cli_json(cli, *args)
+    m = loci.ConceptualMap(loci.KnowledgeBase(files))
+    m.apply_file(f"{ex}/office_map.json")
+    got = m.apply_scene("7", scene)
+    assert got["detections"] == want["scenes"][0]["detections"], (got, want["scenes"])
+    for area in want["areas"]:
+        for name, p in area["category"].items():
+            assert abs(m.category_belief(area["id"])[name] - p) < 1e-6
+    for q, w in zip(queries, want["queries"]):
+        a = m.relation_probability(q, {"7": scene})
+        assert abs(a["p"] - w["p"]) < 1e-9 and a["target_class"] == "book", (a, w)
+    expect_raises(loci.InvalidArgument, lambda: m.relation_probability("book NEAR table IN 7"), "expected TARGET")
+    expect_raises(loci.InvalidArgument, lambda: m.apply_scene("area99", scene), "area99")
+    return 1
+
+
 def main():
     src, cli = sys.argv[1], sys.argv[2]
-    n = check_map(src, cli) + check_unmark_door(src, cli) + check_scene(src, cli) + check_planner_example(src)
+    n = (check_map(src, cli) + check_unmark_door(src, cli) + check_scene(src, cli) + check_planner_example(src) +
+         check_scene_in_map(src, cli))
     print(f"python map and scene bindings: {n} check groups passed")
     return 0
 
