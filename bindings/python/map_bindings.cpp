@@ -50,9 +50,7 @@ std::vector<PerceivedRoom> perceivedRooms(const std::map<std::string, py::object
   return out;
 }
 
-}  // namespace
-
-void bindMap(py::module_& m) {
+void bindKnowledgeBase(py::module_& m) {
   py::class_<KnowledgeBase>(m, "KnowledgeBase", "Stacked knowledge files; later files override earlier ones.")
       .def(py::init([](const std::vector<std::string>& files) { return KnowledgeBase::load(files); }),
            py::arg("files"))
@@ -86,6 +84,12 @@ void bindMap(py::module_& m) {
         return reprOf("KnowledgeBase", std::to_string(k.files().size()) + " files, " +
                                            std::to_string(k.knowledge().categories().size()) + " categories");
       });
+}
+
+}  // namespace
+
+void bindMap(py::module_& m) {
+  bindKnowledgeBase(m);
 
   py::class_<ConceptualMap>(m, "ConceptualMap",
                             "The conceptual map: feed it instance JSON, query its beliefs. Updates are incremental.")
