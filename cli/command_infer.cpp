@@ -125,6 +125,7 @@ void runInfer(const InferArgs& a) {
   o.bp.logDomain = a.logDomain;
   o.bp.fallback = a.fallback;
   o.bp.threads = a.threads;
+  o.bp.factorBeliefs = false;  // the CLI reports variable marginals only
   if (a.maxSeconds > 0) o.bp.maxSeconds = a.maxSeconds;
   double shownAt = 0.0;
   if (a.method == CliMethod::LoopyBP && !a.json) {

@@ -68,7 +68,7 @@ void readFactor(FgTokens& tr, RawFactor& r, std::size_t f,
   auto fnName = [f] { return "factor " + std::to_string(f); };
   auto of = [&](const char* what) { return [what, &fnName] { return what + fnName(); }; };
   const std::size_t k = tr.nextSize(of("the number of variables of "));
-  t.needTokens(k, 2, fnName() + ": the number of variables");
+  t.needTokens(k, 2, [&] { return fnName() + ": the number of variables"; });
   r.labels.resize(k);
   r.cards.resize(k);
   for (std::size_t i = 0; i < k; ++i) {
@@ -80,33 +80,35 @@ void readFactor(FgTokens& tr, RawFactor& r, std::size_t f,
   for (std::size_t i = 0; i < k; ++i) {
     const std::size_t c = tr.nextSize(of("a cardinality of "));
     if (c == 0) tr.fail(fnName() + ": variable " + std::to_string(r.labels[i]) + " has cardinality 0");
-    auto [it, fresh] = cardOf.emplace(r.labels[i], std::make_pair(c, t.lastPosition().line));
+    auto [it, fresh] = cardOf.try_emplace(r.labels[i], c, t.lastPosition().line);  // no node made for a known label
     if (!fresh && it->second.first != c)
       tr.fail(fnName() + ": variable " + std::to_string(r.labels[i]) + " has cardinality " + std::to_string(c) +
               ", but " + std::to_string(it->second.first) + " on line " + std::to_string(it->second.second));
     if (size > (std::size_t{1} << 40) / c) tr.fail(fnName() + ": table too large");
     size *= c;
     r.cards[i] = c;
-    if (fresh) t.charge(64.0 + 32.0 * static_cast<double>(c), "variable " + std::to_string(r.labels[i]));
+    if (fresh) t.charge(64.0 + 32.0 * static_cast<double>(c), [&] { return "variable " + std::to_string(r.labels[i]); });
   }
-  // The table and the bitmap of listed entries.
-  t.charge(8.125 * static_cast<double>(size), "the table of " + fnName() + " (" + std::to_string(size) + " entries)");
+  t.charge(8.0 * static_cast<double>(size),
+           [&] { return "the table of " + fnName() + " (" + std::to_string(size) + " entries)"; });
   const std::size_t m = tr.nextSize(of("the number of entries of "));
   if (m > size) tr.fail(fnName() + " lists " + std::to_string(m) + " entries but its table has " + std::to_string(size));
-  t.needTokens(m, 2, fnName() + ": the number of entries");
-  r.values.assign(size, 0.0);
-  std::vector<bool> seen(size, false);
+  t.needTokens(m, 2, [&] { return fnName() + ": the number of entries"; });
+  // Entries not yet listed hold -1 (a listed value is >= 0), which finds an index listed
+  // twice without a second table; they become 0 at the end.
+  constexpr double kUnlisted = -1.0;
+  r.values.assign(size, kUnlisted);
   for (std::size_t e = 0; e < m; ++e) {
     const std::size_t idx = tr.nextSize(of("an entry index of "));
     if (idx >= size)
       tr.fail(fnName() + ": entry index " + std::to_string(idx) + " out of range (table has " + std::to_string(size) +
               " entries)");
-    if (seen[idx]) tr.fail(fnName() + ": entry index " + std::to_string(idx) + " listed twice");
-    seen[idx] = true;
+    if (r.values[idx] != kUnlisted) tr.fail(fnName() + ": entry index " + std::to_string(idx) + " listed twice");
     const double v = tr.nextDouble([&] { return "the value of entry " + std::to_string(idx) + " of " + fnName(); });
     if (!std::isfinite(v) || v < 0.0) tr.fail(fnName() + ": entry value must be finite and >= 0");
     r.values[idx] = v;
   }
+  if (m < size) std::replace(r.values.begin(), r.values.end(), kUnlisted, 0.0);
 }
 
 FactorGraph readFgTokens(TextTokens tokens) {

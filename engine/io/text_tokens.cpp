@@ -57,19 +57,14 @@ void TextTokens::failAt(Position p, const std::string& what) const {
 
 void TextTokens::failEnd(const std::string& what) const { failAt(last_, "unexpected end of file: expected " + what); }
 
-void TextTokens::needTokens(std::size_t declared, std::size_t each, const std::string& what) const {
-  // Each token takes at least a byte; counts are at most 2^40, so this cannot overflow.
-  const std::size_t items = declared * each;
-  if (items > bytesLeft())
-    failAt(last_, what + " " + std::to_string(declared) + " needs at least " + std::to_string(items) +
-                      " more numbers, but only " + std::to_string(bytesLeft()) + " bytes remain in the file");
+void TextTokens::failNeedTokens(std::size_t declared, std::size_t each, const std::string& what) const {
+  failAt(last_, what + " " + std::to_string(declared) + " needs at least " + std::to_string(declared * each) +
+                    " more numbers, but only " + std::to_string(bytesLeft()) + " bytes remain in the file");
 }
 
-void TextTokens::charge(double bytes, const std::string& what) {
-  charged_ += bytes;
-  if (charged_ > static_cast<double>(limits_.maxMemoryBytes))
-    failAt(last_, what + " would take the model past the memory budget of " + std::to_string(limits_.maxMemoryBytes) +
-                      " bytes (raise it with --max-model-memory)");
+void TextTokens::failBudget(const std::string& what) const {
+  failAt(last_, what + " would take the model past the memory budget of " + std::to_string(limits_.maxMemoryBytes) +
+                    " bytes (raise it with --max-model-memory)");
 }
 
 std::size_t TextTokens::count(const char* what, std::size_t max) {

@@ -54,11 +54,19 @@ class TextTokens {
 
   // Throws unless `declared` items of `each` tokens can still follow: a token takes at
   // least a byte, so a count the file cannot hold is refused, at the count's
-  // position, before it is allocated.
-  void needTokens(std::size_t declared, std::size_t each, const std::string& what) const;
+  // position, before it is allocated. `what` (a string, or a callable returning one,
+  // so that readers build no message per item on the path that does not fail) names
+  // the count.
+  template <class What> void needTokens(std::size_t declared, std::size_t each, const What& what) const {
+    // Each token takes at least a byte; counts are at most 2^40, so this cannot overflow.
+    if (declared * each > bytesLeft()) failNeedTokens(declared, each, describe(what));
+  }
   // Charges `bytes` to the memory budget (limits.maxMemoryBytes) of the whole read;
   // throws at the last token's position when the total would pass it.
-  void charge(double bytes, const std::string& what);
+  template <class What> void charge(double bytes, const What& what) {
+    charged_ += bytes;
+    if (charged_ > static_cast<double>(limits_.maxMemoryBytes)) failBudget(describe(what));
+  }
 
   [[noreturn]] void fail(const std::string& what) const { failAt(position(), what); }
   [[noreturn]] void failAt(Position p, const std::string& what) const;
@@ -66,8 +74,11 @@ class TextTokens {
  private:
   static bool isSpace(char c) { return c == ' ' || c == '\n' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
   static std::string describe(const char* what) { return what; }
+  static const std::string& describe(const std::string& what) { return what; }
   template <class F> static std::string describe(const F& what) { return what(); }
   [[noreturn]] void failEnd(const std::string& what) const;
+  [[noreturn]] void failNeedTokens(std::size_t declared, std::size_t each, const std::string& what) const;
+  [[noreturn]] void failBudget(const std::string& what) const;
   // Moves pos_ to the next token (skipping whitespace and, where allowed, comments)
   // and records its position.
   void skipSpace();

@@ -62,7 +62,8 @@ UaiModel UaiFormat::parseTokens(TextTokens&& t) {
     const auto at = t.position();
     cards[v] = t.count("a cardinality", kMaxCount);
     if (cards[v] == 0) t.failAt(at, "variable " + std::to_string(v) + " has cardinality 0");
-    t.charge(variableBytes(cards[v]), "variable " + std::to_string(v) + " of cardinality " + std::to_string(cards[v]));
+    t.charge(variableBytes(cards[v]),
+             [&] { return "variable " + std::to_string(v) + " of cardinality " + std::to_string(cards[v]); });
     m.graph.addVariable(Variable(std::to_string(v), cards[v]));
   }
   const std::size_t nf = t.count("the number of factors", kMaxCount);
@@ -114,8 +115,8 @@ void UaiFormat::readTable(TextTokens& t, UaiModel& m, const std::vector<std::siz
   if (count != expected)
     t.failAt(at, "factor " + std::to_string(a) + " has " + std::to_string(count) + " entries, its scope needs " +
                      std::to_string(expected));
-  t.needTokens(count, 1, "factor " + std::to_string(a) + ": a table entry count");
-  t.charge(8.0 * static_cast<double>(count), "the table of factor " + std::to_string(a));
+  t.needTokens(count, 1, [a] { return "factor " + std::to_string(a) + ": a table entry count"; });
+  t.charge(8.0 * static_cast<double>(count), [a] { return "the table of factor " + std::to_string(a); });
   std::vector<double> values(count);
   for (double& x : values) {
     x = t.real("a table entry");
