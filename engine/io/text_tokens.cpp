@@ -10,13 +10,33 @@
 
 namespace loci {
 
+namespace {
+TextSyntax hashComments(bool leadingComments) {
+  TextSyntax s;
+  s.leadingHashComments = leadingComments;
+  return s;
+}
+}  // namespace
+
 TextTokens::TextTokens(std::string text, std::string name, IoLimits limits, bool leadingComments)
-    : name_(std::move(name)), text_(std::move(text)), limits_(limits), comments_(leadingComments) {
+    : TextTokens(std::move(text), std::move(name), limits, hashComments(leadingComments)) {}
+
+TextTokens::TextTokens(std::string text, std::string name, IoLimits limits, const TextSyntax& syntax)
+    : name_(std::move(name)), text_(std::move(text)), limits_(limits), syntax_(syntax), line_(syntax.start.line),
+      lineStart_(1 - static_cast<std::ptrdiff_t>(syntax.start.column)) {
   skipSpace();
 }
 
 TextTokens TextTokens::fromFile(const std::string& path, IoLimits limits, bool leadingComments) {
-  return TextTokens(readRegularFile(path, limits.maxFileBytes, "model file"), path, limits, leadingComments);
+  return fromFile(path, limits, hashComments(leadingComments));
+}
+
+TextTokens TextTokens::fromFile(const std::string& path, IoLimits limits, const TextSyntax& syntax) {
+  return TextTokens(readRegularFile(path, limits.maxFileBytes, "model file"), path, limits, syntax);
+}
+
+std::size_t TextTokens::columnOf(std::size_t pos) const {
+  return static_cast<std::size_t>(static_cast<std::ptrdiff_t>(pos) - lineStart_ + 1);
 }
 
 void TextTokens::skipSpace() {
@@ -25,19 +45,64 @@ void TextTokens::skipSpace() {
     const char c = text_[pos_];
     if (c == '\n') {
       ++line_;
-      lineStart_ = ++pos_;
+      lineStart_ = static_cast<std::ptrdiff_t>(++pos_);
     } else if (isSpace(c)) {
       ++pos_;
-    } else if (c == '#' && comments_) {
+    } else if (c == '#' && syntax_.leadingHashComments) {
       if (seenToken_)
-        throw PositionedFormatError(name_, line_, pos_ - lineStart_ + 1, "comment after the header ('#' lines must come first)");
+        throw PositionedFormatError(name_, line_, columnOf(pos_), "comment after the header ('#' lines must come first)");
       while (pos_ < n && text_[pos_] != '\n') ++pos_;
+    } else if (c == '/' && syntax_.cComments && pos_ + 1 < n && text_[pos_ + 1] == '/') {
+      while (pos_ < n && text_[pos_] != '\n') ++pos_;
+    } else if (c == '/' && syntax_.cComments && pos_ + 1 < n && text_[pos_ + 1] == '*') {
+      skipBlockComment();
     } else {
       break;
     }
   }
   if (pos_ < n) seenToken_ = true;
-  next_ = {line_, pos_ - lineStart_ + 1};
+  next_ = {line_, columnOf(pos_)};
+}
+
+void TextTokens::skipBlockComment() {
+  const Position start{line_, columnOf(pos_)};
+  const std::size_t n = text_.size();
+  for (pos_ += 2; pos_ < n; ++pos_) {
+    if (text_[pos_] == '*' && pos_ + 1 < n && text_[pos_ + 1] == '/') {
+      pos_ += 2;
+      return;
+    }
+    if (text_[pos_] == '\n') {
+      ++line_;
+      lineStart_ = static_cast<std::ptrdiff_t>(pos_ + 1);
+    }
+  }
+  failAt(start, "unterminated comment ('/*' without '*/')");
+}
+
+std::string_view TextTokens::takeSyntax() {
+  const std::size_t n = text_.size();
+  std::size_t b = pos_, e = pos_;
+  lastQuoted_ = false;
+  if (isPunctuation(text_[b])) {
+    e = b + 1;
+  } else if (syntax_.quotedWords && text_[b] == '"') {
+    e = ++b;
+    while (e < n && text_[e] != '"' && text_[e] != '\n') ++e;
+    if (e >= n || text_[e] != '"') failAt(next_, "unterminated quoted name (a '\"' without its closing '\"' on the line)");
+    lastQuoted_ = true;
+  } else {
+    auto commentStarts = [&](std::size_t i) {
+      return syntax_.cComments && text_[i] == '/' && i + 1 < n && (text_[i + 1] == '/' || text_[i + 1] == '*');
+    };
+    while (e < n && !isSpace(text_[e]) && !isPunctuation(text_[e]) && !(syntax_.quotedWords && text_[e] == '"') &&
+           !commentStarts(e))
+      ++e;
+  }
+  last_ = next_;
+  pos_ = lastQuoted_ ? e + 1 : e;
+  skipSpace();
+  return std::string_view(text_).substr(b, e - b);
 }
 
 std::size_t TextTokens::remaining() const {

@@ -1,6 +1,8 @@
-// Whitespace-separated tokens of a text held whole, read in place (no per-token
-// streams or copies), for the UAI, .evid and .fg readers: every error names
+// Tokens of a text held whole, read in place (no per-token streams or copies), for the
+// UAI, .evid, .fg and BIF readers (and XMLBIF's tables): every error names
 // file:line:column, and sizes are checked against the bytes left and a memory budget.
+// By default tokens are separated by whitespace; a TextSyntax adds the punctuation,
+// comments and quoted words of BIF.
 #pragma once
 
 #include <cstddef>
@@ -11,20 +13,37 @@
 
 namespace loci {
 
+struct TextPosition {
+  std::size_t line = 1, column = 1;
+};
+
+struct TextSyntax {
+  // Lines whose first token starts with '#' are skipped before the first token (the .fg
+  // header) and are an error after it.
+  bool leadingHashComments = false;
+  // `// ...` to the end of the line and `/* ... */` are skipped anywhere (BIF).
+  bool cComments = false;
+  // Each of these characters is a token of its own and ends a word (BIF: "{}()[];,|").
+  std::string_view punctuation;
+  // "..." is one word, taken without its quotes (no escapes; it may not span lines).
+  bool quotedWords = false;
+  // Where the text starts in its file (XMLBIF: a table inside an element).
+  TextPosition start;
+};
+
 class TextTokens {
  public:
-  struct Position {
-    std::size_t line = 1, column = 1;
-  };
+  using Position = TextPosition;
 
-  // `leadingComments`: lines whose first token starts with '#' are skipped before the
-  // first token (the .fg header) and are an error after it.
+  // `leadingComments`: TextSyntax::leadingHashComments.
   TextTokens(std::string text, std::string name, IoLimits limits = {}, bool leadingComments = false);
+  TextTokens(std::string text, std::string name, IoLimits limits, const TextSyntax& syntax);
   // Reads a regular file of at most limits.maxFileBytes; throws FileError.
   static TextTokens fromFile(const std::string& path, IoLimits limits = {}, bool leadingComments = false);
+  static TextTokens fromFile(const std::string& path, IoLimits limits, const TextSyntax& syntax);
 
   bool atEnd() const { return pos_ >= text_.size(); }
-  // Tokens left (counted by a scan; the reader does not move).
+  // Whitespace-separated tokens left (counted by a scan; the reader does not move).
   std::size_t remaining() const;
   // Bytes from the next token to the end of the text.
   std::size_t bytesLeft() const { return text_.size() - pos_; }
@@ -34,19 +53,28 @@ class TextTokens {
   // Position of the token taken last.
   Position lastPosition() const { return last_; }
   const std::string& name() const { return name_; }
+  const IoLimits& limits() const { return limits_; }
 
   // The next token; `what` names what was expected, for the end-of-file error.
   std::string_view word(const char* what) { return take(what); }
   template <class What> std::string_view take(const What& what) {
     if (atEnd()) failEnd(describe(what));
-    const std::size_t b = pos_;
-    std::size_t e = b;
-    while (e < text_.size() && !isSpace(text_[e])) ++e;
-    last_ = next_;
-    pos_ = e;
-    skipSpace();
-    return std::string_view(text_).substr(b, e - b);
+    if (syntax_.punctuation.empty() && !syntax_.quotedWords && !syntax_.cComments) {
+      const std::size_t b = pos_;
+      std::size_t e = b;
+      while (e < text_.size() && !isSpace(text_[e])) ++e;
+      last_ = next_;
+      lastQuoted_ = false;
+      pos_ = e;
+      skipSpace();
+      return std::string_view(text_).substr(b, e - b);
+    }
+    return takeSyntax();
   }
+  // Whether the token taken last was a quoted word (so "{" in quotes is a name).
+  bool lastQuoted() const { return lastQuoted_; }
+  // The next token is this punctuation character (not quoted); does not move.
+  bool peekIs(char c) const { return !atEnd() && text_[pos_] == c; }
   // A non-negative integer no larger than `max`.
   std::size_t count(const char* what, std::size_t max);
   // A finite real number.
@@ -68,6 +96,11 @@ class TextTokens {
   static std::string describe(const char* what) { return what; }
   template <class F> static std::string describe(const F& what) { return what(); }
   [[noreturn]] void failEnd(const std::string& what) const;
+  std::size_t columnOf(std::size_t pos) const;
+  void skipBlockComment();
+  // take() with punctuation, quoted words and C comments.
+  std::string_view takeSyntax();
+  bool isPunctuation(char c) const { return syntax_.punctuation.find(c) != std::string_view::npos; }
   // Moves pos_ to the next token (skipping whitespace and, where allowed, comments)
   // and records its position.
   void skipSpace();
@@ -75,9 +108,11 @@ class TextTokens {
   std::string name_;
   std::string text_;
   IoLimits limits_;
-  bool comments_;
+  TextSyntax syntax_;
   bool seenToken_ = false;
-  std::size_t pos_ = 0, line_ = 1, lineStart_ = 0;
+  bool lastQuoted_ = false;
+  std::size_t pos_ = 0, line_ = 1;
+  std::ptrdiff_t lineStart_ = 0;  // negative when the first line starts past column 1
   Position next_, last_;
   double charged_ = 0;
 };

@@ -8,6 +8,7 @@
 #include <ostream>
 
 #include "engine/base/error.h"
+#include "engine/io/bayes_net_structure.h"
 #include "engine/io/text_tokens.h"
 
 namespace loci {
@@ -15,23 +16,6 @@ namespace loci {
 namespace {
 
 constexpr std::size_t kMaxCount = std::size_t{1} << 40;
-
-// Largest |row sum - 1| of the conditional table of `child` (position in the scope).
-double cptError(const Factor& f, std::size_t childPos) {
-  std::size_t stride = 1;
-  for (std::size_t i = 0; i < childPos; ++i) stride *= f.cards()[i];
-  const std::size_t card = f.cards()[childPos];
-  const std::size_t outer = f.size() / (stride * card);
-  const Factor lin = f.toLinear();
-  double worst = 0.0;
-  for (std::size_t o = 0; o < outer; ++o)
-    for (std::size_t i = 0; i < stride; ++i) {
-      double s = 0.0;
-      for (std::size_t c = 0; c < card; ++c) s += lin[o * stride * card + c * stride + i];
-      worst = std::max(worst, std::abs(s - 1.0));
-    }
-  return worst;
-}
 
 // Bytes a variable of `card` states is charged (its name and state names).
 double variableBytes(std::size_t card) { return 64.0 + 32.0 * static_cast<double>(card); }
@@ -127,7 +111,7 @@ void UaiFormat::readTable(TextTokens& t, UaiModel& m, const std::vector<std::siz
   Factor f(std::move(rev), std::move(revCards), std::move(values));
   if (m.type == UaiNetwork::Bayes) {
     const VarId child = scope.back();
-    const double err = cptError(f, f.position(child));
+    const double err = cptRowError(f, f.position(child));
     if (err > 1e-3)
       t.failAt(at, "BAYES factor " + std::to_string(a) + " is not a conditional table of variable " +
                        std::to_string(child) + " (a row sums to 1 " + (err > 0 ? "+/- " + std::to_string(err) : "") +
@@ -152,7 +136,7 @@ void UaiFormat::write(std::ostream& os, const FactorGraph& g, UaiNetwork type, c
       childPos = f.position(cptChild[a]);
     } else {
       for (std::size_t p = f.arity(); p-- > 0;)
-        if (cptError(f, p) <= 1e-6) {
+        if (cptRowError(f, p) <= 1e-6) {
           childPos = p;
           break;
         }

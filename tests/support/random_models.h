@@ -61,6 +61,44 @@ class RandomModels {
     addUnaries(g);
     return g;
   }
+  // A Bayesian network: n variables named "b0", "b1", ... with states "s0", "s1", ...,
+  // a random topological order (so a child is not always the highest VarId), each
+  // variable with up to maxParents parents before it in that order and a normalised
+  // CPT (rows drawn like the other factors' entries, hard zeros included).
+  FactorGraph bayesNet(std::size_t n, std::size_t maxParents) {
+    FactorGraph g;
+    for (std::size_t i = 0; i < n; ++i) {
+      std::vector<std::string> states(uniform(opt_.minCard, opt_.maxCard));
+      for (std::size_t s = 0; s < states.size(); ++s) states[s] = "s" + std::to_string(s);
+      g.addVariable(Variable("b" + std::to_string(i), states));
+    }
+    std::vector<VarId> order(n);
+    for (VarId i = 0; i < n; ++i) order[i] = i;
+    std::shuffle(order.begin(), order.end(), rng_);
+    for (std::size_t i = 0; i < n; ++i) {
+      std::vector<VarId> before(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(i));
+      std::shuffle(before.begin(), before.end(), rng_);
+      before.resize(std::min(before.size(), uniform(0, maxParents)));
+      std::vector<VarId> vars{order[i]};
+      vars.insert(vars.end(), before.begin(), before.end());
+      std::vector<std::size_t> cards;
+      for (VarId v : vars) cards.push_back(g.variable(v).card());
+      const std::size_t card = cards[0];
+      std::size_t rows = 1;
+      for (std::size_t k = 1; k < cards.size(); ++k) rows *= cards[k];
+      std::normal_distribution<double> normal(0.0, opt_.logScale);
+      std::bernoulli_distribution zero(opt_.zeroProbability);
+      std::vector<double> values(card * rows);
+      for (std::size_t r = 0; r < rows; ++r) {  // the child first, so fastest: row r is contiguous
+        double z = 0;
+        for (std::size_t c = 0; c < card; ++c) z += values[r * card + c] = zero(rng_) ? 0.0 : std::exp(normal(rng_));
+        if (z == 0) z = values[r * card] = 1.0;
+        for (std::size_t c = 0; c < card; ++c) values[r * card + c] /= z;
+      }
+      g.addFactor(Factor(std::move(vars), std::move(cards), std::move(values)));
+    }
+    return g;
+  }
   std::size_t uniform(std::size_t lo, std::size_t hi) {
     return std::uniform_int_distribution<std::size_t>(lo, hi)(rng_);
   }
