@@ -7,25 +7,10 @@
 
 #include "engine/base/error.h"
 #include "viz/category_palette.h"
+#include "viz/dot_text.h"
 
 namespace loci::viz {
 
-namespace {
-
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (c == '\n') {
-      out += "\\n";
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
-}
-
-}  // namespace
 
 std::string areaGraphDot(const std::vector<AreaGraphNode>& nodes, const std::vector<AreaGraphEdge>& edges,
                          const AreaGraphDotParams& p) {
@@ -34,7 +19,7 @@ std::string areaGraphDot(const std::vector<AreaGraphNode>& nodes, const std::vec
   for (const auto& e : edges)
     LOCI_REQUIRE(ids.count(e.a) && ids.count(e.b), "area graph: a door joins an unknown area");
   std::ostringstream os;
-  os << "graph " << quoted(p.graphName) << " {\n"
+  os << "graph " << dotQuoted(p.graphName) << " {\n"
      << "  graph [overlap=false, splines=true, fontname=\"sans-serif\"];\n"
      << "  node [shape=box, style=\"rounded,filled\", fontname=\"sans-serif\", fontsize=11];\n"
      << "  edge [fontname=\"sans-serif\", fontsize=9, color=\"#555555\"];\n";
@@ -50,20 +35,20 @@ std::string areaGraphDot(const std::vector<AreaGraphNode>& nodes, const std::vec
       }
     }
     if (n.truth) label += "\ntruth: " + *n.truth;
-    os << "  a" << n.id << " [label=" << quoted(label);
-    os << ", fillcolor=" << quoted(n.categoryIndex ? categoryHex(*n.categoryIndex, 0.6) : "#eeeeee");
+    os << "  a" << n.id << " [label=" << dotQuoted(label);
+    os << ", fillcolor=" << dotQuoted(n.categoryIndex ? categoryHex(*n.categoryIndex, 0.6) : "#eeeeee");
     if (n.truth && *n.truth != n.category) os << ", color=\"#d00000\", penwidth=2.5";
     if (n.position) {
       char buf[64];
       std::snprintf(buf, sizeof buf, "%.1f,%.1f!", n.position->first * p.pointsPerMetre,
                     n.position->second * p.pointsPerMetre);
-      os << ", pos=" << quoted(buf);
+      os << ", pos=" << dotQuoted(buf);
     }
     os << "];\n";
   }
   for (const auto& e : edges) {
     os << "  a" << e.a << " -- a" << e.b;
-    if (!e.label.empty()) os << " [label=" << quoted(e.label) << "]";
+    if (!e.label.empty()) os << " [label=" << dotQuoted(e.label) << "]";
     os << ";\n";
   }
   os << "}\n";

@@ -28,12 +28,15 @@ void ModelNames::write(const std::string& modelPath, const FactorGraph& g) {
     std::filesystem::remove(path, ec);  // a stale sidecar would rename the new file's variables
     return;
   }
-  nlohmann::ordered_json vars = nlohmann::ordered_json::array();
-  for (const Variable& v : g.variables()) vars.push_back({{"name", v.name()}, {"states", v.states()}});
-  const nlohmann::ordered_json j = {{"format", "loci-names/1"}, {"variables", vars}};
   std::ofstream out(path);
   if (!out) throw Error("cannot write the names sidecar " + path);
-  out << j.dump(1) << "\n";
+  // One variable a line: readable, and diffable when a model changes.
+  out << "{\"format\": \"loci-names/1\",\n \"variables\": [";
+  for (VarId v = 0; v < g.numVariables(); ++v) {
+    const nlohmann::ordered_json j = {{"name", g.variable(v).name()}, {"states", g.variable(v).states()}};
+    out << (v ? ",\n  " : "\n  ") << j.dump();
+  }
+  out << "\n]}\n";
   if (!out) throw Error("writing the names sidecar " + path + " failed");
 }
 

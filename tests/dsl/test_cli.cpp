@@ -14,6 +14,7 @@
 #include "dsl/parser/parse.h"
 #include "dsl/semantic/semantic.h"
 #include "engine/exact/brute_force.h"
+#include "engine/io/model_file.h"
 #include "engine/io/uai_format.h"
 
 namespace {
@@ -40,7 +41,8 @@ TEST(Cli, GroundReportsCountsAsJson) {
   auto j = nlohmann::json::parse(r.out);
   // n = 3 objects, one base: 3 * m(n-1) = 12 variables.
   EXPECT_EQ(j["variables"], 12);
-  EXPECT_EQ(runCli("ground " + kAxioms + " --instances " + kScene + " --out /tmp/x.txt").status, 1);
+  // An --out of no model format is a usage error.
+  EXPECT_EQ(runCli("ground " + kAxioms + " --instances " + kScene + " --out /tmp/x.txt").status, 2);
 }
 
 // A grounded model written as UAI reads back as the same tables (variables by position),
@@ -60,7 +62,11 @@ TEST(Cli, GroundedModelRoundTripsThroughUai) {
   const auto x = loci::BruteForce().run(g.graph), y = loci::BruteForce().run(back);
   EXPECT_LT(loci::maxMarginalDiff(x.marginals, y.marginals), 1e-12);
   EXPECT_NEAR(*x.logZ, *y.logZ, 1e-12);
+  // readModelFile takes the ground names back from the sidecar.
+  const loci::FactorGraph named = loci::readModelFile(uai);
+  for (loci::VarId v = 0; v < named.numVariables(); ++v) EXPECT_TRUE(named.variable(v).equals(g.graph.variable(v)));
   std::remove(uai.c_str());
+  std::remove((uai + ".names.json").c_str());
 }
 
 TEST(Cli, QueryGivesMarginalsOfQueriedVariables) {
