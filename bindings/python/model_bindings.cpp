@@ -91,12 +91,15 @@ void bindModels(py::module_& m) {
   py::register_exception<dsl::ModelError>(m, "ModelError", m.attr("Error").ptr());
   m.def(
       "load_model", [](const std::filesystem::path& p) { return readModelFile(p.string()); }, py::arg("path"),
-      "Reads a factor graph from a model file, by its extension: .uai (variables named '0', '1', ...) or\n"
-      ".fg (libDAI, variables named by their labels). Raises loci.FormatError naming file:line.");
+      "Reads a factor graph from a model file, by its extension: .uai (variables named '0', '1', ...),\n"
+      ".fg (libDAI, variables named by their labels), .bif or .xmlbif/.xml (Bayesian networks, names kept).\n"
+      "A names sidecar PATH.names.json, when present, names the variables of a .uai or .fg\n"
+      "(docs/formats.md). Raises loci.FormatError naming file:line:column.");
   m.def(
       "save_model",
       [](const FactorGraph& g, const std::filesystem::path& p) { writeModelFile(p.string(), g); }, py::arg("graph"),
-      py::arg("path"), "Writes a factor graph to a model file, by its extension (.uai or .fg).");
+      py::arg("path"), "Writes a factor graph to a model file, by its extension (.uai, .fg, .bif, .xmlbif or .xml); names\n"
+      "of a .uai or .fg go to PATH.names.json. BIF and XMLBIF need a Bayesian network (loci.InvalidArgument otherwise).");
   bindGroundModel(m);
   m.def(
       "ground",

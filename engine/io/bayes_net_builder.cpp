@@ -63,11 +63,11 @@ std::size_t BayesNetBuilder::beginCpt(VarId child, std::vector<VarId> parents, T
       if (parents[j] == parents[i])
         fail(at, "variable '" + name + "' lists parent '" + g_.variable(parents[i]).name() + "' twice");
     const std::size_t card = g_.variable(parents[i]).card();
-    if (c.rows > kMaxTable / card) fail(at, "the table of '" + name + "' is too large");
+    if (c.rows > kMaxTable / card) fail(at, "the table of '" + name + "' is too large (more than " + std::to_string(kMaxTable) + " entries)");
     c.rows *= card;
   }
   const std::size_t card = g_.variable(child).card();
-  if (c.rows > kMaxTable / card) fail(at, "the table of '" + name + "' is too large");
+  if (c.rows > kMaxTable / card) fail(at, "the table of '" + name + "' is too large (more than " + std::to_string(kMaxTable) + " entries)");
   charge(8.125 * static_cast<double>(c.rows * card),
          "the table of '" + name + "' (" + std::to_string(c.rows * card) + " entries)", at);
   c.parents = std::move(parents);

@@ -171,6 +171,23 @@ def check_uai(src):
         close(bp.marginals[:2], want[:2], 1e-9)
 
 
+def check_bif(src, tmp):
+    """The shipped asia-like BIF: names and states kept, through XMLBIF and back; a Markov network is refused."""
+    g = loci.load_model(os.path.join(src, "examples", "engine", "asia.bif"))
+    assert g.num_variables == 8 and g.num_factors == 8
+    assert g.states("dyspnoea") == ["none", "mild", "severe"]
+    xml = os.path.join(tmp, "asia.xmlbif")
+    loci.save_model(g, xml)
+    back = loci.load_model(xml)
+    assert back.variables == g.variables
+    close(loci.infer(back, {"xray": "abnormal"}).marginals, loci.infer(g, {"xray": "abnormal"}).marginals, 1e-12)
+    markov = loci.FactorGraph()
+    markov.add_variable("x", 2)
+    markov.add_factor(["x"], [1.0, 3.0])
+    expect_raises(loci.InvalidArgument, lambda: loci.save_model(markov, os.path.join(tmp, "m.bif")),
+                  "not a Bayesian network")
+
+
 def check_errors(g):
     expect_raises(ValueError, lambda: loci.infer(g, method="bf"), "'jt', 'bp', 'brute'")
     expect_raises(ValueError, lambda: loci.infer(g, method="bp", schedule="flood"), "'residual'")
@@ -219,12 +236,12 @@ def check_model_language(tmp):
     close(loci.infer(again.graph, {"lit(a)": "true"}).marginals, want, 1e-12)
     expect_raises(loci.ModelError, lambda: loci.ground(text=MODEL + "var x(", instances=instances), "<text>:")
     expect_raises(ValueError, lambda: loci.ground(model_file, text=MODEL, instances=instances), "not both")
-    # save_model and load_model round trip through .fg (by variable id: .fg has no names).
+    # save_model and load_model round trip through .fg, the names kept by the sidecar m.fg.names.json.
     fg = os.path.join(tmp, "m.fg")
     loci.save_model(g, fg)
     back = loci.load_model(fg)
-    assert back.cardinalities == g.cardinalities
-    close(loci.infer(back, {g.id("lit(a)"): 1}).marginals, want, 1e-12)
+    assert back.cardinalities == g.cardinalities and back.variables == g.variables
+    close(loci.infer(back, {"lit(a)": 1}).marginals, want, 1e-12)
     expect_raises(loci.FormatError, lambda: loci.load_model(os.path.join(tmp, "i.json")), "i.json")
 
 
@@ -319,6 +336,7 @@ def main():
     g = check_numpy_model()
     check_tree_bp()
     check_uai(src)
+    check_bif(src, tmp)
     check_errors(g)
     check_model_language(tmp)
     objects = check_dicts_and_data(src) + [g, g.factor(0), loci.infer(g, map=True), loci.infer(g, map=True).map,

@@ -1,0 +1,20 @@
+// Fuzz target: the BIF reader (engine/io/bif_format). A network it accepts must also
+// write and read back equal (names, states and tables), or the target aborts.
+#include <cstdlib>
+#include <sstream>
+
+#include "engine/io/bif_format.h"
+#include "tests/fuzz/fuzz_target.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  return loci::fuzz::readOrRefuse(data, size, [](const std::string& text) {
+    const loci::FactorGraph g = loci::BifFormat::parse(text, "fuzz.bif");
+    std::ostringstream os;
+    try {
+      loci::BifFormat::write(os, g);
+    } catch (const loci::InvalidArgument&) {
+      return;  // a name BIF cannot write back (a quote inside a name is impossible to read, so this is rare)
+    }
+    if (!loci::BifFormat::parse(os.str(), "fuzz-back.bif").equals(g, 0.0)) std::abort();
+  });
+}

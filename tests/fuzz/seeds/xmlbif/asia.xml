@@ -1,0 +1,87 @@
+<?xml version="1.0"?>
+<BIF VERSION="0.3">
+<NETWORK>
+<NAME>loci</NAME>
+<VARIABLE TYPE="nature">
+  <NAME>visit_asia</NAME>
+  <OUTCOME>yes</OUTCOME>
+  <OUTCOME>no</OUTCOME>
+</VARIABLE>
+<VARIABLE TYPE="nature">
+  <NAME>smoking</NAME>
+  <OUTCOME>yes</OUTCOME>
+  <OUTCOME>no</OUTCOME>
+</VARIABLE>
+<VARIABLE TYPE="nature">
+  <NAME>tuberculosis</NAME>
+  <OUTCOME>yes</OUTCOME>
+  <OUTCOME>no</OUTCOME>
+</VARIABLE>
+<VARIABLE TYPE="nature">
+  <NAME>lung_cancer</NAME>
+  <OUTCOME>yes</OUTCOME>
+  <OUTCOME>no</OUTCOME>
+</VARIABLE>
+<VARIABLE TYPE="nature">
+  <NAME>bronchitis</NAME>
+  <OUTCOME>yes</OUTCOME>
+  <OUTCOME>no</OUTCOME>
+</VARIABLE>
+<VARIABLE TYPE="nature">
+  <NAME>either</NAME>
+  <OUTCOME>yes</OUTCOME>
+  <OUTCOME>no</OUTCOME>
+</VARIABLE>
+<VARIABLE TYPE="nature">
+  <NAME>xray</NAME>
+  <OUTCOME>abnormal</OUTCOME>
+  <OUTCOME>normal</OUTCOME>
+</VARIABLE>
+<VARIABLE TYPE="nature">
+  <NAME>dyspnoea</NAME>
+  <OUTCOME>none</OUTCOME>
+  <OUTCOME>mild</OUTCOME>
+  <OUTCOME>severe</OUTCOME>
+</VARIABLE>
+<DEFINITION>
+  <FOR>visit_asia</FOR>
+  <TABLE>0.02 0.98</TABLE>
+</DEFINITION>
+<DEFINITION>
+  <FOR>smoking</FOR>
+  <TABLE>0.4 0.6</TABLE>
+</DEFINITION>
+<DEFINITION>
+  <FOR>tuberculosis</FOR>
+  <GIVEN>visit_asia</GIVEN>
+  <TABLE>0.07 0.93 0.015 0.985</TABLE>
+</DEFINITION>
+<DEFINITION>
+  <FOR>lung_cancer</FOR>
+  <GIVEN>smoking</GIVEN>
+  <TABLE>0.12 0.88 0.02 0.98</TABLE>
+</DEFINITION>
+<DEFINITION>
+  <FOR>bronchitis</FOR>
+  <GIVEN>smoking</GIVEN>
+  <TABLE>0.55 0.45 0.25 0.75</TABLE>
+</DEFINITION>
+<DEFINITION>
+  <FOR>either</FOR>
+  <GIVEN>tuberculosis</GIVEN>
+  <GIVEN>lung_cancer</GIVEN>
+  <TABLE>1 0 1 0 1 0 0 1</TABLE>
+</DEFINITION>
+<DEFINITION>
+  <FOR>xray</FOR>
+  <GIVEN>either</GIVEN>
+  <TABLE>0.97 0.03 0.06 0.94</TABLE>
+</DEFINITION>
+<DEFINITION>
+  <FOR>dyspnoea</FOR>
+  <GIVEN>bronchitis</GIVEN>
+  <GIVEN>either</GIVEN>
+  <TABLE>0.1 0.3 0.6 0.2 0.5 0.3 0.25 0.4 0.35 0.85 0.1 0.05</TABLE>
+</DEFINITION>
+</NETWORK>
+</BIF>
