@@ -1,4 +1,4 @@
-// `loci infer FILE`: marginals, log Z and MAP of a .uai or .fg model (of the --query
+// `loci infer FILE`: marginals, log Z and MAP of a .uai, .fg, .bif or .xmlbif model (of the --query
 // variables only, when given), with the stage times under --timings.
 #include <fstream>
 #include <iomanip>
@@ -199,8 +199,8 @@ void runInfer(const InferArgs& a) {
 
 const CommandRegistrar registrar([](CLI::App& app) {
   auto args = std::make_shared<InferArgs>();
-  CLI::App* cmd = app.add_subcommand("infer", "Marginals, log Z and MAP of a .uai or .fg model");
-  cmd->add_option("FILE", args->model, "Model file (.uai or .fg)")->required()->check(CLI::ExistingFile);
+  CLI::App* cmd = app.add_subcommand("infer", "Marginals, log Z and MAP of a .uai, .fg, .bif or .xmlbif model");
+  cmd->add_option("FILE", args->model, "Model file (.uai, .fg, .bif, .xmlbif or .xml; names of a .uai or .fg from FILE.names.json)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--evidence", args->evidence, "Evidence: UAI .evid, or JSON {\"variable\": state}")
       ->check(CLI::ExistingFile);
   const std::map<std::string, CliMethod> methods{{"jt", CliMethod::JunctionTree},
