@@ -13,7 +13,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
       loci::BifFormat::write(os, g);
     } catch (const loci::InvalidArgument&) {
-      return;  // a name BIF cannot write back (a quote inside a name is impossible to read, so this is rare)
+      return;  // a quoted name with a carriage return, which BIF cannot write back
     }
     if (!loci::BifFormat::parse(os.str(), "fuzz-back.bif").equals(g, 0.0)) std::abort();
   });
