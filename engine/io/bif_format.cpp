@@ -20,6 +20,7 @@ TextSyntax bifSyntax() {
   s.cComments = true;
   s.punctuation = kPunctuation;
   s.quotedWords = true;
+  s.skipByteOrderMark = true;
   return s;
 }
 

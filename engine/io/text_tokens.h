@@ -27,6 +27,8 @@ struct TextSyntax {
   std::string_view punctuation;
   // "..." is one word, taken without its quotes (no escapes; it may not span lines).
   bool quotedWords = false;
+  // A UTF-8 byte-order mark at the start is skipped (BIF files saved on Windows).
+  bool skipByteOrderMark = false;
   // Where the text starts in its file (XMLBIF: a table inside an element).
   TextPosition start;
 };

@@ -110,6 +110,10 @@ void XmlReader::skipMisc(bool allowDoctype) {
 }
 
 XmlElement XmlReader::document() {
+  if (startsWith("\xEF\xBB\xBF")) {  // a UTF-8 byte-order mark takes no column
+    pos_ = 3;
+    lineStart_ = 3;
+  }
   skipMisc(true);
   if (atEnd()) fail("no root element (the file is empty or holds only comments)");
   if (text_[pos_] != '<' || startsWith("<!")) fail("expected the root element's '<'");

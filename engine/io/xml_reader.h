@@ -1,4 +1,5 @@
-// A small, strict XML reader for the subset XMLBIF uses: an optional `<?xml ...?>`
+// A small, strict XML reader for the subset XMLBIF uses: an optional UTF-8 byte-order
+// mark and `<?xml ...?>`
 // header, comments, processing instructions and a DOCTYPE (skipped, internal subset
 // included), elements with attributes, character data and CDATA, and the entities
 // &lt; &gt; &amp; &quot; &apos; and &#N; / &#xH;. No namespaces, no DTD validation,

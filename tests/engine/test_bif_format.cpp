@@ -117,6 +117,11 @@ TEST(BifFormat, JavaBayesTablesQuotesAndCommentsRead) {
   EXPECT_TRUE(BifFormat::parse(written(g)).equals(g, 0.0));
 }
 
+TEST(BifFormat, AByteOrderMarkTakesNoColumn) {
+  EXPECT_EQ(BifFormat::parse("\xEF\xBB\xBF" + kTwo + "probability ( b ) { table 0.5, 0.5; }\n").numFactors(), 2u);
+  EXPECT_EQ(refusal("\xEF\xBB\xBFgraph"), "test.bif:1:1: expected 'network', 'variable' or 'probability', found 'graph'");
+}
+
 TEST(BifFormat, DefaultRowFillsTheRowsNotListed) {
   const FactorGraph g = BifFormat::parse(kTwo + "probability ( b | a ) { default 0.5, 0.5; (f) 0.1, 0.9; }\n");
   std::vector<std::size_t> x{0, 0};

@@ -44,6 +44,13 @@ TEST(XmlReader, ReadsElementsAttributesTextAndEntities) {
   EXPECT_EQ(root.children[2].text, "<raw> & text");
 }
 
+TEST(XmlReader, AByteOrderMarkTakesNoColumn) {
+  const XmlElement root = XmlReader::parse("\xEF\xBB\xBF<a><b/></a>");
+  EXPECT_EQ(root.at.column, 1u);
+  EXPECT_EQ(root.children.at(0).at.column, 4u);
+  EXPECT_EQ(refusal("\xEF\xBB\xBF<a>"), "t.xml:1:1: element <a> is not closed");
+}
+
 TEST(XmlReader, RefusalsNameTheirPosition) {
   EXPECT_EQ(refusal(""), "t.xml:1:1: no root element (the file is empty or holds only comments)");
   EXPECT_EQ(refusal("<a>\n<b></a>"), "t.xml:2:4: </a> closes <b> (opened on line 2)");
