@@ -70,16 +70,12 @@ void skipTo(TextTokens& t, char end) {
 std::vector<double> values(TextTokens& t, std::size_t max) {
   std::vector<double> v;
   for (;;) {
-    if (t.peekIs(';')) {
-      t.word("';'");
-      return v;
-    }
-    if (t.peekIs(',')) {
-      t.word("','");
+    if (const char c = t.peekPunctuation()) {
+      t.word("");
+      if (c == ';') return v;
+      if (c != ',') t.failAt(t.lastPosition(), std::string("expected a probability or ';', found '") + c + "'");
       continue;
     }
-    for (char c : kPunctuation)
-      if (t.peekIs(c)) t.fail(std::string("expected a probability or ';', found '") + c + "'");
     if (v.size() == max) t.fail("more than " + std::to_string(max) + " probabilities before ';'");
     v.push_back(t.real("a probability"));
     if (v.back() < 0) t.failAt(t.lastPosition(), "a probability is negative");

@@ -24,6 +24,7 @@ TextTokens::TextTokens(std::string text, std::string name, IoLimits limits, bool
 TextTokens::TextTokens(std::string text, std::string name, IoLimits limits, const TextSyntax& syntax)
     : name_(std::move(name)), text_(std::move(text)), limits_(limits), syntax_(syntax), line_(syntax.start.line),
       lineStart_(1 - static_cast<std::ptrdiff_t>(syntax.start.column)) {
+  for (char c : syntax_.punctuation) punctuation_[static_cast<unsigned char>(c)] = true;
   if (syntax_.skipByteOrderMark && text_.rfind("\xEF\xBB\xBF", 0) == 0) {
     pos_ = 3;
     lineStart_ += 3;  // the mark takes no column

@@ -5,6 +5,7 @@
 // comments and quoted words of BIF.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <string>
 #include <string_view>
@@ -77,6 +78,8 @@ class TextTokens {
   bool lastQuoted() const { return lastQuoted_; }
   // The next token is this punctuation character (not quoted); does not move.
   bool peekIs(char c) const { return !atEnd() && text_[pos_] == c; }
+  // The next token's character when it is punctuation, else 0; does not move.
+  char peekPunctuation() const { return !atEnd() && isPunctuation(text_[pos_]) ? text_[pos_] : 0; }
   // A non-negative integer no larger than `max`.
   std::size_t count(const char* what, std::size_t max);
   // A finite real number.
@@ -102,7 +105,7 @@ class TextTokens {
   void skipBlockComment();
   // take() with punctuation, quoted words and C comments.
   std::string_view takeSyntax();
-  bool isPunctuation(char c) const { return syntax_.punctuation.find(c) != std::string_view::npos; }
+  bool isPunctuation(char c) const { return punctuation_[static_cast<unsigned char>(c)]; }
   // Moves pos_ to the next token (skipping whitespace and, where allowed, comments)
   // and records its position.
   void skipSpace();
@@ -111,6 +114,7 @@ class TextTokens {
   std::string text_;
   IoLimits limits_;
   TextSyntax syntax_;
+  std::array<bool, 256> punctuation_{};  // syntax_.punctuation as a table: a word's scan tests every byte
   bool seenToken_ = false;
   bool lastQuoted_ = false;
   std::size_t pos_ = 0, line_ = 1;

@@ -1,5 +1,6 @@
 #include "engine/io/xml_reader.h"
 
+#include <algorithm>
 #include <charconv>
 
 #include "engine/base/input_file.h"
@@ -230,8 +231,12 @@ void XmlReader::content(std::vector<XmlElement>& stack) {
       if (stack.back().text.empty()) stack.back().textAt = position();
       entity(stack.back().text);
     } else if (c != '<') {
-      addText(c);
-      advance();
+      // A run of character data at once.
+      XmlElement& e = stack.back();
+      if (e.text.empty()) e.textAt = position();
+      const std::size_t end = std::min(text_.find_first_of("<&", pos_), text_.size());
+      e.text.append(text_, pos_, end - pos_);
+      advance(end - pos_);
     } else if (startsWith("</")) {
       const TextPosition at = position();
       advance(2);
