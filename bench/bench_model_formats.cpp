@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "bench/best_cpu_seconds.h"
 #include "engine/io/bif_format.h"
 #include "engine/io/fg_format.h"
 #include "engine/io/uai_format.h"
@@ -20,15 +21,7 @@
 
 namespace {
 
-double bestSeconds(int runs, const std::function<void()>& f) {
-  double best = 1e300;
-  for (int r = 0; r < runs; ++r) {
-    const std::clock_t start = std::clock();
-    f();
-    best = std::min(best, static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC);
-  }
-  return best;
-}
+using loci::bench::bestCpuSeconds;
 
 template <class Write> std::string text(Write write) {
   std::ostringstream os;
@@ -55,13 +48,13 @@ int main(int argc, char** argv) {
     const std::string fg = text([&](std::ostream& os) { loci::writeFg(os, g); });
     const std::string bif = text([&](std::ostream& os) { loci::BifFormat::write(os, g); });
     const std::string xml = text([&](std::ostream& os) { loci::XmlBifFormat::write(os, g); });
-    const double tUai = bestSeconds(runs, [&] { loci::UaiFormat::parse(uai); });
-    const double tFg = bestSeconds(runs, [&] {
+    const double tUai = bestCpuSeconds(runs, [&] { loci::UaiFormat::parse(uai); });
+    const double tFg = bestCpuSeconds(runs, [&] {
       std::istringstream in(fg);
       loci::readFg(in, "bench.fg");
     });
-    const double tBif = bestSeconds(runs, [&] { loci::BifFormat::parse(bif); });
-    const double tXml = bestSeconds(runs, [&] { loci::XmlBifFormat::parse(xml); });
+    const double tBif = bestCpuSeconds(runs, [&] { loci::BifFormat::parse(bif); });
+    const double tXml = bestCpuSeconds(runs, [&] { loci::XmlBifFormat::parse(xml); });
     std::printf("%6zu %10.2f %10.2f  %9.2f %9.2f %9.2f  %9.2f\n", n, static_cast<double>(uai.size()) / 1e6,
                 tUai * 1e3, tFg / tUai, tBif / tUai, tXml / tUai, prevBif > 0 ? tBif / prevBif : 0.0);
     prevBif = tBif;

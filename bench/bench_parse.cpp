@@ -16,10 +16,14 @@
 #include <functional>
 #include <string>
 
+#include "bench/best_cpu_seconds.h"
 #include "dsl/parser/parse.h"
 #include "dsl/semantic/semantic.h"
 
 namespace {
+
+// CPU time: the main thread only waits while the measuring thread runs.
+using loci::bench::bestCpuSeconds;
 
 using loci::dsl::DslLimits;
 
@@ -28,17 +32,6 @@ std::string chain(const char* op, std::size_t n) {
   text.reserve(text.size() + n * (std::strlen(op) + 7));
   for (std::size_t i = 0; i < n; ++i) text += std::string(" ") + op + " r(x)";
   return text + ";\n";
-}
-
-double bestSeconds(int runs, const std::function<void()>& f) {
-  double best = 1e300;
-  for (int r = 0; r < runs; ++r) {
-    // CPU time (the main thread only waits): less disturbed than wall time on shared cores
-    const std::clock_t start = std::clock();
-    f();
-    best = std::min(best, static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC);
-  }
-  return best;
 }
 
 struct Options {
@@ -58,9 +51,9 @@ void* measure(void* arg) {
     limits.maxNesting = n + 10;
     const std::string conj = chain("&", n), impl = chain("->", n);
     double t[3];
-    t[0] = bestSeconds(runs, [&] { loci::dsl::parseModel(conj, "and.loci", limits); });
-    t[1] = bestSeconds(runs, [&] { loci::dsl::parseModel(impl, "implies.loci", limits); });
-    t[2] = bestSeconds(runs, [&] { loci::dsl::checkModel(loci::dsl::parseModel(impl, "implies.loci", limits), nullptr, limits); });
+    t[0] = bestCpuSeconds(runs, [&] { loci::dsl::parseModel(conj, "and.loci", limits); });
+    t[1] = bestCpuSeconds(runs, [&] { loci::dsl::parseModel(impl, "implies.loci", limits); });
+    t[2] = bestCpuSeconds(runs, [&] { loci::dsl::checkModel(loci::dsl::parseModel(impl, "implies.loci", limits), nullptr, limits); });
     std::printf("%8zu", n);
     for (int k = 0; k < 3; ++k) {
       std::printf("  %12.1f ", 1e9 * t[k] / static_cast<double>(n));
