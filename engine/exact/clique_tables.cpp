@@ -71,12 +71,16 @@ void CliqueTables::forEachLevel(bool byHeight, ThreadPool& pool,
     // A few contiguous chunks per thread: cheap to hand out, and uneven cliques balance.
     const std::size_t chunks = std::min(cl.size(), 4 * pool.threads());
     if (chunks <= 1) {
-      for (std::size_t c : cl) fn(c, 0);
+      for (std::size_t c : cl) {
+        fn(c, 0);
+        done(c);
+      }
       continue;
     }
     pool.run(chunks, [&](std::size_t k, std::size_t w) {
       for (std::size_t i = k * cl.size() / chunks; i < (k + 1) * cl.size() / chunks; ++i) fn(cl[i], w);
     });
+    for (std::size_t c : cl) done(c);  // here, not in the workers: one thread calls back
   }
 }
 

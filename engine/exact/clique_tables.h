@@ -46,9 +46,16 @@ class CliqueTables {
   // Clique c's table (after sumProduct, before marginals): its joint marginal, laid out
   // as CliqueTree documents. Safe to read from several threads at once.
   const double* cliqueTable(std::size_t c) const { return pool_.data() + offset_[c]; }
+  // Called on the calling thread with the table entries of the cliques just done, after
+  // each clique of a serial pass (each level of a parallel one) of sumProduct's collect
+  // and distribute and of maxProduct's collect.
+  void onProgress(std::function<void(std::size_t entries)> f) { progress_ = std::move(f); }
 
  private:
   double* table(std::size_t c) { return pool_.data() + offset_[c]; }
+  void done(std::size_t c) const {
+    if (progress_) progress_(nodes_[c].size);
+  }
   double* separator(std::size_t c) { return seps_.data() + sepOffset_[c]; }
 
   // Scratch of one thread in the sum-product passes.
@@ -93,6 +100,7 @@ class CliqueTables {
   bool constantsZero_ = false;
   std::vector<double> scale_;               // log of each table's removed scale
   std::vector<double> sepMax_;              // their removed scale
+  std::function<void(std::size_t)> progress_;
 };
 
 }  // namespace loci::jt

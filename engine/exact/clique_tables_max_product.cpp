@@ -45,6 +45,7 @@ bool CliqueTables::maxCollect() {
         scatter(in.fromChild[k], box.data(), separator(in.children[k]), add);
       scatter(in.intoClique, b, box.data(), add);
     }
+    done(c);
     if (node.parent == CliqueTree::kNone) continue;
     const std::size_t len = node.ownSize, ns = node.separatorSize();
     double* msg = separator(c);  // max-product messages reuse the separator storage

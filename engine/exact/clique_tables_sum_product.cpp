@@ -46,8 +46,10 @@ bool CliqueTables::sumProduct(double& logZ, ThreadPool* pool) {
 // Collect: children come first, so a node's messages are ready at its turn.
 bool CliqueTables::collect(std::vector<double>& rootTotal, std::vector<Scratch>& scratch, ThreadPool* pool) {
   if (!pool) {
-    for (std::size_t c = 0; c < nodes_.size(); ++c)
+    for (std::size_t c = 0; c < nodes_.size(); ++c) {
       if (!collectNode(c, rootTotal, scratch[0])) return false;
+      done(c);
+    }
     return true;
   }
   std::vector<std::uint8_t> ok(nodes_.size(), 1);
@@ -207,7 +209,10 @@ bool CliqueTables::sendUp(std::size_t c) {
 // Distribute: parents before children.
 void CliqueTables::distribute(const std::vector<double>& rootTotal, std::vector<Scratch>& scratch, ThreadPool* pool) {
   if (!pool) {
-    for (std::size_t p = nodes_.size(); p-- > 0;) distributeNode(p, rootTotal, scratch[0]);
+    for (std::size_t p = nodes_.size(); p-- > 0;) {
+      distributeNode(p, rootTotal, scratch[0]);
+      done(p);
+    }
     return;
   }
   forEachLevel(false, *pool, [&](std::size_t p, std::size_t w) { distributeNode(p, rootTotal, scratch[w]); });

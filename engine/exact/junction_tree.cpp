@@ -112,6 +112,16 @@ InferenceResult JunctionTree::run(const FactorGraph& g, const Evidence& e) const
   checkLimits(order);
   const CliqueTree tree(gc, order);
   jt::CliqueTables tables(gc, tree);
+  if (params_.progress) {
+    JunctionTreeProgress p;
+    for (const auto& node : tree.nodes()) p.total += static_cast<double>(node.size);
+    p.total *= (params_.marginals ? 2.0 : 0.0) + (params_.map ? 1.0 : 0.0);
+    params_.progress(p);
+    tables.onProgress([p, &report = params_.progress](std::size_t entries) mutable {
+      p.done += static_cast<double>(entries);
+      report(p);
+    });
+  }
   InferenceResult r;
   r.method = "jt";
   r.stop = StopReason::Exact;

@@ -36,6 +36,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 
 #include "engine/exact/elimination_order.h"
 #include "engine/graph/evidence.h"
@@ -43,6 +44,13 @@
 #include "engine/graph/inference_result.h"
 
 namespace loci {
+
+// How far a run has come, for a progress display: clique-table entries processed, of
+// all the passes the run makes (sum-product's collect and distribute, max-product's
+// collect; the marginals pass is not counted).
+struct JunctionTreeProgress {
+  double done = 0.0, total = 0.0;
+};
 
 struct JunctionTreeParams {
   EliminationOrderParams ordering;                     // heuristic (Best by default)
@@ -54,6 +62,9 @@ struct JunctionTreeParams {
   // Sum-product threads (0: one per hardware thread): cliques of disjoint subtrees are
   // processed in parallel, level by level; the result is the same at any thread count.
   std::size_t threads = 1;
+  // Called on the calling thread once the tables are planned (done 0, so a caller can
+  // judge the size), then after each clique (each level with threads), ending at total.
+  std::function<void(const JunctionTreeProgress&)> progress;
 };
 
 class JunctionTree {
