@@ -14,28 +14,26 @@ struct CheckCommand {
   bool json = false;
 
   void run() const {
-    runReportingModelErrors([&] {
-      const dsl::Model m = inputs.check();
-      inputs.timings.stage("write");
-      if (json) {
-        nlohmann::ordered_json j;
-        j["ok"] = true;
-        j["files"] = m.program.sources.size();
-        j["statements"] = m.program.statements.size();
-        j["variable_templates"] = m.variables.size();
-        j["factors"] = m.factors.size();
-        j["formulas"] = m.formulas.size();
-        j["parameters_checked"] = !inputs.kb.empty();
-        inputs.timings.addTo(j);
-        std::cout << j.dump(2) << "\n";
-      } else {
-        std::cout << "ok: " << m.program.sources.size() << " file(s), " << m.variables.size()
-                  << " variable templates, " << m.factors.size() << " tables, " << m.formulas.size() << " formulas"
-                  << (inputs.kb.empty() ? " (parameter references not checked: no --kb)" : "") << "\n";
-      }
-      std::cout.flush();
-      inputs.timings.report();
-    });
+    const dsl::Model m = inputs.check();
+    inputs.timings.stage("write");
+    if (json) {
+      nlohmann::ordered_json j;
+      j["ok"] = true;
+      j["files"] = m.program.sources.size();
+      j["statements"] = m.program.statements.size();
+      j["variable_templates"] = m.variables.size();
+      j["factors"] = m.factors.size();
+      j["formulas"] = m.formulas.size();
+      j["parameters_checked"] = !inputs.kb.empty();
+      inputs.timings.addTo(j);
+      std::cout << j.dump(2) << "\n";
+    } else {
+      std::cout << "ok: " << m.program.sources.size() << " file(s), " << m.variables.size()
+                << " variable templates, " << m.factors.size() << " tables, " << m.formulas.size() << " formulas"
+                << (inputs.kb.empty() ? " (parameter references not checked: no --kb)" : "") << "\n";
+    }
+    std::cout.flush();
+    inputs.timings.report();
   }
 };
 

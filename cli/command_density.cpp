@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command_registry.h"
+#include "cli/readable_file.h"
 #include "engine/base/error.h"
 #include "geometry/world_shape.h"
 #include "perception/perception_json.h"
@@ -39,7 +40,7 @@ struct DensityOptions {
 
 const SceneObject& shapedObject(const Scene& s, const std::string& id, const char* role) {
   const auto i = s.find(id);
-  if (!i) throw InvalidArgument("density: the scene has no object '" + id + "'");
+  if (!i) throw CLI::ValidationError(std::string("--") + role, "the scene has no object '" + id + "'");
   const SceneObject& o = s.objects[*i];
   if (!o.hasShape()) throw InvalidArgument(std::string("density: the ") + role + " '" + id + "' has no geometry");
   return o;
@@ -81,13 +82,14 @@ nlohmann::ordered_json vec(const Eigen::Vector3d& x) { return {x.x(), x.y(), x.z
 void runDensity(const DensityOptions& o) {
   const auto rel = parseRelationName(o.relation);
   if (!rel || *rel == SpatialRelation::OnT)
-    throw InvalidArgument("density: --relation must be On or In, not '" + o.relation + "'");
-  if (o.resolution < 2 || o.resolution > 200) throw InvalidArgument("density: --resolution must be in 2..200");
-  if (!(o.margin >= 0) || !std::isfinite(o.margin)) throw InvalidArgument("density: --margin must be >= 0");
+    throw CLI::ValidationError("--relation", "must be On or In, not '" + o.relation + "'");
+  if (o.resolution < 2 || o.resolution > 200) throw CLI::ValidationError("--resolution", "must be in 2..200");
+  if (!(o.margin >= 0) || !std::isfinite(o.margin)) throw CLI::ValidationError("--margin", "must be >= 0");
   const Scene scene = loadPerceptionFile(o.file);
   const SceneObject& t = shapedObject(scene, o.trajector, "trajector");
   const SceneObject& l = shapedObject(scene, o.landmark, "landmark");
-  if (o.trajector == o.landmark) throw InvalidArgument("density: the trajector and the landmark are the same object");
+  if (o.trajector == o.landmark)
+    throw CLI::ValidationError("--landmark", "the trajector and the landmark are the same object");
   const WorldShape landmark = WorldShape::place(*l.geometry, *l.pose);
   const WorldShape trajector = WorldShape::place(*t.geometry, *t.pose);
   const DensityGrid grid = gridAround(landmark, trajector, o);
@@ -164,7 +166,7 @@ void runDensity(const DensityOptions& o) {
 const CommandRegistrar registrar([](CLI::App& app) {
   auto o = std::make_shared<DensityOptions>();
   CLI::App* cmd = app.add_subcommand("density", "Where an object would be in a relation to a landmark (object search)");
-  cmd->add_option("file", o->file, "perception JSON file (docs/perception-json.md)")->required();
+  cmd->add_option("file", o->file, "perception JSON file (docs/perception-json.md)")->required()->check(kReadableFile);
   cmd->add_option("--relation", o->relation, "On or In")->capture_default_str();
   cmd->add_option("--trajector", o->trajector, "the object to place (its geometry and orientation)")->required();
   cmd->add_option("--landmark", o->landmark, "the object it is on or in")->required();

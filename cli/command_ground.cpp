@@ -19,28 +19,27 @@ struct GroundCommand {
   bool json = false;
 
   void run() const {
-    runReportingModelErrors([&] {
-      const dsl::GroundModel g = inputs.ground();
-      inputs.timings.stage("write");
-      if (!out.empty()) {
-        const auto ext = std::filesystem::path(out).extension().string();
-        if (ext != ".fg" && ext != ".uai") throw InvalidArgument("--out: expected a .fg or .uai file name, got '" + out + "'");
-        // Both formats name variables by position: variable i of the file is VarId i,
-        // whose ground name the report lists.
-        writeModelFile(out, g.graph);
-      }
-      if (json) {
-        auto j = g.report.toJson();
-        inputs.timings.addTo(j);
-        std::cout << j.dump(2) << "\n";
-      } else if (report) {
-        g.report.print(std::cout);
-      } else {
-        std::cout << g.graph.numVariables() << " variables, " << g.graph.numFactors() << " factors\n";
-      }
-      std::cout.flush();
-      inputs.timings.report();
-    });
+    const dsl::GroundModel g = inputs.ground();
+    inputs.timings.stage("write");
+    if (!out.empty()) {
+      const auto ext = std::filesystem::path(out).extension().string();
+      if (ext != ".fg" && ext != ".uai")
+        throw CLI::ValidationError("--out", "expected a .fg or .uai file name, got '" + out + "'");
+      // Both formats name variables by position: variable i of the file is VarId i,
+      // whose ground name the report lists.
+      writeModelFile(out, g.graph);
+    }
+    if (json) {
+      auto j = g.report.toJson();
+      inputs.timings.addTo(j);
+      std::cout << j.dump(2) << "\n";
+    } else if (report) {
+      g.report.print(std::cout);
+    } else {
+      std::cout << g.graph.numVariables() << " variables, " << g.graph.numFactors() << " factors\n";
+    }
+    std::cout.flush();
+    inputs.timings.report();
   }
 };
 

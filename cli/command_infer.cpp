@@ -8,7 +8,12 @@
 #include <sstream>
 
 #include "cli/command_registry.h"
+#include "cli/evidence_option.h"
+#include "cli/junction_tree_options.h"
+#include "cli/method_option.h"
+#include "cli/readable_file.h"
 #include "cli/timings_option.h"
+#include "cli/variable_lookup.h"
 #include "engine/approx/gibbs_marginals.h"
 #include "engine/approx/trw_bp.h"
 #include "engine/base/error.h"
@@ -20,19 +25,17 @@
 namespace loci::cli {
 namespace {
 
-// The engine's methods (infer()) and the two run here because their results carry more
-// than an InferenceResult: TRW's log Z is a bound, Gibbs has standard errors.
-enum class CliMethod { JunctionTree, LoopyBP, BruteForce, TreeReweighted, Gibbs };
-
 struct InferArgs {
-  std::string model, evidence, answers;
+  std::string model, answers;
+  EvidenceOption evidence;
+  JunctionTreeOptions jt;
   CliMethod method = CliMethod::JunctionTree;
   TreeReweightedBPParams trw;
   GibbsMarginalsParams gibbs;
   BPSchedule schedule = BPSchedule::Sequential;
   BPFallback fallback = BPFallback::None;
   Ordering ordering = Ordering::Best;
-  double damping = 0.0, tol = 1e-9, maxSeconds = 0.0, maxClique = double(std::size_t{1} << 27);
+  double damping = 0.0, tol = 1e-9, maxSeconds = 0.0;
   std::size_t maxIter = 10000, threads = 1;
   bool map = false, json = false, logDomain = false;
   std::vector<std::string> queries;
@@ -71,10 +74,7 @@ nlohmann::ordered_json stdErrorsJson(const GibbsMarginalsResult& mc, const Facto
 std::vector<VarId> queriedIds(const InferArgs& a, const FactorGraph& g) {
   std::vector<VarId> ids;
   for (const std::string& q : a.queries) {
-    auto v = g.find(q);
-    if (!v && !q.empty() && q.find_first_not_of("0123456789") == std::string::npos && q.size() < 10 &&
-        std::stoul(q) < g.numVariables())
-      v = static_cast<VarId>(std::stoul(q));
+    const auto v = findVariable(g, q);
     if (!v) throw CLI::ValidationError("--query", "the model has no variable named '" + q + "' (nor one of that id)");
     ids.push_back(*v);
   }
@@ -108,16 +108,17 @@ void printResult(const InferenceResult& r, const FactorGraph& g, const InferArgs
 void runInfer(const InferArgs& a) {
   a.timings.stage("read");
   const FactorGraph g = readModelFile(a.model, a.io);
-  const Evidence e = a.evidence.empty() ? Evidence{} : readEvidenceFile(a.evidence, g, a.io);
+  const Evidence e = a.evidence.evidenceFor(g, a.io);
   const std::vector<VarId> ids = queriedIds(a, g);
   InferOptions o;
-  o.method = a.method == CliMethod::LoopyBP ? Method::LoopyBP
-             : a.method == CliMethod::BruteForce ? Method::BruteForce
-                                                 : Method::JunctionTree;
+  // TRW and Gibbs run here, not through infer(): their results carry more than an
+  // InferenceResult (TRW's log Z is a bound, Gibbs has standard errors).
+  const bool trw = a.method == CliMethod::TreeReweighted, gibbs = a.method == CliMethod::Gibbs;
+  if (!trw && !gibbs) o.method = engineMethod(a.method);
   o.jt.threads = a.threads;
   o.map = a.map;
   o.jt.ordering.method = a.ordering;
-  o.jt.maxCliqueEntries = a.maxClique;
+  a.jt.applyTo(o.jt, a.json);
   o.bp.schedule = a.schedule;
   o.bp.damping = a.damping;
   o.bp.tolerance = a.tol;
@@ -140,19 +141,18 @@ void runInfer(const InferArgs& a) {
   }
   std::optional<GibbsMarginalsResult> mc;
   InferenceResult r;
-  const bool trw = a.method == CliMethod::TreeReweighted;
-  if ((trw || a.method == CliMethod::Gibbs) && a.map)
-    throw InvalidArgument("--map needs --method jt, bp or brute (trw and gibbs give marginals only)");
+  if ((trw || gibbs) && a.map)
+    throw CLI::ValidationError("--map", "needs --method jt, bp or brute (trw and gibbs give marginals only)");
   a.timings.stage("solve");
   if (trw) {
     r = runTreeReweighted(a, g, e);
-  } else if (a.method == CliMethod::Gibbs) {
+  } else if (gibbs) {
     GibbsMarginalsParams p = a.gibbs;
     p.threads = a.threads;
     mc = GibbsMarginals(p).run(g, e);
     r = mc->inference;
   } else {
-    r = infer(g, e, o);
+    withJunctionTreeHint([&] { r = infer(g, e, o); });
   }
   a.timings.stage("write");
   if (!a.answers.empty()) {
@@ -200,20 +200,13 @@ void runInfer(const InferArgs& a) {
 const CommandRegistrar registrar([](CLI::App& app) {
   auto args = std::make_shared<InferArgs>();
   CLI::App* cmd = app.add_subcommand("infer", "Marginals, log Z and MAP of a .uai or .fg model");
-  cmd->add_option("FILE", args->model, "Model file (.uai or .fg)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--evidence", args->evidence, "Evidence: UAI .evid, or JSON {\"variable\": state}")
-      ->check(CLI::ExistingFile);
-  const std::map<std::string, CliMethod> methods{{"jt", CliMethod::JunctionTree},
-                                                 {"bp", CliMethod::LoopyBP},
-                                                 {"brute", CliMethod::BruteForce},
-                                                 {"trw", CliMethod::TreeReweighted},
-                                                 {"gibbs", CliMethod::Gibbs}};
-  cmd->add_option("--method", args->method,
+  cmd->add_option("FILE", args->model, "Model file (.uai or .fg)")->required()->check(kReadableFile);
+  args->evidence.addTo(*cmd);
+  addMethodOption(*cmd, args->method,
+                  {CliMethod::JunctionTree, CliMethod::LoopyBP, CliMethod::BruteForce, CliMethod::TreeReweighted,
+                   CliMethod::Gibbs},
                   "jt (exact junction tree), bp (loopy BP), brute (enumeration), trw (tree-reweighted BP: "
-                  "marginals and an upper bound on log Z) or gibbs (Gibbs sampling with standard errors)")
-      ->transform(CLI::CheckedTransformer(methods, CLI::ignore_case).description(""))
-      ->type_name("jt|bp|brute|trw|gibbs")
-      ->default_str("jt");
+                  "marginals and an upper bound on log Z) or gibbs (Gibbs sampling with standard errors)");
   const std::map<std::string, BPSchedule> schedules{{"parallel", BPSchedule::Parallel},
                                                     {"sequential", BPSchedule::Sequential},
                                                     {"random", BPSchedule::Random},
@@ -267,9 +260,7 @@ const CommandRegistrar registrar([](CLI::App& app) {
       ->transform(CLI::CheckedTransformer(orderings, CLI::ignore_case).description(""))
       ->type_name("NAME")
       ->default_str("best");
-  cmd->add_option("--max-clique", args->maxClique, "JT: refuse when a clique table would exceed this many entries")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  args->jt.addTo(*cmd);
   cmd->add_flag("--map", args->map, "Also compute a MAP assignment");
   cmd->add_flag("--json", args->json, "Print one JSON object");
   cmd->add_option("--query", args->queries, "Print only these variables (names, or ids when no name matches)")

@@ -12,6 +12,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "cli/command_registry.h"
+#include "cli/readable_file.h"
 #include "kb/default/knowledge_base.h"
 
 namespace loci::cli {
@@ -105,7 +106,8 @@ const CommandRegistrar registrar([](CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("kb", "Check stacked knowledge files and show where values come from");
   cmd->add_option("--kb", opts->files, "knowledge YAML files, generic first (docs/knowledge-base.md)")
       ->required()
-      ->expected(1, -1);
+      ->expected(1, -1)
+      ->check(kReadableFile);
   cmd->add_option("--key", opts->keys, "YAML path of a value to trace, e.g. connectivity/hallway/kitchen");
   cmd->add_flag("--json", opts->json, "print JSON instead of text");
   cmd->callback([opts]() { runKb(*opts); });

@@ -13,6 +13,7 @@
 
 #include "cli/command_registry.h"
 #include "cli/map_inputs.h"
+#include "cli/readable_file.h"
 #include "cli/timings_option.h"
 #include "kb/default/knowledge_base.h"
 #include "map/conceptual_map.h"
@@ -103,8 +104,11 @@ const CommandRegistrar registrar([](CLI::App& app) {
 
   auto run = std::make_shared<RunOptions>();
   CLI::App* r = map->add_subcommand("run", "Beliefs of a layered knowledge base and an instance file");
-  r->add_option("--kb", run->kb, "knowledge files, generic first (later files override)")->required()->expected(1, -1);
-  r->add_option("--instances", run->instances, "instance JSON file (docs/map-instances-json.md)")->required();
+  r->add_option("--kb", run->kb, "knowledge files, generic first (later files override)")
+      ->required()
+      ->expected(1, -1)
+      ->check(kReadableFile);
+  r->add_option("--instances", run->instances, "instance JSON file (docs/map-instances-json.md)")->required()->check(kReadableFile);
   r->add_flag("--json", run->json, "print JSON instead of a table");
   run->timings.addTo(*r);
   r->callback([run]() { runMap(*run); });

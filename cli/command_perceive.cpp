@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command_registry.h"
+#include "cli/readable_file.h"
 #include "perception/learned_perception.h"
 #include "perception/perception_json.h"
 
@@ -67,12 +68,13 @@ void runPerceive(const PerceiveOptions& o) {
 const CommandRegistrar registrar([](CLI::App& app) {
   auto opts = std::make_shared<PerceiveOptions>();
   CLI::App* cmd = app.add_subcommand("perceive", "Perceived On/In values of a perception JSON scene");
-  cmd->add_option("file", opts->file, "perception JSON file (docs/perception-json.md)")->required();
+  cmd->add_option("file", opts->file, "perception JSON file (docs/perception-json.md)")->required()->check(kReadableFile);
   cmd->add_flag("--json", opts->json, "print JSON instead of a table");
   cmd->add_flag("--all", opts->all, "list every pair, also those geometry gives exactly 0");
   cmd->add_option("--model", opts->models,
                   "learned relation models (loci physics learn) in place of the hand-coded ON (FOR, else SUP) and IN "
-                  "(CON, else PRO)");
+                  "(CON, else PRO)")
+      ->check(kReadableFile);
   cmd->callback([opts]() { runPerceive(*opts); });
 });
 

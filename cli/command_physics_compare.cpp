@@ -10,6 +10,7 @@
 
 #include "cli/command_registry.h"
 #include "cli/physics_command.h"
+#include "cli/readable_file.h"
 #include "perception/learned_perception.h"
 #include "perception/perception_json.h"
 #include "scene/scene_reasoner.h"
@@ -48,8 +49,8 @@ const CommandRegistrar registrar([](CLI::App& app) {
   auto opts = std::make_shared<CompareOptions>();
   CLI::App* cmd = physicsCommand(app)->add_subcommand(
       "compare", "Scene descriptions with the hand-coded ON / IN and with learned models in their place");
-  cmd->add_option("scenes", opts->scenes, "perception JSON scenes")->required();
-  cmd->add_option("--model", opts->models, "learned model files (loci physics learn --out)")->required();
+  cmd->add_option("scenes", opts->scenes, "perception JSON scenes")->required()->check(kReadableFile);
+  cmd->add_option("--model", opts->models, "learned model files (loci physics learn --out)")->required()->check(kReadableFile);
   cmd->callback([opts]() { runCompare(*opts); });
 });
 

@@ -15,6 +15,7 @@
 #include "cli/command_registry.h"
 #include "engine/base/error.h"
 #include "cli/physics_command.h"
+#include "cli/readable_file.h"
 #include "perception/learned_relation_model.h"
 #include "perception/perceive_relations.h"
 #include "perception/perception_json.h"
@@ -95,9 +96,10 @@ const CommandRegistrar registrar([](CLI::App& app) {
   auto opts = std::make_shared<DescribeOptions>();
   CLI::App* cmd = physicsCommand(app)->add_subcommand(
       "describe", "Every pair of a perception JSON scene with the learned models' outputs and hand-coded ON / IN");
-  cmd->add_option("scene", opts->scene, "perception JSON scene (docs/perception-json.md)")->required();
+  cmd->add_option("scene", opts->scene, "perception JSON scene (docs/perception-json.md)")->required()->check(kReadableFile);
   cmd->add_option("--model", opts->models, "learned model files (loci physics learn --out), one per relation")
-      ->required();
+      ->required()
+      ->check(kReadableFile);
   cmd->add_option("--png", opts->png, "also write the table as a PNG (the reference's Fig. 4)");
   cmd->add_flag("--json", opts->json, "print JSON instead of a table");
   cmd->callback([opts]() { runDescribe(*opts); });

@@ -17,6 +17,7 @@
 #include "cli/command_registry.h"
 #include "cli/physics_command.h"
 #include "cli/progress_bar.h"
+#include "cli/readable_file.h"
 #include "physics/relation_cross_validation.h"
 #include "viz/line_plot.h"
 
@@ -133,7 +134,7 @@ const CommandRegistrar registrar([](CLI::App& app) {
   auto opts = std::make_shared<EvaluateOptions>();
   CLI::App* cmd = physicsCommand(app)->add_subcommand(
       "evaluate", "Cross-validate relation models by scene: AUC per fold, ROC curves and feature weights as PNG");
-  cmd->add_option("data", opts->data, "relation data file (loci physics simulate --out)")->required();
+  cmd->add_option("data", opts->data, "relation data file (loci physics simulate --out)")->required()->check(kReadableFile);
   cmd->add_option("--relation", opts->relations, "relations to evaluate: FOR SUP LOC PRO CON")->required()->delimiter(',');
   cmd->add_option("--folds", opts->folds, "number of folds")->default_val(10)->check(CLI::Range(2, 1000));
   cmd->add_option("--seed", opts->seed, "seed of the split of the scenes into folds")->default_val(1);

@@ -13,6 +13,7 @@
 
 #include "cli/command_registry.h"
 #include "cli/physics_command.h"
+#include "cli/readable_file.h"
 #include "physics/relation_learner.h"
 
 namespace loci::cli {
@@ -69,7 +70,7 @@ const CommandRegistrar registrar([](CLI::App& app) {
   auto opts = std::make_shared<LearnOptions>();
   CLI::App* cmd = physicsCommand(app)->add_subcommand(
       "learn", "Learn a relation model (sparse Bayesian logistic regression) from relation data; write it as YAML");
-  cmd->add_option("data", opts->data, "relation data file (loci physics simulate --out)")->required();
+  cmd->add_option("data", opts->data, "relation data file (loci physics simulate --out)")->required()->check(kReadableFile);
   cmd->add_option("--relation", opts->relation, "FOR, SUP, LOC, PRO or CON")->required();
   cmd->add_option("--out", opts->out, "model file to write (.yaml)")->required();
   cmd->add_option("--threshold", opts->threshold, "ground truth >= this is a positive target")

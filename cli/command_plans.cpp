@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "cli/command_registry.h"
+#include "cli/readable_file.h"
 #include "engine/base/error.h"
 #include "kb/default/knowledge_base.h"
 #include "sim/labelled_floor_plans.h"
@@ -53,9 +54,9 @@ const CommandRegistrar registrar([](CLI::App& app) {
   cmd->add_option("--records", state->records, "Labelled plans to draw")->capture_default_str();
   cmd->add_option("--seed", state->seed, "Random seed")->capture_default_str();
   cmd->add_option("--kb", state->kb, "Knowledge files generating the labels (default: the shipped knowledge)")
-      ->check(CLI::ExistingFile);
-  cmd->add_option("--floorplan", state->floorplan, "Floor plan JSON (default: the demo's)")->check(CLI::ExistingFile);
-  cmd->add_option("--sensors", state->sensors, "Sensors JSON (default: the demo's)")->check(CLI::ExistingFile);
+      ->check(kReadableFile);
+  cmd->add_option("--floorplan", state->floorplan, "Floor plan JSON (default: the demo's)")->check(kReadableFile);
+  cmd->add_option("--sensors", state->sensors, "Sensors JSON (default: the demo's)")->check(kReadableFile);
   cmd->add_flag("--categories-only", state->categoriesOnly, "Label the room categories only (models/room_topology.loci)");
   cmd->add_option("--data", state->data, "Write the records (loci learn --data)")->required();
   cmd->add_option("--instances", state->instances, "Write the plan's instances (loci learn --instances)")->required();

@@ -37,43 +37,41 @@ struct SampleCommand {
           left.insert(v);
           any = true;
         }
-      if (!any) throw InvalidArgument("--hide: '" + h + "' is neither a ground variable nor a variable template");
+      if (!any) throw CLI::ValidationError("--hide", "'" + h + "' is neither a ground variable nor a variable template");
     }
     return left;
   }
 
   void run() const {
-    runReportingModelErrors([&] {
-      const dsl::GroundModel g = inputs.ground();
-      const std::set<VarId> leftOut = hidden(g);
-      inputs.timings.stage("solve");
-      learn::ModelSamplerParams p;
-      p.seed = seed;
-      p.gibbs.burnIn = burnIn;
-      p.gibbs.thinning = thinning;
-      learn::ModelSampler sampler(g, p);
-      learn::LearningData data;
-      std::size_t shown = 0;
-      for (std::size_t i = 0; i < records; ++i) {
-        const std::vector<std::size_t> x = sampler.draw();
-        learn::DataRecord r;
-        for (VarId v = 0; v < x.size(); ++v)
-          if (!g.auxiliary[v] && !leftOut.count(v)) r.assignment[g.graph.variable(v).name()] = g.graph.variable(v).states()[x[v]];
-        data.add(std::move(r));
-        if (records >= 1000 && 10 * (i + 1) / records > shown) {
-          shown = 10 * (i + 1) / records;
-          std::cerr << "loci sample: " << i + 1 << "/" << records << " records\n";
-        }
+    const dsl::GroundModel g = inputs.ground();
+    const std::set<VarId> leftOut = hidden(g);
+    inputs.timings.stage("solve");
+    learn::ModelSamplerParams p;
+    p.seed = seed;
+    p.gibbs.burnIn = burnIn;
+    p.gibbs.thinning = thinning;
+    learn::ModelSampler sampler(g, p);
+    learn::LearningData data;
+    std::size_t shown = 0;
+    for (std::size_t i = 0; i < records; ++i) {
+      const std::vector<std::size_t> x = sampler.draw();
+      learn::DataRecord r;
+      for (VarId v = 0; v < x.size(); ++v)
+        if (!g.auxiliary[v] && !leftOut.count(v)) r.assignment[g.graph.variable(v).name()] = g.graph.variable(v).states()[x[v]];
+      data.add(std::move(r));
+      if (records >= 1000 && 10 * (i + 1) / records > shown) {
+        shown = 10 * (i + 1) / records;
+        std::cerr << "loci sample: " << i + 1 << "/" << records << " records\n";
       }
-      inputs.timings.stage("write");
-      std::ofstream f(out);
-      if (!f) throw InvalidArgument("--out: cannot write '" + out + "'");
-      f << data.toJson().dump(1) << "\n";
-      std::cout << "wrote " << records << " records of " << g.graph.numVariables() - leftOut.size() << " variables to " << out
-                << " (" << sampler.forwardComponents() << " components forward, " << sampler.exactComponents()
-                << " exact, " << sampler.gibbsComponents() << " by Gibbs)\n";
-      inputs.timings.report();
-    });
+    }
+    inputs.timings.stage("write");
+    std::ofstream f(out);
+    if (!f) throw InvalidArgument("--out: cannot write '" + out + "'");
+    f << data.toJson().dump(1) << "\n";
+    std::cout << "wrote " << records << " records of " << g.graph.numVariables() - leftOut.size() << " variables to " << out
+              << " (" << sampler.forwardComponents() << " components forward, " << sampler.exactComponents()
+              << " exact, " << sampler.gibbsComponents() << " by Gibbs)\n";
+    inputs.timings.report();
   }
 };
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cli/command_registry.h"
+#include "cli/readable_file.h"
 #include "cli/timings_option.h"
 #include "kb/default/knowledge_base.h"
 #include "perception/learned_perception.h"
@@ -58,7 +59,7 @@ const CommandRegistrar registrar([](CLI::App& app) {
   auto opts = std::make_shared<SceneOptions>();
   CLI::App* cmd = app.add_subcommand(
       "scene", "MAP world, marginals and a qualitative description of a perception JSON scene under the spatial axioms");
-  cmd->add_option("file", opts->file, "perception JSON file (docs/perception-json.md)")->required();
+  cmd->add_option("file", opts->file, "perception JSON file (docs/perception-json.md)")->required()->check(kReadableFile);
   cmd->add_flag("--json", opts->json, "print JSON (method, relations, description, map_log_probability, ...)");
   const std::map<std::string, SceneMethod> methods{
       {"auto", SceneMethod::Auto}, {"exact", SceneMethod::Exact}, {"approximate", SceneMethod::Approximate}};
@@ -69,10 +70,12 @@ const CommandRegistrar registrar([](CLI::App& app) {
       ->default_str("auto");
   cmd->add_option("--kb", opts->kb,
                   "knowledge file (schema: loci-knowledge/1; repeatable, later ones override): its class-pair priors "
-                  "(relations) apply to objects with a \"class\" (models/spatial_classes.loci)");
+                  "(relations) apply to objects with a \"class\" (models/spatial_classes.loci)")
+      ->check(kReadableFile);
   cmd->add_option("--model", opts->models,
                   "learned relation models (loci physics learn) in place of the hand-coded ON (FOR, else SUP) and IN "
-                  "(CON, else PRO)");
+                  "(CON, else PRO)")
+      ->check(kReadableFile);
   opts->timings.addTo(*cmd);
   cmd->callback([opts]() { runScene(*opts); });
 });

@@ -16,6 +16,7 @@
 #include <string>
 
 #include "cli/command_registry.h"
+#include "cli/readable_file.h"
 #include "cli/search_commands.h"
 #include "engine/base/stopwatch.h"
 #include "search/planner.h"
@@ -155,7 +156,7 @@ const CommandRegistrar registrar([](CLI::App& app) {
 
   auto plan = std::make_shared<PlanOptions>();
   CLI::App* p = search->add_subcommand("plan", "The action sequence under repeated failure and its expected cost");
-  p->add_option("problem", plan->problem, "explicit problem JSON (docs/object-search.md)")->required();
+  p->add_option("problem", plan->problem, "explicit problem JSON (docs/object-search.md)")->required()->check(kReadableFile);
   p->add_option("--policy", plan->policy, "eq7, eq8, eq9 (decomposed, with that future cost) or exhaustive")
       ->transform(CLI::CheckedTransformer(names, CLI::ignore_case).description(""))
       ->default_str("eq8");

@@ -9,8 +9,9 @@
 #include <iostream>
 #include <memory>
 
-#include "cli/search_commands.h"
 #include "cli/map_inputs.h"
+#include "cli/readable_file.h"
+#include "cli/search_commands.h"
 
 namespace loci::cli {
 namespace {
@@ -59,7 +60,7 @@ void runProblem(const ProblemOptions& o) {
 void addSearchProblemCommand(CLI::App& search) {
   auto o = std::make_shared<ProblemOptions>();
   CLI::App* p = search.add_subcommand("problem", "Derive the explicit problem from a map, the knowledge and scenes");
-  p->add_option("--map", o->map, "instance JSON file (docs/map-instances-json.md)")->required()->check(CLI::ExistingFile);
+  p->add_option("--map", o->map, "instance JSON file (docs/map-instances-json.md)")->required()->check(kReadableFile);
   o->derive.addOptions(*p);
   p->add_flag("--json", o->json, "print the explicit problem's JSON document");
   p->callback([o]() { runProblem(*o); });

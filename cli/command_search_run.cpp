@@ -11,6 +11,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/readable_file.h"
 #include "cli/search_commands.h"
 #include "engine/base/error.h"
 #include "sim/episode_table.h"
@@ -84,10 +85,10 @@ void runEpisodes(const RunOptions& o) {
 void addSearchRunCommand(CLI::App& search) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* r = search.add_subcommand("run", "Simulated search episodes in a floor plan with hidden placements");
-  r->add_option("--plan", o->plan, "floor plan JSON (docs/map-instances-json.md)")->required()->check(CLI::ExistingFile);
+  r->add_option("--plan", o->plan, "floor plan JSON (docs/map-instances-json.md)")->required()->check(kReadableFile);
   o->derive.addOptions(*r);
   r->add_option("--sensors", o->sensors, "sensor model of the exploration (default: examples/map/sensors.json)")
-      ->check(CLI::ExistingFile);
+      ->check(kReadableFile);
   r->add_option("--explore-steps", o->explore.steps, "explore only the first K steps of the walk (0: all)")
       ->capture_default_str();
   r->add_option("--policy", o->episode.planner.policy, "eq7, eq8, eq9 or exhaustive")

@@ -1,9 +1,13 @@
 // The loci command-line tool. Subcommands live in cli/command_*.cpp and register
 // themselves (command_registry.h); each runs its work in its callback.
 //
-// Exit status: 0 success; 1 a model or data error (loci::Error, or one a command has
-// already reported); 2 a usage error (what CLI11 rejects: an unknown subcommand or flag, a
-// missing or malformed argument), printed as "loci: error: ..."; 3 an internal error.
+// Exit status (docs/cli.md): 0 success; 2 a usage error, printed as "loci: error: ...":
+// what CLI11 rejects (an unknown subcommand or flag, a missing or malformed argument),
+// a command-line value the input does not have (a --query or --evidence variable or
+// state, ...), and a missing or unreadable input file named on the command line
+// (cli/readable_file.h); 1 a model or data error (loci::Error: the content of an input,
+// or a file named inside one); 3 an internal error. With --json the error is one JSON
+// object on stderr instead (cli/error_report.h).
 #include <CLI/CLI.hpp>
 
 #include <exception>
@@ -11,7 +15,7 @@
 #include <string>
 
 #include "cli/command_registry.h"
-#include "engine/base/error.h"
+#include "cli/error_report.h"
 #include "engine/base/json_file.h"
 
 int main(int argc, char** argv) {
@@ -24,29 +28,28 @@ int main(int argc, char** argv) {
          "--max-json-bytes", [](std::size_t n) { loci::setDefaultJsonLimits(loci::JsonLimits{n}); },
          "Largest JSON file any command reads, in bytes (default " +
              std::to_string(loci::JsonLimits{}.maxFileBytes) + "); give it before the command");
-  constexpr int kInputError = 1, kUsageError = 2, kInternalError = 3;
+  const bool json = loci::cli::ErrorReport::jsonRequested(argc, argv);
   try {
     app.parse(argc, argv);
-  } catch (const CLI::RuntimeError& e) {
-    return e.get_exit_code();  // a command reported its error itself (cli/model_inputs.cpp)
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);  // --help, --version
-    const auto used = app.get_subcommands();
-    const std::string help = used.empty() ? "loci --help" : "loci " + used.front()->get_name() + " --help";
+    std::string help = "loci";
+    for (const CLI::App* sub = app.get_subcommands().empty() ? nullptr : app.get_subcommands().front(); sub;
+         sub = sub->get_subcommands().empty() ? nullptr : sub->get_subcommands().front())
+      help += " " + sub->get_name();
     // CLI11 reports a misspelt subcommand (or a flag before any) as a missing subcommand;
     // name what was given.
     const auto extra = app.remaining();
     std::string what = e.what();
-    if (used.empty() && !extra.empty())
+    if (app.get_subcommands().empty() && !extra.empty())
       what = (extra.front().rfind('-', 0) == 0 ? "unknown option '" : "unknown subcommand '") + extra.front() + "'";
-    std::cerr << "loci: error: " << what << "\n(see '" << help << "')\n";
-    return kUsageError;
-  } catch (const loci::Error& e) {
-    std::cerr << "loci: error: " << e.what() << "\n";
-    return kInputError;
-  } catch (const std::exception& e) {
-    std::cerr << "loci: internal error: " << e.what() << "\n";
-    return kInternalError;
+    const auto report = loci::cli::ErrorReport::usage(what, help + " --help");
+    report.print(std::cerr, json);
+    return report.exitCode();
+  } catch (...) {
+    const auto report = loci::cli::ErrorReport::of(std::current_exception());
+    report.print(std::cerr, json);
+    return report.exitCode();
   }
   return 0;
 }

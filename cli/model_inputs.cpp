@@ -1,6 +1,5 @@
 #include "cli/model_inputs.h"
-
-#include <iostream>
+#include "cli/readable_file.h"
 
 #include "dsl/ground/grounder.h"
 #include "dsl/ground/instances.h"
@@ -12,13 +11,13 @@
 namespace loci::cli {
 
 void ModelInputs::addOptions(CLI::App& cmd, bool withInstances) {
-  cmd.add_option("models", models, "Model files (.loci); includes are followed")->required()->check(CLI::ExistingFile);
+  cmd.add_option("models", models, "Model files (.loci); includes are followed")->required()->check(kReadableFile);
   cmd.add_option("--kb", kb,
                  "Parameter YAML or knowledge file (schema: loci-knowledge/1) for param(\"...\"); repeatable, "
                  "later files override")
-      ->check(CLI::ExistingFile);
+      ->check(kReadableFile);
   if (withInstances)
-    cmd.add_option("--instances", instances, "Instances JSON (docs/instances-json.md)")->required()->check(CLI::ExistingFile);
+    cmd.add_option("--instances", instances, "Instances JSON (docs/instances-json.md)")->required()->check(kReadableFile);
   cmd.add_option("--max-nesting", limits.maxNesting, "Deepest formula nesting accepted")->capture_default_str();
   cmd.add_option("--max-model-bytes", limits.maxFileBytes, "Largest model file accepted, in bytes")->capture_default_str();
   cmd.add_option("--max-include-depth", limits.maxIncludeDepth, "Longest chain of included files")->capture_default_str();
@@ -59,15 +58,6 @@ dsl::GroundModel ModelInputs::ground() const {
   const dsl::Model model = dsl::checkModel(dsl::loadModels(models, limits), ps.get(), limits);
   timings.stage("ground");
   return dsl::Grounder().ground(model, dsl::Instances::fromFile(instances), ps.get());
-}
-
-void runReportingModelErrors(const std::function<void()>& body) {
-  try {
-    body();
-  } catch (const dsl::ModelError& e) {
-    std::cerr << e.what() << "\n";  // already "file:line:column: error: ..."
-    throw CLI::RuntimeError(1);
-  }
 }
 
 }  // namespace loci::cli

@@ -37,8 +37,4 @@ struct ModelInputs {
   std::unique_ptr<dsl::ParameterSet> parameters() const;
 };
 
-// Runs `body`; a model error (syntax, semantic, grounding) is printed as its
-// compiler-style diagnostic (file:line:column: error: ...) and exits with status 1.
-void runReportingModelErrors(const std::function<void()>& body);
-
 }  // namespace loci::cli

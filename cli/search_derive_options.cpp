@@ -1,5 +1,6 @@
 #include "cli/search_commands.h"
 
+#include "cli/readable_file.h"
 #include "engine/base/error.h"
 #include "engine/base/json_file.h"
 #include "perception/perception_json.h"
@@ -8,11 +9,20 @@ namespace loci::cli {
 
 void DeriveOptions::addOptions(CLI::App& cmd) {
   cmd.add_option("--kb", kb, "knowledge files, generic first (default: the shipped default knowledge)")
-      ->check(CLI::ExistingFile);
+      ->check(kReadableFile);
   cmd.add_option("--target", target, "the object class searched for")->required();
-  cmd.add_option("--scene", scenes, "ROOM=PERCEPTION.json: a scene perceived in a room (area<A> or a place id)");
+  // Checked while parsing, so a malformed value or a missing file is a usage error.
+  const CLI::Validator roomAndFile(
+      [](std::string& s) {
+        const std::size_t eq = s.find('=');
+        if (eq == std::string::npos || eq == 0 || eq + 1 == s.size()) return "'" + s + "': expected ROOM=PERCEPTION.json";
+        return ReadableFile::problem(s.substr(eq + 1));
+      },
+      "ROOM=FILE");
+  cmd.add_option("--scene", scenes, "ROOM=PERCEPTION.json: a scene perceived in a room (area<A> or a place id)")
+      ->check(roomAndFile);
   cmd.add_option("--objects", objects, "object prototypes (default: kb/default/object-prototypes.json)")
-      ->check(CLI::ExistingFile);
+      ->check(kReadableFile);
   cmd.add_option("--start", params.start, "the room the robot starts in (area<A> or a place id)");
   cmd.add_flag("--no-placeholders", noPlaceholders, "no placeholders behind the map's frontiers");
   cmd.add_option("--views", params.views.count, "candidate views per room")->check(CLI::Range(1, 100000))->capture_default_str();

@@ -1,5 +1,6 @@
-// The CLI's exit statuses: usage errors (what CLI11 rejects) print "loci: error: ..." and
-// exit 2; model and data errors exit 1; --help and --version exit 0.
+// The CLI's exit statuses: usage errors (what CLI11 rejects, a missing input file named
+// on the command line) print "loci: error: ..." and exit 2; model and data errors exit
+// 1; --help and --version exit 0. tests/cli/test_cli_convention.cpp walks every command.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -29,13 +30,16 @@ TEST(ExitCodes, UsageErrorsExitTwo) {
   expectUsageError("frobnicate", "unknown subcommand 'frobnicate'");
   expectUsageError("--no-such-flag", "unknown option '--no-such-flag'");
   expectUsageError("check --no-such-flag " + kAxioms, "--no-such-flag");
-  expectUsageError("search plan x.json --no-such-flag", "--no-such-flag");
+  // An existing file: a missing one would be the usage error named first.
+  expectUsageError("search plan " + kAxioms + " --no-such-flag", "--no-such-flag");
   expectUsageError("search plan", "required");
   expectUsageError("infer", "required");
   // The model file exists (CLI11 checks that first); the option is what is wrong.
   expectUsageError("infer " + kAxioms + " --method nosuch", "nosuch");
   expectUsageError("infer " + kAxioms + " --damping", "--damping");
-  expectUsageError("search plan x.json --depth many", "many");
+  expectUsageError("search plan " + kAxioms + " --depth many", "many");
+  expectUsageError("search plan /nonexistent/x.json", "no such file: '/nonexistent/x.json'");
+  expectUsageError("infer /nonexistent/x.uai", "no such file: '/nonexistent/x.uai'");
 }
 
 TEST(ExitCodes, ModelAndDataErrorsExitOne) {

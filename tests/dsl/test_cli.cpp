@@ -40,7 +40,8 @@ TEST(Cli, GroundReportsCountsAsJson) {
   auto j = nlohmann::json::parse(r.out);
   // n = 3 objects, one base: 3 * m(n-1) = 12 variables.
   EXPECT_EQ(j["variables"], 12);
-  EXPECT_EQ(runCli("ground " + kAxioms + " --instances " + kScene + " --out /tmp/x.txt").status, 1);
+  // A malformed option value is a usage error (docs/cli.md).
+  EXPECT_EQ(runCli("ground " + kAxioms + " --instances " + kScene + " --out /tmp/x.txt").status, 2);
 }
 
 // A grounded model written as UAI reads back as the same tables (variables by position),
@@ -71,7 +72,8 @@ TEST(Cli, QueryGivesMarginalsOfQueriedVariables) {
   const double p = j["marginals"]["On(A,B)"][1];
   EXPECT_GT(p, 0.5);  // perceived 0.925 and consistent with B on C
   EXPECT_NEAR(double(j["marginals"]["On(A,B)"][0]) + p, 1.0, 1e-9);
-  EXPECT_EQ(runCli("query " + kAxioms + " --instances " + kScene + " --query 'On(C,A)'").status, 1);
+  // A --query naming no ground variable is a usage error (docs/cli.md).
+  EXPECT_EQ(runCli("query " + kAxioms + " --instances " + kScene + " --query 'On(C,A)'").status, 2);
 }
 
 }  // namespace

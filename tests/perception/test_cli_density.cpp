@@ -6,6 +6,8 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -61,14 +63,21 @@ TEST(CliDensity, BookInTheBoxAndItsPicture) {
 
 TEST(CliDensity, BadRequestsAreErrors) {
   const std::string f = scene("mug_on_table.json");
-  for (const std::string& args : {f + " --trajector cup --landmark table", f + " --trajector mug --landmark mug",
-                                  f + " --trajector mug --landmark table --relation On_t",
-                                  f + " --trajector mug --landmark table --resolution 1",
-                                  scene("observations_only.json") + " --trajector A --landmark B"}) {
+  // Option values that do not fit the scene or the command are usage errors (docs/cli.md).
+  for (const auto& [args, option] : std::vector<std::pair<std::string, std::string>>{
+           {f + " --trajector cup --landmark table", "--trajector"},
+           {f + " --trajector mug --landmark mug", "--landmark"},
+           {f + " --trajector mug --landmark table --relation On_t", "--relation"},
+           {f + " --trajector mug --landmark table --resolution 1", "--resolution"}}) {
     const auto r = runCommand(std::string(LOCI_CLI) + " density " + args);
-    EXPECT_EQ(r.exitCode, 1) << args;
-    EXPECT_NE(r.err.find("loci: error: density:"), std::string::npos) << args << ": " << r.err;
+    EXPECT_EQ(r.exitCode, 2) << args;
+    EXPECT_NE(r.err.find("loci: error: " + option + ": "), std::string::npos) << args << ": " << r.err;
   }
+  // An object without geometry is the scene's content: a data error.
+  const auto r = runCommand(std::string(LOCI_CLI) + " density " + scene("observations_only.json") +
+                            " --trajector A --landmark B");
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("loci: error: density:"), std::string::npos) << r.err;
 }
 
 }  // namespace

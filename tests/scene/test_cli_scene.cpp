@@ -106,8 +106,9 @@ TEST(CliScene, BadSceneFileGivesExitOneWithTheJsonPath) {
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("loci: error: /objects: "), std::string::npos) << r.err;
 
+  // A missing input file named on the command line is a usage error (docs/cli.md).
   r = runCommand(testing::cli() + " scene /nonexistent/scene.json");
-  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.err.find("loci: error:"), std::string::npos) << r.err;
 
   r = runCommand(testing::cli() + " scene " + example("mug_on_table.json") + " --method sideways");

@@ -71,8 +71,8 @@ TEST(SearchCommand, MalformedProblemNamesFileAndPath) {
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("loci: error: " + path + ": /actions/1/cost_failure"), std::string::npos) << r.err;
   const auto missing = runCommand(cli() + " search plan " + (dir.path() / "none.json").string());
-  EXPECT_EQ(missing.exitCode, 1);
-  EXPECT_NE(missing.err.find("cannot open"), std::string::npos) << missing.err;
+  EXPECT_EQ(missing.exitCode, 2);  // a missing input file named on the command line: usage (docs/cli.md)
+  EXPECT_NE(missing.err.find("no such file"), std::string::npos) << missing.err;
 }
 
 TEST(SearchCommand, SimulateJsonAndFigure) {

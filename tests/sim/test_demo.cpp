@@ -157,7 +157,7 @@ TEST_F(MapCommand, BadKnowledgeFileNamesTheFile) {
   EXPECT_NE(r.err.find("bad.yaml"), std::string::npos) << r.err;
   const auto missing = testing::runCommand(testing::cli() + " map run --kb " + (dir_ / "nope.yaml").string() +
                                            " --instances " + inst);
-  EXPECT_EQ(missing.exitCode, 1);
+  EXPECT_EQ(missing.exitCode, 2);  // a missing input file named on the command line: usage (docs/cli.md)
   EXPECT_NE(missing.err.find("nope.yaml"), std::string::npos) << missing.err;
 }
 
