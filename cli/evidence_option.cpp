@@ -33,7 +33,7 @@ void EvidenceOption::addTo(CLI::App& cmd) {
                  "(UAI .evid, or JSON {\"variable\": state}); VAR=STATE overrides the file")
       ->type_name("VAR=STATE|FILE")
       ->allow_extra_args(false)  // one value per --evidence: `--evidence x=1 MODEL` leaves MODEL positional
-      ->check(CLI::Validator([](std::string& v) { return malformed(v); }, "VAR=STATE|FILE"));
+      ->check(CLI::Validator([](std::string& v) { return malformed(v); }, ""));
 }
 
 Evidence EvidenceOption::evidenceFor(const FactorGraph& g, const IoLimits& limits) const {

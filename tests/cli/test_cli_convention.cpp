@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/cli_expect.h"
 #include "tests/support/run_command.h"
 #include "tests/support/temp_dir.h"
 
@@ -18,6 +19,7 @@ namespace loci {
 namespace {
 
 using testing::cli;
+using testing::expectUsageError;
 using testing::runCommand;
 
 const std::string kSrc = LOCI_SOURCE_DIR;
@@ -87,15 +89,6 @@ const std::map<std::string, std::string>& missingInputArgs() {
       {"search run", "--plan " + kMissing + " --target mug"},
   };
   return args;
-}
-
-void expectUsageError(const std::string& args, const std::string& mention) {
-  SCOPED_TRACE(args);
-  const auto r = runCommand(cli() + " " + args);
-  EXPECT_EQ(r.exitCode, 2) << r.err;
-  EXPECT_EQ(r.err.rfind("loci: error: ", 0), 0u) << r.err;
-  EXPECT_NE(r.err.find(mention), std::string::npos) << r.err;
-  EXPECT_TRUE(r.out.empty()) << r.out;
 }
 
 TEST(CliConvention, TheWalkCoversEveryListedCommand) {

@@ -10,6 +10,7 @@
 #include "engine/exact/brute_force.h"
 #include "engine/io/uai_format.h"
 #include "tests/support/random_models.h"
+#include "tests/support/cli_expect.h"
 #include "tests/support/run_command.h"
 #include "tests/support/temp_dir.h"
 
@@ -22,6 +23,10 @@ using testing::runCommand;
 const std::string kSrc = LOCI_SOURCE_DIR;
 const std::string kAxioms = kSrc + "/models/spatial_axioms.loci";
 const std::string kScene3 = kSrc + "/tests/dsl/data/scene3.json";
+
+void expectUsageError(const std::string& args, const std::string& mention) {
+  testing::expectUsageError(args, mention, "loci: error: --evidence: ");
+}
 
 nlohmann::json inferJson(const std::string& args) {
   const auto r = runCommand(cli() + " infer " + args + " --json");
@@ -37,15 +42,6 @@ void expectMarginals(const nlohmann::json& j, const InferenceResult& want, const
     for (std::size_t s = 0; s < m.size(); ++s) EXPECT_NEAR(m[s].get<double>(), want.marginals[v][s], 1e-9) << v;
   }
   EXPECT_NEAR(j["log_z"].get<double>(), *want.logZ, 1e-9);
-}
-
-void expectUsageError(const std::string& args, const std::string& mention) {
-  SCOPED_TRACE(args);
-  const auto r = runCommand(cli() + " " + args);
-  EXPECT_EQ(r.exitCode, 2) << r.err;
-  EXPECT_EQ(r.err.rfind("loci: error: --evidence: ", 0), 0u) << r.err;
-  EXPECT_NE(r.err.find(mention), std::string::npos) << r.err;
-  EXPECT_TRUE(r.out.empty()) << r.out;
 }
 
 class EvidenceOption : public ::testing::Test {

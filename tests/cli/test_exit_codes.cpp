@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "tests/support/cli_expect.h"
 #include "tests/support/run_command.h"
 #include "tests/support/temp_dir.h"
 
@@ -12,18 +13,10 @@ namespace loci {
 namespace {
 
 using testing::cli;
+using testing::expectUsageError;
 using testing::runCommand;
 
 const std::string kAxioms = std::string(LOCI_SOURCE_DIR) + "/models/spatial_axioms.loci";
-
-void expectUsageError(const std::string& args, const std::string& mention) {
-  SCOPED_TRACE(args);
-  const auto r = runCommand(cli() + " " + args);
-  EXPECT_EQ(r.exitCode, 2) << r.err;
-  EXPECT_EQ(r.err.rfind("loci: error: ", 0), 0u) << r.err;
-  EXPECT_NE(r.err.find(mention), std::string::npos) << r.err;
-  EXPECT_TRUE(r.out.empty()) << r.out;
-}
 
 TEST(ExitCodes, UsageErrorsExitTwo) {
   expectUsageError("", "subcommand");

@@ -43,7 +43,9 @@ TEST(JunctionTreeProgress, CountsFromNothingToTheTotal) {
         }
         EXPECT_EQ(rec.calls.back().done, total);
         // Max-product adds a third pass over the same tables.
-        if (map) EXPECT_DOUBLE_EQ(total, 1.5 * runRecording(g, threads, false).calls.front().total);
+        if (map) {
+          EXPECT_DOUBLE_EQ(total, 1.5 * runRecording(g, threads, false).calls.front().total);
+        }
         const InferenceResult quiet = JunctionTree(JunctionTreeParams{}).run(g);
         EXPECT_EQ(rec.result.marginals, quiet.marginals);
         EXPECT_EQ(*rec.result.logZ, *quiet.logZ);
