@@ -98,7 +98,9 @@ TEST(CliScene, BadSceneFileGivesExitOneWithTheJsonPath) {
       "observations": [{"relation": "On", "args": ["A", "B"], "p": 1.5}]})");
   auto r = runCommand(testing::cli() + " scene " + bad + " --json");
   EXPECT_EQ(r.exitCode, 1);
-  EXPECT_NE(r.err.find("loci: error: /observations/0/p"), std::string::npos) << r.err;
+  // Under --json the error is one JSON object on stderr (docs/cli.md).
+  EXPECT_NE(r.err.find(R"("kind":"data")"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(R"("path":"/observations/0/p")"), std::string::npos) << r.err;
   EXPECT_TRUE(r.out.empty()) << "nothing half-computed on stdout";
 
   const std::string noBase = writeTemp("loci_scene_nobase.json", R"({"objects": [{"id": "A"}, {"id": "B"}]})");
