@@ -37,29 +37,27 @@ struct GroundCommand {
   bool json = false;
 
   void run() const {
-    runReportingModelErrors([&] {
-      const dsl::GroundModel g = inputs.ground();
-      inputs.timings.stage("write");
-      // .uai and .fg keep the ground names in their sidecar (OUT.names.json).
-      if (!out.empty()) writeModelFile(out, g.graph);
-      if (!dot.empty()) {
-        viz::FactorGraphDotParams p;
-        p.graphName = "ground";
-        p.factorLabels = provenanceLabels(g);
-        viz::writeTextFile(dot, viz::factorGraphDot(g.graph, p));
-      }
-      if (json) {
-        auto j = g.report.toJson();
-        inputs.timings.addTo(j);
-        std::cout << j.dump(2) << "\n";
-      } else if (report) {
-        g.report.print(std::cout);
-      } else {
-        std::cout << g.graph.numVariables() << " variables, " << g.graph.numFactors() << " factors\n";
-      }
-      std::cout.flush();
-      inputs.timings.report();
-    });
+    const dsl::GroundModel g = inputs.ground();
+    inputs.timings.stage("write");
+    // .uai and .fg keep the ground names in their sidecar (OUT.names.json).
+    if (!out.empty()) writeModelFile(out, g.graph);
+    if (!dot.empty()) {
+      viz::FactorGraphDotParams p;
+      p.graphName = "ground";
+      p.factorLabels = provenanceLabels(g);
+      viz::writeTextFile(dot, viz::factorGraphDot(g.graph, p));
+    }
+    if (json) {
+      auto j = g.report.toJson();
+      inputs.timings.addTo(j);
+      std::cout << j.dump(2) << "\n";
+    } else if (report) {
+      g.report.print(std::cout);
+    } else {
+      std::cout << g.graph.numVariables() << " variables, " << g.graph.numFactors() << " factors\n";
+    }
+    std::cout.flush();
+    inputs.timings.report();
   }
 };
 

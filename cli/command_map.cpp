@@ -16,6 +16,7 @@
 
 #include "cli/command_registry.h"
 #include "cli/map_inputs.h"
+#include "cli/readable_file.h"
 #include "cli/timings_option.h"
 #include "engine/base/error.h"
 #include "kb/default/knowledge_base.h"
@@ -136,11 +137,15 @@ const CommandRegistrar registrar([](CLI::App& app) {
 
   auto run = std::make_shared<RunOptions>();
   CLI::App* r = map->add_subcommand("run", "Beliefs of a layered knowledge base and an instance file");
-  r->add_option("--kb", run->kb, "knowledge files, generic first (later files override)")->required()->expected(1, -1);
-  r->add_option("--instances", run->instances, "instance JSON file (docs/map-instances-json.md)")->required();
+  r->add_option("--kb", run->kb, "knowledge files, generic first (later files override)")
+      ->required()
+      ->expected(1, -1)
+      ->check(kReadableFile);
+  r->add_option("--instances", run->instances, "instance JSON file (docs/map-instances-json.md)")->required()->check(kReadableFile);
   r->add_option("--scene", run->scenes,
                  "AREA=PERCEPTION.json: a scene perceived in an area (area<A> or a place id); its object classes "
-                 "are count detections of that area (repeatable)");
+                 "are count detections of that area (repeatable)")
+      ->check(roomAndFileValidator());
   r->add_option("--query", run->queries,
                 "a relation query, e.g. \"book ON table IN area3\" or \"book IN box ON table IN 7\": prints "
                 "P(the area holds the target and it is ON|IN the landmarks named) (repeatable)");

@@ -26,6 +26,16 @@ std::unique_ptr<ConceptualMap> loadMap(const KnowledgeBase& kb, const std::strin
   return map;
 }
 
+CLI::Validator roomAndFileValidator() {
+  return CLI::Validator(
+      [](std::string& s) {
+        const std::size_t eq = s.find('=');
+        if (eq == std::string::npos || eq == 0 || eq + 1 == s.size()) return "'" + s + "': expected ROOM=PERCEPTION.json";
+        return ReadableFile::problem(s.substr(eq + 1));
+      },
+      "ROOM=FILE");
+}
+
 std::vector<PerceivedRoom> readPerceivedRooms(const std::vector<std::string>& specs, const std::string& option) {
   std::vector<PerceivedRoom> out;
   for (const std::string& s : specs) {

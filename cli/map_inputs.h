@@ -4,6 +4,8 @@
 // perceived in its rooms (`--scene ROOM=PERCEPTION.json`).
 #pragma once
 
+#include <CLI/CLI.hpp>
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -20,6 +22,10 @@ std::unique_ptr<ConceptualMap> loadMap(const KnowledgeBase& kb, const std::strin
 
 // Each `--scene ROOM=PERCEPTION.json` read (a file's data errors name it); a value that
 // is not ROOM=FILE is a usage error (CLI::ValidationError naming `option`).
+// Checks a `--scene ROOM=PERCEPTION.json` value while parsing, so that a malformed value
+// or an unreadable file is a usage error (docs/cli.md).
+CLI::Validator roomAndFileValidator();
+
 std::vector<PerceivedRoom> readPerceivedRooms(const std::vector<std::string>& specs,
                                               const std::string& option = "--scene");
 

@@ -1,9 +1,11 @@
-// The CLI's exit statuses: usage errors (what CLI11 rejects) print "loci: error: ..." and
-// exit 2; model and data errors exit 1; --help and --version exit 0.
+// The CLI's exit statuses: usage errors (what CLI11 rejects, a missing input file named
+// on the command line) print "loci: error: ..." and exit 2; model and data errors exit
+// 1; --help and --version exit 0. tests/cli/test_cli_convention.cpp walks every command.
 #include <gtest/gtest.h>
 
 #include <string>
 
+#include "tests/support/cli_expect.h"
 #include "tests/support/run_command.h"
 #include "tests/support/temp_dir.h"
 
@@ -11,31 +13,26 @@ namespace loci {
 namespace {
 
 using testing::cli;
+using testing::expectUsageError;
 using testing::runCommand;
 
 const std::string kAxioms = std::string(LOCI_SOURCE_DIR) + "/models/spatial_axioms.loci";
-
-void expectUsageError(const std::string& args, const std::string& mention) {
-  SCOPED_TRACE(args);
-  const auto r = runCommand(cli() + " " + args);
-  EXPECT_EQ(r.exitCode, 2) << r.err;
-  EXPECT_EQ(r.err.rfind("loci: error: ", 0), 0u) << r.err;
-  EXPECT_NE(r.err.find(mention), std::string::npos) << r.err;
-  EXPECT_TRUE(r.out.empty()) << r.out;
-}
 
 TEST(ExitCodes, UsageErrorsExitTwo) {
   expectUsageError("", "subcommand");
   expectUsageError("frobnicate", "unknown subcommand 'frobnicate'");
   expectUsageError("--no-such-flag", "unknown option '--no-such-flag'");
   expectUsageError("check --no-such-flag " + kAxioms, "--no-such-flag");
-  expectUsageError("search plan x.json --no-such-flag", "--no-such-flag");
+  // An existing file: a missing one would be the usage error named first.
+  expectUsageError("search plan " + kAxioms + " --no-such-flag", "--no-such-flag");
   expectUsageError("search plan", "required");
   expectUsageError("infer", "required");
   // The model file exists (CLI11 checks that first); the option is what is wrong.
   expectUsageError("infer " + kAxioms + " --method nosuch", "nosuch");
   expectUsageError("infer " + kAxioms + " --damping", "--damping");
-  expectUsageError("search plan x.json --depth many", "many");
+  expectUsageError("search plan " + kAxioms + " --depth many", "many");
+  expectUsageError("search plan /nonexistent/x.json", "no such file: '/nonexistent/x.json'");
+  expectUsageError("infer /nonexistent/x.uai", "no such file: '/nonexistent/x.uai'");
 }
 
 TEST(ExitCodes, ModelAndDataErrorsExitOne) {
