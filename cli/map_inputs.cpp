@@ -1,5 +1,6 @@
 #include "cli/map_inputs.h"
 
+#include "cli/readable_file.h"
 #include "engine/base/error.h"
 #include "engine/base/json_file.h"
 #include "kb/instance/instance_json.h"
