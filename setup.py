@@ -61,7 +61,8 @@ class CMakeBuild(build_ext):
             return build
         build = Path(self.build_temp).resolve() / "cmake"
         args = ["cmake", "-S", str(ROOT), "-B", str(build), "-DCMAKE_BUILD_TYPE=Release", "-DLOCI_BUILD_PYTHON=ON",
-                "-DLOCI_BUILD_TESTS=OFF", "-DLOCI_BUILD_BENCH=OFF", f"-DPython_EXECUTABLE={sys.executable}"]
+                "-DLOCI_BUILD_TESTS=OFF", "-DLOCI_BUILD_BENCH=OFF", "-DLOCI_BUILD_EXAMPLES=OFF",
+                f"-DPython_EXECUTABLE={sys.executable}"]
         if shutil.which("ninja"):
             args += ["-G", "Ninja"]
         if shutil.which("ccache"):

@@ -5,7 +5,8 @@ include(GoogleTest)
 # the folder's .cpp files (tests/install holds outside projects, built by its script). Tests that read ../shared skip when it is absent.
 file(GLOB areas CONFIGURE_DEPENDS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(area ${areas})
-  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${area} AND NOT area STREQUAL "support" AND NOT area STREQUAL "golden" AND NOT area STREQUAL "data" AND NOT area STREQUAL "install" AND NOT area STREQUAL "docs" AND NOT area STREQUAL "fuzz")
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${area} AND NOT area STREQUAL "support" AND NOT area STREQUAL "golden" AND NOT area STREQUAL "data" AND NOT area STREQUAL "install" AND NOT area STREQUAL "docs" AND NOT area STREQUAL "fuzz"
+     AND (TARGET loci_example_mug_search OR NOT area STREQUAL "examples"))
     file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
     if(srcs)
       set(exe loci_tests_${area})
@@ -21,6 +22,13 @@ foreach(area ${areas})
     endif()
   endif()
 endforeach()
+
+# The compiled worked examples (examples/CMakeLists.txt), which tests/examples runs.
+if(TARGET loci_tests_examples)
+  target_compile_definitions(loci_tests_examples PRIVATE LOCI_EXAMPLE_CPP="$<TARGET_FILE:loci_example_mug_search>"
+                                                         LOCI_EXAMPLE_C="$<TARGET_FILE:loci_example_c_mug_search>")
+  add_dependencies(loci_tests_examples loci_example_mug_search loci_example_c_mug_search)
+endif()
 
 # The fuzz targets, one per reader (tests/fuzz/CMakeLists.txt).
 add_subdirectory(fuzz)
@@ -54,6 +62,26 @@ if(TARGET loci_python)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bindings/run_python_package_test.sh ${CMAKE_BINARY_DIR} ${LOCI_ROOT}
                    ${LOCI_PYTHON_EXECUTABLE})
   set_tests_properties(python.package PROPERTIES LABELS bindings SKIP_RETURN_CODE 77 TIMEOUT 300)
+  # pip install from a copy of the source with no build: setup.py's own CMake build of the
+  # module (about 10 minutes of 2 cores cold), so only with LOCI_TEST_PIP_FULL=1 in the
+  # environment; skipped otherwise (docs/python.md).
+  add_test(NAME python.pip_from_source
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bindings/run_pip_from_source_test.sh ${LOCI_ROOT} ${LOCI_PYTHON_EXECUTABLE})
+  set_tests_properties(python.pip_from_source PROPERTIES LABELS bindings SKIP_RETURN_CODE 77 TIMEOUT 3600)
+endif()
+
+# The model-language example (examples/models) through the CLI, against an enumeration
+# written in the test; the Python examples (examples/python) against the CLI.
+if(LOCI_PYTHON3 AND LOCI_BUILD_EXAMPLES)
+  add_test(NAME examples.model_language
+           COMMAND ${LOCI_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/examples/test_model_example.py ${LOCI_ROOT} $<TARGET_FILE:loci>)
+  set_tests_properties(examples.model_language PROPERTIES LABELS examples)
+endif()
+if(TARGET loci_python AND LOCI_BUILD_EXAMPLES)
+  add_test(NAME examples.python
+           COMMAND ${LOCI_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/examples/test_python_examples.py ${LOCI_ROOT}
+                   $<TARGET_FILE:loci>)
+  set_tests_properties(examples.python PROPERTIES ENVIRONMENT "PYTHONPATH=${LOCI_PYTHON_DIR}" LABELS "examples;bindings")
 endif()
 
 # The installed package from a moved prefix, used by outside C++ and C projects.
