@@ -7,6 +7,7 @@
 #include <pybind11/pybind11.h>
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,7 +32,11 @@ pybind11::object toPython(const nlohmann::ordered_json& j);
 // encoded with json.dumps.
 std::string jsonText(const pybind11::handle& doc);
 
-// A variable of g named by its name (str) or its id (int); throws InvalidArgument.
+// The value of an integer: a Python int or anything that converts to one losslessly
+// (__index__: numpy's integer scalars, as np.argmax returns them); nullopt for anything
+// else (a str, a float, an array).
+std::optional<long long> integerOf(const pybind11::handle& h);
+// A variable of g named by its name (str) or its id (an integer); throws InvalidArgument.
 VarId variableOf(const FactorGraph& g, const pybind11::handle& var);
 // A factor's table as an n-d array, one axis per variable of factor.vars() (linear space).
 pybind11::array_t<double> tableOf(const Factor& f);

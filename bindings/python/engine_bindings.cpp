@@ -17,10 +17,11 @@ namespace loci::python {
 
 VarId variableOf(const FactorGraph& g, const py::handle& var) {
   if (py::isinstance<py::str>(var)) return g.id(var.cast<std::string>());
-  if (!py::isinstance<py::int_>(var))
+  const std::optional<long long> id = integerOf(var);
+  if (!id)
     throw InvalidArgument("factor graph: a variable is named by its name (str) or its id (int), not " +
                           py::str(py::type::of(var)).cast<std::string>());
-  const auto v = var.cast<long long>();
+  const long long v = *id;
   if (v < 0 || static_cast<std::size_t>(v) >= g.numVariables())
     throw InvalidArgument("factor graph: no variable " + std::to_string(v) + " (it has " +
                           std::to_string(g.numVariables()) + ")");
@@ -45,8 +46,8 @@ Evidence evidenceOf(const FactorGraph& g, const py::dict& evidence) {
       const auto s = var.stateIndex(state.cast<std::string>());
       if (!s) throw InvalidArgument("variable '" + var.name() + "' has no state '" + state.cast<std::string>() + "'");
       e.clamp(v, *s);
-    } else if (py::isinstance<py::int_>(state)) {
-      const auto s = state.cast<long long>();
+    } else if (const std::optional<long long> index = integerOf(state)) {
+      const long long s = *index;
       if (s < 0 || static_cast<std::size_t>(s) >= var.card())
         throw InvalidArgument("variable '" + var.name() + "' has no state " + std::to_string(s) + " (it has " +
                               std::to_string(var.card()) + ")");
@@ -112,8 +113,21 @@ void bindGraph(py::module_& m) {
       .def(
           "add_variable",
           [](FactorGraph& g, const std::string& name, const py::object& states) {
-            if (py::isinstance<py::int_>(states)) return g.addVariable(Variable(name, states.cast<std::size_t>()));
-            return g.addVariable(Variable(name, states.cast<std::vector<std::string>>()));
+            if (const auto n = integerOf(states)) {
+              if (*n < 1)
+                throw InvalidArgument("add_variable: '" + name + "' needs at least one state, not " + std::to_string(*n));
+              return g.addVariable(Variable(name, static_cast<std::size_t>(*n)));
+            }
+            bool names = !py::isinstance<py::str>(states) && py::isinstance<py::sequence>(states);
+            std::vector<std::string> list;
+            for (std::size_t i = 0; names && i < py::len(states); ++i) {
+              const py::object s = states[py::int_(i)];
+              names = py::isinstance<py::str>(s);
+              if (names) list.push_back(s.cast<std::string>());
+            }
+            if (!names)
+              throw InvalidArgument("add_variable: the states of '" + name + "' are a list of names (str) or a count (int)");
+            return g.addVariable(Variable(name, std::move(list)));
           },
           py::arg("name"), py::arg("states"),
           "Adds a variable with named states (a list of str) or with that many states (an int, named\n"

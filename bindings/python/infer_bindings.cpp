@@ -48,7 +48,9 @@ std::size_t indexOf(const Result& res, const py::handle& var) {
       if (res.names[i] == name) return i;
     throw InvalidArgument("result: no variable named '" + name + "'");
   }
-  const auto i = var.cast<long long>();
+  const std::optional<long long> id = integerOf(var);
+  if (!id) throw InvalidArgument("result: a variable is named by its name (str) or its id (int)");
+  const long long i = *id;
   if (i < 0 || static_cast<std::size_t>(i) >= res.names.size())
     throw InvalidArgument("result: no variable " + std::to_string(i));
   return static_cast<std::size_t>(i);

@@ -3,6 +3,7 @@
 // files and the model language, the conceptual map, scene reasoning and object search
 // (loci.search). Errors become Python exceptions (loci.Error and its subclasses) carrying
 // loci's message; a bad argument of the Python API itself raises ValueError.
+#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
 #include "bindings/python/bindings.h"
@@ -16,6 +17,11 @@ py::object toPython(const nlohmann::ordered_json& j) { return py::module_::impor
 std::string jsonText(const py::handle& doc) {
   if (py::isinstance<py::str>(doc)) return doc.cast<std::string>();
   return py::module_::import("json").attr("dumps")(doc).cast<std::string>();
+}
+
+std::optional<long long> integerOf(const py::handle& h) {
+  if (py::isinstance<py::str>(h) || py::isinstance<py::array>(h) || !PyIndex_Check(h.ptr())) return std::nullopt;
+  return py::reinterpret_steal<py::int_>(PyNumber_Index(h.ptr())).cast<long long>();
 }
 
 std::string reprOf(const std::string& name, const std::string& text) { return "<loci." + name + " " + text + ">"; }

@@ -36,9 +36,11 @@ search::Policy policyNamed(const std::string& name) {
 
 std::size_t actionOf(const Problem& p, const py::object& action) {
   if (py::isinstance<py::str>(action)) return p.actionIndex(action.cast<std::string>());
-  const auto a = action.cast<std::size_t>();
-  if (a >= p.numActions()) throw InvalidArgument("search: no action " + std::to_string(a));
-  return a;
+  const std::optional<long long> a = integerOf(action);
+  if (!a) throw InvalidArgument("search: an action is named by its id (str) or its index (int)");
+  if (*a < 0 || static_cast<std::size_t>(*a) >= p.numActions())
+    throw InvalidArgument("search: no action " + std::to_string(*a));
+  return static_cast<std::size_t>(*a);
 }
 
 py::list actionIds(const Problem& p, const std::vector<std::size_t>& actions) {

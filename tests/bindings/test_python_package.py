@@ -1,7 +1,7 @@
 """The installed package loci (run_python_package_test.sh installs it into a fresh venv):
 JT and BP through numpy on a model built from numpy tables and on a shipped .uai, against
 a brute-force enumeration written here in numpy; evidence by name; the method names and
-BP's keyword settings; the model language; dicts for scenes and the map; the shipped data
+BP's keyword settings; numpy integers as ids and states; the model language; dicts for scenes and the map; the shipped data
 found from the installed package; a repr and a docstring on every class; the typed stubs.
 
 usage: test_python_package.py SOURCE_DIR
@@ -106,6 +106,11 @@ def check_numpy_model():
 
     brute_r = loci.infer(g, {"x1": 2}, method="brute")
     close(brute_r.marginals, want, 1e-10)
+    # numpy's integer scalars (as np.argmax gives them) name variables and states as ints do.
+    by_numpy = loci.infer(g, {np.int64(1): np.argmax([0, 0, 1])})
+    close(by_numpy.marginals, want, 1e-10)
+    assert np.array_equal(by_numpy.marginal(np.int32(3)), by_numpy.marginal("x3"))
+    assert g.states(np.int64(0)) == ["s0", "s1"]
 
     # Soft evidence as weights, and a clamp by index.
     w = np.array([0.2, 1.0, 0.5, 3.0])
@@ -182,6 +187,12 @@ def check_errors(g):
     expect_raises(loci.InvalidArgument, lambda: g.add_factor(["x0"], [1.0, -1.0]), "negative")
     expect_raises(loci.InvalidArgument, lambda: loci.infer(g).marginal("nope"), "nope")
     expect_raises(loci.InvalidArgument, lambda: loci.infer(g).map_states(), "map=True")
+    expect_raises(loci.InvalidArgument, lambda: loci.infer(g).marginal(1.5), "name (str) or its id")
+    expect_raises(loci.InvalidArgument, lambda: g.add_variable("z", -2), "at least one state")
+    expect_raises(loci.InvalidArgument, lambda: g.add_variable("z", 2.0), "a list of names (str) or a count")
+    expect_raises(loci.InvalidArgument, lambda: g.add_variable("z", ["a", 3]), "a list of names (str) or a count")
+    expect_raises(loci.InvalidArgument, lambda: g.add_variable("z", "ab"), "a list of names (str) or a count")
+    assert g.num_variables == 4, "a refused variable must not be added"
     try:
         loci.infer(g, methd="bp")
     except TypeError:

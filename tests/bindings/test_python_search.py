@@ -9,6 +9,8 @@ import os
 import sys
 import tempfile
 
+import numpy as np
+
 import loci
 from python_checks import cli_json, expect_raises
 
@@ -160,6 +162,10 @@ def main():
     assert abs(state.belief["book ON table1 IN room1"] - 0.004 / (1 - 0.036)) < 1e-15
     assert abs(state.room_probability("room2") - 0.34 / (1 - 0.036)) < 1e-12
     expect_raises(loci.InvalidArgument, lambda: state.fail(a), "already executed")
+    # An action by its index, an int or a numpy integer; anything else is refused.
+    expect_raises(loci.InvalidArgument, lambda: state.fail(np.int64(problem.actions.index(a))), "already executed")
+    expect_raises(loci.InvalidArgument, lambda: state.fail(1.5), "its index (int)")
+    expect_raises(loci.InvalidArgument, lambda: state.fail(-1), "no action -1")
 
     # A Python planner's own belief: everything in the crate.
     mine = loci.search.BeliefState(problem, {"book IN crate IN room2": 1.0})

@@ -2,7 +2,7 @@
 # tests/bindings/test_python_package.py checks it names everything the module has.
 import enum
 import os
-from typing import Any, Mapping, Optional, Sequence, Union
+from typing import Any, Mapping, Optional, Sequence, SupportsIndex, Union
 
 import numpy
 import numpy.typing as npt
@@ -13,8 +13,8 @@ __version__: str
 __all__: list[str]
 
 Path = Union[str, os.PathLike[str]]
-VarRef = Union[str, int]
-State = Union[str, int, npt.ArrayLike]
+VarRef = Union[str, SupportsIndex]  # a name, or an id (an int or a numpy integer)
+State = Union[str, SupportsIndex, npt.ArrayLike]
 Json = Union[str, Mapping[str, Any]]
 
 class Error(Exception): ...
@@ -35,7 +35,7 @@ class Factor:
 
 class FactorGraph:
     def __init__(self) -> None: ...
-    def add_variable(self, name: str, states: Union[Sequence[str], int]) -> int: ...
+    def add_variable(self, name: str, states: Union[Sequence[str], SupportsIndex]) -> int: ...
     def add_factor(self, vars: Sequence[VarRef], table: npt.ArrayLike) -> int: ...
     def id(self, name: str) -> int: ...
     def states(self, var: VarRef) -> list[str]: ...
