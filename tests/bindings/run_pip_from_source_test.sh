@@ -54,7 +54,7 @@ start=$SECONDS
 pip_install "$tmp/venv/bin/python"
 echo "pip install into a venv, building through CMake: $((SECONDS - start)) s"
 cd "$tmp"
-"$tmp/venv/bin/python" "$src/tests/bindings/test_python_package.py" "$src"
+"$tmp/venv/bin/python" "$tmp/src/tests/bindings/test_python_package.py" "$tmp/src"  # the copy's test, for the copy's module
 
 start=$SECONDS
 pip_install "$python" --root "$tmp/root"
