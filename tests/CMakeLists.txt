@@ -63,7 +63,7 @@ if(TARGET loci_python)
                    ${LOCI_PYTHON_EXECUTABLE})
   set_tests_properties(python.package PROPERTIES LABELS bindings SKIP_RETURN_CODE 77 TIMEOUT 300)
   # pip install from a copy of the source with no build: setup.py's own CMake build of the
-  # module (about 10 minutes of 2 cores cold), so only with LOCI_TEST_PIP_FULL=1 in the
+  # module (about 10 minutes of CPU cold, 2 with ccache warm), so only with LOCI_TEST_PIP_FULL=1 in the
   # environment; skipped otherwise (docs/python.md).
   add_test(NAME python.pip_from_source
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bindings/run_pip_from_source_test.sh ${LOCI_ROOT} ${LOCI_PYTHON_EXECUTABLE})

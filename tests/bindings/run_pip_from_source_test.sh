@@ -8,8 +8,8 @@
 # knows or would add (tracked, or untracked and not ignored), so uncommitted edits are
 # tested too; without git, everything but build*/, out/ and .git.
 #
-# This compiles most of the project once more (about 10 minutes of 2 cores cold; ccache
-# makes a rerun cheap, CCACHE_BASEDIR being the copy), so it runs only when
+# This compiles most of the project once more (about 10 minutes of CPU cold; ccache
+# makes a rerun cheap, about 2, CCACHE_BASEDIR being the copy), so it runs only when
 # LOCI_TEST_PIP_FULL=1; otherwise it exits 77 (skipped), as it does when PYTHON lacks
 # venv, pip, numpy, setuptools or wheel, or cmake is missing.
 # Usage: run_pip_from_source_test.sh SOURCE_DIR PYTHON
