@@ -41,7 +41,7 @@ InferenceResult BruteForce::run(const FactorGraph& g0, const Evidence& e) const 
 
   // Pass 2: weights relative to the maximum.
   InferenceResult r;
-  r.method = "brute-force";
+  r.method = "brute";  // the --method name (docs/cli.md)
   r.marginals.resize(n);
   for (std::size_t v = 0; v < n; ++v) r.marginals[v].assign(cards[v], 0.0);
   std::vector<Factor> fm;

@@ -50,7 +50,7 @@ TEST_F(InferCommand, JsonMatchesBruteForceForEveryMethod) {
                                        " --map --json");
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
-    EXPECT_EQ(j["method"], method == "brute" ? "brute-force" : method);
+    EXPECT_EQ(j["method"], method);  // the result names its method as --method does
     // BP on a loopy 3x3 grid is approximate: a loose bound there, exact elsewhere.
     const double tol = method == "bp" ? 0.05 : 1e-9;
     for (VarId v = 0; v < back.numVariables(); ++v) {
