@@ -41,7 +41,7 @@ void runScene(const SceneOptions& o) {
                                              : SceneReasoner(p, KnowledgeBase::load(o.kb).knowledge().relations());
   const LearnedPerception learned = LearnedPerception::from(LearnedRelationModel::loadAll(o.models));
   const SceneReasoning result =
-      o.models.empty() ? reasoner.run(scene) : reasoner.run(scene, perceiveLearned(scene, p.perception, learned));
+      o.models.empty() ? reasoner.run(scene) : reasoner.runSparse(scene, perceiveLearnedSparse(scene, p.perception, learned));
   o.timings.stage("write");
   if (o.json) {
     auto j = result.toJson();

@@ -1,5 +1,6 @@
 #include "scene/scene_reasoner.h"
 
+#include <algorithm>
 #include <string>
 
 #include "engine/base/error.h"
@@ -7,6 +8,7 @@
 #include "scene/scene_approximate.h"
 #include "scene/scene_exact.h"
 #include "scene/scene_solution.h"
+#include "scene/scene_split.h"
 #include "scene/spatial_axiom_model.h"
 
 namespace loci {
@@ -48,22 +50,51 @@ std::optional<SceneMethod> parseSceneMethod(const std::string& s) {
 
 SceneReasoning SceneReasoner::run(const Scene& scene) const {
   requireBaseObject(scene);
-  return run(scene, perceiveRelations(scene, params_.perception));
+  if (!params_.byComponents) {
+    const std::optional<dsl::ParameterSet> priors = classParameters(scene);
+    return runWhole(scene, perceiveRelations(scene, params_.perception), priors ? &*priors : nullptr);
+  }
+  return runSparse(scene, perceiveSparse(scene, params_.perception));
 }
 
 SceneReasoning SceneReasoner::run(const Scene& scene, const std::vector<PerceivedRelation>& perceived) const {
   requireBaseObject(scene);
+  if (params_.byComponents)
+    if (const auto sparse = sparseOfDense(baseFlags(scene), perceived)) return runSparse(scene, *sparse);
+  const std::optional<dsl::ParameterSet> priors = classParameters(scene);
+  return runWhole(scene, perceived, priors ? &*priors : nullptr);
+}
+
+SceneReasoning SceneReasoner::runSparse(const Scene& scene, const std::vector<PerceivedRelation>& sparse) const {
+  requireBaseObject(scene);
+  const std::optional<dsl::ParameterSet> priors = classParameters(scene);
+  const dsl::ParameterSet* classes = priors ? &*priors : nullptr;
+  if (!params_.byComponents) return runWhole(scene, densePerceived(baseFlags(scene), sparse), classes);
+  const std::vector<ScenePart> parts = splitScene(scene, sparse);
+  if (parts.empty() || (parts.size() == 1 && parts[0].objects.size() == scene.objects.size()))
+    return runWhole(scene, densePerceived(baseFlags(scene), sparse), classes);
+  std::vector<SceneReasoning> reasonings;
+  reasonings.reserve(parts.size());
+  for (const ScenePart& part : parts) reasonings.push_back(runWhole(part.scene, part.perceived, classes));
+  return combineParts(scene, parts, reasonings);
+}
+
+std::optional<dsl::ParameterSet> SceneReasoner::classParameters(const Scene& scene) const {
+  const bool classed = std::any_of(scene.objects.begin(), scene.objects.end(),
+                                   [](const SceneObject& o) { return !o.objectClass.empty(); });
+  if (!classPriors_ || !classed) return std::nullopt;
+  return classPriorParameters(*classPriors_);
+}
+
+SceneReasoning SceneReasoner::runWhole(const Scene& scene, const std::vector<PerceivedRelation>& perceived,
+                                       const dsl::ParameterSet* classes) const {
   const Stopwatch clock;
-  bool classed = false;
-  for (const SceneObject& o : scene.objects) classed = classed || !o.objectClass.empty();
-  const bool withClasses = classPriors_ && classed;
-  const dsl::ParameterSet priors = withClasses ? classPriorParameters(*classPriors_) : dsl::ParameterSet{};
-  const SceneGrounding grounding(scene, perceived, withClasses ? spatialClassModel() : spatialAxiomModel(),
-                                 params_.grounding, withClasses ? &priors : nullptr);
+  const SceneGrounding grounding(scene, perceived, classes ? spatialClassModel() : spatialAxiomModel(),
+                                 params_.grounding, classes);
   const double groundingSeconds = clock.seconds();
   SceneReasoning out = infer(scene, grounding);
   out.groundingSeconds = groundingSeconds;
-  out.model = withClasses ? "spatial_classes" : "spatial_axioms";
+  out.model = classes ? "spatial_classes" : "spatial_axioms";
   out.classPriorsUsed = grounding.hasPriors();
   return out;
 }

@@ -59,6 +59,14 @@
 // Forcing Exact throws ModelTooLarge when the budget is exceeded; forcing Approximate
 // skips every exact step (the residual one and the certification too).
 //
+// Components (byComponents, the default): the scene is first split into its
+// independent components under the sparse perception (scene/scene_split.h: objects
+// linked by a pair whose perceived On or In is not exactly 0), and each is grounded and
+// solved alone by the rule above (its own non-base objects counted), the answers
+// combined exactly: MAP world the union, log Z the sum, marginals the components'. The
+// pairs between components carry no variable and are not listed. A scene of one
+// component holding every object is solved whole, as without the split.
+//
 // A scene with non-base objects but no base object has no world satisfying the axioms
 // (On_t u In is a strict partial order by (3)-(9), and by (11) every non-base object
 // must have a successor in it, so a maximal element must be a base object); it is
@@ -100,6 +108,9 @@ enum class SceneExactSolver { WorldForests, GroundModel };
 
 struct SceneReasonerParams {
   SceneMethod method = SceneMethod::Auto;
+  // Split into independent components before grounding (false: ground the whole scene,
+  // cubic in the objects).
+  bool byComponents = true;
   PerceptionParams perception;
   dsl::GrounderParams grounding = SceneGrounding::defaultParams();
   // Automatic rule.
@@ -160,14 +171,27 @@ class SceneReasoner {
 
   // Perceives (observations, else geometry), grounds the shipped axiom model and infers.
   SceneReasoning run(const Scene& scene) const;
-  // The same with perceived values given by the caller.
+  // The same with perceived values given by the caller, in the dense convention of
+  // perceiveRelations (a pair not listed is unperceived: no unary). With byComponents,
+  // a list naming every pair once is split as its sparse form; any other list is
+  // grounded whole.
   SceneReasoning run(const Scene& scene, const std::vector<PerceivedRelation>& perceived) const;
+  // The same in the sparse convention of perceiveSparse: a pair not listed is perceived
+  // as exactly 0 (by geometry). Throws InvalidArgument for an entry naming no pair.
+  SceneReasoning runSparse(const Scene& scene, const std::vector<PerceivedRelation>& sparse) const;
   // Inference on a grounding already made (for benchmarks that time the stages).
   SceneReasoning infer(const Scene& scene, const SceneGrounding& grounding) const;
 
   const SceneReasonerParams& params() const { return params_; }
 
  private:
+  // The scene grounded and solved at once: with the class model and these parameters
+  // (the class priors), or the axioms alone when null.
+  SceneReasoning runWhole(const Scene& scene, const std::vector<PerceivedRelation>& perceived,
+                          const dsl::ParameterSet* classes) const;
+  // The class priors' parameters when the reasoner has priors and some object a class.
+  std::optional<dsl::ParameterSet> classParameters(const Scene& scene) const;
+
   SceneReasonerParams params_;
   std::optional<RelationPriors> classPriors_;
 };

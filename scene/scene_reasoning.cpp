@@ -41,7 +41,11 @@ nlohmann::ordered_json SceneReasoning::toJson() const {
   j["iterations"] = iterations;
   j["map_log_score"] = optionalNumber(mapLogScore);
   j["log_z"] = optionalNumber(logZ);
-  j["grounding"] = {{"variables", variables}, {"factors", factors}, {"auxiliary_variables", auxiliaryVariables}};
+  j["grounding"] = {{"variables", variables},
+                    {"factors", factors},
+                    {"auxiliary_variables", auxiliaryVariables},
+                    {"components", components},
+                    {"omitted_relations", omittedRelations}};
   return j;
 }
 
@@ -73,7 +77,11 @@ void SceneReasoning::print(std::ostream& os) const {
              : "")
      << "\n";
   os << "grounding: " << variables << " variables (" << auxiliaryVariables << " auxiliary), " << factors
-     << " factors\n\n";
+     << " factors";
+  if (components > 1)
+    os << " in " << components << " independent components; " << omittedRelations
+       << " relations carry no variable (not listed: false in every world, marginal 0)";
+  os << "\n\n";
   const bool priors = model == "spatial_classes";
   os << std::left << std::setw(32) << "relation" << std::setw(11) << "perceived";
   if (priors) os << std::setw(11) << "prior";

@@ -60,12 +60,17 @@ struct SceneReasoning {
   // BP passes (both runs), placements (forest enumeration) or search nodes (constrained
   // enumeration); 0 for the junction tree.
   std::size_t iterations = 0;
-  std::size_t variables = 0, factors = 0, auxiliaryVariables = 0;  // the grounding
+  std::size_t variables = 0, factors = 0, auxiliaryVariables = 0;  // the grounding (summed over components)
+  // Independent components grounded and solved one by one (scene/scene_split.h; 1: the
+  // whole scene at once), and the On/In/On_t atoms with a non-base first argument that
+  // carry no variable and are not in `relations` (false in every world: marginal 0).
+  std::size_t components = 1;
+  std::size_t omittedRelations = 0;
   double groundingSeconds = 0.0, inferenceSeconds = 0.0;
 
   // The JSON of `loci scene --json` (issue 4), plus feasible, converged,
   // marginal_error_bound, solver, reason, iterations, map_log_score, log_z and the
-  // grounding counts.
+  // grounding counts (with components and omitted_relations).
   nlohmann::ordered_json toJson() const;
   // The description and a readable table.
   void print(std::ostream& os) const;

@@ -57,10 +57,13 @@ TEST(CliScene, JsonHasTheKeysOfTheIssueAndAFeasibleMap) {
       EXPECT_TRUE(j["method"] == "exact" || j["method"] == "approximate");
       ASSERT_TRUE(j["relations"].is_array());
       // One entry per grounded relation: On, In, On_t for each ordered pair with a
-      // non-base first argument.
+      // non-base first argument, except those between independent components (counted
+      // as omitted: they carry no variable).
       std::size_t n = scene["objects"].size(), m = 0;
       for (const auto& o : scene["objects"]) m += o.value("base", false) ? 0 : 1;
-      EXPECT_EQ(j["relations"].size(), 3 * m * (n - 1));
+      const auto omitted = j["grounding"]["omitted_relations"].get<std::size_t>();
+      EXPECT_EQ(j["relations"].size() + omitted, 3 * m * (n - 1));
+      EXPECT_EQ(omitted > 0, j["grounding"]["components"].get<std::size_t>() > 1);
       for (const auto& rel : j["relations"]) {
         ASSERT_TRUE(rel.contains("relation") && rel.contains("args") && rel.contains("perceived") &&
                     rel.contains("marginal") && rel.contains("map"));
