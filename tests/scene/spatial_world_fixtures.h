@@ -1,11 +1,13 @@
 // Helpers for the tests of the forest enumeration and the sampler.
 #pragma once
 
+#include <random>
 #include <string>
 #include <vector>
 
 #include "scene/relation_values.h"
 #include "perception/scene.h"
+#include "sim/random_scenes.h"
 #include "tests/support/spatial_axioms_checker.h"
 
 namespace loci::spatialtest {
@@ -27,6 +29,17 @@ inline testing::AxiomWorld toWorld(const Scene& s, const RelationValues& v) {
     }
   }
   return w;
+}
+
+// A random scene that falls apart into independent components: most pairs perceived
+// as exactly 0 (share `certain`), the pairs to base objects that came out 0 observed
+// with values of their own instead (continuous: no ties for the MAP).
+inline Scene scatteredScene(std::size_t n, std::size_t bases, double certain, std::mt19937_64& rng) {
+  Scene s = testing::randomScene(n, bases, 1.0, rng, certain);
+  std::uniform_real_distribution<double> u(0.05, 0.95);
+  for (Observation& o : s.observations)
+    if (s.objects[o.landmark].base && o.p == 0.0) o.p = u(rng);
+  return s;
 }
 
 }  // namespace loci::spatialtest

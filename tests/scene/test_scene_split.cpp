@@ -18,8 +18,8 @@
 #include "perception/perception_json.h"
 #include "scene/scene_reasoner.h"
 #include "sim/building_scenes.h"
-#include "sim/random_scenes.h"
 #include "sim/synthetic_scenes.h"
+#include "tests/scene/spatial_world_fixtures.h"
 
 namespace loci {
 namespace {
@@ -80,12 +80,7 @@ TEST(SceneSplit, SameAnswerAsTheWholeSceneOnRandomScenes) {
   std::size_t splitScenes = 0;
   for (auto [n, b] : {std::pair<std::size_t, std::size_t>{5, 1}, {6, 2}, {7, 2}, {7, 3}}) {
     for (int trial = 0; trial < 8; ++trial) {
-      // Mostly certain zeros, so the scene falls apart; the pairs to base objects
-      // observed with values of their own (no ties for the MAP).
-      Scene s = testing::randomScene(n, b, 1.0, rng, 0.85);
-      std::uniform_real_distribution<double> u(0.05, 0.95);
-      for (Observation& o : s.observations)
-        if (s.objects[o.landmark].base && o.p == 0.0) o.p = u(rng);
+      const Scene s = spatialtest::scatteredScene(n, b, 0.85, rng);
       const std::string what = std::to_string(n) + " objects, trial " + std::to_string(trial);
       SceneReasoning whole;
       try {
@@ -124,9 +119,7 @@ TEST(SceneSplit, ClassPriorsGiveTheSameDistribution) {
   const RelationPriors priors(on, in, 0.0, 0.0);
   std::size_t splitScenes = 0;
   for (int trial = 0; trial < 12; ++trial) {
-    Scene s = testing::randomScene(6 + trial % 2, 2, 1.0, rng, 0.85);
-    for (Observation& o : s.observations)
-      if (s.objects[o.landmark].base && o.p == 0.0) o.p = u(rng);
+    Scene s = spatialtest::scatteredScene(6 + trial % 2, 2, 0.85, rng);
     for (std::size_t i = 0; i < s.objects.size(); ++i) s.objects[i].objectClass = classes[i % classes.size()];
     SceneReasonerParams p;
     p.method = SceneMethod::Exact;

@@ -59,10 +59,7 @@ TEST(SpatialComponents, SameAsTheWholeEnumerationOnRandomScenes) {
     for (int trial = 0; trial < 6; ++trial) {
       // Mostly certain zeros between non-base objects, so that the scene falls apart;
       // every other pair observed (continuous values: no ties for the MAP).
-      Scene s = testing::randomScene(n, b, 1.0, rng, 0.85);
-      std::uniform_real_distribution<double> u(0.05, 0.95);
-      for (Observation& o : s.observations)
-        if (s.objects[o.landmark].base && o.p == 0.0) o.p = u(rng);
+      const Scene s = scatteredScene(n, b, 0.85, rng);
       const auto perceived = perceiveRelations(s);
       SpatialWorlds whole;
       try {
