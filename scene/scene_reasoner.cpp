@@ -71,11 +71,21 @@ SceneReasoning SceneReasoner::runSparse(const Scene& scene, const std::vector<Pe
   const dsl::ParameterSet* classes = priors ? &*priors : nullptr;
   if (!params_.byComponents) return runWhole(scene, densePerceived(baseFlags(scene), sparse), classes);
   const std::vector<ScenePart> parts = splitScene(scene, sparse);
+  // One component of everything: as without the split (the same relations listed).
   if (parts.empty() || (parts.size() == 1 && parts[0].objects.size() == scene.objects.size()))
     return runWhole(scene, densePerceived(baseFlags(scene), sparse), classes);
   std::vector<SceneReasoning> reasonings;
   reasonings.reserve(parts.size());
-  for (const ScenePart& part : parts) reasonings.push_back(runWhole(part.scene, part.perceived, classes));
+  for (const ScenePart& part : parts) {
+    // The forests need no grounding, unless class priors are to be folded in by it.
+    std::optional<SceneReasoning> r;
+    try {
+      if (!classes) r = reasonByForests(part, params_);
+    } catch (const InconsistentEvidence& e) {
+      contradiction(e);
+    }
+    reasonings.push_back(r ? std::move(*r) : runWhole(part.scene, part.perceived, classes));
+  }
   return combineParts(scene, parts, reasonings);
 }
 

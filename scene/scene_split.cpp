@@ -7,7 +7,9 @@
 
 #include "engine/base/error.h"
 #include "scene/scene_description.h"
+#include "scene/scene_exact.h"
 #include "scene/spatial_components.h"
+#include "scene/spatial_world_enumeration.h"
 
 namespace loci {
 
@@ -112,9 +114,60 @@ std::vector<ScenePart> splitScene(const Scene& scene, const std::vector<Perceive
     }
     part.objects = std::move(c.objects);
     part.perceived = densePerceived(c.base, c.perceived);
+    part.sparse = std::move(c.perceived);
     parts.push_back(std::move(part));
   }
   return parts;
+}
+
+std::optional<SceneReasoning> reasonByForests(const ScenePart& part, const SceneReasonerParams& params) {
+  std::vector<bool> base;
+  for (const SceneObject& o : part.scene.objects) base.push_back(o.base);
+  const std::size_t nonBase = static_cast<std::size_t>(std::count(base.begin(), base.end(), false));
+  const bool small = nonBase <= params.maxExactNonBase;
+  if (params.exactSolver != SceneExactSolver::WorldForests || params.method == SceneMethod::Approximate ||
+      (!small && params.method != SceneMethod::Exact && !(params.largeSceneWorldMaxNodes > 0)))
+    return std::nullopt;
+  SpatialWorldEnumerationParams wp;
+  wp.unlisted = UnlistedPairs::Zero;
+  wp.maxNodes = small || params.method == SceneMethod::Exact ? params.enumerationMaxNodes
+                                                               : params.largeSceneWorldMaxNodes;
+  SpatialWorlds w;
+  try {
+    w = SpatialWorldEnumeration::run(base, part.sparse, wp);
+  } catch (const ModelTooLarge&) {
+    return std::nullopt;
+  }
+  std::map<std::tuple<std::size_t, std::size_t, SpatialRelation>, const PerceivedRelation*> listed;
+  for (const PerceivedRelation& r : part.sparse) listed[{r.trajector, r.landmark, r.relation}] = &r;
+  SceneReasoning out;
+  for (const SceneObject& o : part.scene.objects) out.objectIds.push_back(o.id);
+  for (std::size_t x = 0; x < w.rows.size(); ++x)
+    for (const SpatialMarginals::Entry& e : w.rows[x])
+      for (const auto& [rel, marginal] : {std::pair{SpatialRelation::On, e.on}, std::pair{SpatialRelation::In, e.in},
+                                          std::pair{SpatialRelation::OnT, e.onT}}) {
+        SceneRelation r;
+        r.relation = rel, r.trajector = x, r.landmark = e.landmark;
+        if (rel != SpatialRelation::OnT) r.perceived = 0.0, r.source = PerceptionSource::Geometry;
+        if (const auto it = listed.find({x, e.landmark, rel}); it != listed.end())
+          r.perceived = it->second->p, r.source = it->second->source;
+        r.marginal = std::clamp(marginal, 0.0, 1.0);
+        r.map = w.map.get(rel, x, e.landmark);
+        out.relations.push_back(r);
+      }
+  out.method = "exact";
+  out.solver = "forest-enumeration";
+  out.reason = "the axioms' worlds enumerated as support and containment forests over the pairs perception allows, "
+               "without grounding (" + reasonNumber(w.worlds) + " worlds, " + reasonNumber(w.nodes) + " placements)";
+  out.mapWorld = w.map;
+  out.feasible = true;
+  out.logZ = w.logZ;
+  out.mapLogScore = w.mapLogScore;
+  out.mapLogProbability = w.mapLogScore - w.logZ;
+  out.marginalErrorBound = 0.0;
+  out.iterations = static_cast<std::size_t>(w.nodes);
+  out.variables = out.relations.size();
+  return out;
 }
 
 SceneReasoning combineParts(const Scene& scene, const std::vector<ScenePart>& parts,
@@ -176,9 +229,12 @@ SceneReasoning combineParts(const Scene& scene, const std::vector<ScenePart>& pa
     out.solver += (out.solver.empty() ? "" : ", ") + solver;
     counts += (counts.empty() ? "" : ", ") + std::to_string(count) + " " + solver;
   }
-  out.reason = std::to_string(parts.size()) + " independent components, each grounded and solved alone (" + counts +
-               "); the largest, " + std::to_string(parts.empty() ? 0 : parts[largest].objects.size()) +
-               " objects: " + (parts.empty() ? std::string() : reasonings[largest].reason);
+  if (parts.size() == 1)
+    out.reason = reasonings[0].reason;
+  else if (!parts.empty())
+    out.reason = std::to_string(parts.size()) + " independent components, each solved alone (" + counts +
+                 "); the largest, " + std::to_string(parts[largest].objects.size()) +
+                 " objects: " + reasonings[largest].reason;
   if (!out.feasible) {
     out.mapWorld = RelationValues(n);
     out.mapLogScore.reset();

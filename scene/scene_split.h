@@ -24,6 +24,7 @@
 
 #include "perception/perceive_relations.h"
 #include "perception/scene.h"
+#include "scene/scene_reasoner.h"
 #include "scene/scene_reasoning.h"
 
 namespace loci {
@@ -32,6 +33,7 @@ struct ScenePart {
   Scene scene;                      // the component's objects (id, class, base; no geometry, no observations)
   std::vector<std::size_t> objects;  // their indices in the whole scene, ascending
   std::vector<PerceivedRelation> perceived;  // dense over the part's pairs, part indices (perceiveRelations order)
+  std::vector<PerceivedRelation> sparse;     // the part's listed entries alone (part indices)
 };
 
 // The dense list (every On/In pair with a non-base first argument, perceiveRelations'
@@ -50,6 +52,15 @@ std::optional<std::vector<PerceivedRelation>> sparseOfDense(const std::vector<bo
 // ordered by their smallest object. Throws InconsistentEvidence for a component
 // without a base object (its objects can rest on or be in nothing else: no world).
 std::vector<ScenePart> splitScene(const Scene& scene, const std::vector<PerceivedRelation>& sparse);
+
+// A part solved by the forest enumeration on its sparse entries, without grounding
+// (the axioms alone, no class priors): only the atoms the forests can make true are
+// listed (their pairs' On, In, On_t; variables counts them, factors 0), every other
+// atom of the part is false. The budget is enumerationMaxNodes placements for at most
+// maxExactNonBase non-base objects, else (Auto only) largeSceneWorldMaxNodes; nothing
+// when the exact solver is not the forests, the method is Approximate, or the budget
+// is exceeded (then the part is grounded). Throws InconsistentEvidence for no world.
+std::optional<SceneReasoning> reasonByForests(const ScenePart& part, const SceneReasonerParams& params);
 
 // The whole scene's reasoning from its parts' (one per part, same order), as above.
 SceneReasoning combineParts(const Scene& scene, const std::vector<ScenePart>& parts,

@@ -33,10 +33,12 @@ std::map<Key, const SceneRelation*> byIds(const SceneReasoning& r) {
   return out;
 }
 
-SceneReasoning reason(const Scene& s, bool split, SceneMethod m = SceneMethod::Auto) {
+SceneReasoning reason(const Scene& s, bool split, SceneMethod m = SceneMethod::Auto,
+                      SceneExactSolver solver = SceneExactSolver::WorldForests) {
   SceneReasonerParams p;
   p.method = m;
   p.byComponents = split;
+  p.exactSolver = solver;
   return SceneReasoner(p).run(s);
 }
 
@@ -89,9 +91,15 @@ TEST(SceneSplit, SameAnswerAsTheWholeSceneOnRandomScenes) {
         EXPECT_THROW(reason(s, true, SceneMethod::Exact), InconsistentEvidence) << what;
         continue;
       }
+      // Components by the forests without grounding, and (small scenes: the generic
+      // enumeration is slow) grounded.
       const SceneReasoning split = reason(s, true, SceneMethod::Exact);
       splitScenes += split.components > 1 ? 1 : 0;
       expectSameAnswer(split, whole, what);
+      if (n > 6) continue;
+      const SceneReasoning grounded = reason(s, true, SceneMethod::Exact, SceneExactSolver::GroundModel);
+      EXPECT_EQ(grounded.components, split.components) << what;
+      expectSameAnswer(grounded, whole, what + " (grounded components)");
     }
   }
   EXPECT_GE(splitScenes, 8u);  // the split was exercised
@@ -211,6 +219,19 @@ TEST(SceneSplit, BuildingSceneEqualsEachTableReasonedAlone) {
           << built.ids[k];
     }
   }
+}
+
+TEST(SceneSplit, ForcedApproximateSolvesEachComponentApproximately) {
+  const auto built = testing::buildingScene(30);
+  const Scene scene = parsePerception(built.perception);
+  const SceneReasoning exact = reason(scene, true), approx = reason(scene, true, SceneMethod::Approximate);
+  ASSERT_EQ(approx.method, "approximate");
+  ASSERT_TRUE(approx.feasible);
+  EXPECT_EQ(approx.components, exact.components);
+  EXPECT_GT(approx.components, 1u);
+  EXPECT_TRUE(approx.mapWorld.equals(exact.mapWorld));  // peaked perception: the same MAP
+  // Grounded components list their zero pairs too; what both list agrees closely.
+  expectWithin(exact, approx, 0.05, "approximate");
 }
 
 TEST(SceneSplit, ObjectThatCanRestOnNothingIsAContradiction) {
