@@ -5,7 +5,8 @@
 // and MAP value, and which method ran (exact or approximate). With --kb (knowledge
 // files, layered), objects with a "class" get the knowledge's class-pair priors
 // (models/spatial_classes.loci, eq. (15) of the reference). --model puts learned
-// relation models in place of the hand-coded ON / IN (docs/physics.md).
+// relation models in place of the hand-coded ON / IN (docs/physics.md). The scene is
+// split into independent components, each solved alone (scene/scene_split.h).
 #include <iostream>
 #include <map>
 #include <memory>
@@ -63,8 +64,8 @@ const CommandRegistrar registrar([](CLI::App& app) {
   const std::map<std::string, SceneMethod> methods{
       {"auto", SceneMethod::Auto}, {"exact", SceneMethod::Exact}, {"approximate", SceneMethod::Approximate}};
   cmd->add_option("--method", opts->method,
-                  "auto (exact up to 5 non-base objects when it fits, else approximate), exact (junction tree or "
-                  "constrained enumeration), approximate (loopy BP + local search)")
+                  "per independent component of the scene: auto (exact up to 5 non-base objects when it fits, "
+                  "else approximate), exact (forest enumeration), approximate (loopy BP + local search + sampling)")
       ->transform(CLI::CheckedTransformer(methods, CLI::ignore_case))
       ->default_str("auto");
   cmd->add_option("--kb", opts->kb,

@@ -61,11 +61,13 @@
 //
 // Components (byComponents, the default): the scene is first split into its
 // independent components under the sparse perception (scene/scene_split.h: objects
-// linked by a pair whose perceived On or In is not exactly 0), and each is grounded and
-// solved alone by the rule above (its own non-base objects counted), the answers
-// combined exactly: MAP world the union, log Z the sum, marginals the components'. The
-// pairs between components carry no variable and are not listed. A scene of one
-// component holding every object is solved whole, as without the split.
+// linked by a pair whose perceived On or In is not exactly 0), and each is solved
+// alone: by the forests on its sparse pairs without grounding when they finish within
+// the rule's budgets (no class priors), else grounded and solved by the rule above (its
+// own non-base objects counted). The answers are combined exactly: MAP world the union,
+// log Z the sum, marginals the components'. The pairs between components carry no
+// variable and are not listed. A scene of one component holding every object is solved
+// whole, as without the split.
 //
 // A scene with non-base objects but no base object has no world satisfying the axioms
 // (On_t u In is a strict partial order by (3)-(9), and by (11) every non-base object

@@ -9,9 +9,10 @@
 // worlds, log Z (and the MAP's log score) the sum of theirs, each listed relation's
 // marginal its component's, and every relation between two components (or to a base
 // object the component never names) is false in every world of nonzero weight: it
-// carries no variable, and is not listed (marginal exactly 0). Inside a component the
-// grounding is dense: its pairs that are not listed become the geometric zeros they
-// stand for, as perceiveRelations gives them.
+// carries no variable, and is not listed (marginal exactly 0). A component is solved
+// by the forests on its sparse pairs (reasonByForests), else grounded densely: its
+// pairs that are not listed become the geometric zeros they stand for, as
+// perceiveRelations gives them.
 //
 // One caveat: with class-pair priors, the constant factors that the model puts on the
 // omitted pairs (the prior's 1 - q at "false") are not part of log Z or the MAP's log

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/building_scenes.h"
 #include "tests/support/run_command.h"
 #include "tests/support/spatial_axioms_checker.h"
 
@@ -85,6 +86,34 @@ TEST(CliScene, JsonHasTheKeysOfTheIssueAndAFeasibleMap) {
       EXPECT_TRUE(violations.empty()) << violations.front().describe();
     }
   }
+}
+
+// Building scale (issue 11): 300 objects on tables and shelves, split into components;
+// the MAP satisfies the axioms and every non-base object rests on what it was built on.
+TEST(CliScene, BuildingScaleSceneIsSplitIntoComponents) {
+  const auto built = testing::buildingScene(300);
+  const std::string file = writeTemp("loci_cli_scene_building_300.json", built.perception.dump());
+  const auto r = runCommand(testing::cli() + " scene " + file + " --json");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["method"], "exact");
+  EXPECT_TRUE(j["feasible"].get<bool>());
+  EXPECT_GT(j["grounding"]["components"].get<std::size_t>(), 50u);
+  std::size_t m = 0;
+  for (const auto& o : built.perception["objects"]) m += o.value("base", false) ? 0 : 1;
+  EXPECT_EQ(j["relations"].size() + j["grounding"]["omitted_relations"].get<std::size_t>(), 3 * m * (300 - 1));
+  const auto violations = testing::checkSpatialAxioms(worldOf(j, built.perception));
+  EXPECT_TRUE(violations.empty()) << (violations.empty() ? "" : violations.front().describe());
+  std::map<std::string, std::string> on;
+  for (const auto& rel : j["relations"])
+    if (rel["relation"] == "On" && rel["map"].get<bool>()) on[rel["args"][0]] = rel["args"][1];
+  for (std::size_t k = 0; k < built.ids.size(); ++k)
+    if (!built.support[k].empty()) {
+      EXPECT_EQ(on[built.ids[k]], built.support[k]) << built.ids[k];
+    }
+  const auto text = runCommand(testing::cli() + " scene " + file);
+  ASSERT_EQ(text.exitCode, 0) << text.err;
+  EXPECT_NE(text.out.find("independent components"), std::string::npos);
 }
 
 TEST(CliScene, TextShowsTheDescriptionAndATable) {
