@@ -33,9 +33,11 @@ inline testing::AxiomWorld toWorld(const Scene& s, const RelationValues& v) {
 
 // A random scene that falls apart into independent components: most pairs perceived
 // as exactly 0 (share `certain`), the pairs to base objects that came out 0 observed
-// with values of their own instead (continuous: no ties for the MAP).
-inline Scene scatteredScene(std::size_t n, std::size_t bases, double certain, std::mt19937_64& rng) {
-  Scene s = testing::randomScene(n, bases, 1.0, rng, certain);
+// with values of their own instead (continuous: no ties for the MAP); of the other
+// pairs, the share `observed` perceived, the rest unperceived.
+inline Scene scatteredScene(std::size_t n, std::size_t bases, double certain, std::mt19937_64& rng,
+                            double observed = 1.0) {
+  Scene s = testing::randomScene(n, bases, observed, rng, certain);
   std::uniform_real_distribution<double> u(0.05, 0.95);
   for (Observation& o : s.observations)
     if (s.objects[o.landmark].base && o.p == 0.0) o.p = u(rng);

@@ -82,7 +82,8 @@ TEST(SceneSplit, SameAnswerAsTheWholeSceneOnRandomScenes) {
   std::size_t splitScenes = 0;
   for (auto [n, b] : {std::pair<std::size_t, std::size_t>{5, 1}, {6, 2}, {7, 2}, {7, 3}}) {
     for (int trial = 0; trial < 8; ++trial) {
-      const Scene s = spatialtest::scatteredScene(n, b, 0.85, rng);
+      // Odd trials with unperceived pairs (no unary: they link their objects).
+      const Scene s = spatialtest::scatteredScene(n, b, 0.85, rng, trial % 2 ? 0.8 : 1.0);
       const std::string what = std::to_string(n) + " objects, trial " + std::to_string(trial);
       SceneReasoning whole;
       try {
