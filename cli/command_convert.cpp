@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command_registry.h"
+#include "cli/readable_file.h"
 #include "engine/base/error.h"
 #include "engine/io/model_file.h"
 #include "viz/area_graph_dot.h"
@@ -66,7 +67,7 @@ const CommandRegistrar registrar([](CLI::App& app) {
       "Convert a model file between formats (uai, fg, bif, xmlbif), or draw its factor graph as Graphviz DOT. "
       "Names are kept (for .uai and .fg in the sidecar OUT.names.json); BIF and XMLBIF need a Bayesian network "
       "(one normalised conditional table per variable, acyclic)");
-  cmd->add_option("IN", state->in, "Model file (.uai, .fg, .bif, .xmlbif or .xml)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("IN", state->in, "Model file (.uai, .fg, .bif, .xmlbif or .xml)")->required()->check(kReadableFile);
   cmd->add_option("OUT", state->out, "Output file (.uai, .fg, .bif, .xmlbif, .xml or .dot)")->required();
   cmd->add_option("--to", state->to, "Output format, instead of OUT's extension")->check(CLI::IsMember(kFormats));
   cmd->add_option("--from", state->from, "Input format, instead of IN's extension")

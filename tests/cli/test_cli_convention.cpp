@@ -68,6 +68,7 @@ const std::map<std::string, std::string>& missingInputArgs() {
       {"ground", kAxioms + " --instances " + kMissing},
       {"query", kAxioms + " --instances " + kMissing},
       {"infer", kMissing},
+      {"convert", kMissing + " /tmp/loci-never-written.uai"},
       {"learn", kAxioms + " --data " + kMissing + " --out /tmp/loci-never-written.yaml"},
       {"sample", kAxioms + " --instances " + kMissing + " --out /tmp/loci-never-written.json"},
       {"density", kMissing + " --trajector mug --landmark table"},
@@ -135,6 +136,9 @@ TEST(CliConvention, ARoomAndFileValueIsCheckedLikeAFile) {
   const std::string map = kSrc + "/examples/search/office_map.json";
   expectUsageError("search problem --map " + map + " --target mug --scene area0=" + kMissing, kMissing);
   expectUsageError("search problem --map " + map + " --target mug --scene nowhere", "expected ROOM=PERCEPTION.json");
+  const std::string run = "map run --kb " + kSrc + "/kb/default/conceptual-map.yaml --instances " + map;
+  expectUsageError(run + " --scene area0=" + kMissing, kMissing);
+  expectUsageError(run + " --scene nowhere", "expected ROOM=PERCEPTION.json");
 }
 
 TEST(CliConvention, AMissingFileNamedInsideAnInputIsAModelOrDataError) {
