@@ -29,10 +29,24 @@ LoopyBP::ScheduleRun LoopyBP::runResidual(const Stopwatch& clock) {
       const std::uint32_t fb = L_.factorEdgeBegin[L_.edgeFactor[e]];
       rev[e] = L_.factorEdges[fb] == e ? L_.factorEdges[fb + 1] : L_.factorEdges[fb];
     }
-  std::vector<double> res(ne), key(n, 0.0);
+  std::vector<double>& res = res_;
+  std::vector<double> key(n, 0.0);
   std::vector<double> scratch(L_.maxCard);  // update() writes the candidate here; it is not applied
   double* tmp = scratch.data();
-  for (std::uint32_t e = 0; e < ne; ++e) res[e] = update<Log, Max>(e, M, P, tmp, M + L_.msgOff[e], work_[0]);
+  if (resStart_ && res.size() == ne) {
+    // Local warm start: the kept residuals are exact but for the messages computed from
+    // the changed variables' psi, i.e. those out of their factors to the other variables.
+    for (std::uint32_t v : dirty_)
+      for (std::uint32_t e = L_.varEdgeBegin[v]; e < L_.varEdgeBegin[v + 1]; ++e) {
+        const std::uint32_t b = L_.edgeFactor[e];
+        for (std::uint32_t q = L_.factorEdgeBegin[b]; q < L_.factorEdgeBegin[b + 1]; ++q)
+          if (const std::uint32_t e3 = L_.factorEdges[q]; e3 != e)
+            res[e3] = update<Log, Max>(e3, M, P, tmp, M + L_.msgOff[e3], work_[0]);
+      }
+  } else {
+    res.assign(ne, 0.0);
+    for (std::uint32_t e = 0; e < ne; ++e) res[e] = update<Log, Max>(e, M, P, tmp, M + L_.msgOff[e], work_[0]);
+  }
   auto maxResidual = [&](std::uint32_t j) {
     double k = 0.0;
     for (std::uint32_t e = L_.varEdgeBegin[j]; e < L_.varEdgeBegin[j + 1]; ++e) k = std::max(k, res[e]);
@@ -66,6 +80,7 @@ LoopyBP::ScheduleRun LoopyBP::runResidual(const Stopwatch& clock) {
       break;
     }
     sweepVariable<Log, Max>(v, M, P, M, P, work_[0]);
+    touched_[v] = 1;  // its belief and its factors' beliefs are to be recomputed
     updates += L_.degree(v);
     const double keep = p_.damping;  // a damped update leaves d times its residual
     const std::uint32_t po = L_.psiOff[v];

@@ -86,6 +86,7 @@ void LoopyBP::setParams(const Params& p) {
   if (convert)
     for (double& m : msg_) m = p.logDomain ? (m > 0.0 ? std::log(m) : kNegInf) : std::exp(m);
   const bool reload = p.logDomain != p_.logDomain;
+  dropLocalState();
   p_ = p;
   setDamping(p.damping);
   rng_ = SeededRandom(p.seed);
@@ -108,16 +109,26 @@ void LoopyBP::makeWork(Work& w) const {
 void LoopyBP::setFactor(std::size_t i, Factor f) {
   g_.setFactor(i, std::move(f));
   loadFactor(i);
-  if (L_.role[i] == FactorRole::Unary) loadPsi(g_.factor(i).vars()[0]);
+  if (L_.role[i] == FactorRole::Unary) {
+    const VarId v = g_.factor(i).vars()[0];
+    loadPsi(v);
+    dirty_.push_back(static_cast<std::uint32_t>(v));  // only the messages out of v change
+  } else {
+    dropLocalState();
+  }
 }
 
 void LoopyBP::setEvidence(const Evidence& e) {
   e.validate(g_);
   e_ = e;
+  dropLocalState();
   for (VarId v = 0; v < L_.numVariables(); ++v) loadPsi(v);
 }
 
-void LoopyBP::reset() { warm_ = false; }
+void LoopyBP::reset() {
+  warm_ = false;
+  dropLocalState();
+}
 
 void LoopyBP::loadAll() {
   for (std::size_t a = 0; a < L_.numFactors(); ++a) loadFactor(a);
@@ -209,6 +220,7 @@ void LoopyBP::initMessages() {
     std::fill(&msg_[L_.msgOff[e]], &msg_[L_.msgOff[e]] + c, u);
   }
   warm_ = true;
+  dropLocalState();
 }
 
 void LoopyBP::resetZeroMessages() {
@@ -219,6 +231,7 @@ void LoopyBP::resetZeroMessages() {
     if (std::find(m, m + c, zero) == m + c) continue;
     const double u = p_.logDomain ? -std::log(static_cast<double>(c)) : 1.0 / c;
     std::fill(m, m + c, u);
+    dropLocalState();
   }
 }
 
@@ -254,6 +267,7 @@ void LoopyBP::setMessage(std::size_t a, VarId v, const std::vector<double>& m) {
   for (std::uint32_t e = L_.varEdgeBegin[v]; e < L_.varEdgeBegin[v + 1]; ++e) {
     if (L_.edgeFactor[e] != a) continue;
     if (!warm_) initMessages();
+    dropLocalState();
     double* dst = &msg_[L_.msgOff[e]];
     for (std::uint32_t s = 0; s < c; ++s) {
       const double x = m[s] / sum;
@@ -287,12 +301,23 @@ InferenceResult LoopyBP::runImpl() {
     if (psiLogScale_[v] == kNegInf) inconsistent("the local potential of '" + g_.variable(v).name() + "' is zero");
   if (!warm_) initMessages();
   else resetZeroMessages();
+  // A local warm start reuses the last run's residuals and beliefs; they are dropped
+  // now and kept again only when this run ends normally.
+  const bool local = p_.schedule == BPSchedule::Residual && p_.fallback == BPFallback::None;
+  resStart_ = local && resValid_ && prod_.size() == psi_.size();
+  beliefStart_ = resStart_ && beliefsValid_;
+  dropLocalState();
 
   // prod_ must hold psi times every message into each variable (for pairMessage); the
-  // schedules keep it so.
-  prod_.resize(psi_.size());
+  // schedules keep it so: after a local change only the changed variables' are stale.
   const std::uint32_t n = static_cast<std::uint32_t>(L_.numVariables());
-  for (std::uint32_t v = 0; v < n; ++v) refreshProd<Log>(v, msg_.data(), prod_.data());
+  touched_.assign(n, 0);
+  if (resStart_) {
+    for (std::uint32_t v : dirty_) refreshProd<Log>(v, msg_.data(), prod_.data()), touched_[v] = 1;
+  } else {
+    prod_.resize(psi_.size());
+    for (std::uint32_t v = 0; v < n; ++v) refreshProd<Log>(v, msg_.data(), prod_.data());
+  }
 
   std::vector<RunStage> stages;
   ScheduleRun s;
@@ -308,6 +333,9 @@ InferenceResult LoopyBP::runImpl() {
   r.maxDiff = s.maxDiff;
   r.stages = std::move(stages);
   beliefs<Log, Max>(r);
+  resValid_ = local;
+  beliefsValid_ = !p_.factorBeliefs;
+  dirty_.clear();
   if constexpr (Max) decodeMap<Log>(r);
   r.seconds = clock.seconds();
   return r;

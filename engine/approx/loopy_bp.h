@@ -92,6 +92,13 @@
 // setEvidence or setParams, run() starts from the previous messages (warm start);
 // messages holding a zero are reset to uniform first, since a zero derived from the
 // old model need not hold in the new one. reset() forces a cold start.
+// Local warm starts (Residual schedule without fallback): the residuals of a run are
+// kept, and after setFactor on unary factors only the messages out of their variables
+// are recomputed, so a run after a local change costs what the change propagates to,
+// not the graph's size. With factorBeliefs off, the beliefs and log Z terms of the
+// variables and factors the run did not reach are kept from the previous run too.
+// Anything else (setEvidence, setParams, setMessage, a non-unary setFactor, another
+// schedule, a reset zero message) recomputes everything, as a cold start does.
 #pragma once
 
 #include <cstddef>
@@ -245,6 +252,12 @@ class LoopyBP {
   bool pairMessage(const PairEdge& pe, const double* M, const double* P, double& o0, double& o1) const;
   // Results (bp_beliefs.cpp, bp_map_decoding.cpp).
   template <bool Log, bool Max> void beliefs(InferenceResult& r);
+  // Variable v's belief into marg_[v] and its log Z term; factor a's log Z term (and
+  // its belief into B, scaled to sum 1).
+  template <bool Log, bool Max> double variableTerm(VarId v);
+  template <bool Log, bool Max> double factorTerm(std::size_t a, std::vector<double>& B);
+  // Forgets the kept residuals and beliefs: the next run recomputes them all.
+  void dropLocalState() { resValid_ = false, beliefsValid_ = false; }
   template <bool Log> void decodeMap(InferenceResult& r);
 
   FactorGraph g_;
@@ -264,6 +277,17 @@ class LoopyBP {
   SeededRandom rng_;
   double logDamp_ = 0.0, logKeep_ = 0.0;  // log d and log(1 - d), for log-domain damping
   bool warm_ = false;
+  // Local warm starts (see above): each edge's residual after the last Residual run,
+  // the variables whose psi changed since, and which variables the current run reached.
+  std::vector<double> res_;
+  std::vector<std::uint32_t> dirty_;
+  std::vector<std::uint8_t> touched_;
+  bool resValid_ = false;
+  bool resStart_ = false, beliefStart_ = false;  // this run started from kept state
+  // The last run's variable beliefs and log Z terms (kept when factorBeliefs is off).
+  std::vector<std::vector<double>> marg_;
+  std::vector<double> varTerm_, factorTerm_;
+  bool beliefsValid_ = false;
   bool detectOscillation_ = false;  // passLoop gives up an oscillating stage
 };
 

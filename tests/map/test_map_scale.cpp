@@ -1,0 +1,79 @@
+// The conceptual map at building scale (sim/grid_building.h): after a seeded random
+// sequence of every update kind on a 300-room grid, the incremental map (local warm
+// starts of residual BP) equals a fresh map that applies the same final state as one
+// batch and runs BP cold (an independent path: one segmentation, every area summed out,
+// no kept messages), within the BP tolerance.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/base/seeded_random.h"
+#include "map/conceptual_map.h"
+#include "sim/grid_building.h"
+#include "tests/map/map_fixtures.h"
+
+namespace loci {
+namespace {
+
+using namespace maptest;
+
+TEST(ConceptualMapScale, IncrementalEqualsAFreshBatchAfterRandomUpdates) {
+  const KnowledgeBase kb = siteKb();
+  const DefaultKnowledge& k = kb.knowledge();
+  GridBuildingParams gp;
+  gp.rooms = 300;
+  const GridBuilding g = GridBuilding::make(k, gp);
+  ConceptualMapParams mp;
+  mp.bp.tolerance = 1e-12;
+  ConceptualMap m(k, mp);
+  std::vector<InstanceUpdate> all = g.updates;
+  m.applyAll(g.updates);
+  SeededRandom rng(21);
+  PlaceId id = g.nextId;
+  const auto& apps = k.property("appearance").values();
+  std::size_t evidence = 0, structural = 0;
+  auto apply = [&](const InstanceUpdate& u) {
+    all.push_back(u);
+    const UpdateReport r = m.apply(u);
+    ASSERT_TRUE(r.converged);
+    evidence += r.kind == UpdateReport::Kind::Evidence;
+    structural += r.kind == UpdateReport::Kind::Structural;
+  };
+  for (int step = 0; step < 40; ++step) {
+    const PlaceId room = g.firstPlace[rng.index(g.firstPlace.size())];
+    switch (step % 5) {
+      case 0: apply(label(room + 1, "appearance", apps[rng.index(apps.size())], 0.6)); break;
+      case 1: apply(count(room, k.objectClasses().back().name(), rng.index(3))); break;
+      case 2: apply(placeFrom(id++, room)); break;
+      case 3: apply(MarkDoor{room + 1, step % 10 == 3}); break;  // splits a room; unmarking merges
+      default: {
+        const PlaceId d = id++;
+        apply(placeFrom(d, room, true));
+        apply(placeFrom(id++, d));  // a new room behind a new door
+      }
+    }
+  }
+  EXPECT_GT(evidence, 0u);
+  EXPECT_GT(structural, 0u);
+  ConceptualMap fresh(k, mp);
+  fresh.applyAll(all);
+  // Area ids follow the history (a split keeps the old id on one part), so the areas
+  // are matched by their places.
+  ASSERT_EQ(m.areas().size(), fresh.areas().size());
+  for (AreaId a : m.areas()) {
+    const std::vector<PlaceId>& places = m.state().segmentation().area(a).places;
+    const auto b = fresh.state().segmentation().areaOf(places.front());
+    ASSERT_TRUE(b.has_value());
+    ASSERT_EQ(places, fresh.state().segmentation().area(*b).places) << "area " << a;
+    const std::vector<double> x = m.categoryBelief(a), y = fresh.categoryBelief(*b);
+    for (std::size_t c = 0; c < x.size(); ++c) ASSERT_NEAR(x[c], y[c], 1e-9) << "area " << a;
+    for (const auto& o : k.objectClasses()) {
+      const std::vector<double> cx = m.countBelief(a, o.name()), cy = fresh.countBelief(*b, o.name());
+      for (std::size_t n = 0; n < cx.size(); ++n) ASSERT_NEAR(cx[n], cy[n], 1e-9);
+    }
+  }
+  ASSERT_NEAR(*m.result().logZ, *fresh.result().logZ, 1e-7);
+}
+
+}  // namespace
+}  // namespace loci
