@@ -7,6 +7,8 @@
 //
 //   build/bench/bench_map_scale [--areas=100,1000,10000] [--updates=200]
 //   build/bench/bench_map_scale --areas=10000 --write-instances=/tmp/map10k.json
+//   build/bench/bench_map_scale --baseline=OTHER_BINARY   # then runs OTHER_BINARY with the
+//       same sizes and prints the ratios of the medians (baseline / this build)
 //
 // The building: sim/grid_building.h (a grid of rooms of 3 places, doors between
 // neighbours, an observation of every property at every place). The kinds, each on a
@@ -19,11 +21,14 @@
 //   new room     a door and a room behind it, then both removed: two structural updates
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -41,24 +46,6 @@ namespace {
 const KnowledgeBase& kb() {
   static const KnowledgeBase k = MapDemo::knowledgeBase();
   return k;
-}
-
-PropertyObservation obs(PlaceId p, const std::string& prop, const std::string& value, double c) {
-  PropertyObservation o;
-  o.place = p;
-  o.property = prop;
-  o.form = PropertyObservation::Form::Label;
-  o.label = value;
-  o.confidence = c;
-  return o;
-}
-
-ObjectDetection detection(PlaceId p, std::size_t count) {
-  ObjectDetection d;
-  d.place = p;
-  d.objectClass = "computer";
-  d.count = count;
-  return d;
 }
 
 using Grid = GridBuilding;
@@ -83,7 +70,11 @@ Stats stats(std::vector<double> ms) {
   return s;
 }
 
-void runSize(std::size_t areas, std::size_t rounds) {
+// The medians per (areas, kind), also printed as "#median AREAS KIND MS" lines that a
+// --baseline run of another build reads back.
+using Medians = std::map<std::pair<std::size_t, std::string>, double>;
+
+void runSize(std::size_t areas, std::size_t rounds, Medians& medians) {
   const Grid g = grid(areas);
   ConceptualMap m(kb().knowledge());
   const Stopwatch clock;
@@ -100,8 +91,8 @@ void runSize(std::size_t areas, std::size_t rounds) {
   };
   auto room0 = [&] { return g.firstPlace[rng.index(g.firstPlace.size())]; };
   for (std::size_t r = 0; r < rounds; ++r) {
-    timed(observation, m.apply(ObserveProperty{obs(room0() + 1, "appearance", apps[rng.index(apps.size())], 0.6)}));
-    timed(detect, m.apply(DetectObject{detection(room0(), rng.index(3))}));
+    timed(observation, m.apply(GridBuilding::observation(room0() + 1, "appearance", apps[rng.index(apps.size())], 0.6)));
+    timed(detect, m.apply(GridBuilding::countReport(room0(), "computer", rng.index(3))));
     const PlaceId from = room0();
     timed(place, m.apply(AddPlace{Place{id++, 0, -1, false}, from}));
     const PlaceId mid = room0() + 1;
@@ -115,8 +106,9 @@ void runSize(std::size_t areas, std::size_t rounds) {
   }
   std::cout << std::fixed << std::setprecision(3) << m.areas().size() << " areas, " << m.categoryGraph().links().size()
             << " links; initial batch " << buildMs << " ms\n";
-  auto line = [](const char* kind, const std::vector<double>& ms) {
+  auto line = [&](const char* kind, const std::vector<double>& ms) {
     const Stats s = stats(ms);
+    medians[{areas, kind}] = s.median;
     std::cout << "  " << std::left << std::setw(12) << kind << std::right << " median " << std::setw(9) << s.median
               << " ms  p95 " << std::setw(9) << s.p95 << " ms  max " << std::setw(9) << s.max << " ms  (" << ms.size()
               << ")\n";
@@ -147,16 +139,17 @@ std::vector<std::size_t> sizes(const char* list) {
 int main(int argc, char** argv) {
   std::vector<std::size_t> areas = {100, 1000, 10000};
   std::size_t rounds = 200;
-  std::string instances;
+  std::string instances, baseline;
   try {
     for (int i = 1; i < argc; ++i) {
       if (std::strncmp(argv[i], "--areas=", 8) == 0) areas = loci::sizes(argv[i] + 8);
       else if (std::strncmp(argv[i], "--updates=", 10) == 0) rounds = std::stoul(argv[i] + 10);
       else if (std::strncmp(argv[i], "--write-instances=", 18) == 0) instances = argv[i] + 18;
+      else if (std::strncmp(argv[i], "--baseline=", 11) == 0) baseline = argv[i] + 11;
       else throw std::invalid_argument(argv[i]);
     }
   } catch (const std::exception&) {
-    std::cerr << "usage: bench_map_scale [--areas=N,N,...] [--updates=N] [--write-instances=FILE]\n";
+    std::cerr << "usage: bench_map_scale [--areas=N,N,...] [--updates=N] [--write-instances=FILE] [--baseline=BINARY]\n";
     return 2;
   }
   if (!instances.empty()) {
@@ -166,6 +159,42 @@ int main(int argc, char** argv) {
     std::cout << "wrote " << instances << " (" << g.firstPlace.size() << " rooms)\n";
     return 0;
   }
-  for (std::size_t n : areas) loci::runSize(n, rounds);
+  loci::Medians mine;
+  for (std::size_t n : areas) loci::runSize(n, rounds, mine);
+  for (const auto& [key, ms] : mine) std::cout << "#median " << key.first << " " << key.second << " " << ms << "\n";
+  if (baseline.empty()) return 0;
+  // The same sizes and updates with the other build, read back from its #median lines.
+  std::string list;
+  for (std::size_t n : areas) list += (list.empty() ? "" : ",") + std::to_string(n);
+  const std::string cmd = baseline + " --areas=" + list + " --updates=" + std::to_string(rounds);
+  std::cout << "baseline: " << cmd << "\n" << std::flush;
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
+  if (!pipe) {
+    std::cerr << "bench_map_scale: cannot run the baseline\n";
+    return 1;
+  }
+  loci::Medians base;
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, pipe.get())) {
+    std::istringstream in(buf);
+    std::string tag, kind, word;
+    std::size_t n = 0;
+    double ms = 0;
+    if (!(in >> tag) || tag != "#median" || !(in >> n >> kind)) continue;
+    while (in >> word) {  // kinds may be two words ("new place")
+      std::istringstream num(word);
+      if (num >> ms && num.eof()) break;
+      kind += " " + word;
+    }
+    base[{n, kind}] = ms;
+  }
+  std::cout << "median per update, baseline / this build:\n";
+  for (const auto& [key, ms] : mine) {
+    const auto it = base.find(key);
+    if (it == base.end()) continue;
+    std::cout << "  " << std::setw(6) << key.first << " areas  " << std::left << std::setw(12) << key.second
+              << std::right << std::fixed << std::setprecision(3) << std::setw(10) << it->second << " ms -> "
+              << std::setw(9) << ms << " ms  " << std::setprecision(1) << (ms > 0 ? it->second / ms : 0.0) << "x\n";
+  }
   return 0;
 }

@@ -9,6 +9,26 @@
 
 namespace loci {
 
+ObserveProperty GridBuilding::observation(PlaceId p, const std::string& property, const std::string& label,
+                                          double confidence) {
+  PropertyObservation o;
+  o.place = p;
+  o.property = property;
+  o.form = PropertyObservation::Form::Label;
+  o.label = label;
+  o.confidence = confidence;
+  return ObserveProperty{o};
+}
+
+DetectObject GridBuilding::countReport(PlaceId p, const std::string& objectClass, std::size_t count) {
+  ObjectDetection d;
+  d.place = p;
+  d.objectClass = objectClass;
+  d.form = ObjectDetection::Form::Count;
+  d.count = count;
+  return DetectObject{d};
+}
+
 GridBuilding GridBuilding::make(const DefaultKnowledge& k, const Params& p) {
   if (p.rooms == 0 || p.placesPerRoom == 0) throw InvalidArgument("grid building: needs at least one room and place");
   if (k.objectClasses().empty()) throw InvalidArgument("grid building: the knowledge has no object class");
@@ -25,21 +45,10 @@ GridBuilding GridBuilding::make(const DefaultKnowledge& k, const Params& p) {
     for (std::size_t q = 0; q < np; ++q, ++id) {
       g.updates.push_back(AddPlace{Place{id, x + static_cast<double>(q), y, false},
                                    q == 0 ? std::nullopt : std::optional<PlaceId>(id - 1)});
-      for (const auto& pm : k.properties()) {
-        PropertyObservation o;
-        o.place = id;
-        o.property = pm.name();
-        o.form = PropertyObservation::Form::Label;
-        o.label = pm.values()[rng.index(pm.numValues())];
-        o.confidence = p.confidence;
-        g.updates.push_back(ObserveProperty{o});
-      }
+      for (const auto& pm : k.properties())
+        g.updates.push_back(observation(id, pm.name(), pm.values()[rng.index(pm.numValues())], p.confidence));
     }
-    ObjectDetection d;
-    d.place = g.firstPlace.back();
-    d.objectClass = k.objectClasses().front().name();
-    d.count = rng.index(3);
-    g.updates.push_back(DetectObject{d});
+    g.updates.push_back(countReport(g.firstPlace.back(), k.objectClasses().front().name(), rng.index(3)));
   }
   auto door = [&](PlaceId from, PlaceId to, double x, double y) {
     g.updates.push_back(AddPlace{Place{id, x, y, true}, from});

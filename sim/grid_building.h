@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "kb/default/default_knowledge.h"
@@ -27,6 +28,10 @@ class GridBuilding {
   using Params = GridBuildingParams;
 
   static GridBuilding make(const DefaultKnowledge& k, const Params& p = {});
+  // The update records the building is made of, for more of the same.
+  static ObserveProperty observation(PlaceId p, const std::string& property, const std::string& label,
+                                     double confidence);
+  static DetectObject countReport(PlaceId p, const std::string& objectClass, std::size_t count);
 
   std::vector<InstanceUpdate> updates;
   // The first place of every room; its places are first, first + 1, ...

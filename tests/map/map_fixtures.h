@@ -13,6 +13,7 @@
 #include "kb/instance/instance_update.h"
 #include "kb/default/knowledge_base.h"
 #include "map/conceptual_map.h"
+#include "sim/grid_building.h"
 
 namespace loci::maptest {
 
@@ -32,21 +33,10 @@ inline InstanceUpdate placeFrom(PlaceId id, PlaceId from, bool door = false) {
 }
 inline InstanceUpdate edge(PlaceId a, PlaceId b) { return AddEdge{a, b}; }
 inline InstanceUpdate label(PlaceId p, const std::string& property, const std::string& value, double confidence) {
-  PropertyObservation o;
-  o.place = p;
-  o.property = property;
-  o.form = PropertyObservation::Form::Label;
-  o.label = value;
-  o.confidence = confidence;
-  return ObserveProperty{o};
+  return GridBuilding::observation(p, property, value, confidence);
 }
 inline InstanceUpdate count(PlaceId p, const std::string& cls, std::size_t n) {
-  ObjectDetection d;
-  d.place = p;
-  d.objectClass = cls;
-  d.form = ObjectDetection::Form::Count;
-  d.count = n;
-  return DetectObject{d};
+  return GridBuilding::countReport(p, cls, n);
 }
 
 // The area graph has no cycle.
