@@ -13,7 +13,8 @@
 // MapChange; the leaves of its dirty areas are summed out again.
 //  - Evidence only (no area created or removed, no link added or removed): the dirty
 //    areas' unaries are replaced by LoopyBP::setFactor, and BP runs from its previous
-//    messages (warm start).
+//    messages (warm start; with the residual schedule a local one: only the messages,
+//    beliefs and log Z terms the change reaches are recomputed).
 //  - Structural (areas created, removed, merged or split, links changed): the category
 //    graph is rebuilt (a hundred areas: tens of microseconds), and every link message
 //    whose link (a, b) existed before is seeded with its previous value
