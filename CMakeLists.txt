@@ -19,6 +19,7 @@ option(LOCI_BUILD_PYTHON "Build the Python module" ON)
 option(LOCI_BUILD_EXAMPLES "Build the worked examples of examples/ (docs/examples.md)" ON)
 option(LOCI_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LOCI_BUILD_FUZZ "Build tests/fuzz as libFuzzer targets (clang; implies LOCI_SANITIZE)" OFF)
+option(LOCI_TSAN "Build with ThreadSanitizer; adds loci_tests_threads (scripts/build-tsan.sh)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow $<$<COMPILE_LANGUAGE:CXX>:-Wnon-virtual-dtor>)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
@@ -39,6 +40,15 @@ if(LOCI_SANITIZE OR LOCI_BUILD_FUZZ)
 endif()
 if(LOCI_BUILD_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+# ThreadSanitizer cannot share a process with ASan, so it is a build of its own
+# (build-tsan/), used only for the concurrent tests (tests/CMakeLists.txt).
+if(LOCI_TSAN)
+  if(LOCI_SANITIZE OR LOCI_BUILD_FUZZ)
+    message(FATAL_ERROR "LOCI_TSAN cannot be combined with LOCI_SANITIZE or LOCI_BUILD_FUZZ")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -30,6 +30,18 @@ if(TARGET loci_tests_examples)
   add_dependencies(loci_tests_examples loci_example_mug_search loci_example_c_mug_search)
 endif()
 
+# Under ThreadSanitizer (LOCI_TSAN, scripts/build-tsan.sh): the engine's tests that run
+# threads (junction tree and CalibratedTree readers, parallel BP and the thread pool,
+# Gibbs chains, progress from several threads), linked with the engine alone so that the
+# TSan build compiles only loci_engine and these files.
+if(LOCI_TSAN)
+  add_executable(loci_tests_threads
+    engine/test_junction_tree_threads.cpp engine/test_junction_tree_progress.cpp
+    engine/test_loopy_bp_schedules.cpp engine/test_gibbs_marginals.cpp)
+  target_include_directories(loci_tests_threads PRIVATE ${LOCI_ROOT})
+  target_link_libraries(loci_tests_threads PRIVATE loci_engine GTest::gtest_main)
+endif()
+
 # The fuzz targets, one per reader (tests/fuzz/CMakeLists.txt).
 add_subdirectory(fuzz)
 
