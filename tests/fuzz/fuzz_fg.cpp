@@ -7,6 +7,6 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   return loci::fuzz::readOrRefuse(data, size, [](const std::string& text) {
     std::istringstream in(text);
-    loci::readFg(in, "fuzz.fg");
+    loci::readFg(in, "fuzz.fg", loci::fuzz::kFuzzIoLimits);
   });
 }

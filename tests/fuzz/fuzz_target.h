@@ -8,8 +8,16 @@
 #include <string>
 
 #include "engine/base/error.h"
+#include "engine/io/io_limits.h"
 
 namespace loci::fuzz {
+
+// The model readers' limits under fuzzing: a memory budget of 64 MiB instead of 2 GiB.
+// Within the default budget a 22-byte UAI file may declare a variable of 50 million
+// states, which is a legitimate (large) model but takes over libFuzzer's 10 s deadline
+// under ASan; the smaller budget takes the same checks down the same paths, so the
+// fuzzer's time goes to the readers' logic instead of large, valid allocations.
+inline const IoLimits kFuzzIoLimits{IoLimits{}.maxFileBytes, std::size_t{64} << 20};
 
 // Runs `read` on the input; a loci::Error is the reader refusing it, which is fine.
 template <class Read>

@@ -7,7 +7,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   return loci::fuzz::readOrRefuse(data, size, [](const std::string& text) {
     const std::string mark = "\n#evid\n";
     const std::size_t at = text.find(mark);
-    const loci::UaiModel model = loci::UaiFormat::parse(text.substr(0, at), "fuzz.uai");
-    if (at != std::string::npos) loci::UaiFormat::parseEvidence(text.substr(at + mark.size()), model.graph, "fuzz.evid");
+    const loci::IoLimits& limits = loci::fuzz::kFuzzIoLimits;
+    const loci::UaiModel model = loci::UaiFormat::parse(text.substr(0, at), "fuzz.uai", limits);
+    if (at != std::string::npos)
+      loci::UaiFormat::parseEvidence(text.substr(at + mark.size()), model.graph, "fuzz.evid", limits);
   });
 }

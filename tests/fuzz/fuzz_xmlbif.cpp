@@ -9,9 +9,9 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   return loci::fuzz::readOrRefuse(data, size, [](const std::string& text) {
-    const loci::FactorGraph g = loci::XmlBifFormat::parse(text, "fuzz.xml");
+    const loci::FactorGraph g = loci::XmlBifFormat::parse(text, "fuzz.xml", loci::fuzz::kFuzzIoLimits);
     std::ostringstream os;
     loci::XmlBifFormat::write(os, g);
-    if (!loci::XmlBifFormat::parse(os.str(), "fuzz-back.xml").equals(g, 0.0)) std::abort();
+    if (!loci::XmlBifFormat::parse(os.str(), "fuzz-back.xml", loci::fuzz::kFuzzIoLimits).equals(g, 0.0)) std::abort();
   });
 }
