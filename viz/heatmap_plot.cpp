@@ -62,7 +62,10 @@ void HeatmapPlot::writePng(const std::string& path, const std::vector<Heatmap>& 
 
   double left = 0;
   for (const Heatmap& h : panels) {
-    const auto [pw, ph] = plotArea(h, p);
+    // Named members, not a structured binding: the lambdas below use them, and clang
+    // before 16 (Debian 12 has 14, the sanitizer build's compiler) cannot capture one.
+    const std::pair<double, double> area = plotArea(h, p);
+    const double pw = area.first, ph = area.second;
     const double l = left + p.margin, t = p.headerHeight + p.margin, r = l + pw, b = t + ph;
     auto X = [&](double x) { return l + (x - h.xMin) / (h.xMax - h.xMin) * pw; };
     auto Y = [&](double y) { return b - (y - h.yMin) / (h.yMax - h.yMin) * ph; };
