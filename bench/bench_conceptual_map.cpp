@@ -30,6 +30,7 @@
 #include "engine/base/seeded_random.h"
 #include "map/conceptual_map.h"
 #include "map/conceptual_map_grounding.h"
+#include "sim/grid_building.h"
 #include "sim/map_demo.h"
 
 namespace loci {
@@ -38,16 +39,6 @@ namespace {
 const KnowledgeBase& kb() {
   static const KnowledgeBase k = MapDemo::knowledgeBase();
   return k;
-}
-
-PropertyObservation obs(PlaceId p, const std::string& prop, const std::string& value, double c) {
-  PropertyObservation o;
-  o.place = p;
-  o.property = prop;
-  o.form = PropertyObservation::Form::Label;
-  o.label = value;
-  o.confidence = c;
-  return o;
 }
 
 struct Building {
@@ -68,7 +59,7 @@ Building building() {
       b.updates.push_back(AddPlace{Place{id, x + i, y, false}, f});
       for (const auto& pm : k.properties()) {
         const std::string v = hall && pm.name() == "appearance" ? "hallway" : pm.values()[rng.index(pm.numValues())];
-        b.updates.push_back(ObserveProperty{obs(id, pm.name(), v, 0.7)});
+        b.updates.push_back(GridBuilding::observation(id, pm.name(), v, 0.7));
       }
       ++id;
     }
@@ -128,7 +119,7 @@ void BM_EvidenceUpdate(benchmark::State& state) {
   const auto& apps = kb().knowledge().property("appearance").values();
   for (auto _ : state) {
     const PlaceId p = b.roomPlaces[rng.index(b.roomPlaces.size())];
-    const UpdateReport r = m.apply(ObserveProperty{obs(p, "appearance", apps[rng.index(apps.size())], 0.6)});
+    const UpdateReport r = m.apply(GridBuilding::observation(p, "appearance", apps[rng.index(apps.size())], 0.6));
     benchmark::DoNotOptimize(r);
   }
   state.counters["areas"] = static_cast<double>(m.areas().size());
