@@ -10,12 +10,12 @@ namespace {
 InferenceResult runLoopyBP(const FactorGraph& g, const Evidence& e, const InferOptions& o) {
   LoopyBPParams sum = o.bp;
   sum.semiring = BPSemiring::SumProduct;
-  InferenceResult r = LoopyBP(g, e, sum).run();
+  InferenceResult r = LoopyBP::solve(g, e, sum);
   if (!o.map) return r;
   LoopyBPParams max = o.bp;
   max.semiring = BPSemiring::MaxProduct;
   max.factorBeliefs = false;
-  const InferenceResult m = LoopyBP(g, e, max).run();
+  const InferenceResult m = LoopyBP::solve(g, e, max);
   MapResult map = *m.map;
   if (!map.feasible && o.repairMap) {
     const FactorGraph conditioned = e.empty() ? g : condition(g, e);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/approx/bp_kernels.h"
@@ -26,7 +27,7 @@ double LoopyBP::variableTerm(VarId v) {
   m.resize(c);
   double* b = work_[0].out.data();
   if (!cavity<Log>(v, kNoEdge, msg_.data(), b) || !normalise<Log>(b, c))
-    inconsistent("the belief of '" + g_.variable(v).name() + "' is zero");
+    inconsistent("the belief of '" + graph().variable(v).name() + "' is zero");
   for (std::uint32_t s = 0; s < c; ++s) m[s] = toLinValue<Log>(b[s]);
   if constexpr (Max) return 0.0;
   const double* psi = &psi_[L_.psiOff[v]];
@@ -41,7 +42,7 @@ double LoopyBP::variableTerm(VarId v) {
 
 template <bool Log, bool Max>
 double LoopyBP::factorTerm(std::size_t a, std::vector<double>& B) {
-  const Factor& f = g_.factor(a);
+  const Factor& f = graph().factor(a);
   if (L_.role[a] == FactorRole::Constant) return logScale_[a];
   if (L_.role[a] == FactorRole::Unary) return 0.0;  // folded into psi
   const double* M = msg_.data();
@@ -115,7 +116,7 @@ void LoopyBP::beliefs(InferenceResult& r) {
   for (std::size_t a = 0; a < nf && !local; ++a) {
     factorTerm_[a] = factorTerm<Log, Max>(a, B);
     if (!p_.factorBeliefs) continue;
-    const Factor& f = g_.factor(a);
+    const Factor& f = graph().factor(a);
     Factor& fm = r.factorMarginals[a];
     if (L_.role[a] == FactorRole::Constant) {
       fm = Factor::scalar(1.0);
@@ -125,7 +126,9 @@ void LoopyBP::beliefs(InferenceResult& r) {
     if (L_.role[a] == FactorRole::Unary) fm.values() = marg_[f.vars()[0]];
     else std::copy(B.begin(), B.begin() + f.size(), fm.values().begin());
   }
-  r.marginals = marg_;
+  // Kept for a local warm start only; otherwise handed over without a copy.
+  if (localWarmStarts() && !p_.factorBeliefs) r.marginals = marg_;
+  else r.marginals = std::move(marg_);
   if constexpr (!Max) {
     double logZ = 0.0;
     for (double t : varTerm_) logZ += t;

@@ -177,7 +177,7 @@ inline void LoopyBP::refreshProd(std::uint32_t v, const double* M, double* P) co
 template <bool Log>
 inline double LoopyBP::finish(std::uint32_t e, double* out, const double* old) const {
   const std::uint32_t c = L_.card[L_.edgeVar[e]];
-  if (!bp::normalise<Log>(out, c)) inconsistent("the message to '" + g_.variable(L_.edgeVar[e]).name() + "' is zero");
+  if (!bp::normalise<Log>(out, c)) inconsistent("the message to '" + graph().variable(L_.edgeVar[e]).name() + "' is zero");
   if (p_.damping > 0.0)
     for (std::uint32_t s = 0; s < c; ++s) out[s] = damp<Log>(out[s], old[s]);
   double diff = 0.0;
@@ -277,25 +277,34 @@ inline double LoopyBP::sweepVariable(std::uint32_t v, const double* Min, const d
   double md = 0.0;
   if (fastVar_[v]) {
     // Binary variable with binary pairwise factors only: its new belief product is
-    // accumulated on the way.
+    // accumulated on the way. What the loop reads is held in locals, so that neither the
+    // stores into Mout nor the call of the careful path make the compiler reload it.
     const bool damped = p_.damping > 0.0;
+    const PairEdge* pair = pair_.data();
+    const std::uint32_t* msgOff = L_.msgOff.data();
     double q0 = psi_[po], q1 = psi_[po + 1];
     for (std::uint32_t e = eb; e < ee; ++e) {
-      const std::uint32_t off = L_.msgOff[e];
+      const std::uint32_t off = msgOff[e];
+      const double* old = Min + off;
+      double* dst = Mout + off;
+      const PairEdge& pe = pair[e];
+      const double* pj = Pin + pe.prodJ;
+      const double* mj = Min + pe.rev;
       double o0, o1;
-      if (pairMessage<Log, Max>(pair_[e], Min, Pin, o0, o1)) {
+      if (bp::pairKernel<Log, Max>(pe.t, pj[0], pj[1], mj[0], mj[1], o0, o1)) {
+        const double old0 = old[0], old1 = old[1];
         if (damped) {
-          o0 = damp<Log>(o0, Min[off]);
-          o1 = damp<Log>(o1, Min[off + 1]);
+          o0 = damp<Log>(o0, old0);
+          o1 = damp<Log>(o1, old1);
         }
         // Both messages sum to 1, so their two entries change by the same amount.
-        md = std::max(md, std::abs(bp::toLinValue<Log>(o0) - bp::toLinValue<Log>(Min[off])));
-        Mout[off] = o0;
-        Mout[off + 1] = o1;
+        md = std::max(md, std::abs(bp::toLinValue<Log>(o0) - bp::toLinValue<Log>(old0)));
+        dst[0] = o0;
+        dst[1] = o1;
       } else {
-        md = std::max(md, updateGeneric<Log, Max>(e, Min, Mout + off, Min + off, w));
-        o0 = Mout[off];
-        o1 = Mout[off + 1];
+        md = std::max(md, updateGeneric<Log, Max>(e, Min, dst, old, w));
+        o0 = dst[0];
+        o1 = dst[1];
       }
       if constexpr (Log) {
         q0 += o0;
@@ -320,7 +329,7 @@ template <bool Log, bool Max>
                                                 Work& w) const {
   double* out = w.out.data();
   if (!computeGeneric<Log, Max>(e, M, out, w))
-    inconsistent("the message to '" + g_.variable(L_.edgeVar[e]).name() + "' is zero");
+    inconsistent("the message to '" + graph().variable(L_.edgeVar[e]).name() + "' is zero");
   const double diff = finish<Log>(e, out, old);
   std::copy(out, out + L_.card[L_.edgeVar[e]], dst);
   return diff;

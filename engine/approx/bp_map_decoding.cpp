@@ -35,7 +35,7 @@ void LoopyBP::decodeMap(InferenceResult& r) {
       for (std::uint32_t s = 0; s < c; ++s) score[s] = toLogValue<Log>(psi_[L_.psiOff[v] + s]);
       for (std::uint32_t e = L_.varEdgeBegin[v]; e < L_.varEdgeBegin[v + 1]; ++e) {
         const std::uint32_t a = L_.edgeFactor[e], k = L_.edgePos[e], fb = L_.factorEdgeBegin[a], ar = L_.arity(a);
-        const Factor& f = g_.factor(a);
+        const Factor& f = graph().factor(a);
         bool ok = true;
         for (std::uint32_t p = 0; p < ar; ++p) {
           work_[0].states[p] = 0;
@@ -76,7 +76,7 @@ void LoopyBP::decodeMap(InferenceResult& r) {
     }
   }
   MapResult map;
-  double s = g_.logScore(x);
+  double s = graph().logScore(x);
   for (const auto& [v, st] : e_.hard())
     if (x[v] != st) s = kNegInf;
   for (const auto& [v, w] : e_.soft()) s += w[x[v]] > 0.0 ? std::log(w[x[v]]) : kNegInf;

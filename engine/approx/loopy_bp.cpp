@@ -52,9 +52,15 @@ std::optional<BPFallback> parseBPFallback(const std::string& name) {
 
 LoopyBP::LoopyBP(FactorGraph g, Params p) : LoopyBP(std::move(g), Evidence{}, p) {}
 
-LoopyBP::LoopyBP(FactorGraph g, const Evidence& e, Params p)
-    : g_(std::move(g)), e_(e), p_(p), L_(g_), rng_(p.seed) {
-  e_.validate(g_);
+LoopyBP::LoopyBP(FactorGraph g, const Evidence& e, Params p) : LoopyBP(nullptr, std::move(g), e, p) {}
+
+InferenceResult LoopyBP::solve(const FactorGraph& g, const Evidence& e, const Params& p) {
+  return LoopyBP(&g, FactorGraph{}, e, p).run();
+}
+
+LoopyBP::LoopyBP(const FactorGraph* borrowed, FactorGraph own, const Evidence& e, Params p)
+    : borrowed_(borrowed), own_(std::move(own)), e_(e), p_(p), L_(graph()), rng_(p.seed) {
+  e_.validate(graph());
   setParams(p);
   const std::size_t n = L_.numVariables(), nf = L_.numFactors(), ne = L_.numEdges();
   work_.resize(1);
@@ -107,10 +113,14 @@ void LoopyBP::makeWork(Work& w) const {
 }
 
 void LoopyBP::setFactor(std::size_t i, Factor f) {
-  g_.setFactor(i, std::move(f));
+  if (borrowed_) {
+    own_ = *borrowed_;
+    borrowed_ = nullptr;
+  }
+  own_.setFactor(i, std::move(f));
   loadFactor(i);
   if (L_.role[i] == FactorRole::Unary) {
-    const VarId v = g_.factor(i).vars()[0];
+    const VarId v = graph().factor(i).vars()[0];
     loadPsi(v);
     dirty_.push_back(static_cast<std::uint32_t>(v));  // only the messages out of v change
   } else {
@@ -119,7 +129,7 @@ void LoopyBP::setFactor(std::size_t i, Factor f) {
 }
 
 void LoopyBP::setEvidence(const Evidence& e) {
-  e.validate(g_);
+  e.validate(graph());
   e_ = e;
   dropLocalState();
   for (VarId v = 0; v < L_.numVariables(); ++v) loadPsi(v);
@@ -136,7 +146,7 @@ void LoopyBP::loadAll() {
 }
 
 void LoopyBP::loadFactor(std::size_t a) {
-  const Factor& f = g_.factor(a);
+  const Factor& f = graph().factor(a);
   const bool fLog = f.space() == Space::Log;
   if (L_.role[a] == FactorRole::Constant) {
     logScale_[a] = fLog ? f[0] : (f[0] > 0.0 ? std::log(f[0]) : kNegInf);
@@ -236,7 +246,7 @@ void LoopyBP::resetZeroMessages() {
 }
 
 void LoopyBP::inconsistent(const std::string& where) const {
-  throw InconsistentEvidence("loopy BP: " + where + ": " + zeroProbabilityReason(g_, e_));
+  throw InconsistentEvidence("loopy BP: " + where + ": " + zeroProbabilityReason(graph(), e_));
 }
 
 std::vector<double> LoopyBP::message(std::size_t a, VarId v) const {
@@ -298,12 +308,12 @@ InferenceResult LoopyBP::runImpl() {
   for (std::size_t a = 0; a < L_.numFactors(); ++a)
     if (logScale_[a] == kNegInf) inconsistent("factor " + std::to_string(a) + " is zero everywhere");
   for (VarId v = 0; v < L_.numVariables(); ++v)
-    if (psiLogScale_[v] == kNegInf) inconsistent("the local potential of '" + g_.variable(v).name() + "' is zero");
+    if (psiLogScale_[v] == kNegInf) inconsistent("the local potential of '" + graph().variable(v).name() + "' is zero");
   if (!warm_) initMessages();
   else resetZeroMessages();
   // A local warm start reuses the last run's residuals and beliefs; they are dropped
   // now and kept again only when this run ends normally.
-  const bool local = p_.schedule == BPSchedule::Residual && p_.fallback == BPFallback::None;
+  const bool local = localWarmStarts();
   resStart_ = local && resValid_ && prod_.size() == psi_.size();
   beliefStart_ = resStart_ && beliefsValid_;
   dropLocalState();
@@ -334,7 +344,7 @@ InferenceResult LoopyBP::runImpl() {
   r.stages = std::move(stages);
   beliefs<Log, Max>(r);
   resValid_ = local;
-  beliefsValid_ = !p_.factorBeliefs;
+  beliefsValid_ = local && !p_.factorBeliefs;
   dirty_.clear();
   if constexpr (Max) decodeMap<Log>(r);
   r.seconds = clock.seconds();

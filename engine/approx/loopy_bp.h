@@ -166,6 +166,9 @@ class LoopyBP {
   // to move a large graph in instead of copying it.
   explicit LoopyBP(FactorGraph g, Params p = {});
   LoopyBP(FactorGraph g, const Evidence& e, Params p = {});
+  // One run on g without copying it (the object lives only for the call): what
+  // LoopyBP(g, e, p).run() returns.
+  static InferenceResult solve(const FactorGraph& g, const Evidence& e, const Params& p);
 
   // Runs to convergence or a limit, from the current messages. Throws
   // InconsistentEvidence when the evidence has probability zero.
@@ -179,7 +182,7 @@ class LoopyBP {
   // Uniform messages: the next run() starts cold.
   void reset();
 
-  const FactorGraph& graph() const { return g_; }
+  const FactorGraph& graph() const { return borrowed_ ? *borrowed_ : own_; }
   const Evidence& evidence() const { return e_; }
   const Params& params() const { return p_; }
   const BPLayout& layout() const { return L_; }
@@ -206,6 +209,8 @@ class LoopyBP {
     std::vector<std::uint32_t> states;   // odometer
   };
 
+  // borrowed: the graph to run on without a copy (solve()); null: own.
+  LoopyBP(const FactorGraph* borrowed, FactorGraph own, const Evidence& e, Params p);
   void loadAll();
   void loadFactor(std::size_t a);
   void loadPsi(VarId v);
@@ -256,11 +261,15 @@ class LoopyBP {
   // its belief into B, scaled to sum 1).
   template <bool Log, bool Max> double variableTerm(VarId v);
   template <bool Log, bool Max> double factorTerm(std::size_t a, std::vector<double>& B);
+  // Whether this run's residuals (and, with factorBeliefs off, beliefs) are kept for
+  // the next: the Residual schedule without a fallback.
+  bool localWarmStarts() const { return p_.schedule == BPSchedule::Residual && p_.fallback == BPFallback::None; }
   // Forgets the kept residuals and beliefs: the next run recomputes them all.
   void dropLocalState() { resValid_ = false, beliefsValid_ = false; }
   template <bool Log> void decodeMap(InferenceResult& r);
 
-  FactorGraph g_;
+  const FactorGraph* borrowed_ = nullptr;  // set by solve() only; setFactor copies it first
+  FactorGraph own_;
   Evidence e_;
   Params p_;
   BPLayout L_;

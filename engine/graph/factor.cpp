@@ -47,7 +47,7 @@ double logAdd(double a, double b) {
 
 Factor::Factor(std::vector<VarId> vars, std::vector<std::size_t> cards, std::vector<double> values,
                Space space)
-    : space_(space) {
+    : values_(), space_(space) {  // not the default {1.0}: that would allocate a table only to drop it
   LOCI_REQUIRE(vars.size() == cards.size(), "factor: " + std::to_string(vars.size()) +
                                                 " variables but " + std::to_string(cards.size()) +
                                                 " cardinalities");

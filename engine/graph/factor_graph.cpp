@@ -3,10 +3,25 @@
 #include <cmath>
 #include <limits>
 #include <ostream>
+#include <utility>
 
 #include "engine/base/error.h"
 
 namespace loci {
+
+FactorGraph::FactorGraph(std::vector<Variable> vars, std::vector<Factor> factors) {
+  vars_.reserve(vars.size());
+  adjacency_.reserve(vars.size());
+  byName_.reserve(vars.size());
+  for (Variable& v : vars) addVariable(std::move(v));
+  std::vector<std::size_t> degree(vars_.size(), 0);
+  for (const Factor& f : factors)
+    for (VarId v : f.vars())
+      if (v < degree.size()) ++degree[v];  // an unknown id is addFactor's error
+  for (VarId v = 0; v < vars_.size(); ++v) adjacency_[v].reserve(degree[v]);
+  factors_.reserve(factors.size());
+  for (Factor& f : factors) addFactor(std::move(f));
+}
 
 VarId FactorGraph::addVariable(Variable v) {
   LOCI_REQUIRE(!byName_.count(v.name()), "factor graph: variable '" + v.name() + "' already exists");

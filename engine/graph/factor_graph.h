@@ -17,6 +17,10 @@ namespace loci {
 class FactorGraph {
  public:
   FactorGraph() = default;
+  // The graph of these variables (ids 0, 1, ... in order) and factors, checked as
+  // addVariable and addFactor check them; built with one allocation per adjacency
+  // list, for readers that have the whole model at hand.
+  FactorGraph(std::vector<Variable> vars, std::vector<Factor> factors);
 
   // Adds a variable; its name must be new. Returns its id (ids are 0, 1, 2, ...).
   VarId addVariable(Variable v);

@@ -48,11 +48,19 @@ class FgTokens {
   TextTokens t_;
 };
 
+// One factor block as read: its labels sit in the reader's shared label array (one
+// allocation for all factors); cards and values move into the Factor as they are.
 struct RawFactor {
-  std::vector<std::size_t> labels;
+  std::size_t firstLabel = 0;  // labels[firstLabel .. firstLabel + cards.size())
   std::vector<std::size_t> cards;
   std::vector<double> values;
 };
+
+struct LabelInfo {
+  std::size_t card = 0, line = 0;  // its cardinality, first given on this line
+  VarId id = 0;                    // set once every label is known
+};
+using LabelMap = std::unordered_map<std::size_t, LabelInfo>;
 
 bool canonicalLabel(const std::string& s) {
   if (s.empty() || s.size() > 18) return false;
@@ -62,32 +70,34 @@ bool canonicalLabel(const std::string& s) {
 
 // One factor block: its scope, cardinalities (checked against the other factors')
 // and listed entries, with the table's size charged to the budget before it is made.
-void readFactor(FgTokens& tr, RawFactor& r, std::size_t f,
-                std::unordered_map<std::size_t, std::pair<std::size_t, std::size_t>>& cardOf) {
+void readFactor(FgTokens& tr, RawFactor& r, std::size_t f, std::vector<std::size_t>& labels, LabelMap& cardOf) {
   TextTokens& t = tr.tokens();
   auto fnName = [f] { return "factor " + std::to_string(f); };
   auto of = [&](const char* what) { return [what, &fnName] { return what + fnName(); }; };
   const std::size_t k = tr.nextSize(of("the number of variables of "));
   t.needTokens(k, 2, [&] { return fnName() + ": the number of variables"; });
-  r.labels.resize(k);
+  r.firstLabel = labels.size();
+  labels.resize(r.firstLabel + k);
+  std::size_t* label = labels.data() + r.firstLabel;
   r.cards.resize(k);
   for (std::size_t i = 0; i < k; ++i) {
-    r.labels[i] = tr.nextSize(of("a variable label of "));
+    label[i] = tr.nextSize(of("a variable label of "));
     for (std::size_t j = 0; j < i; ++j)
-      if (r.labels[j] == r.labels[i]) tr.fail(fnName() + " lists variable " + std::to_string(r.labels[i]) + " twice");
+      if (label[j] == label[i]) tr.fail(fnName() + " lists variable " + std::to_string(label[i]) + " twice");
   }
   std::size_t size = 1;
   for (std::size_t i = 0; i < k; ++i) {
     const std::size_t c = tr.nextSize(of("a cardinality of "));
-    if (c == 0) tr.fail(fnName() + ": variable " + std::to_string(r.labels[i]) + " has cardinality 0");
-    auto [it, fresh] = cardOf.try_emplace(r.labels[i], c, t.lastPosition().line);  // no node made for a known label
-    if (!fresh && it->second.first != c)
-      tr.fail(fnName() + ": variable " + std::to_string(r.labels[i]) + " has cardinality " + std::to_string(c) +
-              ", but " + std::to_string(it->second.first) + " on line " + std::to_string(it->second.second));
+    if (c == 0) tr.fail(fnName() + ": variable " + std::to_string(label[i]) + " has cardinality 0");
+    // try_emplace makes no node for a known label.
+    auto [it, fresh] = cardOf.try_emplace(label[i], LabelInfo{c, t.lastPosition().line});
+    if (!fresh && it->second.card != c)
+      tr.fail(fnName() + ": variable " + std::to_string(label[i]) + " has cardinality " + std::to_string(c) +
+              ", but " + std::to_string(it->second.card) + " on line " + std::to_string(it->second.line));
     if (size > (std::size_t{1} << 40) / c) tr.fail(fnName() + ": table too large");
     size *= c;
     r.cards[i] = c;
-    if (fresh) t.charge(64.0 + 32.0 * static_cast<double>(c), [&] { return "variable " + std::to_string(r.labels[i]); });
+    if (fresh) t.charge(64.0 + 32.0 * static_cast<double>(c), [&] { return "variable " + std::to_string(label[i]); });
   }
   t.charge(8.0 * static_cast<double>(size),
            [&] { return "the table of " + fnName() + " (" + std::to_string(size) + " entries)"; });
@@ -118,26 +128,34 @@ FactorGraph readFgTokens(TextTokens tokens) {
   const std::size_t nf = tr.nextSize(text("the number of factors"));
   t.needTokens(nf, 2, "the number of factors");  // a variable count and an entry count each
   std::vector<RawFactor> raw(nf);
-  std::unordered_map<std::size_t, std::pair<std::size_t, std::size_t>> cardOf;  // label -> (card, line)
-  for (std::size_t f = 0; f < nf; ++f) readFactor(tr, raw[f], f, cardOf);
+  std::vector<std::size_t> labels;  // of every factor, in file order
+  LabelMap cardOf;
+  for (std::size_t f = 0; f < nf; ++f) readFactor(tr, raw[f], f, labels, cardOf);
   if (!t.atEnd()) {
     t.word("");
     tr.fail("unexpected text after the last factor");
   }
 
-  std::vector<std::size_t> labels;
-  labels.reserve(cardOf.size());
-  for (const auto& [l, c] : cardOf) labels.push_back(l);
-  std::sort(labels.begin(), labels.end());
-  FactorGraph g;
-  std::unordered_map<std::size_t, VarId> idOf;
-  for (std::size_t l : labels) idOf.emplace(l, g.addVariable(Variable(std::to_string(l), cardOf.at(l).first)));
-  for (RawFactor& r : raw) {
-    std::vector<VarId> vars(r.labels.size());
-    for (std::size_t i = 0; i < vars.size(); ++i) vars[i] = idOf.at(r.labels[i]);
-    g.addFactor(Factor(std::move(vars), std::move(r.cards), std::move(r.values)));
+  // Variables in increasing label order, so ids follow the labels.
+  std::vector<std::size_t> sorted;
+  sorted.reserve(cardOf.size());
+  for (const auto& [l, info] : cardOf) sorted.push_back(l);
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<Variable> vars;
+  vars.reserve(sorted.size());
+  for (std::size_t l : sorted) {
+    LabelInfo& info = cardOf.at(l);
+    info.id = static_cast<VarId>(vars.size());
+    vars.emplace_back(std::to_string(l), info.card);
   }
-  return g;
+  std::vector<Factor> factors;
+  factors.reserve(nf);
+  for (RawFactor& r : raw) {
+    std::vector<VarId> scope(r.cards.size());
+    for (std::size_t i = 0; i < scope.size(); ++i) scope[i] = cardOf.at(labels[r.firstLabel + i]).id;
+    factors.emplace_back(std::move(scope), std::move(r.cards), std::move(r.values));
+  }
+  return FactorGraph(std::move(vars), std::move(factors));
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "engine/io/result_json.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <ostream>
@@ -68,6 +69,20 @@ void appendNumber(std::string& out, double x) {
   if (s.find_first_of(".e") == std::string_view::npos) out += ".0";
 }
 
+// Appends s as a JSON string, as nlohmann's dump prints it: printable ASCII without
+// quotes or backslashes (such as the numbered variables of .fg and .uai files) directly,
+// anything else through dump.
+void appendString(std::string& out, const std::string& s) {
+  auto printable = [](char c) { return c >= 0x20 && c < 0x7f && c != '"' && c != '\\'; };
+  if (!std::all_of(s.begin(), s.end(), printable)) {
+    out += nlohmann::ordered_json(s).dump();
+    return;
+  }
+  out += '"';
+  out += s;
+  out += '"';
+}
+
 void appendInteger(std::string& out, std::size_t x) {
   char buf[24];
   const auto res = std::to_chars(buf, buf + sizeof buf, x);
@@ -95,7 +110,7 @@ void writeObject(std::ostream& os, const char* key, const FactorGraph& g, const 
     if (!item.has(v)) continue;
     out += first ? "\n    " : ",\n    ";
     first = false;
-    out += nlohmann::ordered_json(g.variable(v).name()).dump();
+    appendString(out, g.variable(v).name());
     out += ": ";
     item.append(out, v);
     if (out.size() > (1u << 16)) {

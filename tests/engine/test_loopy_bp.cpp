@@ -185,5 +185,33 @@ TEST(LoopyBP, MaxProductReportsAnInfeasibleDecodeOnALoop) {
   EXPECT_NE(os.str().find("INFEASIBLE"), std::string::npos);
 }
 
+// solve() runs on the caller's graph without a copy and returns what run() returns,
+// bit for bit, for every schedule, both domains, both semirings and with evidence.
+TEST(LoopyBP, SolveEqualsAnObjectsRun) {
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    testing::RandomModels rm(seed);
+    const FactorGraph g = seed % 2 ? rm.grid(3, 4) : rm.dense(8, 10, 3);
+    Evidence e;
+    if (seed > 2) e.clamp(0, 1);
+    for (BPSchedule s : kSchedules)
+      for (bool log : {false, true})
+        for (BPSemiring sr : {BPSemiring::SumProduct, BPSemiring::MaxProduct}) {
+          const LoopyBPParams p = params(s, log, sr);
+          const InferenceResult a = LoopyBP::solve(g, e, p), b = LoopyBP(g, e, p).run();
+          const std::string what = "seed " + std::to_string(seed) + " " + describe(s, log);
+          EXPECT_EQ(a.marginals, b.marginals) << what;
+          EXPECT_EQ(a.logZ, b.logZ) << what;
+          EXPECT_EQ(a.iterations, b.iterations) << what;
+          ASSERT_EQ(a.factorMarginals.size(), b.factorMarginals.size()) << what;
+          for (std::size_t f = 0; f < a.factorMarginals.size(); ++f)
+            EXPECT_EQ(a.factorMarginals[f].values(), b.factorMarginals[f].values()) << what;
+          ASSERT_EQ(a.map.has_value(), b.map.has_value()) << what;
+          if (a.map) {
+            EXPECT_EQ(a.map->assignment, b.map->assignment) << what;
+          }
+        }
+  }
+}
+
 }  // namespace
 }  // namespace loci

@@ -62,5 +62,18 @@ TEST(ResultJson, ManyVariables) {
   EXPECT_EQ(resultToJson(r, g)["marginals"].size(), 200000u);
 }
 
+// Names that JSON must escape (quotes, backslashes, control characters, non-ASCII) are
+// printed as nlohmann prints them; plain ones are copied.
+TEST(ResultJson, NamesNeedingEscapesMatchTheDocument) {
+  FactorGraph g;
+  InferenceResult r;
+  for (const char* name : {"plain", "say \"hi\"", "back\\slash", "tab\there", "caf\xc3\xa9", "7"}) {
+    g.addVariable(Variable(name, 2));
+    r.marginals.push_back({0.5, 0.5});
+  }
+  EXPECT_EQ(streamed(r, g), resultToJson(r, g).dump(2) + "\n");
+  EXPECT_EQ(nlohmann::json::parse(streamed(r, g))["marginals"].count("say \"hi\""), 1u);
+}
+
 }  // namespace
 }  // namespace loci
