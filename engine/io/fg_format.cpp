@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <istream>
 #include <iterator>
 #include <limits>
+#include <optional>
 #include <ostream>
 #include <string_view>
 #include <unordered_map>
@@ -29,6 +31,7 @@ class FgTokens {
 
   template <class What> std::size_t nextSize(const What& what) {
     const std::string_view t = t_.take([&] { return what(); });
+    if (const auto fast = plainInteger(t)) return *fast;
     std::size_t v = 0;
     const auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
     if (ec != std::errc() || p != t.data() + t.size())
@@ -37,6 +40,7 @@ class FgTokens {
   }
   template <class What> double nextDouble(const What& what) {
     const std::string_view t = t_.take([&] { return what(); });
+    if (const auto fast = plainDecimal(t)) return *fast;
     double v = 0;
     const auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
     if (ec != std::errc() || p != t.data() + t.size())
@@ -45,6 +49,37 @@ class FgTokens {
   }
 
  private:
+  // Fast paths for the tokens of nearly every .fg file, with from_chars' exact results;
+  // nullopt sends anything else (and every error) to from_chars. At most 19 digits
+  // cannot overflow 64 bits.
+  static std::optional<std::size_t> plainInteger(std::string_view t) {
+    if (t.empty() || t.size() > 19) return std::nullopt;
+    std::size_t v = 0;
+    for (char c : t) {
+      if (c < '0' || c > '9') return std::nullopt;
+      v = v * 10 + static_cast<std::size_t>(c - '0');
+    }
+    return v;
+  }
+  // digits[.digits] with at most 15 digits in all: the digits as an integer m < 10^15
+  // and the fraction's length k are exact doubles, so m / 10^k is one correctly rounded
+  // division, the value from_chars gives.
+  static std::optional<double> plainDecimal(std::string_view t) {
+    static constexpr double kPow10[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                        1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+    const std::size_t dot = t.find('.');
+    const std::size_t digits = t.size() - (dot == std::string_view::npos ? 0 : 1);
+    if (digits == 0 || digits > 15 || dot == 0 || dot + 1 == t.size()) return std::nullopt;
+    std::uint64_t m = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      if (i == dot) continue;
+      if (t[i] < '0' || t[i] > '9') return std::nullopt;
+      m = m * 10 + static_cast<std::uint64_t>(t[i] - '0');
+    }
+    const std::size_t k = dot == std::string_view::npos ? 0 : t.size() - dot - 1;
+    return static_cast<double>(m) / kPow10[k];
+  }
+
   TextTokens t_;
 };
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <charconv>
+#include <random>
 #include <sstream>
 
 #include "engine/base/error.h"
@@ -181,6 +183,39 @@ TEST(FgFormat, SizesAreCheckedBeforeAllocation) {
   EXPECT_EQ(fails(big), "");
   EXPECT_NE(fails(big, tight).find("t.fg:5:1: variable 0 would take the model past the memory budget of 1000"),
             std::string::npos);
+}
+
+// Every way a table entry or an integer may be written reads as from_chars reads it:
+// plain decimals of every length around the 15-digit fast path, exponents, leading
+// zeros, a trailing or leading point, and indices with many digits.
+TEST(FgFormat, NumbersReadAsFromCharsReadsThem) {
+  std::mt19937_64 rng(7);
+  std::vector<std::string> texts{"0", "1", "0.5", "3.13448", "007.25", "5.", ".5", "1e-3", "2.5E+2",
+                                 "123456789012345", "1234567890.12345", "1234567890.123456", "0.1234567890123456789",
+                                 "99999999999999999999", "4.9e-324", "1.7976931348623157e308"};
+  for (int i = 0; i < 300; ++i) {
+    std::string d = std::to_string(rng() % 1000000000000000000ull);
+    d.resize(1 + rng() % d.size());
+    const std::size_t dot = rng() % (d.size() + 1);
+    if (dot > 0 && dot < d.size()) d.insert(dot, ".");
+    texts.push_back(d);
+  }
+  std::ostringstream fg;
+  fg << texts.size() << "\n";
+  for (std::size_t f = 0; f < texts.size(); ++f)
+    fg << "\n1\n" << f << "\n1\n1\n0 " << texts[f] << "\n";
+  const FactorGraph g = parse(fg.str());
+  ASSERT_EQ(g.numFactors(), texts.size());
+  for (std::size_t f = 0; f < texts.size(); ++f) {
+    double want = 0;
+    std::from_chars(texts[f].data(), texts[f].data() + texts[f].size(), want);
+    EXPECT_EQ(g.factor(f)[0], want) << texts[f];
+    EXPECT_EQ(g.variable(g.factor(f).vars()[0]).name(), std::to_string(f));
+  }
+  EXPECT_EQ(parse("1\n\n1\n1234567890123456789\n1\n1\n0 1\n").variable(0).name(), "1234567890123456789");
+  EXPECT_NE(errorLine("1\n\n1\n12345678901234567890123\n1\n1\n0 1\n"), 0u);  // past 64 bits
+  EXPECT_NE(errorLine("1\n\n1\n0\n2\n1\n0 1.5.2\n"), 0u);
+  EXPECT_NE(errorLine("1\n\n1\n0\n2\n1\n0 -1\n"), 0u);
 }
 
 }  // namespace
