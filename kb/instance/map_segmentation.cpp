@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <ostream>
+#include <set>
+#include <tuple>
 #include <string>
 
 #include "engine/base/error.h"
@@ -84,6 +86,43 @@ void MapSegmentation::addArea(MapArea a) {
   const auto it = std::lower_bound(areas_.begin(), areas_.end(), a.id,
                                    [](const MapArea& x, AreaId v) { return x.id < v; });
   areas_.insert(it, std::move(a));
+}
+
+bool MapSegmentation::hasLink(AreaId a, AreaId b) const {
+  const auto it = std::lower_bound(links_.begin(), links_.end(), std::make_pair(a, b),
+                                   [](const AreaLink& l, const auto& v) { return std::tie(l.a, l.b) < std::tie(v.first, v.second); });
+  return it != links_.end() && it->a == a && it->b == b;
+}
+
+void MapSegmentation::replaceRegion(const std::vector<AreaId>& gone, std::vector<MapArea> areas,
+                                    const std::vector<std::pair<AreaId, AreaId>>& dropped, std::vector<AreaLink> links) {
+  auto byId = [](const MapArea& x, AreaId v) { return x.id < v; };
+  for (AreaId id : gone) {
+    const auto it = std::lower_bound(areas_.begin(), areas_.end(), id, byId);
+    LOCI_REQUIRE(it != areas_.end() && it->id == id, "no area " + std::to_string(id));
+    for (PlaceId p : it->places) areaOfPlace_.erase(p);
+    areas_.erase(it);
+  }
+  for (MapArea& a : areas) {
+    std::sort(a.places.begin(), a.places.end());
+    for (PlaceId p : a.places)
+      LOCI_REQUIRE(areaOfPlace_.emplace(p, a.id).second, "place " + std::to_string(p) + " is in two areas");
+    const auto it = std::lower_bound(areas_.begin(), areas_.end(), a.id, byId);
+    LOCI_REQUIRE(it == areas_.end() || it->id != a.id, "area " + std::to_string(a.id) + " given twice");
+    areas_.insert(it, std::move(a));
+  }
+  const std::set<std::pair<AreaId, AreaId>> drop(dropped.begin(), dropped.end());
+  links_.erase(std::remove_if(links_.begin(), links_.end(), [&](const AreaLink& l) { return drop.count({l.a, l.b}) > 0; }),
+               links_.end());
+  for (AreaLink& l : links) {
+    LOCI_REQUIRE(l.a < l.b && findArea(l.a) && findArea(l.b), "a door must join two existing areas");
+    std::sort(l.doorPlaces.begin(), l.doorPlaces.end());
+    const auto it = std::lower_bound(links_.begin(), links_.end(), l, [](const AreaLink& x, const AreaLink& y) {
+      return std::tie(x.a, x.b) < std::tie(y.a, y.b);
+    });
+    if (it != links_.end() && it->a == l.a && it->b == l.b) *it = std::move(l);
+    else links_.insert(it, std::move(l));
+  }
 }
 
 void MapSegmentation::print(std::ostream& os) const {

@@ -8,6 +8,7 @@
 #include <iosfwd>
 #include <unordered_map>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "kb/instance/map_types.h"
@@ -48,6 +49,12 @@ class MapSegmentation {
   // fast path): a place joins an existing area; a new area appears.
   void addPlace(AreaId area, PlaceId p);
   void addArea(MapArea a);
+  bool hasLink(AreaId a, AreaId b) const;  // a < b
+  // The local re-segmentation's edit (kb/instance/map_region_segmenter.h): the areas
+  // `gone` and the links `dropped` (a < b) leave, `areas` and `links` come in (a link
+  // already there is replaced).
+  void replaceRegion(const std::vector<AreaId>& gone, std::vector<MapArea> areas,
+                     const std::vector<std::pair<AreaId, AreaId>>& dropped, std::vector<AreaLink> links);
 
   void print(std::ostream& os) const;
   bool equals(const MapSegmentation& other) const;

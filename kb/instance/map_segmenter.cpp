@@ -53,10 +53,8 @@ struct IndexedPlaces {
 
 }  // namespace
 
-MapSegmenter::Result MapSegmenter::segment(const InstanceKnowledge& k, const MapSegmentation& previous,
-                                           AreaId& nextId) {
-  const IndexedPlaces graph(k);
-  const auto comps = graph.components(false);
+MapSegmenter::Ids MapSegmenter::assignIds(const std::vector<std::vector<PlaceId>>& comps,
+                                          const MapSegmentation& previous, AreaId& nextId) {
   // overlap[(old id, component index)]: counted per component (few old areas each),
   // then gathered in a sorted map for the deterministic order below.
   std::map<std::pair<AreaId, std::size_t>, std::size_t> overlap;
@@ -84,19 +82,49 @@ MapSegmenter::Result MapSegmenter::segment(const InstanceKnowledge& k, const Map
       idOf[c] = old;
       given.insert(old);
     }
-  MapChange ch;
-  for (std::size_t c = 0; c < comps.size(); ++c)
+  Ids out;
+  for (std::size_t c = 0; c < comps.size(); ++c) {
     if (!idOf[c]) {
       idOf[c] = nextId++;
-      ch.created.push_back(*idOf[c]);
+      out.change.created.push_back(*idOf[c]);
     }
+    out.ids.push_back(*idOf[c]);
+  }
+  // Merges and splits, from the overlaps.
+  std::map<AreaId, std::set<std::size_t>> compsOfOld;
+  std::map<std::size_t, std::set<AreaId>> oldsOfComp;
+  for (const auto& [key, n] : overlap) {
+    compsOfOld[key.first].insert(key.second);
+    oldsOfComp[key.second].insert(key.first);
+  }
+  for (const auto& [c, olds] : oldsOfComp)
+    if (olds.size() > 1) out.change.merged.push_back(AreaMerge{out.ids[c], {olds.begin(), olds.end()}});
+  for (const auto& [old, cs] : compsOfOld)
+    if (cs.size() > 1) {
+      AreaSplit s{old, {}};
+      for (std::size_t c : cs) s.into.push_back(out.ids[c]);
+      std::sort(s.into.begin(), s.into.end());
+      out.change.split.push_back(std::move(s));
+    }
+  std::sort(out.change.merged.begin(), out.change.merged.end(),
+            [](const AreaMerge& x, const AreaMerge& y) { return x.into < y.into; });
+  return out;
+}
+
+MapSegmenter::Result MapSegmenter::segment(const InstanceKnowledge& k, const MapSegmentation& previous,
+                                           AreaId& nextId) {
+  const IndexedPlaces graph(k);
+  const auto comps = graph.components(false);
+  Ids assigned = assignIds(comps, previous, nextId);
+  const std::vector<AreaId>& ids = assigned.ids;
+  MapChange& ch = assigned.change;
 
   std::vector<MapArea> areas;
   std::unordered_map<PlaceId, AreaId> areaOf;
   areaOf.reserve(k.numPlaces());
   for (std::size_t c = 0; c < comps.size(); ++c) {
-    areas.push_back(MapArea{*idOf[c], comps[c]});
-    for (PlaceId p : comps[c]) areaOf[p] = *idOf[c];
+    areas.push_back(MapArea{ids[c], comps[c]});
+    for (PlaceId p : comps[c]) areaOf[p] = ids[c];
   }
 
   // Doorways: clusters of door places and the areas around them.
@@ -116,25 +144,9 @@ MapSegmenter::Result MapSegmenter::segment(const InstanceKnowledge& k, const Map
 
   MapSegmentation seg(std::move(areas), std::move(links));
 
-  // Change report against the previous segmentation.
-  std::map<AreaId, std::set<std::size_t>> compsOfOld;
-  std::map<std::size_t, std::set<AreaId>> oldsOfComp;
-  for (const auto& [key, n] : overlap) {
-    compsOfOld[key.first].insert(key.second);
-    oldsOfComp[key.second].insert(key.first);
-  }
+  // Change report against the previous segmentation (merges and splits: assignIds).
   for (const MapArea& a : previous.areas())
     if (!seg.findArea(a.id)) ch.removed.push_back(a.id);
-  for (const auto& [c, olds] : oldsOfComp)
-    if (olds.size() > 1) ch.merged.push_back(AreaMerge{*idOf[c], {olds.begin(), olds.end()}});
-  for (const auto& [old, cs] : compsOfOld)
-    if (cs.size() > 1) {
-      AreaSplit s{old, {}};
-      for (std::size_t c : cs) s.into.push_back(*idOf[c]);
-      std::sort(s.into.begin(), s.into.end());
-      ch.split.push_back(std::move(s));
-    }
-  std::sort(ch.merged.begin(), ch.merged.end(), [](const AreaMerge& x, const AreaMerge& y) { return x.into < y.into; });
   for (const MapArea& a : seg.areas())
     if (const MapArea* before = previous.findArea(a.id); before && before->places != a.places)
       ch.placesChanged.push_back(a.id);
@@ -145,7 +157,7 @@ MapSegmenter::Result MapSegmenter::segment(const InstanceKnowledge& k, const Map
                       std::back_inserter(ch.linksAdded));
   std::set_difference(oldLinks.begin(), oldLinks.end(), newLinks.begin(), newLinks.end(),
                       std::back_inserter(ch.linksRemoved));
-  return Result{std::move(seg), std::move(ch)};
+  return Result{std::move(seg), std::move(assigned.change)};
 }
 
 }  // namespace loci

@@ -15,6 +15,8 @@
 // order of their smallest place. Cost: O(places + edges) per call.
 #pragma once
 
+#include <vector>
+
 #include "kb/instance/instance_knowledge.h"
 #include "kb/instance/map_change.h"
 #include "kb/instance/map_segmentation.h"
@@ -29,6 +31,17 @@ class MapSegmenter {
   };
   // `nextId` is the smallest id never handed out; fresh ids advance it.
   static Result segment(const InstanceKnowledge& k, const MapSegmentation& previous, AreaId& nextId);
+
+  // The id rule above for some new components (each sorted, in order of their smallest
+  // place) against the previous segmentation: one id per component, and the change's
+  // created, merged and split. Used by segment() and by the local re-segmentation
+  // (kb/instance/map_region_segmenter.h) on the components of a region.
+  struct Ids {
+    std::vector<AreaId> ids;
+    MapChange change;
+  };
+  static Ids assignIds(const std::vector<std::vector<PlaceId>>& comps, const MapSegmentation& previous,
+                       AreaId& nextId);
 };
 
 }  // namespace loci

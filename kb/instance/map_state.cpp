@@ -5,6 +5,7 @@
 #include <set>
 
 #include "engine/base/error.h"
+#include "kb/instance/map_region_segmenter.h"
 #include "kb/instance/map_segmenter.h"
 #include "kb/instance/observation_likelihood.h"
 
@@ -23,6 +24,20 @@ void MapState::check(const InstanceUpdate& u) const {
 
 MapChange MapState::apply(const InstanceUpdate& u) {
   check(u);
+  // The neighbours a removed place or edge had, for the local re-segmentation.
+  std::vector<PlaceId> changed, former;
+  std::visit(
+      [&](const auto& v) {
+        using T = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<T, AddPlace>) changed = {v.place.id};
+        else if constexpr (std::is_same_v<T, MarkDoor>) changed = {v.place};
+        else if constexpr (std::is_same_v<T, AddEdge> || std::is_same_v<T, RemoveEdge>) changed = {v.a, v.b};
+        else if constexpr (std::is_same_v<T, RemovePlace>) {
+          changed = {v.place};
+          if (instance_.hasPlace(v.place)) former.assign(instance_.neighbours(v.place).begin(), instance_.neighbours(v.place).end());
+        }
+      },
+      u.get());
   u.applyTo(instance_);
   MapChange ch;
   std::visit(
@@ -42,7 +57,10 @@ MapChange MapState::apply(const InstanceUpdate& u) {
       u.get());
   if (u.isTopological()) {
     std::optional<MapChange> local;
-    if (params_.resegmentation == MapStateParams::Resegmentation::Incremental) local = localChange(u);
+    if (params_.resegmentation == MapStateParams::Resegmentation::Incremental) {
+      local = localChange(u);
+      if (!local) local = MapRegionSegmenter::resegment(instance_, segmentation_, nextId_, changed, former);
+    }
     if (local) {
       ch = std::move(*local);
     } else {

@@ -23,8 +23,9 @@ struct MapStateParams {
   // Incremental: updates whose effect is local skip the re-segmentation (a place added
   // from a non-door place joins its area; a new place with no neighbour is a new area;
   // a door place reached from a non-door place changes nothing; an edge inside one area
-  // changes nothing); the
-  // result is the same as Full, which re-segments after every topological update.
+  // changes nothing), and the other topological updates re-segment only the region
+  // around the changed places (kb/instance/map_region_segmenter.h); the result is the
+  // same as Full, which re-segments the whole map after every topological update.
   enum class Resegmentation { Incremental, Full };
   Resegmentation resegmentation = Resegmentation::Incremental;
 };

@@ -177,7 +177,8 @@ TEST(MapSegmentation, RandomUpdatesAgreeWithUnionFindAndKeepUntouchedIds) {
   }
 }
 
-// The incremental fast path gives exactly what re-segmenting every time gives.
+// The incremental fast path and the local re-segmentation (doors marked and unmarked,
+// edges and places added and removed) give exactly what re-segmenting every time gives.
 TEST(MapState, IncrementalEqualsFullResegmentation) {
   MapStateParams full;
   full.resegmentation = MapStateParams::Resegmentation::Full;
@@ -195,13 +196,21 @@ TEST(MapState, IncrementalEqualsFullResegmentation) {
         u = AddPlace{Place{next, 0, 0, rng() % 5 == 0}, from};
         known.push_back(next++);
       } else {
-        const PlaceId a = known[rng() % known.size()], b = known[rng() % known.size()];
+        const std::size_t ia = rng() % known.size();
+        const PlaceId a = known[ia], b = known[rng() % known.size()];
         if (a == b) continue;
-        if (kind < 8) u = AddEdge{a, b};
-        else u = MarkDoor{a, !fast.instance().place(a).door};
+        const std::set<PlaceId>& around = fast.instance().neighbours(a);
+        if (kind < 7) u = AddEdge{a, b};
+        else if (kind < 9) u = MarkDoor{a, !fast.instance().place(a).door};
+        else if (!around.empty() && rng() % 2 == 0) u = RemoveEdge{a, *around.begin()};
+        else {
+          u = RemovePlace{a};
+          known.erase(known.begin() + static_cast<std::ptrdiff_t>(ia));
+        }
       }
       const MapChange cf = fast.apply(*u), cs = slow.apply(*u);
-      ASSERT_TRUE(fast.segmentation().equals(slow.segmentation())) << "seed " << seed << " step " << step << ": " << *u;
+      ASSERT_TRUE(fast.segmentation().equals(slow.segmentation()))
+          << "seed " << seed << " step " << step << ": " << *u << "\n" << fast.segmentation() << "vs\n" << slow.segmentation();
       ASSERT_TRUE(cf.equals(cs)) << "seed " << seed << " step " << step << ": " << *u << "\n" << cf << "vs\n" << cs;
     }
   }
