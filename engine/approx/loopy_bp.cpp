@@ -113,6 +113,9 @@ void LoopyBP::setFactor(std::size_t i, Factor f) {
     const VarId v = g_.factor(i).vars()[0];
     loadPsi(v);
     dirty_.push_back(static_cast<std::uint32_t>(v));  // only the messages out of v change
+  } else if (L_.role[i] == FactorRole::Message) {
+    // Only the factor's own messages change; marking its variables recomputes them.
+    for (VarId v : g_.factor(i).vars()) dirty_.push_back(static_cast<std::uint32_t>(v));
   } else {
     dropLocalState();
   }

@@ -97,8 +97,19 @@
 // are recomputed, so a run after a local change costs what the change propagates to,
 // not the graph's size. With factorBeliefs off, the beliefs and log Z terms of the
 // variables and factors the run did not reach are kept from the previous run too.
-// Anything else (setEvidence, setParams, setMessage, a non-unary setFactor, another
-// schedule, a reset zero message) recomputes everything, as a cold start does.
+// A non-unary setFactor is local too (the messages out of the factor change: its
+// variables are treated as changed), and so is extend(). Anything else (setEvidence,
+// setParams, setMessage, another schedule, a reset zero message) recomputes everything,
+// as a cold start does.
+//
+// Structural growth (extend): variables and factors are appended in place; every kept
+// message, residual, belief and table keeps its value (the edge arrays are re-laid out,
+// a copy linear in the graph but no message or belief is recomputed), new messages start
+// uniform, and the new factors' variables count as changed. A factor is taken out by
+// setFactor with a table of ones: its messages become uniform, and its Bethe terms
+// cancel exactly (its belief is the product of its cavities), so beliefs and log Z are
+// those of the graph without it. A variable left with a table of ones and no other
+// factor adds log(card) to log Z, which the caller subtracts.
 #pragma once
 
 #include <cstddef>
@@ -173,6 +184,10 @@ class LoopyBP {
 
   // Replaces factor i (same scope); the next run() warm-starts.
   void setFactor(std::size_t i, Factor f);
+  // Appends variables (ids numVariables(), ...) and then factors (which may use them)
+  // to the graph; the next run() warm-starts (see "Structural growth"). Throws
+  // InvalidArgument, leaving the object unchanged, on a bad scope or a taken name.
+  void extend(const std::vector<Variable>& vars, const std::vector<Factor>& factors);
   // Replaces the evidence; the next run() warm-starts.
   void setEvidence(const Evidence& e);
   void setParams(const Params& p);
