@@ -86,10 +86,52 @@ UpdateReport ConceptualMap::update(const MapChange& change, const Stopwatch& clo
 
 void ConceptualMap::updateStructure(const MapChange& change, UpdateReport& r) {
   r.kind = UpdateReport::Kind::Structural;
-  // The leaves must match the new segmentation: dirty areas are summed out again, gone
-  // ones dropped (the check against the segmentation also covers merges and splits).
   for (AreaId a : change.removed) leaves_.erase(a);
   for (AreaId a : change.dirtyAreas()) sumOut(a), ++r.areasSummedOut;
+  if (!params_.inPlaceStructure || !editStructure(change, r)) rebuildStructure(r);
+}
+
+bool ConceptualMap::editStructure(const MapChange& change, UpdateReport& r) {
+  const MapSegmentation& seg = state_.segmentation();
+  const double factors = static_cast<double>(cat_.graph().numFactors());
+  if (static_cast<double>(cat_.deadFactors()) > params_.compactDeadShare * factors) return false;
+  // The leaves must match the new segmentation, and new areas need new names.
+  if (seg.areas().size() != leaves_.size()) return false;
+  for (AreaId a : change.created)
+    if (!leaves_.count(a) || cat_.graph().find(ConceptualMapGraph::categoryName(a))) return false;
+  try {
+    for (const auto& [a, b] : change.linksRemoved) {
+      const std::size_t f = cat_.removeLink(a, b);
+      bp_->setFactor(f, cat_.graph().factor(f));
+    }
+    for (AreaId a : change.removed) {
+      const std::size_t u = cat_.removeArea(a);
+      bp_->setFactor(u, cat_.graph().factor(u));
+    }
+    const std::size_t n0 = cat_.graph().numVariables(), nf0 = cat_.graph().numFactors();
+    for (AreaId a : change.created) cat_.addArea(a, leaves_.at(a).unary);
+    for (const auto& [a, b] : change.linksAdded) cat_.addLink(a, b);
+    const auto& vars = cat_.graph().variables();
+    const auto& fs = cat_.graph().factors();
+    bp_->extend({vars.begin() + static_cast<std::ptrdiff_t>(n0), vars.end()},
+                {fs.begin() + static_cast<std::ptrdiff_t>(nf0), fs.end()});
+    for (AreaId a : change.dirtyAreas()) {
+      if (std::find(change.created.begin(), change.created.end(), a) != change.created.end()) continue;
+      const std::size_t i = cat_.setUnary(a, leaves_.at(a).unary);
+      bp_->setFactor(i, cat_.graph().factor(i));
+    }
+  } catch (const InvalidArgument&) {
+    return false;  // a change the graph does not match: rebuilt from the segmentation
+  }
+  if (cat_.areas().size() != seg.areas().size() || cat_.links().size() != seg.links().size()) return false;
+  r.seededMessages = 2 * (cat_.links().size() - change.linksAdded.size());
+  r.inPlace = true;
+  return true;
+}
+
+void ConceptualMap::rebuildStructure(UpdateReport& r) {
+  // The leaves must match the new segmentation: the check against it also covers
+  // merges and splits.
   const std::vector<MapArea>& areas = state_.segmentation().areas();
   if (areas.size() != leaves_.size() ||
       std::any_of(areas.begin(), areas.end(), [&](const MapArea& m) { return leaves_.count(m.id) == 0; })) {
@@ -108,9 +150,11 @@ void ConceptualMap::updateStructure(const MapChange& change, UpdateReport& r) {
   CategoryGraph next = CategoryGraph::build(knowledge_, tables_, leaves_, state_.segmentation().links());
   auto bp = std::make_unique<LoopyBP>(next.graph(), params_.bp);
   // Carry every link message over whose link existed before.
+  r.seededMessages = 0;
   for (const CategoryGraph::Link& l : next.links()) {
     const auto old = cat_.linkFactor(l.a, l.b);
-    if (!old) continue;
+    // A failed in-place edit may have left links in cat_ that BP never got.
+    if (!old || *old >= bp_->graph().numFactors()) continue;
     for (AreaId a : {l.a, l.b}) {
       bp->setMessage(l.factor, next.var(a), bp_->message(*old, cat_.var(a)));
       ++r.seededMessages;
@@ -169,7 +213,7 @@ const InferenceResult& ConceptualMap::result() const {
       r.marginals[g.countVar(a, c)] = leaves.countBelief(tables_, c, L);
   }
   if (catResult_.logZ) {
-    double lz = *catResult_.logZ;
+    double lz = *catResult_.logZ - cat_.deadLogZ();
     for (const auto& entry : leaves_) lz += entry.second.logScale;
     r.logZ = lz;
   }

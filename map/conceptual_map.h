@@ -15,11 +15,15 @@
 //    areas' unaries are replaced by LoopyBP::setFactor, and BP runs from its previous
 //    messages (warm start; with the residual schedule a local one: only the messages,
 //    beliefs and log Z terms the change reaches are recomputed).
-//  - Structural (areas created, removed, merged or split, links changed): the category
-//    graph is rebuilt (a hundred areas: tens of microseconds), and every link message
-//    whose link (a, b) existed before is seeded with its previous value
-//    (LoopyBP::setMessage); the rest start uniform. Area ids are stable
-//    (kb/instance/map_segmenter.h), so an area that grew or merged keeps its messages.
+//  - Structural (areas created, removed, merged or split, links changed): edited in
+//    place (Params::inPlaceStructure): removed links and areas are taken out of the
+//    category graph and BP by tables of ones, new areas and links appended
+//    (LoopyBP::extend), the dirty areas' unaries set; BP keeps every other message,
+//    residual and belief, so the run is as local as an evidence update. Area ids are
+//    stable (kb/instance/map_segmenter.h), so an area that grew or merged keeps its
+//    messages. When the dead part outgrows Params::compactDeadShare (or with
+//    inPlaceStructure off) the category graph is rebuilt instead and every link
+//    message whose link (a, b) existed before is seeded (LoopyBP::setMessage).
 //  - Rebuild (Params::incremental = false, or rebuild()): every area summed out again,
 //    a fresh graph and a cold BP run, the baseline the benchmark compares against.
 // Each call reports its wall time (including MapState's own work) in an UpdateReport.
@@ -66,6 +70,11 @@ struct ConceptualMapParams {
     return p;
   }();
   bool incremental = true;  // false: every update rebuilds and runs BP cold
+  // Structural updates edit the category graph and BP in place (false: rebuild both).
+  bool inPlaceStructure = true;
+  // In-place edits leave dead factors behind; the graph is rebuilt (compacted) when
+  // they are more than this share of its factors.
+  double compactDeadShare = 0.5;
   // The MAP labelling uses the junction tree while its largest clique table stays
   // below this many entries, else max-product BP.
   double exactMapMaxCliqueEntries = 1e6;
@@ -80,6 +89,7 @@ struct UpdateReport {
   bool converged = true;
   std::size_t areas = 0;
   std::size_t seededMessages = 0;  // structural: link messages carried over
+  bool inPlace = false;            // structural: edited in place (no rebuild)
   std::size_t areasSummedOut = 0;  // areas whose leaves were summed out again
 };
 std::string toString(UpdateReport::Kind k);
@@ -129,6 +139,9 @@ class ConceptualMap {
  private:
   UpdateReport update(const MapChange& change, const Stopwatch& clock);
   void updateStructure(const MapChange& change, UpdateReport& r);
+  // False when the change cannot be made in place (the caller rebuilds the structure).
+  bool editStructure(const MapChange& change, UpdateReport& r);
+  void rebuildStructure(UpdateReport& r);
   void updateEvidence(const MapChange& change, UpdateReport& r);
   void sumOut(AreaId a);
   void runBP(UpdateReport& r);

@@ -75,5 +75,60 @@ TEST(ConceptualMapScale, IncrementalEqualsAFreshBatchAfterRandomUpdates) {
   ASSERT_NEAR(*m.result().logZ, *fresh.result().logZ, 1e-7);
 }
 
+// Each structural kind made local (a door mark splitting a room, its unmarking merging
+// it back, a new room behind a new door, the room and the door removed) is edited in
+// place and equals a map that rebuilds its category graph at every structural update,
+// and one that compacts (rebuilds) as soon as a dead factor is left.
+TEST(ConceptualMapScale, StructuralUpdatesInPlaceEqualRebuilds) {
+  const KnowledgeBase kb = siteKb();
+  const DefaultKnowledge& k = kb.knowledge();
+  GridBuildingParams gp;
+  gp.rooms = 30;
+  const GridBuilding g = GridBuilding::make(k, gp);
+  ConceptualMapParams local, rebuilt, compacted;
+  for (ConceptualMapParams* p : {&local, &rebuilt, &compacted}) p->bp.tolerance = 1e-12;
+  rebuilt.inPlaceStructure = false;
+  compacted.compactDeadShare = 0.0;
+  ConceptualMap a(k, local), b(k, rebuilt), c(k, compacted);
+  for (ConceptualMap* m : {&a, &b, &c}) m->applyAll(g.updates);
+  SeededRandom rng(4);
+  PlaceId id = g.nextId;
+  std::size_t compactions = 0;
+  for (int round = 0; round < 6; ++round) {
+    const PlaceId room = g.firstPlace[rng.index(g.firstPlace.size())];
+    const PlaceId door = id++, behind = id++;
+    const std::vector<InstanceUpdate> steps = {MarkDoor{room + 1, true}, MarkDoor{room + 1, false},
+                                               placeFrom(door, room + 2, true), placeFrom(behind, door),
+                                               RemovePlace{behind}, RemovePlace{door}};
+    for (std::size_t s = 0; s < steps.size(); ++s) {
+      if (s == 2 || s == 5) {  // a door alone links nothing: no structural change
+        for (ConceptualMap* m : {&a, &b, &c}) m->apply(steps[s]);
+        continue;
+      }
+      const UpdateReport ra = a.apply(steps[s]), rb = b.apply(steps[s]), rc = c.apply(steps[s]);
+      ASSERT_EQ(ra.kind, UpdateReport::Kind::Structural) << steps[s];
+      EXPECT_TRUE(ra.inPlace) << steps[s];
+      EXPECT_FALSE(rb.inPlace);
+      compactions += !rc.inPlace;
+      ASSERT_TRUE(ra.converged && rb.converged && rc.converged);
+      ASSERT_EQ(a.areas(), b.areas());
+      ASSERT_EQ(a.areas(), c.areas());
+      for (AreaId x : a.areas()) {
+        const std::vector<double> pa = a.categoryBelief(x), pb = b.categoryBelief(x), pc = c.categoryBelief(x);
+        for (std::size_t i = 0; i < pa.size(); ++i) {
+          ASSERT_NEAR(pa[i], pb[i], 1e-9) << steps[s] << " area " << x;
+          ASSERT_NEAR(pa[i], pc[i], 1e-9) << steps[s] << " area " << x;
+        }
+      }
+      ASSERT_NEAR(*a.result().logZ, *b.result().logZ, 1e-7) << steps[s];
+      ASSERT_NEAR(*a.result().logZ, *c.result().logZ, 1e-7) << steps[s];
+    }
+  }
+  // The in-place map left dead variables behind (merged and removed areas); the
+  // compacting one rebuilt.
+  EXPECT_GT(a.categoryGraph().deadVariables(), 0u);
+  EXPECT_GT(compactions, 0u);
+}
+
 }  // namespace
 }  // namespace loci
