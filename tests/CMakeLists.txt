@@ -30,6 +30,13 @@ if(TARGET loci_tests_examples)
   add_dependencies(loci_tests_examples loci_example_mug_search loci_example_c_mug_search)
 endif()
 
+# The malformed corpus bounds each CLI child's memory by its address space, which an ASan
+# process cannot start under (its shadow memory); a sanitized build uses ASan's own
+# memory limits instead (tests/malformed/test_malformed.cpp).
+if(LOCI_SANITIZED AND TARGET loci_tests_malformed)
+  target_compile_definitions(loci_tests_malformed PRIVATE LOCI_SANITIZED=1)
+endif()
+
 # Under ThreadSanitizer (LOCI_TSAN, scripts/build-tsan.sh): the engine's tests that run
 # threads (junction tree and CalibratedTree readers, parallel BP and the thread pool,
 # Gibbs chains, progress from several threads), linked with the engine alone so that the

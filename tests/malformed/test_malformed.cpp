@@ -1,7 +1,7 @@
 // The malformed-input corpus: every case of every tests/malformed/*/cases.json runs the
-// CLI in a child process under a 4 GB address-space limit and a 20 s deadline, and must
-// exit with its code (1) and print its expected position or path. A reader adds its
-// cases in a folder of its own; this runner needs no change (tests/malformed/README.md).
+// CLI in a child process under a 4 GB memory limit and a 20 s deadline, and must exit
+// with its code (1) and print its expected position or path. A reader adds its cases in
+// a folder of its own; this runner needs no change (tests/malformed/README.md).
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/resource.h>
@@ -29,6 +29,19 @@ namespace fs = std::filesystem;
 constexpr rlim_t kAddressSpace = rlim_t{4} << 30;
 constexpr auto kDeadline = std::chrono::seconds(20);
 
+// An ASan process reserves terabytes of address space for its shadow memory, so it
+// cannot start under RLIMIT_AS (nor RLIMIT_DATA, which counts the same mappings). A
+// sanitized build (LOCI_SANITIZED, set by the sanitizer configuration in CMake) bounds
+// the child by ASan's own limits instead: one allocation past 4 GB is a report at once,
+// and a resident size past 4 GB (shadow and quarantine included) is one within a
+// fraction of a second. Either ends the child with a sanitizer report: the case fails.
+#ifdef LOCI_SANITIZED
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+constexpr const char* kAsanMemoryLimits = "hard_rss_limit_mb=4096:max_allocation_size_mb=4096:allocator_may_return_null=0";
+
 struct Outcome {
   int exitCode = -1;       // -1: killed by a signal, or past the deadline
   bool timedOut = false;
@@ -42,25 +55,50 @@ std::string readAll(const fs::path& p) {
   return ss.str();
 }
 
+// The child's environment: this process's, with ASan's memory limits added to any
+// ASAN_OPTIONS in a sanitized build. Built before fork: the child may only exec.
+std::vector<std::string> childEnvironment() {
+  std::vector<std::string> env;
+  std::string asan;
+  for (char** e = environ; *e != nullptr; ++e) {
+    const std::string entry = *e;
+    if (entry.rfind("ASAN_OPTIONS=", 0) == 0)
+      asan = entry.substr(std::string("ASAN_OPTIONS=").size());
+    else
+      env.push_back(entry);
+  }
+  if (kSanitized) asan += (asan.empty() ? "" : ":") + std::string(kAsanMemoryLimits);
+  if (!asan.empty()) env.push_back("ASAN_OPTIONS=" + asan);
+  return env;
+}
+
+std::vector<char*> pointers(std::vector<std::string>& strings) {
+  std::vector<char*> out;
+  for (auto& s : strings) out.push_back(s.data());
+  out.push_back(nullptr);
+  return out;
+}
+
 // Runs the CLI with `args`, its stderr into `errPath`, within the limits.
 Outcome runLimited(const std::vector<std::string>& args, const fs::path& errPath) {
-  std::vector<char*> argv;
-  std::string cli = LOCI_CLI;
-  argv.push_back(cli.data());
-  std::vector<std::string> copy = args;
-  for (auto& a : copy) argv.push_back(a.data());
-  argv.push_back(nullptr);
+  std::vector<std::string> argStrings{LOCI_CLI};
+  argStrings.insert(argStrings.end(), args.begin(), args.end());
+  std::vector<std::string> envStrings = childEnvironment();
+  std::vector<char*> argv = pointers(argStrings);
+  std::vector<char*> envp = pointers(envStrings);
   const pid_t pid = fork();
   if (pid == 0) {
-    const rlimit as{kAddressSpace, kAddressSpace};
-    setrlimit(RLIMIT_AS, &as);
+    if (!kSanitized) {
+      const rlimit as{kAddressSpace, kAddressSpace};
+      setrlimit(RLIMIT_AS, &as);
+    }
     const int out = open("/dev/null", O_WRONLY);
     const int err = open(errPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int in = open("/dev/null", O_RDONLY);
     dup2(in, 0);
     dup2(out, 1);
     dup2(err, 2);
-    execv(argv[0], argv.data());
+    execve(argv[0], argv.data(), envp.data());
     _exit(127);
   }
   Outcome o;
