@@ -80,6 +80,48 @@ class Checker {
     return it->second;
   }
 
+  // An atom of a formula: a relation, or (outside conditions) a bool variable template.
+  // Leaves are checked apart from formula() and never inlined into it: their message
+  // temporaries would otherwise widen every frame of formula()'s recursion (several KB
+  // a level under ASan, which overflowed 8 MB at a raised nesting limit of 4,000).
+  [[gnu::noinline]] void atomFormula(const Formula& f, const Scope& scope, bool condition) const {
+    auto rel = m_.relations.find(f.atom.name);
+    if (rel != m_.relations.end()) {
+      checkArgs(f.atom, rel->second.types, scope, "relation");
+      return;
+    }
+    if (condition) {
+      if (m_.variables.count(f.atom.name))
+        fail(f.atom.pos, "a condition may test only relations and compare instances; '" + f.atom.name +
+                             "' is a variable template");
+      fail(f.atom.pos, "unknown name '" + f.atom.name + "': no relation of that name");
+    }
+    const VarDecl& v = templateAtom(f.atom, scope);
+    if (v.domain != "bool")
+      fail(f.atom.pos, "type mismatch: '" + f.atom.name + "' has domain " + v.domain +
+                           ", not bool; compare it with a state (" + f.atom.name + "(...) == STATE)");
+  }
+
+  // `x == y`, `x != y` of instances, or a template compared with a state.
+  [[gnu::noinline]] void comparison(const Formula& f, const Scope& scope, bool condition) const {
+    if (f.lhsVar.empty()) {
+      if (condition)
+        fail(f.atom.pos, "a condition may test only relations and compare instances; '" + f.atom.name +
+                             "' is a variable template");
+      const VarDecl& v = templateAtom(f.atom, scope);
+      const auto& states = m_.domains.at(v.domain).states;
+      if (std::find(states.begin(), states.end(), f.rhsName) == states.end())
+        fail(f.pos, "unknown state '" + f.rhsName + "' of domain " + v.domain);
+      return;
+    }
+    auto l = scope.find(f.lhsVar);
+    if (l == scope.end()) fail(f.pos, "unknown name '" + f.lhsVar + "': not a bound variable");
+    auto r = scope.find(f.rhsName);
+    if (r == scope.end()) fail(f.pos, "unknown name '" + f.rhsName + "': not a bound variable");
+    if (l->second != r->second)
+      fail(f.pos, "type mismatch: '" + f.lhsVar + "' is " + l->second + ", '" + f.rhsName + "' is " + r->second);
+  }
+
   // condition: only relations and comparisons of instances (known at grounding time).
   // `depth` is f's level in its formula; the parser bounds it too, but a Program may be
   // built by hand, and the grounder's passes recurse as deep.
@@ -89,44 +131,9 @@ class Checker {
     switch (f.kind) {
       case K::True:
       case K::False: return;
-      case K::Atom: {
-        auto rel = m_.relations.find(f.atom.name);
-        if (rel != m_.relations.end()) {
-          checkArgs(f.atom, rel->second.types, scope, "relation");
-          return;
-        }
-        if (condition) {
-          if (m_.variables.count(f.atom.name))
-            fail(f.atom.pos, "a condition may test only relations and compare instances; '" + f.atom.name +
-                                 "' is a variable template");
-          fail(f.atom.pos, "unknown name '" + f.atom.name + "': no relation of that name");
-        }
-        const VarDecl& v = templateAtom(f.atom, scope);
-        if (v.domain != "bool")
-          fail(f.atom.pos, "type mismatch: '" + f.atom.name + "' has domain " + v.domain +
-                               ", not bool; compare it with a state (" + f.atom.name + "(...) == STATE)");
-        return;
-      }
+      case K::Atom: return atomFormula(f, scope, condition);
       case K::Equal:
-      case K::NotEqual: {
-        if (f.lhsVar.empty()) {
-          if (condition)
-            fail(f.atom.pos, "a condition may test only relations and compare instances; '" + f.atom.name +
-                                 "' is a variable template");
-          const VarDecl& v = templateAtom(f.atom, scope);
-          const auto& states = m_.domains.at(v.domain).states;
-          if (std::find(states.begin(), states.end(), f.rhsName) == states.end())
-            fail(f.pos, "unknown state '" + f.rhsName + "' of domain " + v.domain);
-          return;
-        }
-        auto l = scope.find(f.lhsVar);
-        if (l == scope.end()) fail(f.pos, "unknown name '" + f.lhsVar + "': not a bound variable");
-        auto r = scope.find(f.rhsName);
-        if (r == scope.end()) fail(f.pos, "unknown name '" + f.rhsName + "': not a bound variable");
-        if (l->second != r->second)
-          fail(f.pos, "type mismatch: '" + f.lhsVar + "' is " + l->second + ", '" + f.rhsName + "' is " + r->second);
-        return;
-      }
+      case K::NotEqual: return comparison(f, scope, condition);
       case K::Forall:
       case K::Exists: {
         Scope inner = bind(f.binders, scope, "quantifier");
