@@ -10,8 +10,10 @@
 # and keeps what earlier runs found. A finding (a crash, a sanitizer report, an exception
 # other than loci::Error, an input slower than 10 s or over 2 GB) is saved as
 # build-sanitize/fuzz/TARGET/crash-* (or timeout-*, oom-*) and makes the script exit 1.
+# LOCI_SANITIZE_BUILD_DIR names another build folder (scripts/build-sanitize.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+dir="${LOCI_SANITIZE_BUILD_DIR:-build-sanitize}"
 seconds=""
 build=1
 targets=()
@@ -36,12 +38,12 @@ source scripts/sanitizer-env.sh
 status=0
 printf '%-16s %12s %10s %8s %8s  %s\n' target executions exec/s cov features result
 for t in "${targets[@]}"; do
-  work="build-sanitize/fuzz/$t"
+  work="$dir/fuzz/$t"
   mkdir -p "$work/corpus"
   for f in ${seeds[$t]}; do [ -f "$f" ] && cp -n "$f" "$work/corpus/seed-$(basename "$f")"; done
   log="$work/last-run.log"
   result=ok
-  nice -n 10 "build-sanitize/tests/fuzz/fuzz_$t" "$work/corpus" -dict="tests/fuzz/dict/$t.dict" \
+  nice -n 10 "$dir/tests/fuzz/fuzz_$t" "$work/corpus" -dict="tests/fuzz/dict/$t.dict" \
     -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -artifact_prefix="$work/" \
     -print_final_stats=1 >"$log" 2>&1 || { result="FINDING (see $log)"; status=1; }
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
