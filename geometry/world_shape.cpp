@@ -1,5 +1,6 @@
 #include "geometry/world_shape.h"
 
+#include <algorithm>
 #include <limits>
 
 #include "engine/base/error.h"
@@ -70,6 +71,30 @@ std::vector<SignedDistance> partDistances(const WorldShape& a, const WorldShape&
   return out;
 }
 
+NearestParts nearestParts(const WorldShape& a, const WorldShape& b) {
+  const std::size_t nb = b.parts().size(), n = a.parts().size() * nb;
+  std::vector<std::pair<double, std::size_t>> order;  // (box gap, pair index)
+  order.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const ConvexPolytope &pa = a.parts()[k / nb], &pb = b.parts()[k % nb];
+    const Eigen::Vector3d gap = (pa.lower() - pb.upper()).cwiseMax(pb.lower() - pa.upper()).cwiseMax(Eigen::Vector3d::Zero());
+    order.emplace_back(gap.norm(), k);
+  }
+  std::sort(order.begin(), order.end());  // likely nearest first, so the bound bites early
+  // Slack for the rounding of the hull's distances: a skipped pair is surely further.
+  constexpr double slack = 1e-9;
+  NearestParts best{n, SignedDistance{std::numeric_limits<double>::infinity(), Eigen::Vector3d::UnitZ()}};
+  for (const auto& [gap, k] : order) {
+    // Boxes that meet bound nothing (the parts may overlap): only a gap is a bound.
+    if (gap > 0.0 && gap > best.distance.distance + slack) break;
+    const SignedDistance d = signedDistance(a.parts()[k / nb], b.parts()[k % nb]);
+    // Ties go to the lower index, as a scan in index order keeps the first minimum.
+    if (d.distance < best.distance.distance || (d.distance == best.distance.distance && k < best.index))
+      best = NearestParts{k, d};
+  }
+  return best;
+}
+
 SignedDistance nearest(const std::vector<SignedDistance>& distances) {
   SignedDistance best{std::numeric_limits<double>::infinity(), Eigen::Vector3d::UnitZ()};
   for (const auto& d : distances)
@@ -77,6 +102,6 @@ SignedDistance nearest(const std::vector<SignedDistance>& distances) {
   return best;
 }
 
-SignedDistance shapeDistance(const WorldShape& a, const WorldShape& b) { return nearest(partDistances(a, b)); }
+SignedDistance shapeDistance(const WorldShape& a, const WorldShape& b) { return nearestParts(a, b).distance; }
 
 }  // namespace loci

@@ -53,4 +53,14 @@ SignedDistance nearest(const std::vector<SignedDistance>& distances);
 // bound of the separation, used to skip pairs that are far apart.
 double boundingBoxGap(const WorldShape& a, const WorldShape& b);
 
+// The nearest pair of parts: its index in partDistances' order (a-major) and its signed
+// distance, the same as the first minimum of partDistances. Faster for compounds: a pair
+// whose bounding boxes are further apart than the nearest so far cannot be nearer and
+// is skipped (the box gap bounds the distance of the parts inside from below).
+struct NearestParts {
+  std::size_t index = 0;
+  SignedDistance distance;
+};
+NearestParts nearestParts(const WorldShape& a, const WorldShape& b);
+
 }  // namespace loci

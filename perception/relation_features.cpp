@@ -93,12 +93,10 @@ RelationFeatures::Vector RelationFeatures::compute(const FeatureBody& o, const F
   f(32) = (ro - rl).norm();
   put(f, 34, 6, attentionVectorSum(l.shape, ro, params_.attention));
 
-  const std::vector<SignedDistance> pairs = partDistances(o.shape, l.shape);
-  std::size_t nearestPair = 0;
-  for (std::size_t k = 1; k < pairs.size(); ++k)
-    if (pairs[k].distance < pairs[nearestPair].distance) nearestPair = k;
-  f(39) = pairs[nearestPair].distance;
-  putUnit(f, 41, pairs[nearestPair].normal);
+  const NearestParts nearestPart = nearestParts(o.shape, l.shape);
+  const std::size_t nearestPair = nearestPart.index;
+  f(39) = nearestPart.distance.distance;
+  putUnit(f, 41, nearestPart.distance.normal);
 
   const PatchSummary on = summarise(contactPatches(o.shape, l.shape, params_.patches), ro);
   const PatchSummary onLandmark = summarise(contactPatches(l.shape, o.shape, params_.patches), ro);

@@ -12,6 +12,7 @@
 #include "geometry/convex_polytope.h"
 #include "geometry/halfspace_intersection.h"
 #include "geometry/signed_distance.h"
+#include "geometry/world_shape.h"
 
 namespace loci {
 namespace {
@@ -129,6 +130,41 @@ TEST(RandomGeometry, IntersectionIsSymmetricAndBoundedByBoth) {
     EXPECT_LE(ab, std::min(a.volume(), b.volume()) + 1e-12);
     EXPECT_NEAR(intersectionVolume(a, a), a.volume(), 1e-9);
   }
+}
+
+// The pruned nearest pair of parts is the first minimum of all pair distances: random
+// compounds of 1 to 6 parts, near each other, apart, and overlapping.
+TEST(GeometryRandom, NearestPartsIsTheFirstMinimumOfAllPairs) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  std::uniform_int_distribution<int> parts(1, 6);
+  // Parts spread `spread` around `at`: 0.3 mostly apart, 0.05 mostly overlapping.
+  const auto compound = [&](const Eigen::Vector3d& at, double spread) {
+    std::vector<ConvexPolytope> ps;
+    for (int i = parts(rng); i > 0; --i)
+      ps.push_back(randomPolytope(rng, at + spread / 0.3 * Eigen::Vector3d(u(rng), u(rng), u(rng)), 0.05, 6));
+    return WorldShape(ps);
+  };
+  std::size_t overlapping = 0;
+  std::size_t several = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const double spread = trial % 2 ? 0.3 : 0.05;
+    const WorldShape a = compound(Eigen::Vector3d::Zero(), spread);
+    const WorldShape b = compound(Eigen::Vector3d(0.05 * (trial % 10), 0, 0), spread);
+    const std::vector<SignedDistance> all = partDistances(a, b);
+    std::size_t first = 0;
+    for (std::size_t k = 1; k < all.size(); ++k)
+      if (all[k].distance < all[first].distance) first = k;
+    const NearestParts n = nearestParts(a, b);
+    ASSERT_EQ(n.index, first) << "trial " << trial;
+    EXPECT_EQ(n.distance.distance, all[first].distance);
+    EXPECT_EQ(n.distance.normal, all[first].normal);
+    EXPECT_EQ(shapeDistance(a, b).distance, all[first].distance);
+    several += all.size() > 1 ? 1 : 0;
+    overlapping += all[first].distance < 0 ? 1 : 0;
+  }
+  EXPECT_GT(several, 20u);      // most trials had several pairs to choose from
+  EXPECT_GT(overlapping, 10u);  // and many an overlap, where a box gap bounds nothing
 }
 
 }  // namespace
