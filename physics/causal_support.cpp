@@ -8,7 +8,17 @@ std::vector<bool> CausalSupport::moved(const TableScene& scene, const std::vecto
                                        const PhysicsWorldParams& worldParams) const {
   PhysicsWorld world(worldParams);
   const auto index = scene.addTo(world, WorldSetup{present, std::nullopt, false});
-  world.step(static_cast<std::size_t>(std::lround(params_.seconds / worldParams.timeStep)));
+  const auto steps = static_cast<std::size_t>(std::lround(params_.seconds / worldParams.timeStep));
+  // Once every body sleeps nothing moves again (no body is driven), so the poses are final.
+  const auto allAsleep = [&] {
+    for (std::size_t i = 1; i < scene.size(); ++i)
+      if (index[i] && !world.asleep(*index[i])) return false;
+    return true;
+  };
+  for (std::size_t k = 0; k < steps; ++k) {
+    world.step();
+    if (params_.stopWhenAsleep && allAsleep()) break;
+  }
   std::vector<bool> out(scene.size(), false);
   for (std::size_t i = 1; i < scene.size(); ++i)
     if (index[i])

@@ -15,6 +15,9 @@ namespace loci {
 struct CausalSupportParams {
   double seconds = 1.0;
   double moveThreshold = 0.01;  // metres
+  // Speed, not part of the measurement: a run stops once every body sleeps (then
+  // nothing can move again). The tests check it against a run without.
+  bool stopWhenAsleep = true;
 };
 
 class CausalSupport {

@@ -19,7 +19,7 @@ PushOutcome Constraint::push(const TableScene& scene, std::size_t o, const Eigen
   std::vector<bool> present(scene.size(), true);
   if (removed) present[*removed] = false;
   PhysicsWorld world(worldParams);
-  const auto index = scene.addTo(world, WorldSetup{present, std::nullopt, false});
+  const auto index = scene.addTo(world, WorldSetup{present, std::nullopt, false, params_.startAsleep});
   std::vector<std::size_t> sceneOf(world.size());
   for (std::size_t i = 0; i < index.size(); ++i)
     if (index[i]) sceneOf[*index[i]] = i;

@@ -30,6 +30,9 @@ struct ConstraintParams {
   double maxSeconds = 1.5;
   double stuckSpeed = 0.02;  // m/s
   double stuckSeconds = 0.2;
+  // The settled scene starts asleep (WorldSetup::asleep): only o and what it disturbs
+  // are simulated. false: every body starts awake (the tests compare the two).
+  bool startAsleep = true;
 };
 
 struct PushOutcome {

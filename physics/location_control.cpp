@@ -30,10 +30,22 @@ Eigen::Vector3d upperHemisphereDirection(SeededRandom& rng) {
 std::vector<bool> LocationControl::trial(const TableScene& scene, std::size_t mover, const Eigen::Vector3d& d,
                                          const PhysicsWorldParams& worldParams) const {
   PhysicsWorld world(worldParams);
-  scene.addTo(world, WorldSetup{{}, mover, false});
+  scene.addTo(world, WorldSetup{{}, mover, false, params_.startAsleep});
   const double dt = worldParams.timeStep;
   const auto steps = static_cast<std::size_t>(std::max(1.0, std::round(params_.seconds / dt)));
   std::vector<std::size_t> following(scene.size(), 0);
+  // A body follows when it keeps up for `need` steps; one that has missed more than
+  // steps - need cannot, and once that holds for every body but those already
+  // following enough, the rest of the trial changes nothing.
+  const double need = params_.share * static_cast<double>(steps);
+  const auto decided = [&](std::size_t k) {
+    for (std::size_t o = 1; o < scene.size(); ++o) {
+      if (o == mover) continue;
+      const double f = static_cast<double>(following[o]), missed = static_cast<double>(k - following[o]);
+      if (f < need && missed <= static_cast<double>(steps) - need) return false;
+    }
+    return true;
+  };
   const Pose start = scene.bodies[mover].pose;
   for (std::size_t k = 1; k <= steps; ++k) {
     const double tau = static_cast<double>(k) / static_cast<double>(steps);
@@ -46,10 +58,11 @@ std::vector<bool> LocationControl::trial(const TableScene& scene, std::size_t mo
     const Eigen::Vector3d vMover = params_.distance * (minimumJerk(tau) - sPrev) / dt * d;
     for (std::size_t o = 1; o < scene.size(); ++o)
       if (o != mover && (world.velocity(o) - vMover).norm() < params_.velocityThreshold) ++following[o];
+    if (params_.stopWhenDecided && decided(k)) break;
   }
   std::vector<bool> out(scene.size(), false);
   for (std::size_t o = 1; o < scene.size(); ++o)
-    out[o] = o != mover && static_cast<double>(following[o]) >= params_.share * static_cast<double>(steps);
+    out[o] = o != mover && static_cast<double>(following[o]) >= need;
   return out;
 }
 

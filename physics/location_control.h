@@ -26,6 +26,11 @@ struct LocationControlParams {
   double seconds = 0.7;
   double velocityThreshold = 0.1;  // m/s (a quarter of the peak speed: contact jitter stays below it)
   double share = 0.9;
+  // Speed, not part of the measurement: the scene starts asleep (WorldSetup::asleep;
+  // the mover wakes what it touches) and a trial stops once every body's outcome is
+  // decided. The tests check both against a trial without them.
+  bool startAsleep = true;
+  bool stopWhenDecided = true;
 };
 
 class LocationControl {

@@ -304,6 +304,16 @@ void PhysicsWorld::keepAwake(std::size_t i) {
   impl_->bodies[i]->setActivationState(DISABLE_DEACTIVATION);
 }
 
+void PhysicsWorld::sleep(std::size_t i) {
+  LOCI_REQUIRE(i < size(), "PhysicsWorld: no such body");
+  LOCI_REQUIRE(params_.sleepSeconds > 0, "PhysicsWorld::sleep: bodies of this world never sleep (sleepSeconds 0)");
+  btRigidBody& b = *impl_->bodies[i];
+  LOCI_REQUIRE(!b.isStaticOrKinematicObject(), "PhysicsWorld::sleep: only a dynamic body sleeps");
+  b.setLinearVelocity(btVector3(0, 0, 0));
+  b.setAngularVelocity(btVector3(0, 0, 0));
+  b.forceActivationState(ISLAND_SLEEPING);
+}
+
 bool PhysicsWorld::asleep(std::size_t i) const {
   LOCI_REQUIRE(i < size(), "PhysicsWorld: no such body");
   return impl_->bodies[i]->getActivationState() == ISLAND_SLEEPING;

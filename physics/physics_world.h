@@ -92,6 +92,11 @@ class PhysicsWorld {
   void setGravity(std::size_t body, const Eigen::Vector3d& g);
   // Keeps a body awake (one that is pushed must not fall asleep).
   void keepAwake(std::size_t body);
+  // Puts a dynamic body to sleep at rest: it is not simulated until a moving body
+  // touches it (Bullet islands, or a kinematic body's contact), which then wakes it.
+  // A settled scene rebuilt asleep costs nothing where nothing disturbs it. Throws
+  // InvalidArgument for a static or kinematic body or when sleepSeconds is 0.
+  void sleep(std::size_t body);
   bool asleep(std::size_t body) const;
 
   // Contact points of the last step with their forces (impulse / time step).

@@ -158,12 +158,23 @@ std::vector<std::optional<std::size_t>> TableScene::addTo(PhysicsWorld& world, c
   LOCI_REQUIRE(setup.present.empty() || setup.present.size() == bodies.size(), "WorldSetup: present has the wrong size");
   LOCI_REQUIRE(!setup.kinematic || *setup.kinematic < bodies.size(), "WorldSetup: no such kinematic body");
   std::vector<std::optional<std::size_t>> index(bodies.size());
+  // Near an absent body: its bounding sphere within the slack of the absent one's.
+  const auto nearAbsent = [&](std::size_t i) {
+    constexpr double slack = 0.01;
+    for (std::size_t j = 0; j < bodies.size(); ++j)
+      if (!setup.present.empty() && !setup.present[j] &&
+          (bodies[i].pose.position - bodies[j].pose.position).norm() <
+              boundingRadius(bodies[i].shape) + boundingRadius(bodies[j].shape) + slack)
+        return true;
+    return false;
+  };
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     if (!setup.present.empty() && !setup.present[i]) continue;
     const SimBody& b = bodies[i];
     BodyMotion m = (b.mass > 0 && !setup.fixed) ? BodyMotion::Dynamic : BodyMotion::Static;
     if (setup.kinematic == i) m = BodyMotion::Kinematic;
     index[i] = world.add(b.shape, b.pose, b.mass, b.friction, m);
+    if (setup.asleep && m == BodyMotion::Dynamic && !nearAbsent(i)) world.sleep(*index[i]);
   }
   return index;
 }

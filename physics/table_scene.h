@@ -68,6 +68,11 @@ struct WorldSetup {
   std::vector<bool> present;             // per body; empty: all
   std::optional<std::size_t> kinematic;  // this body is moved by the caller
   bool fixed = false;                    // every body static (a thrown ball meets a frozen scene)
+  // Dynamic bodies start asleep (PhysicsWorld::sleep): a settled scene is at rest, so
+  // only what the experiment disturbs is simulated. A body whose bounding sphere comes
+  // within 1 cm of an absent body's stays awake, since the absent one may have held it
+  // (what rests on it in turn is woken by Bullet's islands once it moves).
+  bool asleep = false;
 };
 
 class TableScene {

@@ -147,5 +147,49 @@ TEST(GroundTruths, RepeatWithTheSameSeed) {
   EXPECT_EQ(SupportForce().run(s), SupportForce().run(s));
 }
 
+// A random scene of 6 objects dropped and settled (seeded).
+TableScene settledRandomScene(std::uint64_t seed) {
+  TableSceneParams p;
+  p.minObjects = p.maxObjects = 6;
+  SeededRandom rng(seed);
+  TableScene s = TableScene::randomBodies(rng, p);
+  s.settle(rng, p);
+  return s;
+}
+
+// Stopping once every outcome is decided, or once everything sleeps, is speed only:
+// the values are exactly those of the full runs.
+TEST(GroundTruths, EarlyStopsChangeNoValue) {
+  const TableScene s = settledRandomScene(5);
+  ASSERT_TRUE(s.settled);
+  LocationControlParams full;
+  full.stopWhenDecided = false;
+  full.trials = 3;
+  LocationControlParams fast = full;
+  fast.stopWhenDecided = true;
+  SeededRandom a(21), b(21);
+  EXPECT_EQ(LocationControl(fast).run(s, a), LocationControl(full).run(s, b));
+  for (const TableScene& scene : {s, stackOfTwo(), ballInCup()}) {
+    CausalSupportParams slow;
+    slow.stopWhenAsleep = false;
+    EXPECT_EQ(CausalSupport().run(scene), CausalSupport(slow).run(scene));
+  }
+}
+
+// Starting the settled scene asleep keeps the known answers (the tests above run with
+// it); without it every body starts awake, and the answers are the same.
+TEST(GroundTruths, AwakeStartGivesTheSameKnownAnswers) {
+  ConstraintParams awake;
+  awake.startAsleep = false;
+  SeededRandom rng(3);
+  const TruthMatrix c = Constraint(awake).run(ballInCup(), rng);
+  EXPECT_GE(c(2, 1), 0.8);
+  LocationControlParams lawake;
+  lawake.startAsleep = false;
+  const LocationControl loc(lawake);
+  EXPECT_TRUE(loc.trial(ballInCup(), 1, Eigen::Vector3d::UnitZ(), {})[2]);
+  EXPECT_FALSE(loc.trial(ballInCup(), 1, Eigen::Vector3d::UnitX(), {})[2]);
+}
+
 }  // namespace
 }  // namespace loci
