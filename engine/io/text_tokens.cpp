@@ -48,12 +48,7 @@ void TextTokens::skipSpace() {
   const std::size_t n = text_.size();
   while (pos_ < n) {
     const char c = text_[pos_];
-    if (c == ' ') {  // the common case first: runs of blanks between numbers
-      const char* s = text_.data();
-      std::size_t p = pos_ + 1;
-      while (p < n && s[p] == ' ') ++p;
-      pos_ = p;
-    } else if (c == '\n') {
+    if (c == '\n') {
       ++line_;
       lineStart_ = static_cast<std::ptrdiff_t>(++pos_);
     } else if (isSpace(c)) {
