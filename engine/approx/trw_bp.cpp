@@ -4,12 +4,14 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <ostream>
 #include <utility>
 
 #include "engine/base/error.h"
 #include "engine/base/seeded_random.h"
 #include "engine/base/stopwatch.h"
+#include "engine/graph/hidden_variable_encoding.h"
 
 namespace loci {
 
@@ -61,11 +63,20 @@ TreeReweightedBP::TreeReweightedBP(const FactorGraph& g, const Evidence& e, Para
   LOCI_REQUIRE(p_.damping >= 0.0 && p_.damping < 1.0, "trw: damping must be in [0, 1)");
   LOCI_REQUIRE(p_.tolerance > 0.0, "trw: the tolerance must be positive");
   LOCI_REQUIRE(p_.spanningTrees >= 1, "trw: at least one spanning tree is needed for the edge appearance probabilities");
-  if (e.empty()) {
-    buildPairwise(g);
-  } else {
-    buildPairwise(condition(g, e));
+  // Factors of arity > 2 become hidden variables (hidden_variable_encoding.h): the
+  // encoding has the same Z and marginals, so its TRW bound bounds g's log Z.
+  zeroReason_ = zeroProbabilityReason(g, e);
+  std::optional<HiddenVariableEncoding> encoded;
+  try {
+    encoded.emplace(e.empty() ? g : condition(g, e));
+  } catch (const InconsistentEvidence& x) {
+    inconsistent(x.what());
   }
+  const HiddenVariableEncoding& enc = *encoded;
+  original_ = enc.numOriginalVariables();
+  for (VarId h = static_cast<VarId>(original_); h < enc.graph().numVariables(); ++h)
+    names_.push_back(enc.graph().variable(h).name());
+  buildPairwise(enc.graph());
   sampleAppearance();
 }
 
@@ -96,8 +107,8 @@ void TreeReweightedBP::buildPairwise(const FactorGraph& gc) {
       for (std::size_t xu = 0; xu < card_[u]; ++xu)
         for (std::size_t xv = 0; xv < card_[v]; ++xv) t[xu * card_[v] + xv] += f[xu * su + xv * sv];
     } else {
-      throw InvalidArgument("trw: factor " + std::to_string(a) + " has arity " + std::to_string(f.arity()) +
-                            "; tree-reweighted BP takes pairwise models (factors of arity <= 2) only");
+      throw InvalidArgument("trw: factor " + std::to_string(a) + " of the encoding has arity " +
+                            std::to_string(f.arity()) + " (the hidden-variable encoding is pairwise)");
     }
   }
   slots_.assign(n, {});
@@ -131,6 +142,9 @@ void TreeReweightedBP::sampleAppearance() {
   auto addTree = [&](std::uint32_t first) {
     std::iota(order.begin(), order.end(), 0u);
     rng.shuffle(order);
+    // Consistency edges (a hidden end, v >= original_) first: a tree holding all of a
+    // hidden variable's edges treats its factor exactly (see the header).
+    std::stable_partition(order.begin(), order.end(), [&](std::uint32_t k) { return edges_[k].v >= original_; });
     Forest forest(card_.size());
     if (first < m && forest.join(edges_[first].u, edges_[first].v)) ++count[first];
     for (std::uint32_t k : order)
@@ -172,14 +186,14 @@ double TreeReweightedBP::updateMessage(std::uint32_t e, bool intoU) {
   }
   double* m = msg_.data() + (intoU ? msgU_[e] : msgV_[e]);
   double z = logSumExp(out_.data(), ct);
-  if (z == kNegInf) inconsistent("the message into " + names_[to]);
+  if (z == kNegInf) inconsistent("the message into " + names_[to] + " is zero");
   for (double& x : out_) x -= z;
   if (p_.damping > 0.0) {
     for (std::size_t x = 0; x < ct; ++x)
       out_[x] = (out_[x] == kNegInf || m[x] == kNegInf) ? kNegInf
                                                          : (1.0 - p_.damping) * out_[x] + p_.damping * m[x];
     z = logSumExp(out_.data(), ct);
-    if (z == kNegInf) inconsistent("the message into " + names_[to]);
+    if (z == kNegInf) inconsistent("the message into " + names_[to] + " is zero");
     for (double& x : out_) x -= z;
   }
   double diff = 0.0;
@@ -202,7 +216,7 @@ InferenceResult TreeReweightedBP::run() {
   InferenceResult r;
   r.method = "trw";
   r.stop = StopReason::IterationLimit;
-  if (logConstant_ == kNegInf) inconsistent("a constant factor of zero");
+  if (logConstant_ == kNegInf) inconsistent("a constant factor is zero");
   if (edges_.empty()) {
     r.stop = StopReason::Converged;
   }
@@ -232,7 +246,7 @@ double TreeReweightedBP::logBelief(VarId v, std::vector<double>& out) const {
     for (std::size_t x = 0; x < c; ++x) out[x] = m[x] == kNegInf ? kNegInf : out[x] + edges_[s.edge].rho * m[x];
   }
   const double z = logSumExp(out.data(), c);
-  if (z == kNegInf) inconsistent("the belief of " + names_[v]);
+  if (z == kNegInf) inconsistent("the belief of " + names_[v] + " is zero");
   for (double& x : out) x -= z;
   return z;
 }
@@ -242,7 +256,7 @@ void TreeReweightedBP::fillResult(InferenceResult& r) const {
   const std::size_t n = card_.size();
   double logZ = logConstant_;
   std::vector<double> lb, cu, cv, pair;
-  r.marginals.resize(n);
+  r.marginals.resize(original_);  // the hidden variables' beliefs are not reported
   for (VarId v = 0; v < n; ++v) {
     logBelief(v, lb);
     double h = 0.0, mean = 0.0;
@@ -250,6 +264,7 @@ void TreeReweightedBP::fillResult(InferenceResult& r) const {
     double rhoSum = 0.0;
     for (const Slot& s : slots_[v]) rhoSum += edges_[s.edge].rho;
     logZ += mean + (1.0 - rhoSum) * h;
+    if (v >= original_) continue;
     r.marginals[v].resize(card_[v]);
     for (std::size_t x = 0; x < card_[v]; ++x) r.marginals[v][x] = std::exp(lb[x]);
   }
@@ -267,7 +282,7 @@ void TreeReweightedBP::fillResult(InferenceResult& r) const {
                                                                                         : th / ed.rho + cu[xu] + cv[xv];
       }
     const double z = logSumExp(pair.data(), pair.size());
-    if (z == kNegInf) inconsistent("the pair belief of " + names_[ed.u] + ", " + names_[ed.v]);
+    if (z == kNegInf) inconsistent("the pair belief of " + names_[ed.u] + ", " + names_[ed.v] + " is zero");
     for (double& x : pair) x -= z;
     double h = 0.0, mean = 0.0;
     entropyAndMean(pair.data(), t, pair.size(), h, mean);
@@ -277,11 +292,11 @@ void TreeReweightedBP::fillResult(InferenceResult& r) const {
 }
 
 void TreeReweightedBP::inconsistent(const std::string& where) const {
-  throw InconsistentEvidence("trw: " + where + " is zero everywhere: the evidence (or the model) has probability zero");
+  throw InconsistentEvidence("trw: " + where + ": " + zeroReason_);
 }
 
 void TreeReweightedBP::print(std::ostream& os) const {
-  os << "TreeReweightedBP: " << card_.size() << " variables, " << edges_.size() << " edges, damping " << p_.damping
+  os << "TreeReweightedBP: " << original_ << " variables (" << card_.size() - original_ << " hidden), " << edges_.size() << " edges, damping " << p_.damping
      << ", tolerance " << p_.tolerance << ", " << p_.spanningTrees << " spanning trees\n";
   for (const Edge& e : edges_)
     os << "  " << names_[e.u] << " -- " << names_[e.v] << "  rho " << e.rho << "\n";

@@ -1,10 +1,15 @@
-// Tree-reweighted belief propagation (Wainwright, Jaakkola, Willsky 2005) on a pairwise
-// factor graph: convergent-in-practice marginals and an upper bound on log Z.
+// Tree-reweighted belief propagation (Wainwright, Jaakkola, Willsky 2005) on any factor
+// graph: convergent-in-practice marginals and an upper bound on log Z.
 //
-// The model is first put in pairwise form: psi_i = product of i's unary factors (and
-// the evidence, through condition()), theta_e = log of the product of every factor on
-// the pair e = {u, v}; constants go to log Z. Factors of arity > 2 are refused
-// (InvalidArgument).
+// The model is first put in pairwise form. The evidence is applied (condition()), then
+// each factor of arity > 2 becomes a hidden variable over its table's nonzero entries,
+// joined to each of its variables by a 0/1 consistency edge (HiddenVariableEncoding,
+// engine/graph/hidden_variable_encoding.h): an exactly equivalent pairwise model, so
+// the bound below, valid for it, bounds the original log Z. Then psi_i = product of
+// i's unary factors (a hidden variable's: its factor's nonzero entries), theta_e = log
+// of the product of every factor on the pair e = {u, v}; constants go to log Z. The
+// variables, edges and rho below are the encoding's (hidden variables after the
+// original ones); the results hold the original variables only.
 //
 // Edge appearance probabilities rho_e: the share of Params::spanningTrees random
 // spanning forests that hold e, each the minimum spanning forest under i.i.d. uniform
@@ -36,9 +41,11 @@
 // bound on log Z (exact on forests). A run that stopped for a limit reports the value at
 // its last iterate, which need not bound log Z: check InferenceResult::stop.
 //
-// Results: method "trw", marginals b_i, logZ as above, no factor marginals, stop
+// Results: method "trw", marginals b_i of the original variables, logZ as above (the
+// hidden variables' terms included), no factor marginals, stop
 // (Converged, IterationLimit, TimeLimit), iterations (passes), updates (messages),
-// maxDiff. An all-zero message or belief throws InconsistentEvidence.
+// maxDiff. An all-zero message, belief or factor throws InconsistentEvidence naming the
+// evidence.
 #pragma once
 
 #include <cstddef>
@@ -67,14 +74,16 @@ class TreeReweightedBP {
  public:
   using Params = TreeReweightedBPParams;
 
-  // An edge of the pairwise form: the pair u < v and its appearance probability.
+  // An edge of the pairwise form (the encoding's variables): the pair u < v and its
+  // appearance probability.
   struct Edge {
     VarId u = 0, v = 0;
     double rho = 1.0;
   };
 
   // Builds the pairwise form of g given e and the appearance probabilities. Throws
-  // InvalidArgument for bad parameters or a factor of arity > 2.
+  // InvalidArgument for bad parameters, InconsistentEvidence for a factor that is zero
+  // everywhere (after the evidence).
   TreeReweightedBP(const FactorGraph& g, const Evidence& e = {}, Params p = {});
 
   // Runs to convergence or a limit, from the current messages (uniform at first).
@@ -102,7 +111,8 @@ class TreeReweightedBP {
   double logBelief(VarId v, std::vector<double>& out) const;  // normalised; returns the LSE
   [[noreturn]] void inconsistent(const std::string& where) const;
 
-  std::vector<std::string> names_;  // of the variables, for messages
+  std::vector<std::string> names_;  // of the encoding's variables, for messages
+  std::size_t original_ = 0;        // variables of the model; the rest are hidden
   Params p_;
   std::vector<std::size_t> card_;
   std::vector<std::size_t> psiOff_;  // log psi_v at psiOff_[v]
@@ -114,6 +124,7 @@ class TreeReweightedBP {
   std::vector<double> msg_;
   std::vector<std::vector<Slot>> slots_;  // per variable
   double logConstant_ = 0.0;              // constant factors
+  std::string zeroReason_;                // for InconsistentEvidence: names the evidence
   mutable std::vector<double> cav_, out_, terms_;
 };
 

@@ -99,6 +99,37 @@ TEST_F(InferCommand, TreeReweightedAndGibbsThroughTheCli) {
   EXPECT_NE(testing::runCommand(testing::cli() + " infer " + uai + " --method gibbs --map").exitCode, 0);
 }
 
+// TRW on factors of arity 3 (through the hidden-variable encoding): exact on a tree of
+// factors, an upper bound on a loopy model, and Z = 0 evidence reported.
+TEST_F(InferCommand, TreeReweightedOnFactorsOfArityThree) {
+  testing::RandomModels rm(12);
+  const std::string tree = (dir_ / "tree3.uai").string(), loopy = (dir_ / "loopy3.uai").string();
+  UaiFormat::writeFile(tree, rm.factorTree(3, 3));
+  UaiFormat::writeFile(loopy, rm.dense(6, 6, 3));
+  for (const std::string& uai : {tree, loopy}) {
+    const FactorGraph back = UaiFormat::read(uai).graph;
+    const InferenceResult exact = BruteForce().run(back, Evidence{});
+    const auto r = testing::runCommand(testing::cli() + " infer " + uai + " --method trw --tol 1e-12 --json");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    ASSERT_TRUE(j["log_z_is_upper_bound"].get<bool>()) << uai;
+    EXPECT_GE(j["log_z"].get<double>(), *exact.logZ - 1e-9) << uai;
+    ASSERT_EQ(j["marginals"].size(), back.numVariables());
+    if (uai == tree) {
+      EXPECT_NEAR(j["log_z"].get<double>(), *exact.logZ, 1e-7);
+      for (VarId v = 0; v < back.numVariables(); ++v)
+        for (std::size_t s = 0; s < back.variable(v).card(); ++s)
+          EXPECT_NEAR(j["marginals"][back.variable(v).name()][s].get<double>(), exact.marginals[v][s], 1e-7);
+    }
+  }
+  // x0 = 0 is the only state the arity-3 factor allows.
+  const std::string hard = write("hard3.uai", "MARKOV\n3\n2 2 2\n1\n3 0 1 2\n8\n1 1 1 1 0 0 0 0\n");
+  const auto r = testing::runCommand(testing::cli() + " infer " + hard + " --evidence 0=1 --method trw");
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("loci: error: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("0=1"), std::string::npos) << r.err;
+}
+
 TEST_F(InferCommand, ReadsFgFilesByLabel) {
   testing::RandomModels rm(8);
   const FactorGraph g = rm.tree(5);
@@ -149,7 +180,7 @@ TEST_F(InferCommand, MalformedFileNamesFileAndLine) {
 TEST_F(InferCommand, InconsistentEvidenceIsReported) {
   const std::string uai = write("hard.uai", "MARKOV\n1\n2\n1\n1 0\n2\n1 0\n");
   const std::string evid = write("hard.uai.evid", "1 0 1\n");
-  for (const std::string method : {"jt", "bp"}) {
+  for (const std::string method : {"jt", "bp", "trw"}) {
     const auto r = testing::runCommand(testing::cli() + " infer " + uai + " --evidence " + evid + " --method " + method);
     EXPECT_EQ(r.exitCode, 1) << method;
     EXPECT_NE(r.err.find("0=1"), std::string::npos) << method << ": " << r.err;

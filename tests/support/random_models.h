@@ -1,5 +1,6 @@
-// Seeded random factor graphs for cross-checking inference: chains, trees, grids and
-// small dense graphs, with mixed cardinalities and optional hard zeros.
+// Seeded random factor graphs for cross-checking inference: chains, trees, trees of
+// factors of any arity, grids and small dense graphs, with mixed cardinalities and
+// optional hard zeros.
 #pragma once
 
 #include <algorithm>
@@ -44,6 +45,21 @@ class RandomModels {
         if (c + 1 < cols) addFactor(g, {v, v + 1});
         if (r + 1 < rows) addFactor(g, {v, static_cast<VarId>(v + cols)});
       }
+    addUnaries(g);
+    return g;
+  }
+  // A tree of `factors` factors of arity `arity` (>= 2): each after the first shares one
+  // variable of the ones before and brings arity - 1 new ones, so the variable-factor
+  // graph has no cycle.
+  FactorGraph factorTree(std::size_t factors, std::size_t arity) {
+    FactorGraph g = variables(1 + factors * (arity - 1));
+    VarId next = 1;
+    for (std::size_t k = 0; k < factors; ++k) {
+      std::vector<VarId> vars{static_cast<VarId>(uniform(0, next - 1))};
+      for (std::size_t j = 1; j < arity; ++j) vars.push_back(next++);
+      std::shuffle(vars.begin(), vars.end(), rng_);
+      addFactor(g, vars);
+    }
     addUnaries(g);
     return g;
   }
