@@ -50,6 +50,19 @@ std::optional<BPFallback> parseBPFallback(const std::string& name) {
   return std::nullopt;
 }
 
+namespace {
+
+// Whether a and b have their zeros at the same entries (the spaces may differ).
+bool sameZeros(const Factor& a, const Factor& b) {
+  if (a.size() != b.size()) return false;
+  auto zero = [](const Factor& f, std::size_t i) { return f.space() == Space::Log ? f[i] == kNegInf : f[i] == 0.0; };
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (zero(a, i) != zero(b, i)) return false;
+  return true;
+}
+
+}  // namespace
+
 LoopyBP::LoopyBP(FactorGraph g, Params p) : LoopyBP(std::move(g), Evidence{}, p) {}
 
 LoopyBP::LoopyBP(FactorGraph g, const Evidence& e, Params p)
@@ -107,6 +120,7 @@ void LoopyBP::makeWork(Work& w) const {
 }
 
 void LoopyBP::setFactor(std::size_t i, Factor f) {
+  domainsValid_ = domainsValid_ && sameZeros(g_.factor(i), f);
   g_.setFactor(i, std::move(f));
   loadFactor(i);
   if (L_.role[i] == FactorRole::Unary) {
@@ -121,6 +135,7 @@ void LoopyBP::setFactor(std::size_t i, Factor f) {
 void LoopyBP::setEvidence(const Evidence& e) {
   e.validate(g_);
   e_ = e;
+  domainsValid_ = false;
   dropLocalState();
   for (VarId v = 0; v < L_.numVariables(); ++v) loadPsi(v);
 }
@@ -333,6 +348,11 @@ InferenceResult LoopyBP::runImpl() {
   r.maxDiff = s.maxDiff;
   r.stages = std::move(stages);
   beliefs<Log, Max>(r);
+  if (ArcConsistency::anyZero(r.marginals)) {
+    if (!domainsValid_) domains_ = ArcConsistency::run(e_.empty() ? g_ : condition(g_, e_));
+    domainsValid_ = true;
+    r.underflow = ArcConsistency::keptZeros(domains_, r.marginals);
+  }
   resValid_ = local;
   beliefsValid_ = !p_.factorBeliefs;
   dirty_.clear();

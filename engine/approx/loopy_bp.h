@@ -86,7 +86,17 @@
 // positive support in every message, damped or not; warm starts reset zeros.) In
 // linear mode a product that runs towards underflow is rescaled or redone with log
 // arithmetic, so no NaN arises; only an entry below ~1e-308 of its own normalised
-// message can still round to zero there, and logDomain avoids even that.
+// message can still round to zero there; logDomain avoids that in the messages.
+// Underflow: BP's belief of a state that no hard zero rules out is positive in exact
+// arithmetic, but on some loopy models it shrinks by a constant factor every pass
+// (seeds 7019 and 9663 of tests/engine/test_inference_robustness.cpp: about 1e-83
+// after 30 passes, 1e-253 after 100) and falls below the smallest double, in either
+// domain (log domain: when the belief is made linear). Such zeros are listed in InferenceResult::underflow: the zero
+// marginals at states that arc consistency (engine/graph/arc_consistency.h) keeps;
+// its domains are computed when a marginal is 0 and kept until the evidence or the
+// zeros of a factor change.
+// Every other zero is a hard zero (BP's zeros in exact arithmetic are exactly the
+// states arc consistency removes, once the zeros have propagated).
 //
 // Incremental use: the object keeps its messages. After setFactor (same scope),
 // setEvidence or setParams, run() starts from the previous messages (warm start);
@@ -112,6 +122,7 @@
 
 #include "engine/approx/bp_layout.h"
 #include "engine/base/seeded_random.h"
+#include "engine/graph/arc_consistency.h"
 #include "engine/graph/evidence.h"
 #include "engine/graph/factor_graph.h"
 #include "engine/graph/inference_result.h"
@@ -289,6 +300,10 @@ class LoopyBP {
   std::vector<double> varTerm_, factorTerm_;
   bool beliefsValid_ = false;
   bool detectOscillation_ = false;  // passLoop gives up an oscillating stage
+  // Arc consistency's domains, for InferenceResult::underflow; kept while the zero
+  // pattern of the factors and the evidence stays (a unary update keeps it).
+  std::optional<ArcConsistency::Domains> domains_;
+  bool domainsValid_ = false;
 };
 
 }  // namespace loci

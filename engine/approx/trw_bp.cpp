@@ -11,6 +11,7 @@
 #include "engine/base/error.h"
 #include "engine/base/seeded_random.h"
 #include "engine/base/stopwatch.h"
+#include "engine/graph/arc_consistency.h"
 #include "engine/graph/hidden_variable_encoding.h"
 
 namespace loci {
@@ -72,11 +73,11 @@ TreeReweightedBP::TreeReweightedBP(const FactorGraph& g, const Evidence& e, Para
   } catch (const InconsistentEvidence& x) {
     inconsistent(x.what());
   }
-  const HiddenVariableEncoding& enc = *encoded;
-  original_ = enc.numOriginalVariables();
-  for (VarId h = static_cast<VarId>(original_); h < enc.graph().numVariables(); ++h)
-    names_.push_back(enc.graph().variable(h).name());
-  buildPairwise(enc.graph());
+  encoded_ = encoded->graph();
+  original_ = encoded->numOriginalVariables();
+  for (VarId h = static_cast<VarId>(original_); h < encoded_.numVariables(); ++h)
+    names_.push_back(encoded_.variable(h).name());
+  buildPairwise(encoded_);
   sampleAppearance();
 }
 
@@ -234,6 +235,8 @@ InferenceResult TreeReweightedBP::run() {
     }
   }
   fillResult(r);
+  // Arc consistency on the encoding is generalised arc consistency on the model.
+  if (ArcConsistency::anyZero(r.marginals)) r.underflow = ArcConsistency::keptZeros(ArcConsistency::run(encoded_), r.marginals);
   r.seconds = clock.seconds();
   return r;
 }

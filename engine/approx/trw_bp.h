@@ -42,7 +42,8 @@
 // its last iterate, which need not bound log Z: check InferenceResult::stop.
 //
 // Results: method "trw", marginals b_i of the original variables, logZ as above (the
-// hidden variables' terms included), no factor marginals, stop
+// hidden variables' terms included), underflow (zeros that arc consistency does not
+// explain), no factor marginals, stop
 // (Converged, IterationLimit, TimeLimit), iterations (passes), updates (messages),
 // maxDiff. An all-zero message, belief or factor throws InconsistentEvidence naming the
 // evidence.
@@ -113,6 +114,7 @@ class TreeReweightedBP {
 
   std::vector<std::string> names_;  // of the encoding's variables, for messages
   std::size_t original_ = 0;        // variables of the model; the rest are hidden
+  FactorGraph encoded_;             // the pairwise encoding, for InferenceResult::underflow
   Params p_;
   std::vector<std::size_t> card_;
   std::vector<std::size_t> psiOff_;  // log psi_v at psiOff_[v]

@@ -152,4 +152,21 @@ std::optional<Evidence> ArcConsistency::forcedStates(const FactorGraph& g) {
   return e;
 }
 
+bool ArcConsistency::anyZero(const std::vector<std::vector<double>>& marginals) {
+  for (const auto& m : marginals)
+    for (double p : m)
+      if (p == 0.0) return true;
+  return false;
+}
+
+std::vector<std::pair<VarId, std::size_t>> ArcConsistency::keptZeros(const std::optional<Domains>& domains,
+                                                                     const std::vector<std::vector<double>>& marginals) {
+  std::vector<std::pair<VarId, std::size_t>> out;
+  if (!domains) return out;
+  for (VarId v = 0; v < marginals.size() && v < domains->size(); ++v)
+    for (std::size_t s = 0; s < marginals[v].size(); ++s)
+      if (marginals[v][s] == 0.0 && (*domains)[v][s]) out.emplace_back(v, s);
+  return out;
+}
+
 }  // namespace loci

@@ -13,6 +13,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "engine/graph/evidence.h"
@@ -28,6 +29,13 @@ class ArcConsistency {
   static std::optional<Domains> run(const FactorGraph& g);
   // Clamps for every variable whose domain is a single state (nullopt: Z = 0).
   static std::optional<Evidence> forcedStates(const FactorGraph& g);
+  // Whether some entry of `marginals` is exactly 0 (if none, keptZeros is empty).
+  static bool anyZero(const std::vector<std::vector<double>>& marginals);
+  // The entries of `marginals` (per VarId) that are exactly 0 at a state `domains` (a
+  // result of run()) keeps: zeros that no hard zero explains (underflow of an
+  // approximate belief), in VarId and state order. None when domains is nullopt (Z = 0).
+  static std::vector<std::pair<VarId, std::size_t>> keptZeros(const std::optional<Domains>& domains,
+                                                              const std::vector<std::vector<double>>& marginals);
 };
 
 }  // namespace loci

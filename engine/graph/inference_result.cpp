@@ -50,6 +50,15 @@ void InferenceResult::print(std::ostream& os, const FactorGraph* g) const {
       os << "   map: " << (var ? var->states()[map->assignment[v]] : std::to_string(map->assignment[v]));
     os << "\n";
   }
+  if (!underflow.empty()) {
+    os << "underflow: " << underflow.size() << " marginal(s) shown as 0 are positive beliefs below the smallest double"
+       << " (no hard zero rules them out):";
+    for (const auto& [v, s] : underflow) {
+      const Variable* var = g && v < g->numVariables() ? &g->variable(v) : nullptr;
+      os << " " << (var ? var->name() + "=" + var->states()[s] : std::to_string(v) + "=" + std::to_string(s));
+    }
+    os << "\n";
+  }
   os.flags(flags);
   os.precision(prec);
 }

@@ -5,6 +5,7 @@
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/graph/factor.h"
@@ -51,6 +52,11 @@ struct InferenceResult {
   double maxDiff = 0.0;  // final largest message change (0 for exact methods)
   double seconds = 0.0;
   std::vector<RunStage> stages;  // in order; empty when the method ran as one stage
+  // The states (variable, state) whose marginal is exactly 0 although arc consistency
+  // keeps them: no hard zero rules them out, so the method's belief there is positive
+  // in exact arithmetic and only fell below the smallest double (loopy BP and TRW fill
+  // it, docs/approximate-inference.md). A zero marginal not listed is a hard zero.
+  std::vector<std::pair<VarId, std::size_t>> underflow;
 
   bool converged() const { return stop == StopReason::Exact || stop == StopReason::Converged; }
   // A readable table; names come from g when given.

@@ -36,8 +36,13 @@ nlohmann::ordered_json mapScalars(const MapResult& m) {
   return j;
 }
 
-nlohmann::ordered_json summary(const InferenceResult& r) {
+nlohmann::ordered_json summary(const InferenceResult& r, const FactorGraph& g) {
   nlohmann::ordered_json j;
+  if (!r.underflow.empty()) {
+    nlohmann::ordered_json u = nlohmann::ordered_json::object();
+    for (const auto& [v, s] : r.underflow) u[g.variable(v).name()].push_back(s);
+    j["underflow"] = std::move(u);
+  }
   j["converged"] = r.converged();
   j["stop_reason"] = toString(r.stop);
   j["iterations"] = r.iterations;
@@ -153,7 +158,7 @@ nlohmann::ordered_json resultToJson(const InferenceResult& r, const FactorGraph&
     const nlohmann::ordered_json scalars = mapScalars(*r.map);
     for (const auto& [k, v] : scalars.items()) j[k] = v;
   }
-  const nlohmann::ordered_json rest = summary(r);
+  const nlohmann::ordered_json rest = summary(r, g);
   for (const auto& [k, v] : rest.items()) j[k] = v;
   return j;
 }
@@ -168,7 +173,7 @@ void writeResultJson(std::ostream& os, const InferenceResult& r, const FactorGra
     writeObject(os, "map", g, ids, MapItem{*r.map});
     writeMembers(os, mapScalars(*r.map));
   }
-  nlohmann::ordered_json rest = summary(r);
+  nlohmann::ordered_json rest = summary(r, g);
   if (tail) {
     const nlohmann::ordered_json more = tail();
     for (const auto& [k, v] : more.items()) rest[k] = v;

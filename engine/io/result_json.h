@@ -1,7 +1,8 @@
 // The JSON form of an inference result, shared by `loci infer` and `loci query`:
 // { "method", "log_z" (natural log or null), "marginals": {name: [p...]},
 //   "map": {name: state index} (when present), "map_log_probability", "map_feasible",
-//   "converged", "stop_reason", "iterations", "max_diff", "updates" (when counted),
+//   "underflow": {name: [state index...]} (when any: zero marginals that are positive
+//   beliefs below the smallest double, InferenceResult::underflow), "converged", "stop_reason", "iterations", "max_diff", "updates" (when counted),
 //   "stages" (when several), "seconds" }, variables in VarId order.
 #pragma once
 

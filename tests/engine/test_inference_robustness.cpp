@@ -9,16 +9,24 @@
 //  - where Z > 0: the junction tree agrees with brute force (marginals, log Z, MAP
 //    score), BP on a tree as well (its zeros true zeros), every MAP reported
 //    feasible has a finite score no better than the optimum, and Gibbs samples have
-//    positive probability. (Loopy BP's zeros should be true zeros as well; the few
-//    false ones it gives are counted and printed, see checkLoopyBP.)
+//    positive probability;
+//  - loopy BP's zeros (sum- and max-product, every schedule and domain): a zero not
+//    listed in InferenceResult::underflow is a hard zero, and those are exactly the
+//    states arc consistency removes (so they are true zeros); a listed one is a zero
+//    marginal at a state arc consistency keeps (a positive belief that underflowed).
+//    Every zero at a state of positive probability must be listed; on a few dense
+//    loopy models (seeds 5095, 7019, 9663 of the first 10,000) BP's belief there
+//    shrinks every pass until it underflows, and those models are counted and printed.
 // The number of models is LOCI_ROBUSTNESS_MODELS (default 10,000, the count:
 // about 5 s of CPU in a Release build); a longer run is
 // `LOCI_ROBUSTNESS_MODELS=100000 ctest -R InferenceRobustness`.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +36,7 @@
 #include "engine/base/error.h"
 #include "engine/exact/brute_force.h"
 #include "engine/exact/junction_tree.h"
+#include "engine/graph/arc_consistency.h"
 #include "tests/support/random_models.h"
 
 namespace loci {
@@ -105,11 +114,35 @@ bool runsOrRefuses(Run method, InferenceResult& out) {
 }
 
 struct Tally {
-  std::size_t models = 0, inconsistent = 0, loopyMissed = 0, gibbsNoStart = 0, falseZeros = 0;
-  std::vector<std::string> falseZeroModels;
+  std::size_t models = 0, inconsistent = 0, loopyMissed = 0, gibbsNoStart = 0, underflowZeros = 0;
+  std::vector<std::string> underflowModels;
 };
 
-void checkLoopyBP(const Case& c, const InferenceResult* exact, Tally& tally) {
+// BP's zeros against arc consistency's domains (see the top): hard zeros exactly the
+// removed states, every other zero flagged as underflow, no unflagged false zero.
+void checkZeros(const InferenceResult& r, const InferenceResult& exact, const ArcConsistency::Domains& domains,
+                const std::string& what, const Case& c, Tally& tally) {
+  for (VarId v = 0; v < r.marginals.size(); ++v)
+    for (std::size_t x = 0; x < r.marginals[v].size(); ++x) {
+      const bool zero = r.marginals[v][x] == 0.0;
+      const bool listed = std::find(r.underflow.begin(), r.underflow.end(), std::pair{v, x}) != r.underflow.end();
+      ASSERT_EQ(listed, zero && domains[v][x]) << what << ": variable " << v << " state " << x;
+      if (!domains[v][x]) {
+        ASSERT_TRUE(zero) << what << ": arc consistency removes variable " << v << " state " << x << ", BP does not";
+      }
+      if (zero && !listed) {
+        ASSERT_EQ(exact.marginals[v][x], 0.0) << what << ": a hard zero of positive probability";
+      }
+      if (zero && exact.marginals[v][x] > 0.0) {
+        ASSERT_TRUE(listed) << what << ": a false zero at variable " << v << " not flagged";
+        EXPECT_FALSE(c.tree) << what << ": BP underflowed on a tree";
+        ++tally.underflowZeros;
+        if (tally.underflowModels.empty() || tally.underflowModels.back() != c.name) tally.underflowModels.push_back(c.name);
+      }
+    }
+}
+
+void checkLoopyBP(const Case& c, const InferenceResult* exact, const ArcConsistency::Domains* domains, Tally& tally) {
   for (BPSemiring sr : {BPSemiring::SumProduct, BPSemiring::MaxProduct})
     for (BPSchedule s : {BPSchedule::Parallel, BPSchedule::Sequential, BPSchedule::Random, BPSchedule::Residual})
       for (bool log : {false, true}) {
@@ -133,17 +166,8 @@ void checkLoopyBP(const Case& c, const InferenceResult* exact, Tally& tally) {
         }
         ASSERT_TRUE(ran) << what << ": InconsistentEvidence although Z > 0";
         expectFinite(r, what);
-        for (VarId v = 0; v < c.graph.numVariables(); ++v)
-          for (std::size_t x = 0; x < r.marginals[v].size(); ++x)
-            if (r.marginals[v][x] == 0.0 && sr == BPSemiring::SumProduct && exact->marginals[v][x] > 0.0) {
-              // Known defect, left to the BP code's owner: on a few dense loopy models
-              // (seeds 7019, 9663) every schedule and domain gives a zero marginal to a
-              // state of positive probability. Counted and printed; asserted on trees.
-              EXPECT_FALSE(c.tree) << what << ": a false zero at variable " << v;
-              ++tally.falseZeros;
-              if (tally.falseZeroModels.empty() || tally.falseZeroModels.back() != c.name)
-                tally.falseZeroModels.push_back(c.name);
-            }
+        checkZeros(r, *exact, *domains, what, c, tally);
+        if (::testing::Test::HasFatalFailure()) return;
         if (sr == BPSemiring::SumProduct && c.tree && r.converged()) {
           EXPECT_LE(maxMarginalDiff(r.marginals, exact->marginals), 1e-6) << what;
           EXPECT_NEAR(*r.logZ, *exact->logZ, 1e-6) << what;
@@ -208,7 +232,12 @@ void checkModel(const Case& c, Tally& tally) {
   } else {
     ++tally.inconsistent;
   }
-  checkLoopyBP(c, consistent ? &brute : nullptr, tally);
+  std::optional<ArcConsistency::Domains> domains;
+  if (consistent) {
+    domains = ArcConsistency::run(condition(c.graph, c.evidence));
+    ASSERT_TRUE(domains) << c.name << ": arc consistency proves Z = 0 although Z > 0";
+  }
+  checkLoopyBP(c, consistent ? &brute : nullptr, domains ? &*domains : nullptr, tally);
   checkSearchAndSampling(c, consistent ? &brute : nullptr, tally);
 }
 
@@ -222,8 +251,9 @@ TEST(InferenceRobustness, RandomModelsWithHardZerosEveryMethod) {
   RecordProperty("models", std::to_string(tally.models));
   std::cout << tally.models << " models, " << tally.inconsistent << " with Z = 0 (loopy sum-product BP missed "
             << tally.loopyMissed << " of the runs on them); Gibbs found no start on " << tally.gibbsNoStart
-            << " models with Z > 0; loopy BP gave " << tally.falseZeros << " false zeros, on:\n";
-  for (const std::string& m : tally.falseZeroModels) std::cout << "  " << m << "\n";
+            << " models with Z > 0; loopy BP's beliefs underflowed to 0 at " << tally.underflowZeros
+            << " states of positive probability (all flagged), on:\n";
+  for (const std::string& m : tally.underflowModels) std::cout << "  " << m << "\n";
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 // The streamed JSON writer prints what resultToJson(...).dump(2) prints, for results
-// with and without MAP, stages, infinities and a variable subset.
+// with and without MAP, stages, infinities, underflowed zeros and a variable subset.
 #include "engine/io/result_json.h"
 
 #include <gtest/gtest.h>
@@ -45,6 +45,13 @@ TEST(ResultJson, StreamedTextEqualsTheDocument) {
   }));
   EXPECT_EQ(j.back(), (nlohmann::ordered_json{{"read", 0.5}}));
   EXPECT_EQ(j["marginals"].begin().key(), g.variable(5).name());
+  EXPECT_FALSE(j.contains("underflow"));
+  // Underflowed zeros, by variable name, with their states.
+  r.marginals[3] = {0.0, 1.0};
+  r.underflow = {{2, 1}, {3, 0}};
+  EXPECT_EQ(streamed(r, g), resultToJson(r, g).dump(2) + "\n");
+  const auto u = nlohmann::ordered_json::parse(streamed(r, g))["underflow"];
+  EXPECT_EQ(u, (nlohmann::ordered_json{{g.variable(2).name(), {1}}, {g.variable(3).name(), {0}}}));
 }
 
 // 200,000 variables, both ways (quadratic before: the ordered object scanned its keys
