@@ -1,7 +1,8 @@
 // Local warm starts of residual BP (engine/approx/loopy_bp.h): after setFactor on unary
 // factors a run reuses the kept residuals and beliefs; it must reach the fixed point a
 // cold run reaches (within the tolerance), log Z included, on loopy graphs with binary
-// (fast path) and ternary (generic path) variables, and touch fewer messages.
+// (fast path) and ternary (generic path) variables, and touch fewer messages; the
+// domains behind InferenceResult::underflow follow the zeros.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -99,6 +100,31 @@ TEST(LoopyBPLocalWarmStart, ChangesThatAreNotLocalRecomputeEverything) {
   for (VarId v = 0; v < 25; ++v)
     for (std::size_t s = 0; s < 3; ++s) ASSERT_NEAR(warm.marginals[v][s], cold.marginals[v][s], 1e-9);
   EXPECT_NEAR(*warm.logZ, *cold.logZ, 1e-9);
+}
+
+// The arc-consistency domains behind InferenceResult::underflow are kept across runs
+// only while the zeros stay where they were: a unary update that adds a hard zero must
+// not have it reported as underflow.
+TEST(LoopyBPLocal, UnderflowDomainsFollowTheZeros) {
+  FactorGraph g;
+  for (int i = 0; i < 2; ++i) g.addVariable(Variable("x" + std::to_string(i), 2));
+  g.addFactor(Factor({0}, {2}, {0.5, 0.5}));
+  g.addFactor(Factor({1}, {2}, {0.0, 1.0}));  // a zero marginal: the domains are computed
+  g.addFactor(Factor({0, 1}, {2, 2}, {1.0, 2.0, 3.0, 4.0}));
+  LoopyBPParams p;
+  p.schedule = BPSchedule::Residual;
+  LoopyBP bp(g, p);
+  InferenceResult r = bp.run();
+  EXPECT_EQ(r.marginals[1][0], 0.0);
+  EXPECT_TRUE(r.underflow.empty());
+  bp.setFactor(0, Factor({0}, {2}, {0.0, 1.0}));  // a new hard zero
+  r = bp.run();
+  EXPECT_EQ(r.marginals[0][0], 0.0);
+  EXPECT_TRUE(r.underflow.empty());
+  bp.setFactor(0, Factor({0}, {2}, {0.0, 3.0}));  // the same zeros: the domains are kept
+  r = bp.run();
+  EXPECT_EQ(r.marginals[0][0], 0.0);
+  EXPECT_TRUE(r.underflow.empty());
 }
 
 }  // namespace
