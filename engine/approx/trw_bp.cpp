@@ -143,8 +143,7 @@ void TreeReweightedBP::sampleAppearance() {
   auto addTree = [&](std::uint32_t first) {
     std::iota(order.begin(), order.end(), 0u);
     rng.shuffle(order);
-    // Consistency edges (a hidden end, v >= original_) first: a tree holding all of a
-    // hidden variable's edges treats its factor exactly (see the header).
+    // Consistency edges (a hidden end, v >= original_) first (see the header).
     std::stable_partition(order.begin(), order.end(), [&](std::uint32_t k) { return edges_[k].v >= original_; });
     Forest forest(card_.size());
     if (first < m && forest.join(edges_[first].u, edges_[first].v)) ++count[first];

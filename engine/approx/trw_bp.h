@@ -13,10 +13,12 @@
 //
 // Edge appearance probabilities rho_e: the share of Params::spanningTrees random
 // spanning forests that hold e, each the minimum spanning forest under i.i.d. uniform
-// edge weights (Kruskal) from a SeededRandom seeded by Params::seed, all trees of equal
-// weight; an edge no sampled tree holds gets one more tree built around it, so every
-// rho_e > 0. rho is then a point of the spanning-tree polytope (a convex combination of
-// spanning forests), which the bound needs. On a forest every rho_e = 1 and TRW is BP.
+// edge weights (Kruskal) from a SeededRandom seeded by Params::seed, the consistency
+// edges of the hidden variables taken before the others (a forest holding all of a
+// hidden variable's edges treats its factor exactly; measured: a tighter bound), all
+// trees of equal weight; an edge no sampled tree holds gets one more tree built around
+// it, so every rho_e > 0. rho is then a point of the spanning-tree polytope (a convex
+// combination of spanning forests), which the bound needs. On a forest every rho_e = 1 and TRW is BP.
 //
 // Update equations (log domain, m_{e->v} the message of edge e into v, N(v) its edges):
 //   cavity   c_{u\e}(x_u) = log psi_u(x_u) + sum_{e' in N(u), e' != e} rho_e' log m_{e'->u}(x_u)
