@@ -50,12 +50,33 @@ std::optional<BPFallback> parseBPFallback(const std::string& name) {
   return std::nullopt;
 }
 
+namespace {
+
+// Whether a and b have their zeros at the same entries (the spaces may differ).
+bool sameZeros(const Factor& a, const Factor& b) {
+  if (a.size() != b.size()) return false;
+  auto zero = [](const Factor& f, std::size_t i) { return f.space() == Space::Log ? f[i] == kNegInf : f[i] == 0.0; };
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (zero(a, i) != zero(b, i)) return false;
+  return true;
+}
+
+}  // namespace
+
 LoopyBP::LoopyBP(FactorGraph g, Params p) : LoopyBP(std::move(g), Evidence{}, p) {}
 
 LoopyBP::LoopyBP(FactorGraph g, const Evidence& e, Params p) : LoopyBP(nullptr, std::move(g), e, p) {}
 
 InferenceResult LoopyBP::solve(const FactorGraph& g, const Evidence& e, const Params& p) {
   return LoopyBP(&g, FactorGraph{}, e, p).run();
+}
+
+FactorGraph& LoopyBP::ownedGraph() {
+  if (borrowed_) {
+    own_ = *borrowed_;
+    borrowed_ = nullptr;
+  }
+  return own_;
 }
 
 LoopyBP::LoopyBP(const FactorGraph* borrowed, FactorGraph own, const Evidence& e, Params p)
@@ -113,11 +134,8 @@ void LoopyBP::makeWork(Work& w) const {
 }
 
 void LoopyBP::setFactor(std::size_t i, Factor f) {
-  if (borrowed_) {
-    own_ = *borrowed_;
-    borrowed_ = nullptr;
-  }
-  own_.setFactor(i, std::move(f));
+  domainsValid_ = domainsValid_ && sameZeros(graph().factor(i), f);
+  ownedGraph().setFactor(i, std::move(f));
   loadFactor(i);
   if (L_.role[i] == FactorRole::Unary) {
     const VarId v = graph().factor(i).vars()[0];
@@ -125,7 +143,7 @@ void LoopyBP::setFactor(std::size_t i, Factor f) {
     dirty_.push_back(static_cast<std::uint32_t>(v));  // only the messages out of v change
   } else if (L_.role[i] == FactorRole::Message) {
     // Only the factor's own messages change; marking its variables recomputes them.
-    for (VarId v : g_.factor(i).vars()) dirty_.push_back(static_cast<std::uint32_t>(v));
+    for (VarId v : graph().factor(i).vars()) dirty_.push_back(static_cast<std::uint32_t>(v));
   } else {
     dropLocalState();
   }
@@ -134,6 +152,7 @@ void LoopyBP::setFactor(std::size_t i, Factor f) {
 void LoopyBP::setEvidence(const Evidence& e) {
   e.validate(graph());
   e_ = e;
+  domainsValid_ = false;
   dropLocalState();
   for (VarId v = 0; v < L_.numVariables(); ++v) loadPsi(v);
 }
@@ -346,6 +365,11 @@ InferenceResult LoopyBP::runImpl() {
   r.maxDiff = s.maxDiff;
   r.stages = std::move(stages);
   beliefs<Log, Max>(r);
+  if (ArcConsistency::anyZero(r.marginals)) {
+    if (!domainsValid_) domains_ = ArcConsistency::run(e_.empty() ? graph() : condition(graph(), e_));
+    domainsValid_ = true;
+    r.underflow = ArcConsistency::keptZeros(domains_, r.marginals);
+  }
   resValid_ = local;
   beliefsValid_ = local && !p_.factorBeliefs;
   dirty_.clear();
