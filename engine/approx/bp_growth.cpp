@@ -19,20 +19,21 @@ namespace loci {
 void LoopyBP::extend(const std::vector<Variable>& vars, const std::vector<Factor>& factors) {
   const std::size_t n0 = L_.numVariables(), nf0 = L_.numFactors();
   // Checked first, so that a refused call leaves the object as it was.
-  std::vector<std::size_t> cards = g_.cards();
+  std::vector<std::size_t> cards = graph().cards();
   for (const Variable& v : vars) {
-    LOCI_REQUIRE(!g_.find(v.name()), "loopy BP: variable '" + v.name() + "' exists");
+    LOCI_REQUIRE(!graph().find(v.name()), "loopy BP: variable '" + v.name() + "' exists");
     cards.push_back(v.card());
   }
   for (const Factor& f : factors)
     for (std::size_t p = 0; p < f.arity(); ++p)
       LOCI_REQUIRE(f.vars()[p] < cards.size() && f.cards()[p] == cards[f.vars()[p]],
                    "loopy BP: an appended factor's scope does not match the graph");
-  for (const Variable& v : vars) g_.addVariable(v);
-  for (const Factor& f : factors) g_.addFactor(f);
+  FactorGraph& g = ownedGraph();
+  for (const Variable& v : vars) g.addVariable(v);
+  for (const Factor& f : factors) g.addFactor(f);
 
   BPLayout old = std::move(L_);
-  L_ = BPLayout(g_);
+  L_ = BPLayout(g);
   const std::size_t n = L_.numVariables(), nf = L_.numFactors(), ne = L_.numEdges();
   // Edge arrays: an old variable's edges keep their order, the new factors' edges follow.
   const bool keepRes = resValid_ && res_.size() == old.numEdges();
@@ -74,7 +75,7 @@ void LoopyBP::extend(const std::vector<Variable>& vars, const std::vector<Factor
     dirty_.push_back(static_cast<std::uint32_t>(v));
   }
   for (std::size_t a = nf0; a < nf; ++a)
-    for (VarId v : g_.factor(a).vars()) dirty_.push_back(static_cast<std::uint32_t>(v));
+    for (VarId v : g.factor(a).vars()) dirty_.push_back(static_cast<std::uint32_t>(v));
   fastVar_.assign(n, 0);
   for (std::uint32_t v = 0; v < n; ++v) {
     bool fv = L_.card[v] == 2;
