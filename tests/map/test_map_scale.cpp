@@ -17,12 +17,16 @@ namespace {
 
 using namespace maptest;
 
+GridBuilding gridOf(const DefaultKnowledge& k, std::size_t rooms) {
+  GridBuildingParams gp;
+  gp.rooms = rooms;
+  return GridBuilding::make(k, gp);
+}
+
 TEST(ConceptualMapScale, IncrementalEqualsAFreshBatchAfterRandomUpdates) {
   const KnowledgeBase kb = siteKb();
   const DefaultKnowledge& k = kb.knowledge();
-  GridBuildingParams gp;
-  gp.rooms = 300;
-  const GridBuilding g = GridBuilding::make(k, gp);
+  const GridBuilding g = gridOf(k, 300);
   ConceptualMapParams mp;
   mp.bp.tolerance = 1e-12;
   ConceptualMap m(k, mp);
@@ -82,9 +86,7 @@ TEST(ConceptualMapScale, IncrementalEqualsAFreshBatchAfterRandomUpdates) {
 TEST(ConceptualMapScale, StructuralUpdatesInPlaceEqualRebuilds) {
   const KnowledgeBase kb = siteKb();
   const DefaultKnowledge& k = kb.knowledge();
-  GridBuildingParams gp;
-  gp.rooms = 30;
-  const GridBuilding g = GridBuilding::make(k, gp);
+  const GridBuilding g = gridOf(k, 30);
   ConceptualMapParams local, rebuilt, compacted;
   for (ConceptualMapParams* p : {&local, &rebuilt, &compacted}) p->bp.tolerance = 1e-12;
   rebuilt.inPlaceStructure = false;
