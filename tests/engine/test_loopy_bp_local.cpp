@@ -80,8 +80,8 @@ TEST(LoopyBPLocalWarmStart, EqualsAColdRunAfterEveryUnaryChange) {
 }
 
 TEST(LoopyBPLocalWarmStart, ChangesThatAreNotLocalRecomputeEverything) {
-  // A pairwise factor replaced, then new evidence: both drop the kept state, and the
-  // run still equals a cold one.
+  // A pairwise factor replaced (local since LoopyBP::extend came in), then new
+  // evidence, which drops the kept state: the run still equals a cold one.
   std::mt19937_64 rng(3);
   LoopyBPParams p;
   p.schedule = BPSchedule::Residual;
