@@ -9,6 +9,9 @@
 //   build/bench/bench_map_scale --areas=10000 --write-instances=/tmp/map10k.json
 //   build/bench/bench_map_scale --baseline=OTHER_BINARY   # then runs OTHER_BINARY with the
 //       same sizes and prints the ratios of the medians (baseline / this build)
+//   build/bench/bench_map_scale --baseline="build/bench/bench_map_scale --rebuild"
+//       the same build with structural updates rebuilt instead of edited in place
+//       (ConceptualMapParams::inPlaceStructure off) as the baseline
 //
 // The building: sim/grid_building.h (a grid of rooms of 3 places, doors between
 // neighbours, an observation of every property at every place). The kinds, each on a
@@ -74,9 +77,11 @@ Stats stats(std::vector<double> ms) {
 // --baseline run of another build reads back.
 using Medians = std::map<std::pair<std::size_t, std::string>, double>;
 
-void runSize(std::size_t areas, std::size_t rounds, Medians& medians) {
+void runSize(std::size_t areas, std::size_t rounds, bool rebuild, Medians& medians) {
   const Grid g = grid(areas);
-  ConceptualMap m(kb().knowledge());
+  ConceptualMapParams mp;
+  mp.inPlaceStructure = !rebuild;
+  ConceptualMap m(kb().knowledge(), mp);
   const Stopwatch clock;
   m.applyAll(g.updates);
   const double buildMs = clock.milliseconds();
@@ -140,16 +145,18 @@ int main(int argc, char** argv) {
   std::vector<std::size_t> areas = {100, 1000, 10000};
   std::size_t rounds = 200;
   std::string instances, baseline;
+  bool rebuild = false;
   try {
     for (int i = 1; i < argc; ++i) {
       if (std::strncmp(argv[i], "--areas=", 8) == 0) areas = loci::sizes(argv[i] + 8);
       else if (std::strncmp(argv[i], "--updates=", 10) == 0) rounds = std::stoul(argv[i] + 10);
       else if (std::strncmp(argv[i], "--write-instances=", 18) == 0) instances = argv[i] + 18;
       else if (std::strncmp(argv[i], "--baseline=", 11) == 0) baseline = argv[i] + 11;
+      else if (std::strcmp(argv[i], "--rebuild") == 0) rebuild = true;
       else throw std::invalid_argument(argv[i]);
     }
   } catch (const std::exception&) {
-    std::cerr << "usage: bench_map_scale [--areas=N,N,...] [--updates=N] [--write-instances=FILE] [--baseline=BINARY]\n";
+    std::cerr << "usage: bench_map_scale [--areas=N,N,...] [--updates=N] [--write-instances=FILE] [--baseline=BINARY] [--rebuild]\n";
     return 2;
   }
   if (!instances.empty()) {
@@ -160,7 +167,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   loci::Medians mine;
-  for (std::size_t n : areas) loci::runSize(n, rounds, mine);
+  for (std::size_t n : areas) loci::runSize(n, rounds, rebuild, mine);
   for (const auto& [key, ms] : mine) std::cout << "#median " << key.first << " " << key.second << " " << ms << "\n";
   if (baseline.empty()) return 0;
   // The same sizes and updates with the other build, read back from its #median lines.
