@@ -22,7 +22,14 @@ typedef enum {
   LOCI_ERR_DATA = 6 /* bad JSON content; the message names the JSON path */
 } loci_status;
 
-typedef enum { LOCI_METHOD_JUNCTION_TREE = 0, LOCI_METHOD_LOOPY_BP = 1, LOCI_METHOD_BRUTE_FORCE = 2 } loci_method;
+typedef enum {
+  LOCI_METHOD_JUNCTION_TREE = 0,
+  LOCI_METHOD_LOOPY_BP = 1,
+  LOCI_METHOD_BRUTE_FORCE = 2,
+  /* Not a method (refused): it makes every int up to INT_MAX a value of the type, so a
+   * caller's out-of-range value is refused, not undefined behaviour in C++. */
+  LOCI_METHOD_MAX_ENUM = 0x7FFFFFFF
+} loci_method;
 
 typedef struct loci_graph loci_graph;
 typedef struct loci_result loci_result;

@@ -23,7 +23,10 @@ typedef enum {
   LOCI_SEARCH_EQ7 = 0,
   LOCI_SEARCH_EQ8 = 1,
   LOCI_SEARCH_EQ9 = 2,
-  LOCI_SEARCH_EXHAUSTIVE = 3
+  LOCI_SEARCH_EXHAUSTIVE = 3,
+  /* Not a policy (refused): it makes every int up to INT_MAX a value of the type, so a
+   * caller's out-of-range value is refused, not undefined behaviour in C++. */
+  LOCI_SEARCH_POLICY_MAX_ENUM = 0x7FFFFFFF
 } loci_search_policy;
 
 /* A malformed problem is LOCI_ERR_DATA with the JSON path in the message. */

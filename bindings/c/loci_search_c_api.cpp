@@ -41,6 +41,8 @@ loci::search::Policy policyOf(loci_search_policy p) {
       return loci::search::Policy::Eq9;
     case LOCI_SEARCH_EXHAUSTIVE:
       return loci::search::Policy::Exhaustive;
+    case LOCI_SEARCH_POLICY_MAX_ENUM:
+      break;
   }
   throw loci::InvalidArgument("unknown search policy " + std::to_string(static_cast<int>(p)));
 }

@@ -60,6 +60,10 @@ TEST(CApi, ErrorsAreStatusCodesWithMessages) {
   EXPECT_EQ(loci_infer(g, 1, &door, &closed, LOCI_METHOD_BRUTE_FORCE, 0, &r), LOCI_ERR_INCONSISTENT_EVIDENCE);
   EXPECT_NE(std::string(loci_last_error()).find("door=closed"), std::string::npos) << loci_last_error();
   EXPECT_EQ(r, nullptr);
+  // A method no enumerator names (C passes any int) is refused, not undefined.
+  EXPECT_EQ(loci_infer(g, 0, nullptr, nullptr, static_cast<loci_method>(9), 0, &r), LOCI_ERR_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(loci_last_error()).find("unknown method 9"), std::string::npos) << loci_last_error();
+  EXPECT_EQ(loci_infer(g, 0, nullptr, nullptr, LOCI_METHOD_MAX_ENUM, 0, &r), LOCI_ERR_INVALID_ARGUMENT);
   EXPECT_EQ(loci_graph_new(nullptr), LOCI_ERR_INVALID_ARGUMENT);
   loci_graph_free(g);
 }
