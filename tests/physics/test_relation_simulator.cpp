@@ -73,10 +73,14 @@ TEST(RelationSimulator, SameSeedSameSceneOnAnyThreadCount) {
     EXPECT_EQ(a[i].pairs.size(), objects * objects);  // o an object, o' any other body
     EXPECT_TRUE((a[i].truths.array() >= 0).all() && (a[i].truths.array() <= 1).all());
   }
-  // Another seed gives another scene.
+  // Another seed gives another scene: other features, or another number of pairs (then
+  // isApprox, which assumes equal sizes, would read past the smaller matrix).
   RelationSimulatorParams other = smallRun(1, 1);
   other.seed = 43;
-  EXPECT_FALSE(RelationSimulator(other).simulate(0).features.isApprox(a[0].features));
+  const Eigen::MatrixXd otherFeatures = RelationSimulator(other).simulate(0).features;
+  const Eigen::MatrixXd& first = a[0].features;
+  EXPECT_TRUE(otherFeatures.rows() != first.rows() || otherFeatures.cols() != first.cols() ||
+              !otherFeatures.isApprox(first));
   // simulate(i) alone repeats what the run gave.
   EXPECT_EQ(one.simulate(2).features, a[2].features);
 }
