@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <set>
 
@@ -92,7 +93,53 @@ void appendNumber(std::string& s, double v, const char* format) {
   s += buf;
 }
 
+// Parses line `lineNo` of a data file into d: line 1 the header, the others scenes.
+void readLine(const std::string& line, const std::string& path, std::size_t lineNo, RelationDataset& d,
+              std::vector<double>& features, std::vector<double>& truths) {
+  Json j;
+  try {
+    j = Json::parse(line);
+  } catch (const Json::parse_error& e) {
+    throw FormatError(path, lineNo, std::string("not JSON: ") + e.what());
+  }
+  try {
+    const ja::Node root(j);
+    if (lineNo == 1) readHeader(root, d.header);
+    else readScene(root, d.scenesRead++, d, features, truths);
+  } catch (const DataError& e) {
+    throw FormatError(path, lineNo, e.what());
+  }
+}
+
+std::string headerLine(const RelationDatasetHeader& h) {
+  Json j;
+  j["format"] = kFormat;
+  j["version"] = 1;
+  j["features"] = RelationFeatures::kCount;
+  j["relations"] = relationNames();
+  j["seed"] = h.seed;
+  j["scenes"] = h.scenes;
+  j["settings"] = h.settings;
+  return j.dump();
+}
+
 }  // namespace
+
+std::string headerMismatch(const RelationDatasetHeader& file, const RelationDatasetHeader& command) {
+  std::string out;
+  auto differ = [&out](const std::string& what, const Json& a, const Json& b) {
+    if (a == b) return;
+    out += (out.empty() ? "" : "; ") + what + ": " + (a.is_null() ? "none" : a.dump()) + " in the file, " +
+           (b.is_null() ? "none" : b.dump()) + " here";
+  };
+  differ("seed", file.seed, command.seed);
+  std::set<std::string> keys;
+  for (const auto& [k, v] : file.settings.items()) keys.insert(k);
+  for (const auto& [k, v] : command.settings.items()) keys.insert(k);
+  for (const std::string& k : keys)
+    differ("settings." + k, file.settings.value(k, Json()), command.settings.value(k, Json()));
+  return out;
+}
 
 Eigen::VectorXd RelationDataset::targets(FunctionalRelation r, double threshold) const {
   const Eigen::VectorXd v = truths.col(static_cast<Eigen::Index>(relationIndex(r)));
@@ -142,25 +189,46 @@ RelationDataset RelationDataset::load(const std::string& path) {
   std::size_t lineNo = 0;
   while (std::getline(in, line)) {
     ++lineNo;
-    if (line.empty()) continue;
-    Json j;
-    try {
-      j = Json::parse(line);
-    } catch (const Json::parse_error& e) {
-      throw FormatError(path, lineNo, std::string("not JSON: ") + e.what());
-    }
-    try {
-      const ja::Node root(j);
-      if (lineNo == 1) readHeader(root, d.header);
-      else readScene(root, d.scenesRead++, d, features, truths);
-    } catch (const DataError& e) {
-      throw FormatError(path, lineNo, e.what());
-    }
+    if (!line.empty()) readLine(line, path, lineNo, d, features, truths);
   }
   if (lineNo == 0) throw FormatError(path, 0, "empty relation data file (no header line)");
   d.features = rows(features, RelationFeatures::kCount);
   d.truths = rows(truths, kRelations);
   return d;
+}
+
+RelationDataPrefix RelationDataset::scanPrefix(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw FormatError(path, 0, "cannot open the relation data file");
+  RelationDataPrefix p;
+  RelationDataset d;
+  std::vector<double> features, truths;
+  std::string line;
+  std::size_t lineNo = 0;
+  while (std::getline(in, line)) {
+    if (in.eof()) {  // no newline after it: the run was stopped while writing it
+      p.cutLastLine = true;
+      break;
+    }
+    ++lineNo;
+    p.bytes += line.size() + 1;
+    if (line.empty()) continue;
+    readLine(line, path, lineNo, d, features, truths);
+    if (lineNo == 1) p.headerLine = line;
+    features.clear();  // checked, not kept: a 5,000-scene file need not fit in memory
+    truths.clear();
+    d.pairs.clear();
+  }
+  if (p.headerLine.empty() && p.cutLastLine) {
+    // Stopped while writing the header: it must be the start of one (the keys are sorted).
+    const std::string start = std::string("{\"features\":") + std::to_string(RelationFeatures::kCount) +
+                              ",\"format\":\"" + kFormat + "\"";
+    if (start.rfind(line.substr(0, start.size()), 0) != 0)
+      throw FormatError(path, 1, std::string("not a relation data set (expected \"") + kFormat + "\")");
+  }
+  p.header = d.header;
+  p.scenes = d.scenesRead;
+  return p;
 }
 
 void RelationDataset::writeCsv(const std::string& path) const {
@@ -191,15 +259,44 @@ void RelationDataset::writeCsv(const std::string& path) const {
 
 RelationDataWriter::RelationDataWriter(const std::string& path, const RelationDatasetHeader& h) : path_(path), out_(path) {
   if (!out_) throw Error("cannot write the relation data file " + path);
-  Json j;
-  j["format"] = kFormat;
-  j["version"] = 1;
-  j["features"] = RelationFeatures::kCount;
-  j["relations"] = relationNames();
-  j["seed"] = h.seed;
-  j["scenes"] = h.scenes;
-  j["settings"] = h.settings;
-  out_ << j.dump() << "\n";
+  out_ << headerLine(h) << "\n";
+}
+
+RelationDataWriter::RelationDataWriter(const std::string& path, const RelationDatasetHeader& h,
+                                       const RelationDataPrefix& keep)
+    : path_(path) {
+  namespace fs = std::filesystem;
+  const std::string line = headerLine(h);
+  std::error_code ec;
+  if (keep.headerLine.empty()) {
+    out_.open(path, std::ios::binary | std::ios::trunc);  // nothing complete: start over
+    out_ << line << "\n";
+  } else if (keep.headerLine == line) {
+    fs::resize_file(path, keep.bytes, ec);  // drop the cut line; the rest stays as it is
+    if (!ec) out_.open(path, std::ios::binary | std::ios::app);
+  } else {
+    // Another header (another scene count): a copy with the new header replaces the file.
+    const std::string tmp = path + ".resume-tmp";
+    {
+      std::ifstream in(path, std::ios::binary);
+      std::ofstream copy(tmp, std::ios::binary | std::ios::trunc);
+      in.seekg(static_cast<std::streamoff>(keep.headerLine.size() + 1));
+      copy << line << "\n";
+      std::vector<char> buf(1 << 20);
+      for (std::uintmax_t left = keep.bytes - keep.headerLine.size() - 1; left > 0 && in && copy;) {
+        const auto n = static_cast<std::streamsize>(std::min<std::uintmax_t>(left, buf.size()));
+        in.read(buf.data(), n);
+        copy.write(buf.data(), in.gcount());
+        left -= static_cast<std::uintmax_t>(in.gcount());
+        if (in.gcount() == 0) break;
+      }
+      copy.flush();
+      if (!in || !copy) throw Error("cannot rewrite the relation data file " + path + " (through " + tmp + ")");
+    }
+    fs::rename(tmp, path, ec);
+    if (!ec) out_.open(path, std::ios::binary | std::ios::app);
+  }
+  if (ec || !out_) throw Error("cannot write the relation data file " + path + (ec ? ": " + ec.message() : ""));
 }
 
 void RelationDataWriter::writeScene(std::size_t scene, bool settled, const nlohmann::json& objects,

@@ -39,6 +39,23 @@ struct RelationDatasetHeader {
   nlohmann::json settings = nlohmann::json::object();  // the simulation's parameters, for the record
 };
 
+// What an interrupted data file holds, for `loci physics simulate --resume`: its header,
+// its complete scene lines and where they end. Only a cut LAST line (bytes after the
+// final newline: every line is written whole with its newline) is dropped.
+struct RelationDataPrefix {
+  RelationDatasetHeader header;
+  std::string headerLine;   // the header line as written, "" when the file has none complete
+  std::size_t scenes = 0;   // complete scene lines: scenes 0 .. scenes - 1
+  std::uintmax_t bytes = 0; // length of the complete lines, newlines included
+  bool cutLastLine = false; // bytes followed that are not a complete line
+};
+
+// What differs between a file's header and the header of a command (seed, then each
+// setting: "settings.measured: [\"FOR\"] in the file, [\"FOR\",\"SUP\"] here"), "" when
+// they match. The scene count is not compared; features and relations are checked by
+// the reader.
+std::string headerMismatch(const RelationDatasetHeader& file, const RelationDatasetHeader& command);
+
 class RelationDataset {
  public:
   RelationDatasetHeader header;
@@ -61,6 +78,10 @@ class RelationDataset {
 
   // Throws FormatError (file:line: /json/path: what) for a malformed file.
   static RelationDataset load(const std::string& path);
+  // Checks every complete line of a file as load() does, keeping none of the rows; a
+  // cut last line is not read. A file with no complete line must be the start of a
+  // header. Throws FormatError for a bad complete line.
+  static RelationDataPrefix scanPrefix(const std::string& path);
   // The rows as one CSV table (docs/physics.md): scene, o, o2, type_o, type_o2, the five
   // truths (empty when not measured), then the 93 features by name. Throws Error when
   // the file cannot be written.
@@ -72,6 +93,10 @@ class RelationDataWriter {
  public:
   // Throws Error when the file cannot be opened.
   RelationDataWriter(const std::string& path, const RelationDatasetHeader& header);
+  // Continues an interrupted file: keeps the complete scenes of `keep` (scanPrefix of
+  // the same path), drops what follows them and writes `header` in place of the old
+  // header line, so the file reads as if one run had written it.
+  RelationDataWriter(const std::string& path, const RelationDatasetHeader& header, const RelationDataPrefix& keep);
   // One scene's line: objects (for the record) and pairs (row i of features/truths).
   void writeScene(std::size_t scene, bool settled, const nlohmann::json& objects, const std::vector<RelationPair>& pairs,
                   const Eigen::MatrixXd& features, const Eigen::MatrixXd& truths);

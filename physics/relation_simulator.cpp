@@ -3,6 +3,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <exception>
+#include <filesystem>
 #include <map>
 #include <mutex>
 #include <thread>
@@ -125,16 +126,18 @@ nlohmann::json SimulatedScene::objectsJson() const {
   return objs;
 }
 
-SimulationSummary RelationSimulator::run(const std::function<void(const SimulatedScene&)>& sink) const {
+SimulationSummary RelationSimulator::run(const std::function<void(const SimulatedScene&)>& sink,
+                                         std::size_t first) const {
   const Stopwatch clock;
   SimulationSummary summary;
+  summary.first = first;
   const std::size_t total = params_.scenes;
   const std::size_t window = 4 * params_.threads;  // scenes simulated ahead of the sink
   std::mutex m;
   std::condition_variable cv;
   std::map<std::size_t, SimulatedScene> ready;
-  std::size_t handed = 0;
-  std::atomic<std::size_t> next{0};
+  std::size_t handed = first;
+  std::atomic<std::size_t> next{first};
   std::exception_ptr failure;
 
   auto worker = [&] {
@@ -157,10 +160,11 @@ SimulationSummary RelationSimulator::run(const std::function<void(const Simulate
       cv.notify_all();
     }
   };
+  if (params_.progress) params_.progress(first, total);
   std::vector<std::thread> threads;
   for (std::size_t t = 0; t < params_.threads; ++t) threads.emplace_back(worker);
   try {
-    for (std::size_t i = 0; i < total; ++i) {
+    for (std::size_t i = first; i < total; ++i) {
       SimulatedScene s;
       {
         std::unique_lock lock(m);
@@ -210,13 +214,39 @@ RelationDatasetHeader RelationSimulator::header() const {
   return h;
 }
 
-SimulationSummary RelationSimulator::write(const std::string& path) const {
-  RelationDataWriter writer(path, header());
-  const SimulationSummary s = run([&](const SimulatedScene& sc) {
-    writer.writeScene(sc.index, sc.scene.settled, sc.objectsJson(), sc.pairs, sc.features, sc.truths);
-  });
+namespace {
+
+SimulationSummary runInto(const RelationSimulator& sim, RelationDataWriter& writer, std::size_t first) {
+  const SimulationSummary s = sim.run(
+      [&](const SimulatedScene& sc) {
+        writer.writeScene(sc.index, sc.scene.settled, sc.objectsJson(), sc.pairs, sc.features, sc.truths);
+      },
+      first);
   writer.close();
   return s;
+}
+
+}  // namespace
+
+SimulationSummary RelationSimulator::write(const std::string& path) const {
+  RelationDataWriter writer(path, header());
+  return runInto(*this, writer, 0);
+}
+
+SimulationSummary RelationSimulator::resume(const std::string& path) const {
+  if (!std::filesystem::exists(path)) return write(path);
+  const RelationDataPrefix keep = RelationDataset::scanPrefix(path);
+  const RelationDatasetHeader h = header();
+  if (!keep.headerLine.empty()) {
+    const std::string diff = headerMismatch(keep.header, h);
+    if (!diff.empty())
+      throw DataError(path, "written with other settings than this command, cannot resume (" + diff + ")");
+    if (keep.scenes > params_.scenes)
+      throw DataError(path, "holds " + std::to_string(keep.scenes) + " scenes, more than the " +
+                                std::to_string(params_.scenes) + " asked for");
+  }
+  RelationDataWriter writer(path, h, keep);
+  return runInto(*this, writer, keep.scenes);
 }
 
 }  // namespace loci

@@ -45,7 +45,9 @@ struct RelationSimulatorParams {
   ProtectionParams protection;
   ConstraintParams constraint;
   RelationFeatureParams features;
-  // Called on the calling thread after each scene is handed over: (done, total).
+  // Called on the calling thread once before the first scene, with done = the first
+  // scene run (0, or where a resumed run starts), then after each scene is handed over:
+  // (done, total).
   std::function<void(std::size_t, std::size_t)> progress;
 };
 
@@ -64,7 +66,8 @@ struct SimulatedScene {
 };
 
 struct SimulationSummary {
-  std::size_t scenes = 0, unsettled = 0, pairs = 0, steps = 0;
+  std::size_t first = 0;  // the first scene simulated (> 0 when resuming)
+  std::size_t scenes = 0, unsettled = 0, pairs = 0, steps = 0;  // of the scenes simulated
   double seconds = 0.0;  // wall clock of run()
 };
 
@@ -75,9 +78,17 @@ class RelationSimulator {
   explicit RelationSimulator(Params p);
 
   SimulatedScene simulate(std::size_t index) const;
-  SimulationSummary run(const std::function<void(const SimulatedScene&)>& sink) const;
+  // Simulates scenes first .. scenes - 1, handing them to the sink in order.
+  SimulationSummary run(const std::function<void(const SimulatedScene&)>& sink, std::size_t first = 0) const;
   // run() into a data file.
   SimulationSummary write(const std::string& path) const;
+  // write() continuing what an interrupted write() of the same parameters left at path:
+  // keeps its complete scenes, drops a cut last line and appends the rest, so the file
+  // ends byte-identical to one write() (its header rewritten when the scene count
+  // changed). A missing or empty file is written from the start. Throws DataError when
+  // the file's header differs (naming what) or it holds more scenes than asked for,
+  // FormatError for a bad line other than a cut last one.
+  SimulationSummary resume(const std::string& path) const;
 
   // The data set header of these parameters (settings for the record).
   RelationDatasetHeader header() const;

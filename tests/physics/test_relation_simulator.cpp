@@ -9,24 +9,13 @@
 
 #include "engine/base/error.h"
 #include "physics/relation_simulator.h"
+#include "tests/physics/simulator_fixtures.h"
 #include "tests/support/temp_dir.h"
 
 namespace loci {
 namespace {
 
-// Few objects and trials: the structure of the run, not the statistics.
-RelationSimulatorParams smallRun(std::size_t scenes, std::size_t threads) {
-  RelationSimulatorParams p;
-  p.seed = 42;
-  p.scenes = scenes;
-  p.threads = threads;
-  p.scene.minObjects = 2;
-  p.scene.maxObjects = 3;
-  p.location.trials = 2;
-  p.protection.trials = 3;
-  p.constraint.trials = 2;
-  return p;
-}
+using testing::smallRun;
 
 // A file in a directory of this test process's own.
 std::string tempFile(const std::string& name) {
