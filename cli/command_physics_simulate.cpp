@@ -1,7 +1,8 @@
-// `loci physics simulate --scenes N --seed S --out DATA [--threads T]`: random table
-// scenes in Bullet, the micro-experiments of the ground truths and the 93 features of
-// every pair, written as a relation data file (docs/physics.md) and, with --csv, as a
-// CSV table. Reproducible: the same seed gives the same file for any thread count.
+// `loci physics simulate --scenes N --seed S --out DATA [--threads T] [--resume]`: random
+// table scenes in Bullet, the micro-experiments of the ground truths and the 93 features
+// of every pair, written as a relation data file (docs/physics.md) and, with --csv, as a
+// CSV table. Reproducible: the same seed gives the same file for any thread count, and
+// --resume continues an interrupted run into the same file a single run would write.
 #include <iostream>
 #include <memory>
 #include <string>
@@ -25,7 +26,7 @@ struct SimulateOptions {
   std::vector<std::string> relations;
   std::vector<std::string> excludeTypes;
   std::size_t minObjects = 2, maxObjects = 10;
-  bool json = false, quiet = false;
+  bool json = false, quiet = false, resume = false;
 };
 
 void runSimulate(const SimulateOptions& o) {
@@ -42,13 +43,19 @@ void runSimulate(const SimulateOptions& o) {
   for (const auto& t : o.excludeTypes) std::erase(p.scene.types, typeOption(t, "--exclude-type"));
   if (p.scene.types.empty()) throw CLI::ValidationError("--exclude-type", "every object type is excluded");
   ProgressBar bar("simulate", o.scenes, "scenes");
-  if (!o.quiet) p.progress = [&bar](std::size_t done, std::size_t) { bar.update(done); };
+  if (!o.quiet)
+    p.progress = [&bar, started = false](std::size_t done, std::size_t) mutable {
+      if (!started) bar.startAt(done);  // the first call says where the run starts
+      else bar.update(done);
+      started = true;
+    };
   const RelationSimulator sim(p);
-  const SimulationSummary s = sim.write(o.out);
+  const SimulationSummary s = o.resume ? sim.resume(o.out) : sim.write(o.out);
   if (!o.csv.empty()) RelationDataset::load(o.out).writeCsv(o.csv);
   const double pairsPerSecond = s.seconds > 0 ? static_cast<double>(s.pairs) / s.seconds : 0.0;
   if (o.json) {
     nlohmann::ordered_json j;
+    j["first_scene"] = s.first;
     j["scenes"] = s.scenes;
     j["unsettled"] = s.unsettled;
     j["pairs"] = s.pairs;
@@ -62,6 +69,7 @@ void runSimulate(const SimulateOptions& o) {
     std::cout << j.dump(2) << "\n";
     return;
   }
+  if (s.first > 0) std::cout << "resumed at scene " << s.first << " of " << o.scenes << ": ";
   std::cout << "simulated " << s.scenes << " scenes (" << s.unsettled << " unsettled), " << s.pairs << " pairs, "
             << s.steps << " physics steps in " << s.seconds << " s on " << o.threads << " thread(s): " << pairsPerSecond
             << " pairs/s\nwrote " << o.out << (o.csv.empty() ? "" : " and " + o.csv) << "\n";
@@ -85,6 +93,9 @@ const CommandRegistrar registrar([](CLI::App& app) {
       ->delimiter(',');
   cmd->add_option("--min-objects", opts->minObjects, "fewest objects per scene")->default_val(2)->check(CLI::Range(1, 30));
   cmd->add_option("--max-objects", opts->maxObjects, "most objects per scene")->default_val(10)->check(CLI::Range(1, 30));
+  cmd->add_flag("--resume", opts->resume,
+                "continue an interrupted run: keep the complete scenes of --out (same seed and settings), "
+                "simulate the rest");
   cmd->add_flag("--json", opts->json, "print the summary as JSON");
   cmd->add_flag("--quiet", opts->quiet, "no progress bar");
   cmd->callback([opts]() { runSimulate(*opts); });

@@ -1,5 +1,5 @@
 // `loci physics simulate` and `loci physics features`: output files, JSON summary,
-// progress on stderr, the same file on 1 and 2 threads, and option errors.
+// progress on stderr, the same file on 1 and 2 threads, --resume, and option errors.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -47,6 +47,32 @@ TEST(CliPhysics, SimulateWritesTheSameDataOnOneAndTwoThreads) {
   while (std::getline(lines, line)) ++n;
   EXPECT_EQ(n, 3u);  // the header and one line per scene
   EXPECT_EQ(slurp(csv).rfind("scene,o,o2,type_o,type_o2,FOR,", 0), 0u);
+}
+
+TEST(CliPhysics, ResumeContinuesAnInterruptedRunToTheSameFile) {
+  const loci::testing::TempDir dir("loci-cli-physics-resume");
+  const std::string base = cli() + " physics simulate --seed 3 --min-objects 2 --max-objects 3 --relations FOR,SUP";
+  const std::string full = (dir.path() / "full.jsonl").string(), part = (dir.path() / "part.jsonl").string();
+  ASSERT_EQ(runCommand(base + " --scenes 6 --quiet --out " + full).exitCode, 0);
+  ASSERT_EQ(runCommand(base + " --scenes 3 --quiet --out " + part).exitCode, 0);
+  const auto r = runCommand(base + " --scenes 6 --resume --out " + part);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("resumed at scene 3 of 6: simulated 3 scenes"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("simulate: resumed at 3/6 scenes"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(part), slurp(full));
+  // Stopped while writing scene 5: its cut line is dropped and written again.
+  const std::string whole = slurp(full);
+  std::ofstream(part, std::ios::trunc) << whole.substr(0, whole.size() - 40);
+  const auto j = runCommand(base + " --scenes 6 --resume --json --out " + part);
+  ASSERT_EQ(j.exitCode, 0) << j.err;
+  EXPECT_EQ(nlohmann::json::parse(j.out)["first_scene"], 5);
+  EXPECT_EQ(slurp(part), whole);
+  // Another seed: a data error naming it; the file is left as it was.
+  const auto other = runCommand(cli() + " physics simulate --seed 4 --min-objects 2 --max-objects 3 --relations FOR,SUP"
+                                        " --scenes 6 --resume --out " + part);
+  EXPECT_EQ(other.exitCode, 1);
+  EXPECT_NE(other.err.find("seed: 3 in the file, 4 here"), std::string::npos) << other.err;
+  EXPECT_EQ(slurp(part), whole);
 }
 
 TEST(CliPhysics, OptionErrorsAreNamed) {
