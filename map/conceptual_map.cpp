@@ -88,7 +88,8 @@ void ConceptualMap::updateStructure(const MapChange& change, UpdateReport& r) {
   r.kind = UpdateReport::Kind::Structural;
   for (AreaId a : change.removed) leaves_.erase(a);
   for (AreaId a : change.dirtyAreas()) sumOut(a), ++r.areasSummedOut;
-  if (!params_.inPlaceStructure || !editStructure(change, r)) rebuildStructure(r);
+  const bool inPlace = params_.inPlaceStructure && state_.segmentation().areas().size() >= params_.inPlaceMinAreas;
+  if (!inPlace || !editStructure(change, r)) rebuildStructure(r);
 }
 
 bool ConceptualMap::editStructure(const MapChange& change, UpdateReport& r) {

@@ -72,6 +72,11 @@ struct ConceptualMapParams {
   bool incremental = true;  // false: every update rebuilds and runs BP cold
   // Structural updates edit the category graph and BP in place (false: rebuild both).
   bool inPlaceStructure = true;
+  // ... but only from this many areas: below it a rebuild is cheaper, because every BP
+  // run on a small map reaches the whole graph, dead factors included
+  // (bench_map_scale --baseline="bench_map_scale --rebuild": in place 0.6-0.7x at 100
+  // areas, even at 1,000, 4-6x faster at 10,000).
+  std::size_t inPlaceMinAreas = 1000;
   // In-place edits leave dead factors behind; the graph is rebuilt (compacted) when
   // they are more than this share of its factors.
   double compactDeadShare = 0.5;

@@ -29,6 +29,7 @@ TEST(ConceptualMapScale, IncrementalEqualsAFreshBatchAfterRandomUpdates) {
   const GridBuilding g = gridOf(k, 300);
   ConceptualMapParams mp;
   mp.bp.tolerance = 1e-12;
+  mp.inPlaceMinAreas = 0;  // the in-place paths, which a map this small does not take by default
   ConceptualMap m(k, mp);
   std::vector<InstanceUpdate> all = g.updates;
   m.applyAll(g.updates);
@@ -88,7 +89,7 @@ TEST(ConceptualMapScale, StructuralUpdatesInPlaceEqualRebuilds) {
   const DefaultKnowledge& k = kb.knowledge();
   const GridBuilding g = gridOf(k, 30);
   ConceptualMapParams local, rebuilt, compacted;
-  for (ConceptualMapParams* p : {&local, &rebuilt, &compacted}) p->bp.tolerance = 1e-12;
+  for (ConceptualMapParams* p : {&local, &rebuilt, &compacted}) p->bp.tolerance = 1e-12, p->inPlaceMinAreas = 0;
   rebuilt.inPlaceStructure = false;
   compacted.compactDeadShare = 0.0;
   ConceptualMap a(k, local), b(k, rebuilt), c(k, compacted);
@@ -130,6 +131,26 @@ TEST(ConceptualMapScale, StructuralUpdatesInPlaceEqualRebuilds) {
   // compacting one rebuilt.
   EXPECT_GT(a.categoryGraph().deadVariables(), 0u);
   EXPECT_GT(compactions, 0u);
+}
+
+// Below ConceptualMapParams::inPlaceMinAreas a structural update rebuilds (cheaper on
+// small maps); from it on, the same update is edited in place.
+TEST(ConceptualMapScale, SmallMapsRebuildLargeOnesEditInPlace) {
+  const KnowledgeBase kb = siteKb();
+  const DefaultKnowledge& k = kb.knowledge();
+  const GridBuilding g = gridOf(k, 30);
+  ConceptualMapParams small, large;
+  small.inPlaceMinAreas = 1000;
+  large.inPlaceMinAreas = 10;
+  ConceptualMap a(k, small), b(k, large);
+  a.applyAll(g.updates);
+  b.applyAll(g.updates);
+  ASSERT_GE(a.areas().size(), 10u);
+  const InstanceUpdate split = MarkDoor{g.firstPlace[3] + 1, true};
+  const UpdateReport ra = a.apply(split), rb = b.apply(split);
+  EXPECT_EQ(ra.kind, UpdateReport::Kind::Structural);
+  EXPECT_FALSE(ra.inPlace);
+  EXPECT_TRUE(rb.inPlace);
 }
 
 }  // namespace
