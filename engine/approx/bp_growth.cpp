@@ -29,6 +29,7 @@ void LoopyBP::extend(const std::vector<Variable>& vars, const std::vector<Factor
       LOCI_REQUIRE(f.vars()[p] < cards.size() && f.cards()[p] == cards[f.vars()[p]],
                    "loopy BP: an appended factor's scope does not match the graph");
   FactorGraph& g = ownedGraph();
+  domainsValid_ = false;  // the underflow check's arc-consistent domains cover the old graph only
   for (const Variable& v : vars) g.addVariable(v);
   for (const Factor& f : factors) g.addFactor(f);
 
@@ -74,8 +75,11 @@ void LoopyBP::extend(const std::vector<Variable>& vars, const std::vector<Factor
     order_.push_back(static_cast<std::uint32_t>(v));
     dirty_.push_back(static_cast<std::uint32_t>(v));
   }
-  for (std::size_t a = nf0; a < nf; ++a)
+  for (std::size_t a = nf0; a < nf; ++a) {
+    // An appended unary on an old variable changes that variable's psi.
+    if (L_.role[a] == FactorRole::Unary && g.factor(a).vars()[0] < n0) loadPsi(g.factor(a).vars()[0]);
     for (VarId v : g.factor(a).vars()) dirty_.push_back(static_cast<std::uint32_t>(v));
+  }
   fastVar_.assign(n, 0);
   for (std::uint32_t v = 0; v < n; ++v) {
     bool fv = L_.card[v] == 2;

@@ -126,5 +126,26 @@ TEST(LoopyBPGrowth, ARefusedExtendLeavesTheModelAsItWas) {
   expectSameRun(after, before, "after refused extends");
 }
 
+// The underflow check's arc-consistent domains are recomputed after extend: a hard
+// zero that an appended factor puts on an old variable, or on a new one, is a hard
+// zero, not an underflow.
+TEST(LoopyBPGrowth, AnAppendedHardZeroIsNoUnderflow) {
+  LoopyBPParams p;
+  p.schedule = BPSchedule::Residual;
+  FactorGraph g = grid(3, 2, 2);
+  g.addFactor(Factor({0}, {2}, {1.0, 0.0}));  // a hard zero: the domains get computed
+  LoopyBP bp(g, p);
+  const InferenceResult before = bp.run();
+  ASSERT_EQ(before.marginals[0][1], 0.0);
+  EXPECT_TRUE(before.underflow.empty());
+  bp.extend({Variable("z", 2)}, {Factor({1}, {2}, {1.0, 0.0}), Factor({9}, {2}, {0.0, 1.0}),
+                                 Factor({0, 9}, {2, 2}, {1, 1, 1, 1})});
+  const InferenceResult after = bp.run();
+  ASSERT_EQ(after.marginals.size(), 10u);
+  EXPECT_EQ(after.marginals[1][1], 0.0);
+  EXPECT_EQ(after.marginals[9][0], 0.0);
+  EXPECT_TRUE(after.underflow.empty());
+}
+
 }  // namespace
 }  // namespace loci
