@@ -27,7 +27,7 @@ namespace {
 struct EvaluateOptions {
   std::string data, pngDir;
   std::vector<std::string> relations, excludeTypes;
-  std::size_t folds = 10;
+  std::size_t folds = 10, threads = 1;
   std::uint64_t seed = 1;
   double threshold = 0.5;
   bool json = false, quiet = false;
@@ -82,6 +82,7 @@ nlohmann::ordered_json toJson(const CrossValidationResult& cv) {
     fj["test_positives"] = f.testPositives;
     fj["train_pairs"] = f.trainPairs;
     fj["features"] = f.model.terms.size();
+    fj["fit"] = {{"stop", sparseBayesStopName(f.fitStop)}, {"iterations", f.fitIterations}, {"restarts", f.fitRestarts}};
     j["folds"].push_back(fj);
   }
   return j;
@@ -89,12 +90,14 @@ nlohmann::ordered_json toJson(const CrossValidationResult& cv) {
 
 void printTable(const CrossValidationResult& cv) {
   std::cout << functionalRelationName(cv.relation) << ": " << cv.folds.size() << "-fold cross-validation by scene\n"
-            << "  fold  scenes  train pairs  test pairs  positives  features     AUC\n";
+            << "  fold  scenes  train pairs  test pairs  positives  features     AUC  fit\n";
   for (std::size_t k = 0; k < cv.folds.size(); ++k) {
     const auto& f = cv.folds[k];
     std::cout << "  " << std::setw(4) << k + 1 << std::setw(8) << f.testScenes.size() << std::setw(13) << f.trainPairs
               << std::setw(12) << f.testPairs << std::setw(11) << f.testPositives << std::setw(10)
-              << f.model.terms.size() << std::setw(8) << std::fixed << std::setprecision(4) << f.auc << "\n";
+              << f.model.terms.size() << std::setw(8) << std::fixed << std::setprecision(4) << f.auc << "  "
+              << sparseBayesStopName(f.fitStop) << ", " << f.fitIterations << " iterations, " << f.fitRestarts
+              << " restart(s)\n";
   }
   std::cout << "  AUC mean " << cv.meanAuc << ", sd over folds " << cv.stddevAuc << ", range [" << cv.minAuc << ", "
             << cv.maxAuc << "]\n";
@@ -106,6 +109,7 @@ void runEvaluate(const EvaluateOptions& o) {
   RelationCrossValidationParams p;
   p.folds = o.folds;
   p.seed = o.seed;
+  p.threads = o.threads;
   p.learner.threshold = o.threshold;
   std::string suffix;
   for (const auto& t : o.excludeTypes) {
@@ -145,6 +149,9 @@ const CommandRegistrar registrar([](CLI::App& app) {
                   "train without the scenes holding these object types, test on all (the generalisation test)")
       ->delimiter(',');
   cmd->add_option("--png-dir", opts->pngDir, "write roc-R.png (Fig. 2) and weights-R.png (Fig. 3) here");
+  cmd->add_option("--threads", opts->threads, "folds trained at once (0: one per hardware thread)")
+      ->default_val(1)
+      ->check(CLI::Range(0, 256));
   cmd->add_flag("--json", opts->json, "print JSON instead of tables");
   cmd->add_flag("--quiet", opts->quiet, "no progress bar");
   cmd->callback([opts]() { runEvaluate(*opts); });

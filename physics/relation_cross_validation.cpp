@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <mutex>
 #include <random>
 
 #include "engine/base/error.h"
+#include "engine/base/thread_pool.h"
 
 namespace loci {
 namespace {
@@ -80,6 +82,45 @@ void summarise(CrossValidationResult& r) {
   r.stddevWeights = (r.stddevWeights / (n - 1)).cwiseSqrt();
 }
 
+// Fold k of `folds`: trained on the other folds' scenes (less the excluded ones), scored
+// on its own.
+CrossValidationFold runFold(const RelationCrossValidationParams& params, const RelationDataset& data,
+                            FunctionalRelation r, const Eigen::VectorXd& t, const std::vector<SceneRows>& scenes,
+                            const std::vector<std::vector<std::size_t>>& folds, std::size_t k) {
+  CrossValidationFold f;
+  std::vector<std::size_t> train, test;
+  std::vector<bool> inTest(scenes.size(), false);
+  for (std::size_t s : folds[k]) {
+    inTest[s] = true;
+    f.testScenes.push_back(scenes[s].scene);
+    test.insert(test.end(), scenes[s].rows.begin(), scenes[s].rows.end());
+  }
+  std::sort(f.testScenes.begin(), f.testScenes.end());
+  for (std::size_t s = 0; s < scenes.size(); ++s)
+    if (!inTest[s] && !scenes[s].excluded) train.insert(train.end(), scenes[s].rows.begin(), scenes[s].rows.end());
+  SparseBayesFit fit;
+  try {
+    f.model = RelationLearner(params.learner).train(data, r, train, "", &fit);
+  } catch (const InvalidArgument& e) {
+    throw InvalidArgument("cross-validation fold " + std::to_string(k + 1) + ": " + e.what());
+  }
+  f.weights = fit.weights;
+  f.fitIterations = fit.iterations;
+  f.fitRestarts = fit.restarts;
+  f.fitStop = fit.stop;
+  Eigen::VectorXd labels(static_cast<Eigen::Index>(test.size()));
+  for (std::size_t i = 0; i < test.size(); ++i) labels(static_cast<Eigen::Index>(i)) = t(static_cast<Eigen::Index>(test[i]));
+  f.trainPairs = train.size();
+  f.testPairs = test.size();
+  f.testPositives = static_cast<std::size_t>(labels.sum());
+  LOCI_REQUIRE(f.testPositives > 0 && f.testPositives < f.testPairs,
+               "cross-validation fold " + std::to_string(k + 1) + ": its " + std::to_string(f.testPairs) +
+                   " test pairs hold a single class (too few scenes for the folds)");
+  f.roc.emplace(RelationLearner::predict(f.model, data, test), labels);
+  f.auc = f.roc->auc();
+  return f;
+}
+
 }  // namespace
 
 void CrossValidationResult::print(std::ostream& os) const {
@@ -108,41 +149,19 @@ CrossValidationResult RelationCrossValidation::run(const RelationDataset& data, 
   const Eigen::VectorXd t = data.targets(r, params_.learner.threshold);
   const std::vector<SceneRows> scenes = byScene(data, t, params_.trainWithout);
   const auto folds = deal(scenes, params_.folds, params_.seed);
-  const RelationLearner learner(params_.learner);
   CrossValidationResult out;
   out.relation = r;
-  for (std::size_t k = 0; k < folds.size(); ++k) {
-    CrossValidationFold f;
-    std::vector<std::size_t> train, test;
-    std::vector<bool> inTest(scenes.size(), false);
-    for (std::size_t s : folds[k]) {
-      inTest[s] = true;
-      f.testScenes.push_back(scenes[s].scene);
-      test.insert(test.end(), scenes[s].rows.begin(), scenes[s].rows.end());
-    }
-    std::sort(f.testScenes.begin(), f.testScenes.end());
-    for (std::size_t s = 0; s < scenes.size(); ++s)
-      if (!inTest[s] && !scenes[s].excluded) train.insert(train.end(), scenes[s].rows.begin(), scenes[s].rows.end());
-    SparseBayesFit fit;
-    try {
-      f.model = learner.train(data, r, train, "", &fit);
-    } catch (const InvalidArgument& e) {
-      throw InvalidArgument("cross-validation fold " + std::to_string(k + 1) + ": " + e.what());
-    }
-    f.weights = fit.weights;
-    Eigen::VectorXd labels(static_cast<Eigen::Index>(test.size()));
-    for (std::size_t i = 0; i < test.size(); ++i) labels(static_cast<Eigen::Index>(i)) = t(static_cast<Eigen::Index>(test[i]));
-    f.trainPairs = train.size();
-    f.testPairs = test.size();
-    f.testPositives = static_cast<std::size_t>(labels.sum());
-    LOCI_REQUIRE(f.testPositives > 0 && f.testPositives < f.testPairs,
-                 "cross-validation fold " + std::to_string(k + 1) + ": its " + std::to_string(f.testPairs) +
-                     " test pairs hold a single class (too few scenes for the folds)");
-    f.roc.emplace(RelationLearner::predict(f.model, data, test), labels);
-    f.auc = f.roc->auc();
-    out.folds.push_back(std::move(f));
-    if (progress) progress(k + 1, folds.size());
-  }
+  out.folds.resize(folds.size());
+  // Each fold writes its own slot, so the result is the same at any thread count.
+  ThreadPool pool(std::min(ThreadPool::resolve(params_.threads), folds.size()));
+  std::mutex progressMutex;
+  std::size_t done = 0;
+  pool.run(folds.size(), [&](std::size_t k, std::size_t) {
+    out.folds[k] = runFold(params_, data, r, t, scenes, folds, k);
+    if (!progress) return;
+    const std::lock_guard<std::mutex> lock(progressMutex);
+    progress(++done, folds.size());
+  });
   summarise(out);
   return out;
 }

@@ -6,7 +6,9 @@
 // the most positive pairs first, each to the fold with the fewest positives so far (then
 // the fewest pairs, then the lowest index), so the positives spread evenly over the
 // folds, as the reference's. For each fold k the model is trained (RelationLearner) on
-// the other folds' scenes and scored on fold k's pairs: ROC curve and AUC.
+// the other folds' scenes and scored on fold k's pairs: ROC curve and AUC. The folds
+// train in parallel with Params::threads, each into its own slot: the same result at
+// any thread count.
 //
 // Generalisation test (the reference's Fig. 3a): with trainWithout set, training drops
 // every scene holding an object of those types (a depleted training set) while testing
@@ -31,6 +33,7 @@ struct RelationCrossValidationParams {
   std::uint64_t seed = 1;
   std::vector<BodyType> trainWithout;  // object types whose scenes training leaves out
   RelationLearnerParams learner;
+  std::size_t threads = 1;  // folds trained at once (0: the machine's hardware threads)
 };
 
 struct CrossValidationFold {
@@ -40,6 +43,9 @@ struct CrossValidationFold {
   Eigen::VectorXd weights;  // 94 standardised weights (bias first; 0: not selected)
   std::optional<RocCurve> roc;
   double auc = 0.0;
+  // The training fit: why it stopped, after how many iterations and restarts.
+  std::size_t fitIterations = 0, fitRestarts = 0;
+  SparseBayesStop fitStop = SparseBayesStop::Failed;
 };
 
 struct CrossValidationResult {

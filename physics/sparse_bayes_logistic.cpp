@@ -25,6 +25,18 @@ double logPosterior(const Eigen::VectorXd& a, const Eigen::VectorXd& t, const Ei
   return l - 0.5 * (alpha.array() * w.array().square()).sum();
 }
 
+// The negative Hessian of the log posterior, Phi_a^T B Phi_a + A (B = diag(y (1 - y))),
+// as a symmetric rank-N update: half the products of a general one. Only its lower
+// triangle is filled, which is all LLT reads.
+Eigen::MatrixXd hessian(const Eigen::MatrixXd& phiA, const Eigen::VectorXd& y, const Eigen::VectorXd& alpha) {
+  const Eigen::VectorXd rootB = (y.array() * (1.0 - y.array())).sqrt().matrix();
+  const Eigen::MatrixXd scaled = rootB.asDiagonal() * phiA;
+  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(phiA.cols(), phiA.cols());
+  h.selfadjointView<Eigen::Lower>().rankUpdate(scaled.transpose());
+  h.diagonal() += alpha;
+  return h;
+}
+
 // The Laplace approximation on the active columns: w moved to the posterior mode,
 // Sigma its covariance, y the fitted probabilities. False when Newton fails.
 bool laplace(const Eigen::MatrixXd& phiA, const Eigen::VectorXd& t, const Eigen::VectorXd& alpha,
@@ -35,10 +47,7 @@ bool laplace(const Eigen::MatrixXd& phiA, const Eigen::VectorXd& t, const Eigen:
     y = sigmoid(a);
     const Eigen::VectorXd grad = phiA.transpose() * (t - y) - alpha.cwiseProduct(w);
     if (grad.cwiseAbs().maxCoeff() < p.newtonTolerance) break;
-    const Eigen::VectorXd b = y.cwiseProduct(Eigen::VectorXd::Ones(y.size()) - y);
-    Eigen::MatrixXd h = phiA.transpose() * b.asDiagonal() * phiA;
-    h.diagonal() += alpha;
-    const Eigen::LLT<Eigen::MatrixXd> llt(h);
+    const Eigen::LLT<Eigen::MatrixXd> llt(hessian(phiA, y, alpha));
     if (llt.info() != Eigen::Success) return false;
     const Eigen::VectorXd step = llt.solve(grad);
     if (!step.allFinite()) return false;
@@ -55,12 +64,9 @@ bool laplace(const Eigen::MatrixXd& phiA, const Eigen::VectorXd& t, const Eigen:
     }
   }
   y = sigmoid(a);
-  const Eigen::VectorXd b = y.cwiseProduct(Eigen::VectorXd::Ones(y.size()) - y);
-  Eigen::MatrixXd h = phiA.transpose() * b.asDiagonal() * phiA;
-  h.diagonal() += alpha;
-  const Eigen::LLT<Eigen::MatrixXd> llt(h);
+  const Eigen::LLT<Eigen::MatrixXd> llt(hessian(phiA, y, alpha));
   if (llt.info() != Eigen::Success) return false;
-  sigma = llt.solve(Eigen::MatrixXd::Identity(h.rows(), h.cols()));
+  sigma = llt.solve(Eigen::MatrixXd::Identity(phiA.cols(), phiA.cols()));
   return sigma.allFinite() && w.allFinite();
 }
 
@@ -127,6 +133,7 @@ SparseBayesFit SparseBayesLogistic::attempt(const Eigen::MatrixXd& phi, const Ei
   const Eigen::Index m = phi.cols();
   constexpr double kInf = std::numeric_limits<double>::infinity();
   Eigen::VectorXd alphaAll = Eigen::VectorXd::Constant(m, kInf);
+  const Eigen::MatrixXd phiSquared = phi.cwiseAbs2();  // phi_m^T B phi_m = (phi^2)_m^T b
   // The first feature: the one most aligned with the targets' deviation from 1/2.
   Eigen::Index first = 0;
   (phi.transpose() * (t.array() - 0.5).matrix()).cwiseAbs().maxCoeff(&first);
@@ -147,9 +154,8 @@ SparseBayesFit SparseBayesLogistic::attempt(const Eigen::MatrixXd& phi, const Ei
       break;
     }
     const Eigen::VectorXd b = y.cwiseProduct(Eigen::VectorXd::Ones(y.size()) - y);
-    const Eigen::MatrixXd bPhi = b.asDiagonal() * phi;
-    const Eigen::MatrixXd c = bPhi.transpose() * phiA;  // M x k
-    const Eigen::VectorXd sAll = (phi.cwiseProduct(bPhi)).colwise().sum().transpose() - (c * sigma).cwiseProduct(c).rowwise().sum();
+    const Eigen::MatrixXd c = phi.transpose() * (b.asDiagonal() * phiA);  // M x k: an N x k temporary, not N x M
+    const Eigen::VectorXd sAll = phiSquared.transpose() * b - (c * sigma).cwiseProduct(c).rowwise().sum();
     const Eigen::VectorXd qAll = phi.transpose() * (t - y);
     // The best action over all features, and whether the re-estimates have settled.
     double bestGain = 0.0, bestAlpha = 0.0, maxLogChange = 0.0;

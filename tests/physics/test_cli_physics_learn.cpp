@@ -65,6 +65,11 @@ TEST(CliPhysicsLearn, LearnEvaluateDescribeAndUse) {
   ASSERT_EQ(e.size(), 1u);
   ASSERT_EQ(e[0]["folds"].size(), 4u);
   EXPECT_GT(e[0]["mean_auc"].get<double>(), 0.7);
+  for (const auto& f : e[0]["folds"]) EXPECT_EQ(f["fit"]["stop"], "converged") << f.dump();
+  // Folds trained on two threads: the same folds.
+  const auto ev2 = run("physics evaluate " + data + " --relation FOR --folds 4 --threads 2 --json --quiet");
+  ASSERT_EQ(ev2.exitCode, 0) << ev2.err;
+  EXPECT_EQ(nlohmann::json::parse(ev2.out), e);
   for (const char* f : {"/roc-FOR.png", "/weights-FOR.png"}) EXPECT_TRUE(loci::testing::inspectPng(png + f).valid) << f;
   const auto general = runCli("physics evaluate " + data + " --relation FOR --folds 4 --exclude-type sphere --quiet");
   ASSERT_EQ(general.status, 0) << general.out;

@@ -1,7 +1,8 @@
 // RelationLearner, RocCurve and RelationCrossValidation: the AUC against a direct
 // Mann-Whitney count, the ROC curve of hand-made scores, a known sparse rule recovered
 // through standardisation, predictions against a direct logistic computation, folds
-// split by scene, and the generalisation test's depleted training set.
+// split by scene, the same folds at any thread count, and the generalisation test's
+// depleted training set.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -235,3 +236,35 @@ TEST(RelationCrossValidation, AFoldOfOneClassIsNamed) {
 }
 
 }  // namespace
+
+TEST(RelationCrossValidation, TheSameResultAtAnyThreadCount) {
+  const RelationDataset d = syntheticFor(60, 12, 9);
+  RelationCrossValidationParams p;
+  p.folds = 5;
+  const CrossValidationResult one = RelationCrossValidation(p).run(d, FunctionalRelation::FOR);
+  p.threads = 3;
+  std::size_t calls = 0;
+  const CrossValidationResult three = RelationCrossValidation(p).run(d, FunctionalRelation::FOR, [&](std::size_t done, std::size_t) {
+    EXPECT_EQ(done, ++calls);  // counted in order, whatever fold finished
+  });
+  EXPECT_EQ(calls, 5u);
+  ASSERT_EQ(three.folds.size(), one.folds.size());
+  for (std::size_t k = 0; k < one.folds.size(); ++k) {
+    EXPECT_EQ(three.folds[k].testScenes, one.folds[k].testScenes) << k;
+    EXPECT_EQ(three.folds[k].auc, one.folds[k].auc) << k;
+    EXPECT_EQ(three.folds[k].weights, one.folds[k].weights) << k;
+    EXPECT_EQ(three.folds[k].fitIterations, one.folds[k].fitIterations) << k;
+    EXPECT_EQ(three.folds[k].fitStop, SparseBayesStop::Converged) << k;
+  }
+  EXPECT_EQ(three.meanAuc, one.meanAuc);
+}
+
+TEST(RelationCrossValidation, AFailingFoldIsNamedAlsoInParallel) {
+  RelationDataset d = syntheticFor(6, 5, 8);
+  d.truths.col(0).setZero();
+  d.truths(0, 0) = 1.0;
+  RelationCrossValidationParams p;
+  p.folds = 3;
+  p.threads = 2;
+  EXPECT_THROW(RelationCrossValidation(p).run(d, FunctionalRelation::FOR), InvalidArgument);
+}
