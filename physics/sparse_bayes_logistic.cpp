@@ -51,17 +51,24 @@ bool laplace(const Eigen::MatrixXd& phiA, const Eigen::VectorXd& t, const Eigen:
     if (llt.info() != Eigen::Success) return false;
     const Eigen::VectorXd step = llt.solve(grad);
     if (!step.allFinite()) return false;
+    // The Newton decrement grad^T H^-1 grad / 2 is the gain a full step expects: below
+    // the tolerance the mode is found, whatever the gradient's scale (it grows with N).
+    if (0.5 * grad.dot(step) < p.newtonTolerance) break;
     // Halve the step until the log posterior does not fall (it is concave: this ends).
+    bool moved = false;
     double scale = 1.0;
-    for (int k = 0; k < 30; ++k, scale *= 0.5) {
+    for (int k = 0; k < 30 && !moved; ++k, scale *= 0.5) {
       const Eigen::VectorXd wTry = w + scale * step;
       const Eigen::VectorXd aTry = phiA * wTry;
       const double o = logPosterior(aTry, t, wTry, alpha);
       if (o >= objective - 1e-12) {
         w = wTry, a = aTry, objective = o;
-        break;
+        moved = true;
       }
     }
+    // No step that keeps the objective: the mode is found to rounding (on large data
+    // the log posterior's rounding exceeds any further gain); more steps would repeat this.
+    if (!moved) break;
   }
   y = sigmoid(a);
   const Eigen::LLT<Eigen::MatrixXd> llt(hessian(phiA, y, alpha));

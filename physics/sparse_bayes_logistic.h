@@ -5,7 +5,9 @@
 // Model: P(t_n = 1 | w) = sigma(phi_n^T w), prior w_m ~ N(0, 1 / alpha_m); features
 // with alpha_m = infinity are out of the model (weight 0), so the fit selects features.
 // Each iteration, for the current active set:
-//   Laplace:  w_MP = argmax sum_n log P(t_n | w) - w^T A w / 2   (Newton, A = diag(alpha)),
+//   Laplace:  w_MP = argmax sum_n log P(t_n | w) - w^T A w / 2   (Newton, A = diag(alpha),
+//             warm-started, halving steps that would lower it; stopped by the gradient or
+//             the Newton decrement, or when no step keeps the objective, i.e. at rounding),
 //             Sigma = (Phi_a^T B Phi_a + A)^-1,  B = diag(y_n (1 - y_n)),  y = sigma(Phi_a w_MP)
 //   for every feature m (C = Phi^T B Phi_a):
 //             S_m = phi_m^T B phi_m - C_m Sigma C_m^T,   Q_m = phi_m^T (t - y)
@@ -32,7 +34,9 @@ namespace loci {
 struct SparseBayesLogisticParams {
   std::size_t maxIterations = 1000;  // add / delete / re-estimate steps
   std::size_t newtonIterations = 50;
-  double newtonTolerance = 1e-8;     // on the gradient's largest entry
+  // Newton stops when the gradient's largest entry is below this, or the Newton
+  // decrement (the log posterior a full step would gain) is.
+  double newtonTolerance = 1e-8;
   double tolerance = 1e-3;           // on |log alpha change| at convergence
   double initialAlpha = 1.0;         // prior precision of the first feature
   std::size_t restarts = 3;
