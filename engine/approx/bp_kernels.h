@@ -51,6 +51,39 @@ template <bool Log> bool normalise(double* v, std::uint32_t c) {
   return true;
 }
 
+// The linear message of a pairwise factor of any cardinalities: out(x) = SUM_y f c(y),
+// with f = T[x + c0 * y] into position 0 and T[y + c0 * x] into position 1 (the table
+// index is x0 + c0 * x1), c the other side's cavity. A dense matrix-vector product
+// without the odometer; each entry is summed in the odometer's order, so the result is
+// the same. out must be zero on entry; returns the sum of its entries.
+template <bool Max>
+inline double pairwiseProduct(const double* T, std::uint32_t into, std::uint32_t c0, std::uint32_t c1, const double* c,
+                              double* out) {
+  if (into == 0) {
+    for (std::uint32_t y = 0; y < c1; ++y) {
+      const double cy = c[y];
+      const double* row = T + static_cast<std::size_t>(c0) * y;
+      for (std::uint32_t x = 0; x < c0; ++x) {
+        if constexpr (Max) out[x] = std::max(out[x], row[x] * cy);
+        else out[x] += row[x] * cy;
+      }
+    }
+  } else {
+    for (std::uint32_t x = 0; x < c1; ++x) {
+      const double* row = T + static_cast<std::size_t>(c0) * x;
+      double acc = 0.0;
+      for (std::uint32_t y = 0; y < c0; ++y) {
+        if constexpr (Max) acc = std::max(acc, row[y] * c[y]);
+        else acc += row[y] * c[y];
+      }
+      out[x] = acc;
+    }
+  }
+  double total = 0.0;
+  for (std::uint32_t x = 0; x < (into == 0 ? c0 : c1); ++x) total += out[x];
+  return total;
+}
+
 }  // namespace bp
 
 template <bool Log>
@@ -135,14 +168,18 @@ bool LoopyBP::computeGeneric(std::uint32_t e, const double* M, double* out, Work
   } else {
     std::fill(out, out + ci, 0.0);
     double total = 0.0;
-    for (std::size_t idx = 0; idx < size; ++idx, advance()) {
-      double v = T[idx];
-      if (v == 0.0) continue;
-      for (std::uint32_t p = 0; p < ar; ++p)
-        if (p != k) v *= cav[p * mc + st[p]];
-      if constexpr (Max) out[st[k]] = std::max(out[st[k]], v);
-      else out[st[k]] += v;
-      total += v;
+    if (ar == 2) {
+      total = bp::pairwiseProduct<Max>(T, k, cardAt(0), cardAt(1), cav + (1 - k) * mc, out);
+    } else {
+      for (std::size_t idx = 0; idx < size; ++idx, advance()) {
+        double v = T[idx];
+        if (v == 0.0) continue;
+        for (std::uint32_t p = 0; p < ar; ++p)
+          if (p != k) v *= cav[p * mc + st[p]];
+        if constexpr (Max) out[st[k]] = std::max(out[st[k]], v);
+        else out[st[k]] += v;
+        total += v;
+      }
     }
     if (total > bp::kTiny) return true;
     // Products this small may have underflowed: redo them with log arithmetic.
