@@ -37,8 +37,9 @@ void LoopyBP::extend(const std::vector<Variable>& vars, const std::vector<Factor
   L_ = BPLayout(g);
   const std::size_t n = L_.numVariables(), nf = L_.numFactors(), ne = L_.numEdges();
   // Edge arrays: an old variable's edges keep their order, the new factors' edges follow.
-  const bool keepRes = resValid_ && res_.size() == old.numEdges();
+  const bool keepRes = resValid_ && res_.size() == old.numEdges() && cand_.size() == old.numMessageEntries();
   std::vector<double> msg(warm_ ? L_.numMessageEntries() : 0), res(keepRes ? ne : 0, 0.0);
+  std::vector<double> cand(keepRes ? L_.numMessageEntries() : 0, 0.0);
   std::vector<PairEdge> pair(ne);
   std::vector<std::uint8_t> fast(ne, 0);
   for (std::uint32_t v = 0; v < n; ++v) {
@@ -50,7 +51,7 @@ void LoopyBP::extend(const std::vector<Variable>& vars, const std::vector<Factor
       if (k < kept) {
         const std::uint32_t oe = old.varEdgeBegin[v] + k;
         if (dst) std::copy_n(&msg_[old.msgOff[oe]], c, dst);
-        if (keepRes) res[e] = res_[oe];
+        if (keepRes) res[e] = res_[oe], std::copy_n(&cand_[old.msgOff[oe]], c, &cand[L_.msgOff[e]]);
         pair[e] = pair_[oe];
         fast[e] = fast_[oe];
       } else if (dst) {
@@ -58,7 +59,7 @@ void LoopyBP::extend(const std::vector<Variable>& vars, const std::vector<Factor
       }
     }
   }
-  msg_ = std::move(msg), res_ = std::move(res), pair_ = std::move(pair), fast_ = std::move(fast);
+  msg_ = std::move(msg), res_ = std::move(res), cand_ = std::move(cand), pair_ = std::move(pair), fast_ = std::move(fast);
   if (!keepRes) resValid_ = false;
   // The binary fast path holds message offsets, which moved: reload those factors.
   for (std::size_t a = 0; a < nf0; ++a)

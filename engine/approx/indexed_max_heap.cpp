@@ -27,6 +27,14 @@ void IndexedMaxHeap::update(std::uint32_t item, double key) {
     siftDown(p, {key, item});
 }
 
+void IndexedMaxHeap::push(double key) {
+  LOCI_REQUIRE(heap_.size() + 1 < std::numeric_limits<std::uint32_t>::max(), "heap: too many items");
+  const auto item = static_cast<std::uint32_t>(heap_.size());
+  heap_.push_back({key, item});
+  pos_.push_back(item);
+  siftUp(item, {key, item});
+}
+
 void IndexedMaxHeap::siftUp(std::size_t pos, Node n) {
   while (pos > 0) {
     const std::size_t parent = (pos - 1) / kArity;

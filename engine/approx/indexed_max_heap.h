@@ -26,6 +26,8 @@ class IndexedMaxHeap {
   double topKey() const { return heap_[0].key; }
   double key(std::uint32_t item) const { return heap_[pos_[item]].key; }
   void update(std::uint32_t item, double key);
+  // Adds the item size() with the given key (O(log n)).
+  void push(double key);
 
   void print(std::ostream& os) const;
   // The heap property holds and the position index is consistent.

@@ -167,16 +167,21 @@ void LoopyBP::loadAll() {
   for (VarId v = 0; v < L_.numVariables(); ++v) loadPsi(v);
 }
 
+void LoopyBP::setScale(double& slot, double logScale) {
+  if ((slot == kNegInf) != (logScale == kNegInf)) logScale == kNegInf ? ++zeroScales_ : --zeroScales_;
+  slot = logScale;
+}
+
 void LoopyBP::loadFactor(std::size_t a) {
   const Factor& f = graph().factor(a);
   const bool fLog = f.space() == Space::Log;
   if (L_.role[a] == FactorRole::Constant) {
-    logScale_[a] = fLog ? f[0] : (f[0] > 0.0 ? std::log(f[0]) : kNegInf);
+    setScale(logScale_[a], fLog ? f[0] : (f[0] > 0.0 ? std::log(f[0]) : kNegInf));
     return;
   }
   const double mx = f.maxValue();
   const double lmx = fLog ? mx : (mx > 0.0 ? std::log(mx) : kNegInf);
-  logScale_[a] = lmx;
+  setScale(logScale_[a], lmx);
   double* t = &table_[L_.tableOff[a]];
   for (std::size_t i = 0; i < f.size(); ++i) {
     const double v = f[i];
@@ -241,7 +246,7 @@ void LoopyBP::loadPsi(VarId v) {
     rescale();
   }
   if (scale == kNegInf) std::fill(p, p + c, log ? kNegInf : 0.0);
-  psiLogScale_[v] = scale;
+  setScale(psiLogScale_[v], scale);
 }
 
 void LoopyBP::initMessages() {
@@ -252,6 +257,7 @@ void LoopyBP::initMessages() {
     std::fill(&msg_[L_.msgOff[e]], &msg_[L_.msgOff[e]] + c, u);
   }
   warm_ = true;
+  zeroMessage_ = false;
   dropLocalState();
 }
 
@@ -265,6 +271,7 @@ void LoopyBP::resetZeroMessages() {
     std::fill(m, m + c, u);
     dropLocalState();
   }
+  zeroMessage_ = false;
 }
 
 void LoopyBP::inconsistent(const std::string& where) const {
@@ -327,15 +334,18 @@ InferenceResult LoopyBP::run() {
 template <bool Log, bool Max>
 InferenceResult LoopyBP::runImpl() {
   const Stopwatch clock;
-  for (std::size_t a = 0; a < L_.numFactors(); ++a)
-    if (logScale_[a] == kNegInf) inconsistent("factor " + std::to_string(a) + " is zero everywhere");
-  for (VarId v = 0; v < L_.numVariables(); ++v)
-    if (psiLogScale_[v] == kNegInf) inconsistent("the local potential of '" + graph().variable(v).name() + "' is zero");
-  if (!warm_) initMessages();
-  else resetZeroMessages();
+  if (zeroScales_ > 0) {  // name the first
+    for (std::size_t a = 0; a < L_.numFactors(); ++a)
+      if (logScale_[a] == kNegInf) inconsistent("factor " + std::to_string(a) + " is zero everywhere");
+    for (VarId v = 0; v < L_.numVariables(); ++v)
+      if (psiLogScale_[v] == kNegInf) inconsistent("the local potential of '" + graph().variable(v).name() + "' is zero");
+  }
   // A local warm start reuses the last run's residuals and beliefs; they are dropped
-  // now and kept again only when this run ends normally.
+  // now and kept again only when this run ends normally. Its messages hold no zero
+  // unless the last run wrote one, so the check of every message is skipped then.
   const bool local = localWarmStarts();
+  if (!warm_) initMessages();
+  else if (!(local && resValid_ && !zeroMessage_)) resetZeroMessages();
   resStart_ = local && resValid_ && prod_.size() == psi_.size();
   beliefStart_ = resStart_ && beliefsValid_;
   dropLocalState();

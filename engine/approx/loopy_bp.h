@@ -13,7 +13,8 @@
 // fold into psi (their message is the factor itself), which leaves the fixed points
 // and the Bethe energy unchanged.
 //
-// Speed: each variable also keeps its belief product P_i = psi_i prod_a m_{a->i}. For a
+// Speed: a pairwise factor's message (any cardinalities, linear domain) is a dense
+// matrix-vector product. Each variable also keeps its belief product P_i = psi_i prod_a m_{a->i}. For a
 // binary pairwise factor the cavity is then q_{j\a} ∝ (P_j(0) m_{a->j}(1), P_j(1) m_{a->j}(0))
 // (P_j / m_{a->j} without a division), so a message costs O(1) instead of O(degree);
 // a zero or a product near underflow takes the general path (explicit cavities with
@@ -40,9 +41,11 @@
 //               memory locality of Sequential);
 //   Residual    always the variable whose incoming messages would change most (their
 //               largest residual), all its incoming messages at once; residuals are
-//               exact, kept for every message, and the variables' keys in an indexed
-//               max-heap bound them from above (raised at once, lowered lazily when a
-//               variable comes to the top). Converged means every residual <= tolerance.
+//               exact, kept for every message with its candidate (the fresh message the
+//               current messages give, which updating the variable applies: no message
+//               is computed twice), and the variables' keys in an indexed max-heap bound
+//               them from above (raised at once, lowered lazily when a variable comes to
+//               the top). Converged means every residual <= tolerance.
 //               A pass is as many message updates as there are edges (edges:
 //               variable-factor pairs of factors of arity >= 2).
 // The time limit is checked between passes (Residual: every 256 variable updates), and
@@ -67,7 +70,10 @@
 // log Z is the Bethe approximation -F_Bethe (exact on trees):
 //   log Z ≈ sum_a sum_x b_a log(f_a / b_a) + sum_i [ sum_x b_i log psi_i
 //                                                   + (d_i - 1) sum_x b_i log b_i ]
-// with d_i = |N(i)|, 0 log 0 = 0; given for sum-product only. Factor tables are kept
+// with d_i = |N(i)|, 0 log 0 = 0; given for sum-product only. A factor's term is
+// computed as log Z_a - sum_{i in a} sum_x b_a(x_i) log q_{i\a}(x_i) (Z_a the sum of
+// f_a prod q; equal, since log(f_a / b_a) = log Z_a - sum_i log q_{i\a}), which needs
+// no logarithm per table entry. Factor tables are kept
 // scaled to a largest entry of 1 and the scales added back, so large potentials
 // neither overflow nor lose log Z. For max-product the beliefs are normalised
 // max-marginals.
@@ -102,10 +108,12 @@
 // setEvidence or setParams, run() starts from the previous messages (warm start);
 // messages holding a zero are reset to uniform first, since a zero derived from the
 // old model need not hold in the new one. reset() forces a cold start.
-// Local warm starts (Residual schedule without fallback): the residuals of a run are
-// kept, and after setFactor on unary factors only the messages out of their variables
-// are recomputed, so a run after a local change costs what the change propagates to,
-// not the graph's size. With factorBeliefs off, the beliefs and log Z terms of the
+// Local warm starts (Residual schedule without fallback): the residuals, candidates and
+// heap of a run are kept, and after setFactor on unary factors only the messages out of
+// their variables are recomputed, so a run after a local change costs what the change
+// propagates to, not the graph's size (no pass over all messages: the check for zero
+// messages is skipped unless the last run wrote one, and the zero-potential check is
+// kept as a count). With factorBeliefs off, the beliefs and log Z terms of the
 // variables and factors the run did not reach are kept from the previous run too.
 // A non-unary setFactor is local too (the messages out of the factor change: its
 // variables are treated as changed), and so is extend(). Anything else (setEvidence,
@@ -132,6 +140,7 @@
 #include <vector>
 
 #include "engine/approx/bp_layout.h"
+#include "engine/approx/indexed_max_heap.h"
 #include "engine/base/seeded_random.h"
 #include "engine/graph/arc_consistency.h"
 #include "engine/graph/evidence.h"
@@ -240,6 +249,8 @@ class LoopyBP {
   void loadAll();
   void loadFactor(std::size_t a);
   void loadPsi(VarId v);
+  // Sets a factor's or psi's log scale, keeping zeroScales_.
+  void setScale(double& slot, double logScale);
   void initMessages();
   void resetZeroMessages();
   [[noreturn]] void inconsistent(const std::string& where) const;
@@ -281,6 +292,10 @@ class LoopyBP {
   double updateGeneric(std::uint32_t e, const double* M, double* dst, const double* old, Work& w) const;
   template <bool Log, bool Max>
   bool pairMessage(const PairEdge& pe, const double* M, const double* P, double& o0, double& o1) const;
+  // Residual schedule: edge e's fresh message (normalised, undamped) into dst; returns
+  // the change its (damped) update would make, the residual.
+  template <bool Log, bool Max>
+  double candidate(std::uint32_t e, const double* M, const double* P, double* dst, Work& w) const;
   // Results (bp_beliefs.cpp, bp_map_decoding.cpp).
   template <bool Log, bool Max> void beliefs(InferenceResult& r);
   // Variable v's belief into marg_[v] and its log Z term; factor a's log Z term (and
@@ -314,13 +329,21 @@ class LoopyBP {
   SeededRandom rng_;
   double logDamp_ = 0.0, logKeep_ = 0.0;  // log d and log(1 - d), for log-domain damping
   bool warm_ = false;
-  // Local warm starts (see above): each edge's residual after the last Residual run,
-  // the variables whose psi changed since, and which variables the current run reached.
-  std::vector<double> res_;
+  // Local warm starts (see above): each edge's residual and candidate message after the
+  // last Residual run and the heap of the variables' largest residuals, the variables
+  // whose psi changed since, and which variables the current run reached.
+  std::vector<double> res_, cand_;
+  IndexedMaxHeap heap_;
   std::vector<std::uint32_t> dirty_;
   std::vector<std::uint8_t> touched_;
   bool resValid_ = false;
   bool resStart_ = false, beliefStart_ = false;  // this run started from kept state
+  // A Residual run wrote a message holding a zero since the last check of every message
+  // (which a local warm start skips otherwise).
+  bool zeroMessage_ = false;
+  // Factors and local potentials zero everywhere (run() then throws): counted as they
+  // are loaded, so that a run need not look at all of them.
+  std::size_t zeroScales_ = 0;
   // The last run's variable beliefs and log Z terms (kept when factorBeliefs is off).
   std::vector<std::vector<double>> marg_;
   std::vector<double> varTerm_, factorTerm_;

@@ -31,5 +31,24 @@ TEST(IndexedMaxHeap, TopIsTheLargestKeyUnderRandomUpdates) {
   EXPECT_NE(os.str().find("300 items"), std::string::npos);
 }
 
+TEST(IndexedMaxHeap, PushedItemsJoinWithTheirKeys) {
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<double> keys(5, 0.5);
+  IndexedMaxHeap heap(keys);
+  for (int step = 0; step < 500; ++step) {
+    if (step % 3 == 0) {
+      keys.push_back(u(rng));
+      heap.push(keys.back());
+    } else {
+      const auto item = static_cast<std::uint32_t>(rng() % keys.size());
+      heap.update(item, keys[item] = u(rng));
+    }
+    ASSERT_EQ(heap.size(), keys.size());
+    ASSERT_EQ(heap.topKey(), *std::max_element(keys.begin(), keys.end())) << step;
+    ASSERT_TRUE(heap.valid()) << step;
+  }
+}
+
 }  // namespace
 }  // namespace loci

@@ -102,6 +102,30 @@ TEST(LoopyBPLocalWarmStart, ChangesThatAreNotLocalRecomputeEverything) {
   EXPECT_NEAR(*warm.logZ, *cold.logZ, 1e-9);
 }
 
+// A local run skips the check of every message for zeros unless the last run wrote
+// one: a zero message from a link with a zero, whose table is then replaced by a
+// positive one, must not survive (the zero need not hold in the new model).
+TEST(LoopyBPLocalWarmStart, AZeroMessageOfAReplacedLinkIsReset) {
+  std::mt19937_64 rng(11);
+  LoopyBPParams p;
+  p.schedule = BPSchedule::Residual;
+  p.tolerance = 1e-12;
+  p.factorBeliefs = false;
+  LoopyBP bp(grid(4, 3, rng), p);
+  const std::size_t link = 16;  // the first pairwise factor, between x0 and x1
+  // x1 = 2 is impossible whatever x0 is: the message into x1 has a zero.
+  bp.setFactor(link, Factor(bp.graph().factor(link).vars(), {3, 3}, {1, 2, 3, 4, 5, 6, 0, 0, 0}));
+  InferenceResult r = bp.run();
+  ASSERT_EQ(r.marginals[1][2], 0.0);
+  bp.setFactor(link, Factor(bp.graph().factor(link).vars(), {3, 3}, {1, 2, 3, 4, 5, 6, 7, 8, 9}));
+  const InferenceResult warm = bp.run();
+  const InferenceResult cold = LoopyBP(bp.graph(), p).run();
+  EXPECT_GT(warm.marginals[1][2], 0.0);
+  for (VarId v = 0; v < 16; ++v)
+    for (std::size_t s = 0; s < 3; ++s) ASSERT_NEAR(warm.marginals[v][s], cold.marginals[v][s], 1e-9);
+  EXPECT_NEAR(*warm.logZ, *cold.logZ, 1e-9);
+}
+
 // The arc-consistency domains behind InferenceResult::underflow are kept across runs
 // only while the zeros stay where they were: a unary update that adds a hard zero must
 // not have it reported as underflow.
