@@ -57,7 +57,9 @@ double LoopyBP::factorTerm(std::size_t a, std::vector<double>& B) {
   }
   const double* T = &table_[L_.tableOff[a]];
   const std::size_t size = f.size();
-  // B = f * prod of cavities, in the working domain or (logArith) with logarithms.
+  // B = f * prod of cavities, in the working domain or (logArith) with logarithms,
+  // shifted by exp(-shift).
+  double shift = 0.0;
   auto fill = [&](bool logArith) {
     for (std::size_t idx = 0; idx < size; ++idx) {
       double v = logArith ? toLogValue<Log>(T[idx]) : T[idx];
@@ -71,10 +73,12 @@ double LoopyBP::factorTerm(std::size_t a, std::vector<double>& B) {
         work_[0].states[p] = 0;
       }
     }
+    shift = 0.0;
     if (logArith) {
       const double mx = *std::max_element(B.begin(), B.begin() + size);
       if (mx == kNegInf) inconsistent("the belief of factor " + std::to_string(a) + " is zero");
       for (std::size_t idx = 0; idx < size; ++idx) B[idx] = std::exp(B[idx] - mx);
+      shift = mx;
     }
     double t = 0.0;
     for (std::size_t idx = 0; idx < size; ++idx) t += B[idx];
@@ -84,11 +88,25 @@ double LoopyBP::factorTerm(std::size_t a, std::vector<double>& B) {
   if (!Log && !(total > kTiny)) total = fill(true);  // the linear product may have underflowed
   if (!(total > 0.0)) inconsistent("the belief of factor " + std::to_string(a) + " is zero");
   const double inv = 1.0 / total;
-  double term = 0.0;
-  for (std::size_t idx = 0; idx < size; ++idx) {
-    const double q = B[idx] *= inv;
-    if constexpr (!Max)
-      if (q > 0.0) term += q * (toLogValue<Log>(T[idx]) - std::log(q));
+  for (std::size_t idx = 0; idx < size; ++idx) B[idx] *= inv;
+  if constexpr (Max) return logScale_[a];
+  // sum_x b_a log(f_a / b_a) without a logarithm per entry: b_a = f_a prod_p cav_p / Z_a
+  // (Z_a = total, times exp(shift) when B was shifted), so over the entries with b_a > 0
+  // log(f_a / b_a) = log Z_a - sum_p log cav_p(x_p), and the term is
+  //   log Z_a - sum_p sum_x b_p(x) log cav_p(x)
+  // with b_p the belief's marginal on its p-th variable (b_p(x) > 0 implies cav_p(x) > 0).
+  double* marg = work_[0].acc.data();
+  double term = std::log(total) + shift;
+  for (std::uint32_t p = 0; p < ar; ++p) {
+    const std::uint32_t c = static_cast<std::uint32_t>(f.cards()[p]);
+    std::fill(marg, marg + c, 0.0);
+    std::size_t stride = 1;
+    for (std::uint32_t r = 0; r < p; ++r) stride *= f.cards()[r];
+    for (std::size_t idx = 0; idx < size;)  // the table index is x_p's stride times x_p, plus the rest
+      for (std::uint32_t x = 0; x < c; ++x)
+        for (std::size_t k = 0; k < stride; ++k) marg[x] += B[idx++];
+    for (std::uint32_t x = 0; x < c; ++x)
+      if (marg[x] > 0.0) term -= marg[x] * toLogValue<Log>(cav[p * mc + x]);
   }
   return term + logScale_[a];
 }
@@ -105,13 +123,16 @@ void LoopyBP::beliefs(InferenceResult& r) {
     factorTerm_.assign(nf, 0.0);
   }
   std::vector<double> B(L_.maxTable);
+  std::vector<std::uint32_t> factors;  // local: the factors of the touched variables, each once
+  std::vector<std::uint8_t> listed(local ? nf : 0, 0);
   for (VarId v = 0; v < n; ++v) {
     if (local && !touched_[v]) continue;
     varTerm_[v] = variableTerm<Log, Max>(v);
     if (!local) continue;
     for (std::uint32_t e = L_.varEdgeBegin[v]; e < L_.varEdgeBegin[v + 1]; ++e)
-      factorTerm_[L_.edgeFactor[e]] = factorTerm<Log, Max>(L_.edgeFactor[e], B);
+      if (!listed[L_.edgeFactor[e]]) listed[L_.edgeFactor[e]] = 1, factors.push_back(L_.edgeFactor[e]);
   }
+  for (std::uint32_t a : factors) factorTerm_[a] = factorTerm<Log, Max>(a, B);
   if (p_.factorBeliefs) r.factorMarginals.resize(nf);
   for (std::size_t a = 0; a < nf && !local; ++a) {
     factorTerm_[a] = factorTerm<Log, Max>(a, B);
