@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <numeric>
 #include <optional>
 #include <ostream>
@@ -13,6 +12,7 @@
 #include "engine/base/stopwatch.h"
 #include "engine/graph/arc_consistency.h"
 #include "engine/graph/hidden_variable_encoding.h"
+#include "engine/graph/pairwise_log_model.h"
 
 namespace loci {
 
@@ -83,35 +83,14 @@ TreeReweightedBP::TreeReweightedBP(const FactorGraph& g, const Evidence& e, Para
 
 void TreeReweightedBP::buildPairwise(const FactorGraph& gc) {
   const std::size_t n = gc.numVariables();
-  card_ = gc.cards();
-  psiOff_.assign(n + 1, 0);
-  for (VarId v = 0; v < n; ++v) psiOff_[v + 1] = psiOff_[v] + card_[v];
-  logPsi_.assign(psiOff_[n], 0.0);
-  std::map<std::pair<VarId, VarId>, std::uint32_t> edgeOf;
-  for (std::size_t a = 0; a < gc.numFactors(); ++a) {
-    const Factor f = gc.factor(a).toLog();
-    if (f.arity() == 0) {
-      logConstant_ += f[0];
-    } else if (f.arity() == 1) {
-      const VarId v = f.vars()[0];
-      for (std::size_t x = 0; x < card_[v]; ++x) logPsi_[psiOff_[v] + x] += f[x];
-    } else if (f.arity() == 2) {
-      const VarId u = std::min(f.vars()[0], f.vars()[1]), v = std::max(f.vars()[0], f.vars()[1]);
-      auto [it, fresh] = edgeOf.emplace(std::make_pair(u, v), static_cast<std::uint32_t>(edges_.size()));
-      if (fresh) {
-        edges_.push_back(Edge{u, v, 1.0});
-        thetaOff_.push_back(theta_.size());
-        theta_.resize(theta_.size() + card_[u] * card_[v], 0.0);
-      }
-      double* t = theta_.data() + thetaOff_[it->second];
-      const std::size_t su = f.stride(u), sv = f.stride(v);
-      for (std::size_t xu = 0; xu < card_[u]; ++xu)
-        for (std::size_t xv = 0; xv < card_[v]; ++xv) t[xu * card_[v] + xv] += f[xu * su + xv * sv];
-    } else {
-      throw InvalidArgument("trw: factor " + std::to_string(a) + " of the encoding has arity " +
-                            std::to_string(f.arity()) + " (the hidden-variable encoding is pairwise)");
-    }
-  }
+  PairwiseLogModel pm(gc, "trw");
+  card_ = std::move(pm.card);
+  psiOff_ = std::move(pm.psiOff);
+  logPsi_ = std::move(pm.logPsi);
+  thetaOff_ = std::move(pm.thetaOff);
+  theta_ = std::move(pm.theta);
+  logConstant_ = pm.logConstant;
+  for (const PairwiseLogModel::Edge& e : pm.edges) edges_.push_back(Edge{e.u, e.v, 1.0});
   slots_.assign(n, {});
   msgU_.resize(edges_.size());
   msgV_.resize(edges_.size());
