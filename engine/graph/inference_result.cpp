@@ -1,5 +1,6 @@
 #include "engine/graph/inference_result.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <ostream>
@@ -16,6 +17,7 @@ std::string toString(StopReason r) {
     case StopReason::IterationLimit: return "iteration limit";
     case StopReason::TimeLimit: return "time limit";
     case StopReason::Oscillation: return "oscillation";
+    case StopReason::BoundStalled: return "bound stalled";
   }
   return "unknown";
 }
@@ -35,13 +37,18 @@ void InferenceResult::print(std::ostream& os, const FactorGraph* g) const {
   if (map) {
     os << "MAP: log score " << map->logScore;
     if (map->logProbability) os << ", log probability " << *map->logProbability;
+    if (map->upperBound)
+      os << ", upper bound " << *map->upperBound << ", gap " << *map->gap()
+         << (map->exact ? " (certified optimal)" : " (not certified)");
     os << (map->feasible ? "" : "  (INFEASIBLE: zero probability)") << "\n";
   }
   os << std::setprecision(6) << std::fixed;
-  for (std::size_t v = 0; v < marginals.size(); ++v) {
+  // A MAP-only method (TRW-S) has no marginals: its rows show the assignment alone.
+  const std::size_t rows = std::max(marginals.size(), map ? map->assignment.size() : 0);
+  for (std::size_t v = 0; v < rows; ++v) {
     const Variable* var = g && v < g->numVariables() ? &g->variable(static_cast<VarId>(v)) : nullptr;
     os << "  " << std::left << std::setw(24) << (var ? var->name() : std::to_string(v)) << std::right;
-    for (std::size_t s = 0; s < marginals[v].size(); ++s) {
+    for (std::size_t s = 0; v < marginals.size() && s < marginals[v].size(); ++s) {
       if (var) os << " " << var->states()[s] << "=";
       else os << " ";
       os << marginals[v][s];

@@ -20,6 +20,7 @@ enum class StopReason {
   IterationLimit,  // ran out of iterations first
   TimeLimit,       // ran out of time first
   Oscillation,     // the change stopped decreasing: the stage was given up for the next
+  BoundStalled,    // a bound stopped improving (TRW-S: its dual bound, gap still open)
 };
 std::string toString(StopReason r);
 
@@ -28,7 +29,13 @@ struct MapResult {
   double logScore = 0.0;                // sum_a log f_a(x*); -inf when infeasible
   std::optional<double> logProbability;  // logScore - log Z, when Z is known
   bool feasible = false;                 // the assignment has nonzero probability
-  bool exact = false;                    // proven optimal (exact method)
+  bool exact = false;                    // proven optimal (exact method, or a closed gap)
+  // An upper bound on max_x sum_a log f_a(x), when the method gives one (TRW-S's dual
+  // bound); upperBound - logScore is the gap, 0 when the assignment is optimal.
+  std::optional<double> upperBound;
+  std::optional<double> gap() const {
+    return upperBound ? std::optional<double>(*upperBound - logScore) : std::nullopt;
+  }
 };
 
 // One stage of a run that changes course on the way (loopy BP with a fallback): what

@@ -34,6 +34,11 @@ nlohmann::ordered_json mapScalars(const MapResult& m) {
   nlohmann::ordered_json j;
   j["map_log_probability"] = m.logProbability ? number(*m.logProbability) : nlohmann::ordered_json(nullptr);
   j["map_feasible"] = m.feasible;
+  if (m.upperBound) {
+    j["map_upper_bound"] = number(*m.upperBound);
+    j["map_gap"] = number(*m.gap());
+    j["map_certified"] = m.exact;
+  }
   return j;
 }
 

@@ -27,7 +27,7 @@ TEST(ResultJson, StreamedTextEqualsTheDocument) {
   InferenceResult r = BruteForce().run(g);
   EXPECT_EQ(streamed(r, g), resultToJson(r, g).dump(2) + "\n");
   // MAP, stages, a non-finite number, an integral marginal and a subset in a given order.
-  r.map = MapResult{std::vector<std::size_t>(g.numVariables(), 1), -1.5, std::nullopt, true, true};
+  r.map = MapResult{std::vector<std::size_t>(g.numVariables(), 1), -1.5, std::nullopt, true, true, std::nullopt};
   r.stages.push_back({"sequential", 7, 0.25, StopReason::Oscillation});
   r.maxDiff = std::numeric_limits<double>::infinity();
   r.marginals[2] = {1.0, 0.0};
