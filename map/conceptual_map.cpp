@@ -277,23 +277,26 @@ MapLabelling ConceptualMap::mapLabelling() const {
   // The category graph is the marginal-MAP problem itself: the leaves are summed out.
   const FactorGraph& cg = cat_.graph();
   MapLabelling out;
-  std::vector<std::size_t> assignment;
+  MapResult map;
   try {
     JunctionTreeParams jp;
     jp.marginals = false;
     jp.factorMarginals = false;
     jp.map = true;
     jp.maxCliqueEntries = params_.exactMapMaxCliqueEntries;
-    const InferenceResult r = JunctionTree(jp).run(cg);
-    assignment = r.map.value().assignment;
+    map = JunctionTree(jp).run(cg).map.value();
+    out.method = "jt";
     out.exact = true;
   } catch (const ModelTooLarge&) {
-    LoopyBPParams bp = params_.bp;
-    bp.semiring = BPSemiring::MaxProduct;
-    const InferenceResult r = LoopyBP(cg, bp).run();
-    assignment = r.map.value().assignment;
+    const InferenceResult r = TrwsMap(cg, {}, params_.trws).run();
+    map = r.map.value();
+    out.method = "trws";
+    out.exact = map.exact;
+    out.gap = map.gap().value();
+    out.stop = r.stop;
   }
-  for (AreaId a : cat_.areas()) out.category[a] = assignment.at(cat_.var(a));
+  out.logScore = map.logScore;
+  for (AreaId a : cat_.areas()) out.category[a] = map.assignment.at(cat_.var(a));
   return out;
 }
 

@@ -33,7 +33,8 @@
 // P(k present | category) = 1 - exp(-lambda) from the knowledge; the MAP labelling of
 // the areas' categories (marginal MAP: properties and counts summed out, which is exact
 // because they hang off their category alone), by the junction tree on the category
-// graph when its cliques are small, else by max-product BP.
+// graph when its cliques are small, else by TRW-S, which says whether its labelling is
+// certified optimal (MapLabelling::exact, gap).
 //
 // Not thread-safe: graph() and result() fill caches on first use.
 #pragma once
@@ -47,6 +48,7 @@
 
 #include "engine/graph/inference_result.h"
 #include "engine/approx/loopy_bp.h"
+#include "engine/approx/trws_map.h"
 #include "engine/base/stopwatch.h"
 #include "kb/default/default_knowledge.h"
 #include "kb/instance/map_state.h"
@@ -81,8 +83,9 @@ struct ConceptualMapParams {
   // they are more than this share of its factors.
   double compactDeadShare = 0.5;
   // The MAP labelling uses the junction tree while its largest clique table stays
-  // below this many entries, else max-product BP.
+  // below this many entries, else TRW-S (engine/approx/trws_map.h) with these limits.
   double exactMapMaxCliqueEntries = 1e6;
+  TrwsMapParams trws;
 };
 
 struct UpdateReport {
@@ -101,7 +104,12 @@ std::string toString(UpdateReport::Kind k);
 
 struct MapLabelling {
   std::map<AreaId, std::size_t> category;  // area -> category index
-  bool exact = false;                      // junction tree (true) or max-product BP
+  std::string method;                      // "jt" (junction tree) or "trws" (TRW-S)
+  // Proven optimal: always by the junction tree; by TRW-S when its gap closed.
+  bool exact = false;
+  double logScore = 0.0;  // of the labelling on the category graph
+  double gap = 0.0;       // TRW-S: its upper bound minus logScore (0 for the junction tree)
+  StopReason stop = StopReason::Exact;  // why TRW-S stopped
 };
 
 class ConceptualMap {

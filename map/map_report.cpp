@@ -13,8 +13,9 @@ MapReport MapReport::of(const ConceptualMap& m, const AreaTruthSource& truth, st
   r.categories = k.categories();
   for (const auto& o : k.objectClasses()) r.objectClasses.push_back(o.name());
   r.updateMs = std::move(updateMs);
-  const MapLabelling labels = m.mapLabelling();
-  r.exactMap = labels.exact;
+  MapLabelling labels = m.mapLabelling();
+  r.labelling = labels;
+  r.labelling.category.clear();
   std::size_t withTruth = 0, correct = 0;
   for (AreaId a : m.areas()) {
     AreaBelief b;
@@ -71,6 +72,10 @@ nlohmann::ordered_json MapReport::toJson() const {
   }
   j["accuracy"] = accuracy ? nlohmann::ordered_json(*accuracy) : nlohmann::ordered_json(nullptr);
   j["update_ms"] = {{"median", medianUpdateMs()}, {"max", maxUpdateMs()}, {"count", updateMs.size()}};
+  j["map_labelling"] = {{"method", labelling.method},
+                        {"certified", labelling.exact},
+                        {"gap", labelling.gap},
+                        {"stop_reason", toString(labelling.stop)}};
   return j;
 }
 
@@ -106,7 +111,12 @@ void MapReport::print(std::ostream& os) const {
   if (!updateMs.empty())
     os << "update latency: median " << std::fixed << std::setprecision(3) << medianUpdateMs() << " ms, max "
        << maxUpdateMs() << " ms over " << updateMs.size() << " updates\n";
-  os << "MAP labelling: " << (exactMap ? "junction tree (exact)" : "max-product BP") << "\n";
+  os << "MAP labelling: ";
+  if (labelling.method == "jt")
+    os << "junction tree (exact)\n";
+  else
+    os << "TRW-S, " << (labelling.exact ? "certified optimal" : "not certified") << " (gap " << std::scientific
+       << std::setprecision(2) << labelling.gap << std::defaultfloat << ", " << toString(labelling.stop) << ")\n";
 }
 
 }  // namespace loci

@@ -6,7 +6,9 @@
 //   { "areas": [ { "id": 3, "category": { "hallway": 0.9, ... }, "map": "hallway",
 //                  "truth": "hallway" | null, "room": "H1" | null, "p_map": 0.9,
 //                  "objects": { "computer": { "count": [..], "present": p }, ... } } ],
-//     "accuracy": 0.875 | null, "update_ms": { "median": .., "max": .., "count": n } }
+//     "accuracy": 0.875 | null, "update_ms": { "median": .., "max": .., "count": n },
+//     "map_labelling": { "method": "jt" | "trws", "certified": true, "gap": 0.0,
+//                        "stop_reason": "exact" | "converged" | ... } }
 #pragma once
 
 #include <iosfwd>
@@ -36,7 +38,7 @@ struct MapReport {
   std::vector<AreaBelief> areas;
   std::optional<double> accuracy;
   std::vector<double> updateMs;
-  bool exactMap = false;
+  MapLabelling labelling;  // how the MAP labels were found; `category` left empty
 
   // `truth` (optional: may be empty) gives the ground truth.
   static MapReport of(const ConceptualMap& m, const AreaTruthSource& truth, std::vector<double> updateMs);
