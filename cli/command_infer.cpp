@@ -16,6 +16,7 @@
 #include "cli/variable_lookup.h"
 #include "engine/approx/gibbs_marginals.h"
 #include "engine/approx/trw_bp.h"
+#include "engine/approx/trws_map.h"
 #include "engine/base/error.h"
 #include "engine/inference.h"
 #include "engine/io/model_file.h"
@@ -50,6 +51,14 @@ InferenceResult runTreeReweighted(const InferArgs& a, const FactorGraph& g, cons
   p.maxIterations = a.maxIter;
   if (a.maxSeconds > 0) p.maxSeconds = a.maxSeconds;
   return TreeReweightedBP(g, e, p).run();
+}
+
+// TRW-S takes the iteration and time limits; its other knobs keep their defaults.
+InferenceResult runTrws(const InferArgs& a, const FactorGraph& g, const Evidence& e) {
+  TrwsMapParams p;
+  p.maxIterations = a.maxIter;
+  if (a.maxSeconds > 0) p.maxSeconds = a.maxSeconds;
+  return TrwsMap(g, e, p).run();
 }
 
 // Per variable, the Monte-Carlo standard error of each marginal entry.
@@ -111,10 +120,12 @@ void runInfer(const InferArgs& a) {
   const Evidence e = a.evidence.evidenceFor(g, a.io);
   const std::vector<VarId> ids = queriedIds(a, g);
   InferOptions o;
-  // TRW and Gibbs run here, not through infer(): their results carry more than an
-  // InferenceResult (TRW's log Z is a bound, Gibbs has standard errors).
-  const bool trw = a.method == CliMethod::TreeReweighted, gibbs = a.method == CliMethod::Gibbs;
-  if (!trw && !gibbs) o.method = engineMethod(a.method);
+  // TRW, Gibbs and TRW-S run here, not through infer(): their results carry more than
+  // an InferenceResult (TRW's log Z is a bound, Gibbs has standard errors, TRW-S is MAP
+  // only).
+  const bool trw = a.method == CliMethod::TreeReweighted, gibbs = a.method == CliMethod::Gibbs,
+             trws = a.method == CliMethod::Trws;
+  if (!trw && !gibbs && !trws) o.method = engineMethod(a.method);
   o.jt.threads = a.threads;
   o.map = a.map;
   o.jt.ordering.method = a.ordering;
@@ -143,10 +154,13 @@ void runInfer(const InferArgs& a) {
   std::optional<GibbsMarginalsResult> mc;
   InferenceResult r;
   if ((trw || gibbs) && a.map)
-    throw CLI::ValidationError("--map", "needs --method jt, bp or brute (trw and gibbs give marginals only)");
+    throw CLI::ValidationError("--map", "needs --method jt, bp, brute or trws (trw and gibbs give marginals only)");
+  if (trws && !a.map) throw CLI::ValidationError("--method", "trws gives a MAP assignment only: add --map");
   a.timings.stage("solve");
   if (trw) {
     r = runTreeReweighted(a, g, e);
+  } else if (trws) {
+    r = runTrws(a, g, e);
   } else if (gibbs) {
     GibbsMarginalsParams p = a.gibbs;
     p.threads = a.threads;
@@ -205,9 +219,11 @@ const CommandRegistrar registrar([](CLI::App& app) {
   args->evidence.addTo(*cmd);
   addMethodOption(*cmd, args->method,
                   {CliMethod::JunctionTree, CliMethod::LoopyBP, CliMethod::BruteForce, CliMethod::TreeReweighted,
-                   CliMethod::Gibbs},
+                   CliMethod::Gibbs, CliMethod::Trws},
                   "jt (exact junction tree), bp (loopy BP), brute (enumeration), trw (tree-reweighted BP: "
-                  "marginals and an upper bound on log Z) or gibbs (Gibbs sampling with standard errors)");
+                  "marginals and an upper bound on log Z), gibbs (Gibbs sampling with standard errors) or trws "
+                  "(TRW-S, with --map only: a MAP assignment and an upper bound on its log score that certifies "
+                  "it when the gap closes)");
   const std::map<std::string, BPSchedule> schedules{{"parallel", BPSchedule::Parallel},
                                                     {"sequential", BPSchedule::Sequential},
                                                     {"random", BPSchedule::Random},
@@ -233,8 +249,8 @@ const CommandRegistrar registrar([](CLI::App& app) {
   cmd->add_option("--tol", args->tol, "BP and TRW tolerance on the largest message change")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  cmd->add_option("--max-iter", args->maxIter, "BP and TRW iteration (pass) limit")->capture_default_str();
-  cmd->add_option("--max-time", args->maxSeconds, "BP and TRW time limit in seconds (0: none)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--max-iter", args->maxIter, "BP, TRW and TRW-S iteration (pass) limit")->capture_default_str();
+  cmd->add_option("--max-time", args->maxSeconds, "BP, TRW and TRW-S time limit in seconds (0: none)")->check(CLI::NonNegativeNumber);
   cmd->add_flag("--log-domain", args->logDomain, "BP messages in the log domain");
   cmd->add_option("--trees", args->trw.spanningTrees, "TRW: random spanning trees averaged into the edge weights")
       ->check(CLI::PositiveNumber)

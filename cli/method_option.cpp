@@ -14,6 +14,7 @@ std::string methodName(CliMethod m) {
     case CliMethod::BruteForce: return "brute";
     case CliMethod::TreeReweighted: return "trw";
     case CliMethod::Gibbs: return "gibbs";
+    case CliMethod::Trws: return "trws";
   }
   return "?";
 }
@@ -37,7 +38,7 @@ CliMethod parseMethod(const std::string& name, const std::vector<CliMethod>& all
   if (lower == "bf" && std::count(allowed.begin(), allowed.end(), CliMethod::BruteForce))
     throw CLI::ValidationError(option, "'bf' is now called 'brute' (" + valid + ")");
   for (CliMethod m : {CliMethod::JunctionTree, CliMethod::LoopyBP, CliMethod::BruteForce, CliMethod::TreeReweighted,
-                      CliMethod::Gibbs})
+                      CliMethod::Gibbs, CliMethod::Trws})
     if (methodName(m) == lower)
       throw CLI::ValidationError(option, "this command cannot run '" + lower + "' (" + valid + ")");
   throw CLI::ValidationError(option, "unknown method '" + name + "' (" + valid + ")");

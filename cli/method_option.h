@@ -1,5 +1,5 @@
 // --method (and learn's --inference): the one set of inference method names every
-// command accepts, jt, bp, brute, trw and gibbs, each command taking the ones it can
+// command accepts, jt, bp, brute, trw, gibbs and trws, each command taking the ones it can
 // run. The old name `bf` (loci query) is refused with a hint to `brute`.
 #pragma once
 
@@ -12,15 +12,15 @@
 
 namespace loci::cli {
 
-enum class CliMethod { JunctionTree, LoopyBP, BruteForce, TreeReweighted, Gibbs };
+enum class CliMethod { JunctionTree, LoopyBP, BruteForce, TreeReweighted, Gibbs, Trws };
 
-// "jt", "bp", "brute", "trw", "gibbs".
+// "jt", "bp", "brute", "trw", "gibbs", "trws".
 std::string methodName(CliMethod m);
 // The method `name` names (any case), if it is one of `allowed`; else throws
 // CLI::ValidationError for `option` listing the allowed names.
 CliMethod parseMethod(const std::string& name, const std::vector<CliMethod>& allowed, const std::string& option);
 // The engine's method (engine/inference.h) for jt, bp and brute; throws InvalidArgument
-// for trw and gibbs, which run outside infer().
+// for trw, gibbs and trws, which run outside infer().
 Method engineMethod(CliMethod m);
 
 // Adds `option` (default "--method") to cmd, setting `target` (whose value is the

@@ -99,6 +99,43 @@ TEST_F(InferCommand, TreeReweightedAndGibbsThroughTheCli) {
   EXPECT_NE(testing::runCommand(testing::cli() + " infer " + uai + " --method gibbs --map").exitCode, 0);
 }
 
+// TRW-S MAP: certified and equal to brute force's MAP on a tree, a bound and no
+// certificate claimed wrongly on a loopy model; refused without --map.
+TEST_F(InferCommand, TrwsMapThroughTheCli) {
+  testing::RandomModels rm(13);
+  const std::string tree = (dir_ / "trws-tree.uai").string(), loopy = (dir_ / "trws-loopy.uai").string();
+  UaiFormat::writeFile(tree, rm.tree(9));
+  UaiFormat::writeFile(loopy, rm.grid(3, 3));
+  for (const std::string& uai : {tree, loopy}) {
+    const FactorGraph back = UaiFormat::read(uai).graph;
+    const MapResult exact = BruteForce().run(back, Evidence{}).map.value();
+    const auto r = testing::runCommand(testing::cli() + " infer " + uai + " --method trws --map --json");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["method"], "trws");
+    EXPECT_TRUE(j["marginals"].empty());
+    ASSERT_EQ(j["map"].size(), back.numVariables());
+    std::vector<std::size_t> x(back.numVariables());
+    for (VarId v = 0; v < back.numVariables(); ++v) x[v] = j["map"][back.variable(v).name()].get<std::size_t>();
+    const double score = back.logScore(x), bound = j["map_upper_bound"].get<double>();
+    EXPECT_GE(bound, exact.logScore - 1e-9) << uai;
+    EXPECT_LE(score, exact.logScore + 1e-9) << uai;
+    EXPECT_NEAR(j["map_gap"].get<double>(), bound - score, 1e-6) << uai;
+    if (uai == tree) {
+      EXPECT_TRUE(j["map_certified"].get<bool>());
+    }
+    if (j["map_certified"].get<bool>()) {
+      EXPECT_NEAR(score, exact.logScore, 1e-7) << uai;
+    }
+  }
+  const auto text = testing::runCommand(testing::cli() + " infer " + tree + " --method trws --map");
+  ASSERT_EQ(text.exitCode, 0) << text.err;
+  EXPECT_NE(text.out.find("certified optimal"), std::string::npos) << text.out;
+  const auto refused = testing::runCommand(testing::cli() + " infer " + tree + " --method trws");
+  EXPECT_EQ(refused.exitCode, 2);
+  EXPECT_NE(refused.err.find("add --map"), std::string::npos) << refused.err;
+}
+
 // TRW on factors of arity 3 (through the hidden-variable encoding): exact on a tree of
 // factors, an upper bound on a loopy model, and Z = 0 evidence reported.
 TEST_F(InferCommand, TreeReweightedOnFactorsOfArityThree) {
