@@ -25,30 +25,77 @@ double logPosterior(const Eigen::VectorXd& a, const Eigen::VectorXd& t, const Ei
   return l - 0.5 * (alpha.array() * w.array().square()).sum();
 }
 
-// The negative Hessian of the log posterior, Phi_a^T B Phi_a + A (B = diag(y (1 - y))),
-// as a symmetric rank-N update: half the products of a general one. Only its lower
-// triangle is filled, which is all LLT reads.
-Eigen::MatrixXd hessian(const Eigen::MatrixXd& phiA, const Eigen::VectorXd& y, const Eigen::VectorXd& alpha) {
-  const Eigen::VectorXd rootB = (y.array() * (1.0 - y.array())).sqrt().matrix();
-  const Eigen::MatrixXd scaled = rootB.asDiagonal() * phiA;
-  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(phiA.cols(), phiA.cols());
-  h.selfadjointView<Eigen::Lower>().rankUpdate(scaled.transpose());
-  h.diagonal() += alpha;
-  return h;
+using ConstRef = Eigen::Ref<const Eigen::MatrixXd>;
+
+// The active columns of phi, in the order they came in. Room for more is kept, so that
+// adding or deleting one moves columns instead of rebuilding an N x k matrix every step.
+class ActiveColumns {
+ public:
+  explicit ActiveColumns(const Eigen::MatrixXd& phi) : phi_(phi) {}
+  void add(Eigen::Index j) {
+    if (k_ == store_.cols()) store_.conservativeResize(phi_.rows(), std::min(phi_.cols(), std::max<Eigen::Index>(8, 2 * k_)));
+    store_.col(k_++) = phi_.col(j);
+  }
+  void remove(Eigen::Index i) {
+    for (Eigen::Index c = i; c + 1 < k_; ++c) store_.col(c) = store_.col(c + 1);
+    --k_;
+  }
+  ConstRef matrix() const { return store_.leftCols(k_); }
+
+ private:
+  const Eigen::MatrixXd& phi_;
+  Eigen::MatrixXd store_;
+  Eigen::Index k_ = 0;
+};
+
+// Scratch for the row blocks of the N-row products (rowBlock x M each).
+struct BlockScratch {
+  Eigen::MatrixXd a, b;
+  Eigen::Index rows = 0;
+  BlockScratch(Eigen::Index n, Eigen::Index m, std::size_t rowBlock)
+      : a(std::min<Eigen::Index>(n, static_cast<Eigen::Index>(rowBlock)), m), b(a.rows(), m), rows(a.rows()) {}
+};
+
+// G = Phi_a^T B Phi_a (B = diag(y (1 - y))), as symmetric rank updates over row blocks:
+// half the products of a general one. Only its lower triangle is filled.
+Eigen::MatrixXd gram(ConstRef phiA, const Eigen::VectorXd& y, BlockScratch& scratch) {
+  const Eigen::Index n = phiA.rows(), k = phiA.cols();
+  const Eigen::VectorXd rootB = (y.array() * (1.0 - y.array())).sqrt();
+  Eigen::MatrixXd g = Eigen::MatrixXd::Zero(k, k);
+  for (Eigen::Index r = 0; r < n; r += scratch.rows) {
+    const Eigen::Index len = std::min(scratch.rows, n - r);
+    auto scaled = scratch.a.topLeftCorner(len, k);
+    scaled.noalias() = rootB.segment(r, len).asDiagonal() * phiA.middleRows(r, len);
+    g.selfadjointView<Eigen::Lower>().rankUpdate(scaled.transpose());
+  }
+  return g;
 }
 
 // The Laplace approximation on the active columns: w moved to the posterior mode,
-// Sigma its covariance, y the fitted probabilities. False when Newton fails.
-bool laplace(const Eigen::MatrixXd& phiA, const Eigen::VectorXd& t, const Eigen::VectorXd& alpha,
-             const SparseBayesLogisticParams& p, Eigen::VectorXd& w, Eigen::MatrixXd& sigma, Eigen::VectorXd& y) {
+// Sigma its covariance, y the fitted probabilities, g = Phi_a^T B Phi_a at them (full).
+// gCurrent: g already holds it at the warm start. After an action that start is the last
+// fit's mode, whose B the statistics used, so g comes from them and the first Newton step
+// needs no pass over the rows. False when Newton fails.
+bool laplace(ConstRef phiA, const Eigen::VectorXd& t, const Eigen::VectorXd& alpha, const SparseBayesLogisticParams& p,
+             BlockScratch& scratch, bool gCurrent, Eigen::VectorXd& w, Eigen::MatrixXd& sigma, Eigen::VectorXd& y,
+             Eigen::MatrixXd& g) {
   Eigen::VectorXd a = phiA * w;
   double objective = logPosterior(a, t, w, alpha);
+  Eigen::LLT<Eigen::MatrixXd> llt;
+  bool gramCurrent = gCurrent, factored = false;  // g is at the current a; llt is of g + A
+  const auto factor = [&] {
+    if (!gramCurrent) g = gram(phiA, y, scratch), gramCurrent = true;
+    Eigen::MatrixXd h = g;
+    h.diagonal() += alpha;
+    llt.compute(h);
+    factored = true;
+    return llt.info() == Eigen::Success;
+  };
   for (std::size_t it = 0; it < p.newtonIterations; ++it) {
     y = sigmoid(a);
     const Eigen::VectorXd grad = phiA.transpose() * (t - y) - alpha.cwiseProduct(w);
     if (grad.cwiseAbs().maxCoeff() < p.newtonTolerance) break;
-    const Eigen::LLT<Eigen::MatrixXd> llt(hessian(phiA, y, alpha));
-    if (llt.info() != Eigen::Success) return false;
+    if (!factor()) return false;
     const Eigen::VectorXd step = llt.solve(grad);
     if (!step.allFinite()) return false;
     // The Newton decrement grad^T H^-1 grad / 2 is the gain a full step expects: below
@@ -63,7 +110,7 @@ bool laplace(const Eigen::MatrixXd& phiA, const Eigen::VectorXd& t, const Eigen:
       const double o = logPosterior(aTry, t, wTry, alpha);
       if (o >= objective - 1e-12) {
         w = wTry, a = aTry, objective = o;
-        moved = true;
+        gramCurrent = factored = false, moved = true;
       }
     }
     // No step that keeps the objective: the mode is found to rounding (on large data
@@ -71,23 +118,47 @@ bool laplace(const Eigen::MatrixXd& phiA, const Eigen::VectorXd& t, const Eigen:
     if (!moved) break;
   }
   y = sigmoid(a);
-  const Eigen::LLT<Eigen::MatrixXd> llt(hessian(phiA, y, alpha));
-  if (llt.info() != Eigen::Success) return false;
+  if (!factored && !factor()) return false;
+  g.triangularView<Eigen::StrictlyUpper>() = g.transpose();
   sigma = llt.solve(Eigen::MatrixXd::Identity(phiA.cols(), phiA.cols()));
   return sigma.allFinite() && w.allFinite();
 }
 
-// The active set's columns of phi and its precisions.
-void selectActive(const Eigen::MatrixXd& phi, const Eigen::VectorXd& alphaAll, const std::vector<std::size_t>& active,
-                  Eigen::MatrixXd& phiA, Eigen::VectorXd& alpha) {
-  const auto k = static_cast<Eigen::Index>(active.size());
-  phiA.resize(phi.rows(), k);
-  alpha.resize(k);
+// S_m and Q_m of every feature (the header's equations) at the Laplace fit, with
+// C_m = phi_m^T B Phi_a (rows of c) and d_m = phi_m^T B phi_m. For an active feature
+// they are in g; for the others they are computed over row blocks.
+void statistics(const Eigen::MatrixXd& phi, const Eigen::VectorXd& t, const std::vector<std::size_t>& active,
+                ConstRef phiA, const Eigen::VectorXd& y, const Eigen::MatrixXd& g, const Eigen::MatrixXd& sigma,
+                BlockScratch& scratch, Eigen::MatrixXd& c, Eigen::VectorXd& d, Eigen::VectorXd& sAll,
+                Eigen::VectorXd& qAll) {
+  const Eigen::Index n = phi.rows(), m = phi.cols(), k = phiA.cols();
+  std::vector<Eigen::Index> rest;  // the inactive features
+  std::vector<bool> in(static_cast<std::size_t>(m), false);
+  for (std::size_t j : active) in[j] = true;
+  for (Eigen::Index j = 0; j < m; ++j)
+    if (!in[static_cast<std::size_t>(j)]) rest.push_back(j);
+  const auto nRest = static_cast<Eigen::Index>(rest.size());
+  const Eigen::VectorXd b = y.array() * (1.0 - y.array());
+  Eigen::MatrixXd cRest = Eigen::MatrixXd::Zero(nRest, k);
+  Eigen::VectorXd dRest = Eigen::VectorXd::Zero(nRest);  // phi_m^T B phi_m
+  for (Eigen::Index r = 0; r < n; r += scratch.rows) {
+    const Eigen::Index len = std::min(scratch.rows, n - r);
+    auto bPhiA = scratch.a.topLeftCorner(len, k);
+    bPhiA.noalias() = b.segment(r, len).asDiagonal() * phiA.middleRows(r, len);
+    auto gathered = scratch.b.topLeftCorner(len, nRest);
+    for (Eigen::Index i = 0; i < nRest; ++i) gathered.col(i) = phi.col(rest[static_cast<std::size_t>(i)]).segment(r, len);
+    cRest.noalias() += gathered.transpose() * bPhiA;
+    dRest.noalias() += gathered.cwiseAbs2().transpose() * b.segment(r, len);
+  }
+  c.resize(m, k);
+  d.resize(m);
+  for (Eigen::Index i = 0; i < nRest; ++i) c.row(rest[static_cast<std::size_t>(i)]) = cRest.row(i), d(rest[static_cast<std::size_t>(i)]) = dRest(i);
   for (Eigen::Index i = 0; i < k; ++i) {
     const auto j = static_cast<Eigen::Index>(active[static_cast<std::size_t>(i)]);
-    phiA.col(i) = phi.col(j);
-    alpha(i) = alphaAll(j);
+    c.row(j) = g.row(i), d(j) = g(i, i);
   }
+  sAll = d - (c * sigma).cwiseProduct(c).rowwise().sum();
+  qAll = phi.transpose() * (t - y);
 }
 
 }  // namespace
@@ -110,8 +181,8 @@ void SparseBayesFit::print(std::ostream& os) const {
 
 SparseBayesLogistic::SparseBayesLogistic(Params p) : params_(p) {
   LOCI_REQUIRE(params_.maxIterations > 0 && params_.newtonIterations > 0 && params_.tolerance > 0 &&
-                   params_.initialAlpha > 0,
-               "SparseBayesLogisticParams: iterations, tolerance and initial alpha must be positive");
+                   params_.initialAlpha > 0 && params_.rowBlock > 0,
+               "SparseBayesLogisticParams: iterations, tolerance, initial alpha and row block must be positive");
 }
 
 Eigen::VectorXd SparseBayesLogistic::predict(const Eigen::MatrixXd& phi, const Eigen::VectorXd& weights) {
@@ -135,96 +206,133 @@ SparseBayesFit SparseBayesLogistic::fit(const Eigen::MatrixXd& phi, const Eigen:
   return best;
 }
 
+namespace {
+
+// The one action that raises the marginal likelihood most (Tipping and Faul's gains),
+// and the largest |log alpha change| of the re-estimates.
+struct Action {
+  Eigen::Index feature = -1;  // -1: none gains
+  double alpha = 0.0;         // its new precision; infinity deletes
+  bool structural = false;    // an addition or a deletion
+  double maxLogChange = 0.0;
+};
+
+Action bestAction(const Eigen::VectorXd& sAll, const Eigen::VectorXd& qAll, const Eigen::VectorXd& alphaAll,
+                  std::size_t activeCount) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  Action best;
+  double bestGain = 0.0;
+  for (Eigen::Index j = 0; j < sAll.size(); ++j) {
+    const double S = sAll(j), Q = qAll(j), aj = alphaAll(j);
+    const bool in = std::isfinite(aj);
+    const double s = in ? aj * S / (aj - S) : S, q = in ? aj * Q / (aj - S) : Q;
+    const double theta = q * q - s;
+    double gain = 0.0, newAlpha = kInf;
+    if (theta > 0 && !in) {
+      newAlpha = s * s / theta;
+      gain = 0.5 * ((Q * Q - S) / S + std::log(S / (Q * Q)));
+    } else if (theta > 0) {
+      newAlpha = s * s / theta;
+      const double delta = 1.0 / newAlpha - 1.0 / aj;
+      gain = 0.5 * (Q * Q / (S + 1.0 / delta) - std::log1p(S * delta));
+      best.maxLogChange = std::max(best.maxLogChange, std::abs(std::log(newAlpha / aj)));
+    } else if (in && activeCount > 1) {
+      gain = 0.5 * (Q * Q / (S - aj) - std::log1p(-S / aj));
+    } else {
+      continue;
+    }
+    if (std::isfinite(gain) && gain > bestGain) {
+      bestGain = gain;
+      best.feature = j, best.alpha = newAlpha, best.structural = !(in && std::isfinite(newAlpha));
+    }
+  }
+  return best;
+}
+
+Eigen::VectorXd activePrecisions(const Eigen::VectorXd& alphaAll, const std::vector<std::size_t>& active) {
+  Eigen::VectorXd alpha(static_cast<Eigen::Index>(active.size()));
+  for (std::size_t i = 0; i < active.size(); ++i) alpha(static_cast<Eigen::Index>(i)) = alphaAll(static_cast<Eigen::Index>(active[i]));
+  return alpha;
+}
+
+void removeRowAndColumn(Eigen::MatrixXd& g, Eigen::Index i) {
+  const Eigen::Index k = g.rows(), tail = k - 1 - i;
+  Eigen::MatrixXd out(k - 1, k - 1);
+  out.topLeftCorner(i, i) = g.topLeftCorner(i, i);
+  out.topRightCorner(i, tail) = g.topRightCorner(i, tail);
+  out.bottomLeftCorner(tail, i) = g.bottomLeftCorner(tail, i);
+  out.bottomRightCorner(tail, tail) = g.bottomRightCorner(tail, tail);
+  g = std::move(out);
+}
+
+}  // namespace
+
 SparseBayesFit SparseBayesLogistic::attempt(const Eigen::MatrixXd& phi, const Eigen::VectorXd& t,
                                             double initialAlpha) const {
   const Eigen::Index m = phi.cols();
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  Eigen::VectorXd alphaAll = Eigen::VectorXd::Constant(m, kInf);
-  const Eigen::MatrixXd phiSquared = phi.cwiseAbs2();  // phi_m^T B phi_m = (phi^2)_m^T b
+  Eigen::VectorXd alphaAll = Eigen::VectorXd::Constant(m, std::numeric_limits<double>::infinity());
   // The first feature: the one most aligned with the targets' deviation from 1/2.
   Eigen::Index first = 0;
   (phi.transpose() * (t.array() - 0.5).matrix()).cwiseAbs().maxCoeff(&first);
   std::vector<std::size_t> active = {static_cast<std::size_t>(first)};
+  ActiveColumns phiA(phi);
+  phiA.add(first);
   alphaAll(first) = initialAlpha;
-  Eigen::VectorXd w = Eigen::VectorXd::Zero(1);
+  BlockScratch scratch(phi.rows(), m, params_.rowBlock);
+  Eigen::VectorXd w = Eigen::VectorXd::Zero(1), y, d, sAll, qAll;
+  Eigen::MatrixXd sigma, g, c;
+  bool gCurrent = false;
   SparseBayesFit out;
   out.stop = SparseBayesStop::MaxIterations;
-  Eigen::MatrixXd sigma;
-  Eigen::VectorXd y;
   for (out.iterations = 1; out.iterations <= params_.maxIterations; ++out.iterations) {
-    const auto k = static_cast<Eigen::Index>(active.size());
-    Eigen::MatrixXd phiA;
-    Eigen::VectorXd alpha;
-    selectActive(phi, alphaAll, active, phiA, alpha);
-    if (!laplace(phiA, t, alpha, params_, w, sigma, y)) {
+    if (!laplace(phiA.matrix(), t, activePrecisions(alphaAll, active), params_, scratch, gCurrent, w, sigma, y, g)) {
       out.stop = SparseBayesStop::Failed;
       break;
     }
-    const Eigen::VectorXd b = y.cwiseProduct(Eigen::VectorXd::Ones(y.size()) - y);
-    const Eigen::MatrixXd c = phi.transpose() * (b.asDiagonal() * phiA);  // M x k: an N x k temporary, not N x M
-    const Eigen::VectorXd sAll = phiSquared.transpose() * b - (c * sigma).cwiseProduct(c).rowwise().sum();
-    const Eigen::VectorXd qAll = phi.transpose() * (t - y);
-    // The best action over all features, and whether the re-estimates have settled.
-    double bestGain = 0.0, bestAlpha = 0.0, maxLogChange = 0.0;
-    Eigen::Index bestM = -1;
-    bool structural = false;
-    for (Eigen::Index j = 0; j < m; ++j) {
-      const double S = sAll(j), Q = qAll(j), aj = alphaAll(j);
-      const bool in = std::isfinite(aj);
-      const double s = in ? aj * S / (aj - S) : S, q = in ? aj * Q / (aj - S) : Q;
-      const double theta = q * q - s;
-      double gain = 0.0, newAlpha = kInf;
-      if (theta > 0 && !in) {
-        newAlpha = s * s / theta;
-        gain = 0.5 * ((Q * Q - S) / S + std::log(S / (Q * Q)));
-      } else if (theta > 0) {
-        newAlpha = s * s / theta;
-        const double delta = 1.0 / newAlpha - 1.0 / aj;
-        gain = 0.5 * (Q * Q / (S + 1.0 / delta) - std::log1p(S * delta));
-        maxLogChange = std::max(maxLogChange, std::abs(std::log(newAlpha / aj)));
-      } else if (in && active.size() > 1) {
-        gain = 0.5 * (Q * Q / (S - aj) - std::log1p(-S / aj));
-      } else {
-        continue;
-      }
-      if (std::isfinite(gain) && gain > bestGain) bestGain = gain, bestM = j, bestAlpha = newAlpha, structural = !(in && std::isfinite(newAlpha));
-    }
-    if (bestM < 0 || (!structural && maxLogChange < params_.tolerance)) {
+    statistics(phi, t, active, phiA.matrix(), y, g, sigma, scratch, c, d, sAll, qAll);
+    gCurrent = true;
+    const Action act = bestAction(sAll, qAll, alphaAll, active.size());
+    if (act.feature < 0 || (!act.structural && act.maxLogChange < params_.tolerance)) {
       out.stop = SparseBayesStop::Converged;
       break;
     }
-    const auto pos = std::find(active.begin(), active.end(), static_cast<std::size_t>(bestM));
+    const auto k = static_cast<Eigen::Index>(active.size());
+    const auto pos = std::find(active.begin(), active.end(), static_cast<std::size_t>(act.feature));
     if (pos == active.end()) {  // add, starting at weight 0
-      active.push_back(static_cast<std::size_t>(bestM));
+      active.push_back(static_cast<std::size_t>(act.feature));
+      phiA.add(act.feature);
       w.conservativeResize(k + 1);
       w(k) = 0.0;
-    } else if (!std::isfinite(bestAlpha)) {  // delete
+      g.conservativeResize(k + 1, k + 1);
+      g.row(k).head(k) = c.row(act.feature);
+      g.col(k).head(k) = c.row(act.feature).transpose();
+      g(k, k) = d(act.feature);
+    } else if (!std::isfinite(act.alpha)) {  // delete
       const auto i = static_cast<Eigen::Index>(pos - active.begin());
       active.erase(pos);
+      phiA.remove(i);
       Eigen::VectorXd shrunk(k - 1);
       shrunk << w.head(i), w.tail(k - 1 - i);
       w = shrunk;
+      removeRowAndColumn(g, i);
     }
-    alphaAll(bestM) = bestAlpha;
+    alphaAll(act.feature) = act.alpha;
   }
   out.iterations = std::min(out.iterations, params_.maxIterations);
   out.weights = Eigen::VectorXd::Zero(m);
   out.stddev = Eigen::VectorXd::Zero(m);
+  out.alpha = alphaAll;
   out.active = active;
   if (out.stop == SparseBayesStop::Failed) return out;
   // The posterior of the final active set (an action may have followed the last one).
-  const auto k = static_cast<Eigen::Index>(active.size());
-  Eigen::MatrixXd phiA;
-  Eigen::VectorXd alpha;
-  selectActive(phi, alphaAll, active, phiA, alpha);
-  if (!laplace(phiA, t, alpha, params_, w, sigma, y)) {
+  if (!laplace(phiA.matrix(), t, activePrecisions(alphaAll, active), params_, scratch, gCurrent, w, sigma, y, g)) {
     out.stop = SparseBayesStop::Failed;
     return out;
   }
-  for (Eigen::Index i = 0; i < k; ++i) {
-    const auto j = static_cast<Eigen::Index>(active[static_cast<std::size_t>(i)]);
-    out.weights(j) = w(i);
-    out.stddev(j) = std::sqrt(sigma(i, i));
+  for (std::size_t i = 0; i < active.size(); ++i) {
+    const auto j = static_cast<Eigen::Index>(active[i]);
+    out.weights(j) = w(static_cast<Eigen::Index>(i));
+    out.stddev(j) = std::sqrt(sigma(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i)));
   }
   return out;
 }

@@ -20,6 +20,11 @@
 // A run that fails (a Newton step that is not finite, a Hessian that is not positive
 // definite) or does not converge in maxIterations is restarted from a prior ten times
 // broader, up to `restarts` times; the result says why it stopped.
+// Cost per step, N rows and k active of M features: C_m for the M - k inactive features
+// is N (M - k) k (for the active ones it is the Hessian, already at hand: H - A), each
+// Newton iteration N k^2 / 2. The N-row products run over blocks of `rowBlock` rows, so
+// a step allocates nothing of size N: the work memory is N x M once (the active columns),
+// plus a block.
 #pragma once
 
 #include <cstddef>
@@ -40,6 +45,9 @@ struct SparseBayesLogisticParams {
   double tolerance = 1e-3;           // on |log alpha change| at convergence
   double initialAlpha = 1.0;         // prior precision of the first feature
   std::size_t restarts = 3;
+  // Rows per block of the N-row products: bounds their work memory. It changes only the
+  // order of the sums (the results agree to rounding).
+  std::size_t rowBlock = 4096;
 };
 
 enum class SparseBayesStop { Converged, MaxIterations, Failed };
@@ -48,6 +56,7 @@ std::string sparseBayesStopName(SparseBayesStop s);
 struct SparseBayesFit {
   Eigen::VectorXd weights;  // one per column of Phi; 0 for features out of the model
   Eigen::VectorXd stddev;   // posterior standard deviation (Laplace); 0 when out
+  Eigen::VectorXd alpha;    // prior precision alpha_m; infinity when out
   std::vector<std::size_t> active;  // the columns in the model, in the order they came in
   std::size_t iterations = 0, restarts = 0;
   SparseBayesStop stop = SparseBayesStop::Failed;

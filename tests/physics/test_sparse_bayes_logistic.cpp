@@ -2,6 +2,8 @@
 // synthetic data, and predicts what a direct logistic computation gives.
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
+
 #include <cmath>
 
 #include "engine/base/error.h"
@@ -59,6 +61,60 @@ TEST(SparseBayesLogistic, RecoversAKnownSparseWeightVector) {
   EXPECT_EQ(fit.active.size(), 4u + kept);
 }
 
+// The fit's own conditions, from the definitions on the dense design: w is the mode of
+// the log posterior under the returned precisions, stddev is the Laplace covariance's,
+// and no active feature's precision would move by the convergence tolerance.
+TEST(SparseBayesLogistic, ConvergedFitMeetsItsDefinitions) {
+  const Synthetic s = synthetic(3000, 24);
+  const SparseBayesLogisticParams params;
+  const SparseBayesFit fit = SparseBayesLogistic(params).fit(s.phi, s.t);
+  ASSERT_EQ(fit.stop, SparseBayesStop::Converged);
+  const auto k = static_cast<Eigen::Index>(fit.active.size());
+  Eigen::MatrixXd phiA(s.phi.rows(), k);
+  Eigen::VectorXd wA(k), alphaA(k);
+  for (Eigen::Index i = 0; i < k; ++i) {
+    const auto j = static_cast<Eigen::Index>(fit.active[static_cast<std::size_t>(i)]);
+    phiA.col(i) = s.phi.col(j), wA(i) = fit.weights(j), alphaA(i) = fit.alpha(j);
+    ASSERT_TRUE(std::isfinite(alphaA(i)));
+  }
+  for (Eigen::Index j = 0; j < 20; ++j) {
+    if (fit.weights(j) == 0.0) {
+      EXPECT_TRUE(std::isinf(fit.alpha(j))) << "feature " << j;
+    }
+  }
+  Eigen::VectorXd y(s.phi.rows());
+  for (Eigen::Index n = 0; n < y.size(); ++n) y(n) = 1.0 / (1.0 + std::exp(-phiA.row(n).dot(wA)));
+  const Eigen::VectorXd grad = phiA.transpose() * (s.t - y) - alphaA.cwiseProduct(wA);
+  EXPECT_LT(grad.cwiseAbs().maxCoeff(), 1e-6);
+  const Eigen::VectorXd b = y.array() * (1.0 - y.array());
+  Eigen::MatrixXd h = phiA.transpose() * b.asDiagonal() * phiA;
+  h.diagonal() += alphaA;
+  const Eigen::MatrixXd sigma = h.llt().solve(Eigen::MatrixXd::Identity(k, k));
+  for (Eigen::Index i = 0; i < k; ++i) {
+    const auto j = static_cast<Eigen::Index>(fit.active[static_cast<std::size_t>(i)]);
+    EXPECT_NEAR(fit.stddev(j), std::sqrt(sigma(i, i)), 1e-9) << "feature " << j;
+    const Eigen::VectorXd c = phiA.transpose() * b.asDiagonal() * s.phi.col(j);
+    const double S = s.phi.col(j).cwiseAbs2().dot(b) - c.dot(sigma * c), Q = s.phi.col(j).dot(s.t - y);
+    const double a = alphaA(i), sm = a * S / (a - S), qm = a * Q / (a - S), theta = qm * qm - sm;
+    ASSERT_GT(theta, 0.0) << "feature " << j << " would be deleted";
+    EXPECT_LT(std::abs(std::log(sm * sm / theta / a)), params.tolerance) << "feature " << j;
+  }
+}
+
+// The row blocks of the products change only the order of the sums.
+TEST(SparseBayesLogistic, RowBlocksDoNotChangeTheFit) {
+  const Synthetic s = synthetic(2500, 25);
+  SparseBayesLogisticParams whole, blocks;
+  whole.rowBlock = 100000;
+  blocks.rowBlock = 7;  // many blocks and an uneven last one
+  const SparseBayesFit a = SparseBayesLogistic(whole).fit(s.phi, s.t), b = SparseBayesLogistic(blocks).fit(s.phi, s.t);
+  ASSERT_EQ(a.stop, SparseBayesStop::Converged);
+  ASSERT_EQ(b.stop, SparseBayesStop::Converged);
+  EXPECT_EQ(a.active, b.active);
+  EXPECT_LT((a.weights - b.weights).cwiseAbs().maxCoeff(), 1e-8);
+  EXPECT_LT((a.stddev - b.stddev).cwiseAbs().maxCoeff(), 1e-8);
+}
+
 TEST(SparseBayesLogistic, PredictionsAreTheLogisticOfTheWeightedSum) {
   const Synthetic s = synthetic(500, 22);
   const SparseBayesFit fit = SparseBayesLogistic().fit(s.phi, s.t);
@@ -87,6 +143,9 @@ TEST(SparseBayesLogistic, BadInputIsRejected) {
   Eigen::MatrixXd nan = s.phi;
   nan(3, 3) = std::nan("");
   EXPECT_THROW(learner.fit(nan, s.t), InvalidArgument);
+  SparseBayesLogisticParams noBlock;
+  noBlock.rowBlock = 0;
+  EXPECT_THROW(SparseBayesLogistic{noBlock}, InvalidArgument);
 }
 
 }  // namespace
