@@ -73,9 +73,10 @@ Eigen::MatrixXd gram(ConstRef phiA, const Eigen::VectorXd& y, BlockScratch& scra
 
 // The Laplace approximation on the active columns: w moved to the posterior mode,
 // Sigma its covariance, y the fitted probabilities, g = Phi_a^T B Phi_a at them (full).
-// gCurrent: g already holds it at the warm start. After an action that start is the last
-// fit's mode, whose B the statistics used, so g comes from them and the first Newton step
-// needs no pass over the rows. False when Newton fails.
+// gCurrent: g already holds it at the warm start. After an addition (weight 0) or a
+// re-estimate that start is the last fit's mode, whose B the statistics used, so g comes
+// from them and the first Newton step needs no pass over the rows (not after a deletion:
+// dropping a weight moves the start). False when Newton fails.
 bool laplace(ConstRef phiA, const Eigen::VectorXd& t, const Eigen::VectorXd& alpha, const SparseBayesLogisticParams& p,
              BlockScratch& scratch, bool gCurrent, Eigen::VectorXd& w, Eigen::MatrixXd& sigma, Eigen::VectorXd& y,
              Eigen::MatrixXd& g) {
@@ -255,16 +256,6 @@ Eigen::VectorXd activePrecisions(const Eigen::VectorXd& alphaAll, const std::vec
   return alpha;
 }
 
-void removeRowAndColumn(Eigen::MatrixXd& g, Eigen::Index i) {
-  const Eigen::Index k = g.rows(), tail = k - 1 - i;
-  Eigen::MatrixXd out(k - 1, k - 1);
-  out.topLeftCorner(i, i) = g.topLeftCorner(i, i);
-  out.topRightCorner(i, tail) = g.topRightCorner(i, tail);
-  out.bottomLeftCorner(tail, i) = g.bottomLeftCorner(tail, i);
-  out.bottomRightCorner(tail, tail) = g.bottomRightCorner(tail, tail);
-  g = std::move(out);
-}
-
 }  // namespace
 
 SparseBayesFit SparseBayesLogistic::attempt(const Eigen::MatrixXd& phi, const Eigen::VectorXd& t,
@@ -290,7 +281,7 @@ SparseBayesFit SparseBayesLogistic::attempt(const Eigen::MatrixXd& phi, const Ei
       break;
     }
     statistics(phi, t, active, phiA.matrix(), y, g, sigma, scratch, c, d, sAll, qAll);
-    gCurrent = true;
+    gCurrent = true;  // until a deletion
     const Action act = bestAction(sAll, qAll, alphaAll, active.size());
     if (act.feature < 0 || (!act.structural && act.maxLogChange < params_.tolerance)) {
       out.stop = SparseBayesStop::Converged;
@@ -314,7 +305,7 @@ SparseBayesFit SparseBayesLogistic::attempt(const Eigen::MatrixXd& phi, const Ei
       Eigen::VectorXd shrunk(k - 1);
       shrunk << w.head(i), w.tail(k - 1 - i);
       w = shrunk;
-      removeRowAndColumn(g, i);
+      gCurrent = false;
     }
     alphaAll(act.feature) = act.alpha;
   }
