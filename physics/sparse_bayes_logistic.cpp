@@ -175,7 +175,8 @@ std::string sparseBayesStopName(SparseBayesStop s) {
 
 void SparseBayesFit::print(std::ostream& os) const {
   os << "SparseBayesFit(" << sparseBayesStopName(stop) << " after " << iterations << " iterations, " << restarts
-     << " restart(s), " << active.size() << " of " << weights.size() << " features:";
+     << " restart(s), " << additions << " additions, " << deletions << " deletions, " << reestimates
+     << " re-estimates, " << active.size() << " of " << weights.size() << " features:";
   for (std::size_t m : active) os << " w" << m << "=" << weights(static_cast<Eigen::Index>(m));
   os << ")";
 }
@@ -298,6 +299,7 @@ SparseBayesFit SparseBayesLogistic::attempt(const Eigen::MatrixXd& phi, const Ei
       g.row(k).head(k) = c.row(act.feature);
       g.col(k).head(k) = c.row(act.feature).transpose();
       g(k, k) = d(act.feature);
+      ++out.additions;
     } else if (!std::isfinite(act.alpha)) {  // delete
       const auto i = static_cast<Eigen::Index>(pos - active.begin());
       active.erase(pos);
@@ -306,6 +308,9 @@ SparseBayesFit SparseBayesLogistic::attempt(const Eigen::MatrixXd& phi, const Ei
       shrunk << w.head(i), w.tail(k - 1 - i);
       w = shrunk;
       gCurrent = false;
+      ++out.deletions;
+    } else {
+      ++out.reestimates;
     }
     alphaAll(act.feature) = act.alpha;
   }

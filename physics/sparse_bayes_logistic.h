@@ -59,6 +59,7 @@ struct SparseBayesFit {
   Eigen::VectorXd alpha;    // prior precision alpha_m; infinity when out
   std::vector<std::size_t> active;  // the columns in the model, in the order they came in
   std::size_t iterations = 0, restarts = 0;
+  std::size_t additions = 0, deletions = 0, reestimates = 0;  // the actions of the last run
   SparseBayesStop stop = SparseBayesStop::Failed;
 
   void print(std::ostream& os) const;

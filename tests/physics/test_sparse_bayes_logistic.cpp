@@ -64,10 +64,8 @@ TEST(SparseBayesLogistic, RecoversAKnownSparseWeightVector) {
 // The fit's own conditions, from the definitions on the dense design: w is the mode of
 // the log posterior under the returned precisions, stddev is the Laplace covariance's,
 // and no active feature's precision would move by the convergence tolerance.
-TEST(SparseBayesLogistic, ConvergedFitMeetsItsDefinitions) {
-  const Synthetic s = synthetic(3000, 24);
-  const SparseBayesLogisticParams params;
-  const SparseBayesFit fit = SparseBayesLogistic(params).fit(s.phi, s.t);
+void expectFitMeetsItsDefinitions(const Synthetic& s, const SparseBayesLogisticParams& params,
+                                  const SparseBayesFit& fit) {
   ASSERT_EQ(fit.stop, SparseBayesStop::Converged);
   const auto k = static_cast<Eigen::Index>(fit.active.size());
   Eigen::MatrixXd phiA(s.phi.rows(), k);
@@ -99,6 +97,29 @@ TEST(SparseBayesLogistic, ConvergedFitMeetsItsDefinitions) {
     ASSERT_GT(theta, 0.0) << "feature " << j << " would be deleted";
     EXPECT_LT(std::abs(std::log(sm * sm / theta / a)), params.tolerance) << "feature " << j;
   }
+}
+
+TEST(SparseBayesLogistic, ConvergedFitMeetsItsDefinitions) {
+  const Synthetic s = synthetic(3000, 24);
+  const SparseBayesLogisticParams params;
+  expectFitMeetsItsDefinitions(s, params, SparseBayesLogistic(params).fit(s.phi, s.t));
+}
+
+// A feature that sums two relevant ones comes in first (it is the most aligned with the
+// targets) and goes once they are in: the deletion path, which refits from scratch.
+TEST(SparseBayesLogistic, ARedundantFeatureIsDeletedAndTheFitStillMeetsItsDefinitions) {
+  Synthetic s = synthetic(3000, 26);
+  SeededRandom rng(27);
+  for (Eigen::Index i = 0; i < s.phi.rows(); ++i) {
+    s.phi(i, 5) = s.phi(i, 3) - s.phi(i, 7) + 0.3 * rng.normal();
+    const double p = 1.0 / (1.0 + std::exp(-s.phi.row(i).dot(s.w)));
+    s.t(i) = rng.bernoulli(p) ? 1.0 : 0.0;
+  }
+  const SparseBayesLogisticParams params;
+  const SparseBayesFit fit = SparseBayesLogistic(params).fit(s.phi, s.t);
+  EXPECT_GT(fit.deletions, 0u) << fit.additions << " additions";
+  EXPECT_EQ(fit.additions + 1, fit.active.size() + fit.deletions);
+  expectFitMeetsItsDefinitions(s, params, fit);
 }
 
 // The row blocks of the products change only the order of the sums.
