@@ -5,6 +5,7 @@
 #include <optional>
 #include <utility>
 
+#include "engine/approx/local_search_map.h"
 #include "engine/base/error.h"
 #include "engine/base/stopwatch.h"
 #include "engine/graph/hidden_variable_encoding.h"
@@ -220,11 +221,25 @@ InferenceResult TrwsMap::run() {
     }
   }
   best.feasible = best.logScore > kNegInf;
-  best.exact = best.feasible && *best.upperBound - best.logScore <=
-                                    p_.gapTolerance * std::max(1.0, std::abs(*best.upperBound));
+  const auto certified = [&] {
+    return best.feasible && *best.upperBound - best.logScore <= p_.gapTolerance * std::max(1.0, std::abs(*best.upperBound));
+  };
+  if (p_.polish && best.feasible && !certified()) {
+    polish(best, p_.maxSeconds - clock.seconds());
+    if (certified()) r.stop = StopReason::Converged;
+  }
+  best.exact = certified();
   r.map = std::move(best);
   r.seconds = clock.seconds();
   return r;
+}
+
+void TrwsMap::polish(MapResult& best, double secondsLeft) const {
+  LocalSearchMapParams lp;
+  lp.restarts = 0;
+  lp.timeLimitSeconds = std::clamp(secondsLeft, 0.0, lp.timeLimitSeconds);
+  const MapResult icm = LocalSearchMap(lp).run(conditioned_, best.assignment);
+  if (icm.feasible && icm.logScore > best.logScore) best.logScore = icm.logScore, best.assignment = icm.assignment;
 }
 
 void TrwsMap::inconsistent(const std::string& where) const {

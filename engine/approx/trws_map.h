@@ -39,7 +39,10 @@
 // Decoding after every iteration, in VarId order:
 //   x_i = argmax_s [ theta_i(s) + sum_{j < i} theta_ji(x_j, s) + sum_{j > i} m_{j->i}(s) ]
 // (ties: the lowest state), scored exactly (FactorGraph::logScore with the evidence);
-// the best labelling seen is kept.
+// the best labelling seen is kept. At the stop it is polished (`polish`) by iterated
+// conditional modes (LocalSearchMap without restarts: each variable in turn to its best
+// state given the others, until none changes), which never lowers its score; a gap that
+// this closes ends the run as Converged.
 //
 // Results: method "trws", no marginals nor log Z; map with the assignment of the
 // original variables, logScore, upperBound = B, exact = (B - logScore <= gapTolerance
@@ -71,6 +74,7 @@ struct TrwsMapParams {
   double gapTolerance = 1e-9;     // relative: certified when B - score <= this * max(1, |B|)
   double boundTolerance = 1e-9;   // relative improvement of B that counts as progress
   std::size_t stallIterations = 20;  // iterations without progress before stopping
+  bool polish = true;                 // iterated conditional modes on the final labelling
 };
 
 class TrwsMap {
@@ -99,6 +103,7 @@ class TrwsMap {
   double iterate();
   double bound();
   std::vector<std::size_t> decode() const;
+  void polish(MapResult& best, double secondsLeft) const;
   [[noreturn]] void inconsistent(const std::string& where) const;
 
   Params p_;

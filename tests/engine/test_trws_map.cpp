@@ -2,10 +2,12 @@
 // at least the brute-force maximum, which is at least the labelling's score; on trees
 // and forests (also of factors of arity 3) the gap closes at the junction tree's MAP;
 // on attractive binary grids, whose LP relaxation is tight, the labelling is certified
-// and equal to brute force; with evidence; a zero model and bad parameters are refused.
+// and equal to brute force; with evidence; the final polish never lowers a score; a
+// zero model and bad parameters are refused.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <random>
 
 #include "engine/approx/trws_map.h"
@@ -58,6 +60,12 @@ void expectSandwich(const FactorGraph& g, const std::string& what) {
   if (m.exact) {
     EXPECT_NEAR(m.logScore, best, 1e-6) << what << ": certified but not optimal";
   }
+  // The polish (iterated conditional modes) never lowers the score, nor moves the bound.
+  TrwsMapParams raw;
+  raw.polish = false;
+  const InferenceResult u = TrwsMap(g, {}, raw).run();
+  EXPECT_GE(m.logScore, u.map->logScore) << what;
+  EXPECT_EQ(*m.upperBound, *u.map->upperBound) << what;
 }
 
 class TrwsSandwich : public ::testing::TestWithParam<std::uint64_t> {};
@@ -73,6 +81,28 @@ TEST_P(TrwsSandwich, BoundAboveMaximumAboveLabellingWithHardZeros) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, TrwsSandwich, ::testing::Range<std::uint64_t>(1, 31));
+
+// Larger random models, where the relaxation is not tight and the decoding not locally
+// optimal: the polish must raise some labellings, and never lower one.
+TEST(TrwsMap, PolishRaisesSomeLabellings) {
+  int gains = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    testing::RandomModelOptions o;
+    o.maxCard = 3;
+    testing::RandomModels rm(seed, o);
+    for (const FactorGraph& g : {rm.grid(8, 8), rm.dense(40, 120, 2)}) {
+      TrwsMapParams raw;
+      raw.polish = false;
+      const InferenceResult p = TrwsMap(g).run(), u = TrwsMap(g, {}, raw).run();
+      EXPECT_GE(p.map->logScore, u.map->logScore) << "seed " << seed;
+      EXPECT_NEAR(p.map->logScore, g.logScore(p.map->assignment), 1e-9) << "seed " << seed;
+      EXPECT_LE(p.map->logScore, *p.map->upperBound + kTol * std::abs(*p.map->upperBound)) << "seed " << seed;
+      gains += p.map->logScore > u.map->logScore + kTol ? 1 : 0;
+    }
+  }
+  std::cout << "the polish raised " << gains << " of 40 labellings\n";
+  EXPECT_GT(gains, 0);
+}
 
 // A forest: two random trees side by side, and an isolated variable.
 FactorGraph forest(testing::RandomModels& rm) {
