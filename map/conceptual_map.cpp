@@ -273,6 +273,13 @@ double ConceptualMap::presenceGivenCategory(const std::string& objectClass, cons
   return knowledge_.objectClass(objectClass).presence(knowledge_.categoryIndexOrThrow(category));
 }
 
+void ConceptualMap::setExactMapMaxCliqueEntries(double entries) {
+  if (!(entries > 0))  // NaN too
+    throw InvalidArgument("conceptual map: the MAP labelling's clique limit must be positive, not " +
+                          std::to_string(entries));
+  params_.exactMapMaxCliqueEntries = entries;
+}
+
 MapLabelling ConceptualMap::mapLabelling() const {
   // The category graph is the marginal-MAP problem itself: the leaves are summed out.
   const FactorGraph& cg = cat_.graph();

@@ -148,6 +148,9 @@ class ConceptualMap {
   // P(at least one | category), from the knowledge's Poisson rate.
   double presenceGivenCategory(const std::string& objectClass, const std::string& category) const;
   MapLabelling mapLabelling() const;
+  // Sets Params::exactMapMaxCliqueEntries (positive; infinity: always the junction tree,
+  // 1: never, the labelling comes from TRW-S); the beliefs do not depend on it.
+  void setExactMapMaxCliqueEntries(double entries);
 
  private:
   UpdateReport update(const MapChange& change, const Stopwatch& clock);

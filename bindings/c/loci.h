@@ -31,6 +31,16 @@ typedef enum {
   LOCI_METHOD_MAX_ENUM = 0x7FFFFFFF
 } loci_method;
 
+/* Why a run stopped (the C++ StopReason, engine/graph/inference_result.h). */
+typedef enum {
+  LOCI_STOP_EXACT = 0,           /* an exact method finished */
+  LOCI_STOP_CONVERGED = 1,       /* the largest change fell below the tolerance */
+  LOCI_STOP_ITERATION_LIMIT = 2, /* ran out of iterations first */
+  LOCI_STOP_TIME_LIMIT = 3,      /* ran out of time first */
+  LOCI_STOP_OSCILLATION = 4,     /* the change stopped decreasing */
+  LOCI_STOP_BOUND_STALLED = 5    /* a bound stopped improving (TRW-S: gap still open) */
+} loci_stop_reason;
+
 typedef struct loci_graph loci_graph;
 typedef struct loci_result loci_result;
 

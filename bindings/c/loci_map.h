@@ -38,6 +38,27 @@ loci_status loci_map_presence_given_category(const loci_map* m, const char* obje
 /* The MAP category index of every area, in the order of loci_map_area_ids. */
 loci_status loci_map_labelling(const loci_map* m, size_t* out, size_t capacity);
 
+/* How the MAP labelling was found (docs/conceptual-map.md, "The MAP labelling"). */
+typedef enum {
+  LOCI_MAP_LABELLING_JUNCTION_TREE = 0, /* exact */
+  LOCI_MAP_LABELLING_TRWS = 1           /* TRW-S: exact when its gap closed */
+} loci_map_labelling_method;
+
+typedef struct {
+  loci_map_labelling_method method;
+  int exact;        /* 1 when the labelling is proven optimal */
+  double log_score; /* of the labelling on the category graph */
+  double gap;       /* TRW-S: its upper bound minus log_score; 0 for the junction tree */
+  loci_stop_reason stop; /* why TRW-S stopped; LOCI_STOP_EXACT for the junction tree */
+} loci_map_certificate;
+
+/* loci_map_labelling and its certificate from the same run. */
+loci_status loci_map_labelling_certified(const loci_map* m, size_t* out, size_t capacity,
+                                         loci_map_certificate* out_certificate);
+/* The junction tree gives the labelling while its largest clique table stays below
+ * max_clique_entries (default 1e6), else TRW-S; 1 forces TRW-S. Must be positive. */
+loci_status loci_map_set_exact_map_max_clique_entries(loci_map* m, double max_clique_entries);
+
 #ifdef __cplusplus
 }
 #endif

@@ -22,6 +22,24 @@ void requireCapacity(size_t capacity, size_t needed) {
                                 " entries needed");
 }
 
+loci_stop_reason stopReason(loci::StopReason r) {
+  switch (r) {
+    case loci::StopReason::Exact: return LOCI_STOP_EXACT;
+    case loci::StopReason::Converged: return LOCI_STOP_CONVERGED;
+    case loci::StopReason::IterationLimit: return LOCI_STOP_ITERATION_LIMIT;
+    case loci::StopReason::TimeLimit: return LOCI_STOP_TIME_LIMIT;
+    case loci::StopReason::Oscillation: return LOCI_STOP_OSCILLATION;
+    case loci::StopReason::BoundStalled: return LOCI_STOP_BOUND_STALLED;
+  }
+  throw loci::Error("unknown stop reason");
+}
+
+loci_map_labelling_method labellingMethod(const std::string& method) {
+  if (method == "jt") return LOCI_MAP_LABELLING_JUNCTION_TREE;
+  if (method == "trws") return LOCI_MAP_LABELLING_TRWS;
+  throw loci::Error("unknown MAP labelling method '" + method + "'");
+}
+
 }  // namespace
 
 extern "C" {
@@ -109,6 +127,33 @@ loci_status loci_map_labelling(const loci_map* m, size_t* out, size_t capacity) 
     requireCapacity(capacity, areas.size());
     const loci::MapLabelling l = m->map.mapLabelling();
     for (size_t i = 0; i < areas.size(); ++i) out[i] = l.category.at(areas[i]);
+  });
+}
+
+loci_status loci_map_labelling_certified(const loci_map* m, size_t* out, size_t capacity,
+                                         loci_map_certificate* out_certificate) {
+  return guarded([&] {
+    requireNonNull(m, "map");
+    requireNonNull(out, "out");
+    requireNonNull(out_certificate, "out_certificate");
+    const auto areas = m->map.areas();
+    requireCapacity(capacity, areas.size());
+    const loci::MapLabelling l = m->map.mapLabelling();
+    loci_map_certificate c;
+    c.method = labellingMethod(l.method);
+    c.exact = l.exact ? 1 : 0;
+    c.log_score = l.logScore;
+    c.gap = l.gap;
+    c.stop = stopReason(l.stop);
+    for (size_t i = 0; i < areas.size(); ++i) out[i] = l.category.at(areas[i]);
+    *out_certificate = c;
+  });
+}
+
+loci_status loci_map_set_exact_map_max_clique_entries(loci_map* m, double max_clique_entries) {
+  return guarded([&] {
+    requireNonNull(m, "map");
+    m->map.setExactMapMaxCliqueEntries(max_clique_entries);
   });
 }
 

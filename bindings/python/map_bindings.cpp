@@ -6,6 +6,8 @@
 #include <pybind11/stl.h>
 
 #include <map>
+#include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -35,6 +37,18 @@ py::dict reportDict(const UpdateReport& r) {
   d["converged"] = r.converged;
   d["areas"] = r.areas;
   return d;
+}
+
+// The MAP labelling with its categories by name.
+struct NamedLabelling {
+  MapLabelling l;
+  std::map<AreaId, std::string> categories;
+};
+
+NamedLabelling namedLabelling(const ConceptualMap& map) {
+  NamedLabelling out{map.mapLabelling(), {}};
+  for (const auto& [a, c] : out.l.category) out.categories[a] = map.knowledge().categories().at(c);
+  return out;
 }
 
 std::map<std::string, double> named(const std::vector<std::string>& names, const std::vector<double>& p) {
@@ -86,15 +100,60 @@ void bindKnowledgeBase(py::module_& m) {
       });
 }
 
+// What the map's calls return: the MAP labelling with its certificate, an update's report.
+void bindMapResults(py::module_& m) {
+  py::class_<NamedLabelling>(m, "MapLabelling", "The MAP labelling of the areas' categories and how sure it is.")
+      .def_readonly("categories", &NamedLabelling::categories, "{area: category}, as map_labelling().")
+      .def_property_readonly(
+          "method", [](const NamedLabelling& n) { return n.l.method; }, "'jt' (the junction tree) or 'trws' (TRW-S).")
+      .def_property_readonly(
+          "exact", [](const NamedLabelling& n) { return n.l.exact; },
+          "Proven optimal: always by 'jt'; by 'trws' when its gap closed.")
+      .def_property_readonly(
+          "log_score", [](const NamedLabelling& n) { return n.l.logScore; },
+          "The labelling's log score on the category graph.")
+      .def_property_readonly(
+          "gap", [](const NamedLabelling& n) { return n.l.gap; },
+          "TRW-S: its upper bound minus log_score (0 for 'jt').")
+      .def_property_readonly(
+          "stop_reason", [](const NamedLabelling& n) { return toString(n.l.stop); },
+          "Why TRW-S stopped: converged, bound stalled, iteration limit, ... ('exact' for 'jt').")
+      .def("__repr__", [](const NamedLabelling& n) {
+        const MapLabelling& l = n.l;
+        return reprOf("MapLabelling", l.method + ", " + std::to_string(l.category.size()) + " areas, " +
+                                          (l.exact ? "exact" : "gap " + std::to_string(l.gap)));
+      });
+
+  py::class_<UpdateReport>(m, "UpdateReport", "What one update of the map did and what it cost.")
+      .def_property_readonly(
+          "kind", [](const UpdateReport& r) { return toString(r.kind); }, "none, evidence, structural or rebuild.")
+      .def_readonly("milliseconds", &UpdateReport::milliseconds, "Wall time of the update.")
+      .def_readonly("iterations", &UpdateReport::iterations, "BP passes.")
+      .def_readonly("converged", &UpdateReport::converged, "Whether BP converged.")
+      .def_readonly("areas", &UpdateReport::areas, "The number of areas after the update.")
+      .def("as_dict", &reportDict, "{kind, milliseconds, bp_milliseconds, iterations, converged, areas}.")
+      .def("__repr__", [](const UpdateReport& r) {
+        return reprOf("UpdateReport", toString(r.kind) + ", " + std::to_string(r.areas) + " areas, " +
+                                          (r.converged ? "converged" : "not converged"));
+      });
+}
+
 }  // namespace
 
 void bindMap(py::module_& m) {
   bindKnowledgeBase(m);
+  bindMapResults(m);  // first: the map's methods return them
 
   py::class_<ConceptualMap>(m, "ConceptualMap",
                             "The conceptual map: feed it instance JSON, query its beliefs. Updates are incremental.")
-      .def(py::init([](const KnowledgeBase& k) { return new ConceptualMap(k.knowledge()); }), py::arg("kb"),
-           py::keep_alive<1, 2>())
+      .def(py::init([](const KnowledgeBase& k, std::optional<double> exactMapMaxCliqueEntries) {
+             auto map = std::make_unique<ConceptualMap>(k.knowledge());
+             if (exactMapMaxCliqueEntries) map->setExactMapMaxCliqueEntries(*exactMapMaxCliqueEntries);
+             return map;
+           }),
+           py::arg("kb"), py::arg("exact_map_max_clique_entries") = std::nullopt, py::keep_alive<1, 2>(),
+           "exact_map_max_clique_entries: the MAP labelling uses the junction tree while its largest\n"
+           "clique table stays below this (default 1e6), else TRW-S; 1 forces TRW-S.")
       .def(
           "apply_json",
           [](ConceptualMap& map, const py::object& doc) {
@@ -183,32 +242,17 @@ void bindMap(py::module_& m) {
       .def("presence_given_category", &ConceptualMap::presenceGivenCategory, py::arg("object_class"),
            py::arg("category"), "P(at least one | category), from the knowledge.")
       .def(
-          "map_labelling",
-          [](const ConceptualMap& map) {
-            std::map<AreaId, std::string> out;
-            for (const auto& [a, c] : map.mapLabelling().category) out[a] = map.knowledge().categories().at(c);
-            return out;
-          },
+          "map_labelling", [](const ConceptualMap& map) { return namedLabelling(map).categories; },
           "The MAP category of every area, {area: category}.")
+      .def("map_labelling_certified", &namedLabelling,
+           "The MAP labelling with its certificate: a MapLabelling (categories, method, exact, log_score,\n"
+           "gap, stop_reason).")
       .def(
           "report", [](const ConceptualMap& map) { return toPython(MapReport::of(map, nullptr, {}).toJson()); },
           "The beliefs as `loci map run --json` prints them.")
       .def("__repr__", [](const ConceptualMap& map) {
         return reprOf("ConceptualMap", std::to_string(map.areas().size()) + " areas, " +
                                            std::to_string(map.state().instance().places().size()) + " places");
-      });
-
-  py::class_<UpdateReport>(m, "UpdateReport", "What one update of the map did and what it cost.")
-      .def_property_readonly(
-          "kind", [](const UpdateReport& r) { return toString(r.kind); }, "none, evidence, structural or rebuild.")
-      .def_readonly("milliseconds", &UpdateReport::milliseconds, "Wall time of the update.")
-      .def_readonly("iterations", &UpdateReport::iterations, "BP passes.")
-      .def_readonly("converged", &UpdateReport::converged, "Whether BP converged.")
-      .def_readonly("areas", &UpdateReport::areas, "The number of areas after the update.")
-      .def("as_dict", &reportDict, "{kind, milliseconds, bp_milliseconds, iterations, converged, areas}.")
-      .def("__repr__", [](const UpdateReport& r) {
-        return reprOf("UpdateReport", toString(r.kind) + ", " + std::to_string(r.areas) + " areas, " +
-                                          (r.converged ? "converged" : "not converged"));
       });
 }
 

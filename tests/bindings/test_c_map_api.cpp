@@ -1,6 +1,8 @@
 // The C API's conceptual map against the C++ ConceptualMap fed the same documents.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -87,6 +89,59 @@ TEST(CMapApi, BeliefsMatchTheConceptualMap) {
   loci_map* none = nullptr;
   EXPECT_EQ(loci_map_new(missing, 1, &none), LOCI_ERR_FORMAT);
   EXPECT_EQ(none, nullptr);
+}
+
+// The certificate of loci_map_labelling_certified is the C++ MapLabelling's, on the
+// junction-tree path and on the TRW-S path (forced by a clique limit of 1).
+TEST(CMapApi, LabellingCertificateMatchesTheConceptualMap) {
+  const std::string files[] = {kbDefault(), kbSite()};
+  const char* names[] = {files[0].c_str(), files[1].c_str()};
+  const std::string doc = readText(root() + "/examples/map/instances-example.json");
+  const loci::KnowledgeBase kb = loci::KnowledgeBase::load({files[0], files[1]});
+  double jtScore = 0;
+  for (const double limit : {1e6, 1.0}) {
+    SCOPED_TRACE("clique limit " + std::to_string(limit));
+    loci_map* m = nullptr;
+    ASSERT_EQ(loci_map_new(names, 2, &m), LOCI_OK) << loci_last_error();
+    ASSERT_EQ(loci_map_set_exact_map_max_clique_entries(m, limit), LOCI_OK) << loci_last_error();
+    ASSERT_EQ(loci_map_apply_json(m, doc.c_str(), nullptr), LOCI_OK) << loci_last_error();
+    loci::ConceptualMapParams p;
+    p.exactMapMaxCliqueEntries = limit;
+    loci::ConceptualMap ref(kb.knowledge(), p);
+    ref.applyAll(loci::readInstanceUpdates(loci::parseJsonText(doc, "doc", "doc"), &kb.knowledge()));
+    const loci::MapLabelling want = ref.mapLabelling();
+
+    const std::vector<loci::AreaId> areas = ref.areas();
+    std::vector<size_t> labels(areas.size());
+    loci_map_certificate c;
+    ASSERT_EQ(loci_map_labelling_certified(m, labels.data(), labels.size(), &c), LOCI_OK) << loci_last_error();
+    const bool trws = limit == 1.0;
+    EXPECT_EQ(want.method, trws ? "trws" : "jt");
+    EXPECT_EQ(c.method, trws ? LOCI_MAP_LABELLING_TRWS : LOCI_MAP_LABELLING_JUNCTION_TREE);
+    EXPECT_EQ(c.exact, want.exact ? 1 : 0);
+    EXPECT_NEAR(c.log_score, want.logScore, 1e-12);
+    EXPECT_NEAR(c.gap, want.gap, 1e-12);
+    EXPECT_EQ(static_cast<int>(c.stop), static_cast<int>(want.stop));
+    for (size_t i = 0; i < areas.size(); ++i) EXPECT_EQ(labels[i], want.category.at(areas[i]));
+    if (!trws) {
+      EXPECT_EQ(c.stop, LOCI_STOP_EXACT);
+      EXPECT_EQ(c.gap, 0.0);
+      jtScore = c.log_score;
+    } else {
+      // Three areas in a chain: TRW-S is exact on a tree, so it certifies the optimum.
+      EXPECT_EQ(c.exact, 1);
+      EXPECT_EQ(c.stop, LOCI_STOP_CONVERGED);
+      EXPECT_NEAR(c.log_score, jtScore, 1e-9 * std::max(1.0, std::abs(jtScore)));
+      EXPECT_GE(c.gap, -1e-9);
+    }
+
+    std::vector<size_t> small(areas.size() - 1);
+    EXPECT_EQ(loci_map_labelling_certified(m, small.data(), small.size(), &c), LOCI_ERR_INVALID_ARGUMENT);
+    EXPECT_EQ(loci_map_labelling_certified(m, labels.data(), labels.size(), nullptr), LOCI_ERR_INVALID_ARGUMENT);
+    EXPECT_EQ(loci_map_set_exact_map_max_clique_entries(m, 0.0), LOCI_ERR_INVALID_ARGUMENT);
+    EXPECT_EQ(loci_map_set_exact_map_max_clique_entries(m, std::nan("")), LOCI_ERR_INVALID_ARGUMENT);
+    loci_map_free(m);
+  }
 }
 
 }  // namespace

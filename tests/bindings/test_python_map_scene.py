@@ -106,6 +106,34 @@ def check_unmark_door(src, cli):
     return 1
 
 
+def check_labelling_certificate(src, cli):
+    """map_labelling_certified: its certificate is the CLI's (`map_labelling` of `loci map run
+    --json`) on the junction-tree path and the C++ report's on the TRW-S path (forced by a
+    clique limit of 1), where the labelling scores what the junction tree's does."""
+    files = [loci.KnowledgeBase.default_file(), f"{src}/examples/map/site-example.yaml"]
+    kb = loci.KnowledgeBase(files)
+    instances = f"{src}/examples/map/instances-example.json"
+    want = cli_json(cli, "map", "run", "--kb", files[0], "--kb", files[1], "--instances", instances)
+    by_path = {}
+    for limit in (None, 1.0):
+        m = loci.ConceptualMap(kb) if limit is None else loci.ConceptualMap(kb, exact_map_max_clique_entries=limit)
+        m.apply_file(instances)
+        got = m.map_labelling_certified()
+        ref = want["map_labelling"] if limit is None else m.report()["map_labelling"]
+        assert got.method == ref["method"] and got.exact == ref["certified"], (got, ref)
+        assert abs(got.gap - ref["gap"]) < 1e-12 and got.stop_reason == ref["stop_reason"], (got, ref)
+        assert got.categories == m.map_labelling()
+        by_path[got.method] = got
+    jt, trws = by_path["jt"], by_path["trws"]
+    assert jt.exact and jt.gap == 0.0 and jt.stop_reason == "exact"
+    assert {a["id"]: a["map"] for a in want["areas"]} == jt.categories
+    # Three areas in a chain: TRW-S is exact on a tree and certifies the optimum.
+    assert trws.exact and trws.stop_reason == "converged" and trws.gap >= -1e-9, trws
+    assert abs(trws.log_score - jt.log_score) < 1e-9 * max(1.0, abs(jt.log_score)), (trws.log_score, jt.log_score)
+    expect_raises(loci.InvalidArgument, lambda: loci.ConceptualMap(kb, exact_map_max_clique_entries=0.0), "positive")
+    return 1
+
+
 def check_scene(src, cli):
     path = f"{src}/examples/scenes/book_in_box_on_table.json"
     text = open(path).read()
@@ -179,8 +207,8 @@ def check_scene_in_map(src, cli):
 
 def main():
     src, cli = sys.argv[1], sys.argv[2]
-    n = (check_map(src, cli) + check_unmark_door(src, cli) + check_scene(src, cli) + check_planner_example(src) +
-         check_scene_in_map(src, cli))
+    n = (check_map(src, cli) + check_labelling_certificate(src, cli) + check_unmark_door(src, cli) +
+         check_scene(src, cli) + check_planner_example(src) + check_scene_in_map(src, cli))
     print(f"python map and scene bindings: {n} check groups passed")
     return 0
 
