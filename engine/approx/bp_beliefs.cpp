@@ -129,7 +129,7 @@ void LoopyBP::beliefs(InferenceResult& r) {
     if (local && !touched_[v]) continue;
     varTerm_[v] = variableTerm<Log, Max>(v);
     if (!local) continue;
-    for (std::uint32_t e = L_.varEdgeBegin[v]; e < L_.varEdgeBegin[v + 1]; ++e)
+    for (std::uint32_t e = L_.varEdgeBegin[v]; e < L_.varEdgeEnd[v]; ++e)
       if (!listed[L_.edgeFactor[e]]) listed[L_.edgeFactor[e]] = 1, factors.push_back(L_.edgeFactor[e]);
   }
   for (std::uint32_t a : factors) factorTerm_[a] = factorTerm<Log, Max>(a, B);

@@ -91,7 +91,7 @@ bool LoopyBP::cavity(std::uint32_t j, std::uint32_t exclude, const double* M, do
   const std::uint32_t c = L_.card[j];
   const double* p = &psi_[L_.psiOff[j]];
   std::copy(p, p + c, out);
-  for (std::uint32_t e = L_.varEdgeBegin[j]; e < L_.varEdgeBegin[j + 1]; ++e) {
+  for (std::uint32_t e = L_.varEdgeBegin[j]; e < L_.varEdgeEnd[j]; ++e) {
     if (e == exclude) continue;
     const double* m = M + L_.msgOff[e];
     if constexpr (Log) {
@@ -204,7 +204,7 @@ inline void LoopyBP::refreshProd(std::uint32_t v, const double* M, double* P) co
   double* p = P + off;
   const double* psi = &psi_[off];
   std::copy(psi, psi + c, p);
-  for (std::uint32_t e = L_.varEdgeBegin[v]; e < L_.varEdgeBegin[v + 1]; ++e) {
+  for (std::uint32_t e = L_.varEdgeBegin[v]; e < L_.varEdgeEnd[v]; ++e) {
     const double* m = M + L_.msgOff[e];
     for (std::uint32_t s = 0; s < c; ++s) p[s] = Log ? p[s] + m[s] : p[s] * m[s];
   }
@@ -310,7 +310,7 @@ inline double LoopyBP::update(std::uint32_t e, const double* M, const double* P,
 template <bool Log, bool Max>
 inline double LoopyBP::sweepVariable(std::uint32_t v, const double* Min, const double* Pin, double* Mout, double* Pout,
                                      Work& w) const {
-  const std::uint32_t eb = L_.varEdgeBegin[v], ee = L_.varEdgeBegin[v + 1], po = L_.psiOff[v];
+  const std::uint32_t eb = L_.varEdgeBegin[v], ee = L_.varEdgeEnd[v], po = L_.psiOff[v];
   double md = 0.0;
   if (fastVar_[v]) {
     // Binary variable with binary pairwise factors only: its new belief product is

@@ -33,7 +33,7 @@ void LoopyBP::decodeMap(InferenceResult& r) {
     for (std::size_t qi = 0; qi < queue.size(); ++qi) {
       const std::uint32_t v = queue[qi], c = L_.card[v];
       for (std::uint32_t s = 0; s < c; ++s) score[s] = toLogValue<Log>(psi_[L_.psiOff[v] + s]);
-      for (std::uint32_t e = L_.varEdgeBegin[v]; e < L_.varEdgeBegin[v + 1]; ++e) {
+      for (std::uint32_t e = L_.varEdgeBegin[v]; e < L_.varEdgeEnd[v]; ++e) {
         const std::uint32_t a = L_.edgeFactor[e], k = L_.edgePos[e], fb = L_.factorEdgeBegin[a], ar = L_.arity(a);
         const Factor& f = graph().factor(a);
         bool ok = true;

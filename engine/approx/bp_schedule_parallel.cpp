@@ -24,8 +24,9 @@ LoopyBP::ScheduleRun LoopyBP::runParallel(const Stopwatch& clock) {
   std::vector<std::uint32_t> cut(tasks + 1, n);
   cut[0] = 0;
   const double perTask = static_cast<double>(L_.numEdges() + n) / static_cast<double>(tasks);
+  std::size_t upTo = 0;  // edges and variables up to v
   for (std::uint32_t v = 0, t = 1; v < n && t < tasks; ++v)
-    if (static_cast<double>(L_.varEdgeBegin[v + 1] + v + 1) >= perTask * t) cut[t++] = v + 1;
+    if (static_cast<double>(upTo += L_.degree(v) + 1) >= perTask * t) cut[t++] = v + 1;
   while (work_.size() < pool.threads()) makeWork(work_.emplace_back());
   std::vector<double> taskDiff(tasks);
   return passLoop(clock, [&] {

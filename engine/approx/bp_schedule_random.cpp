@@ -46,7 +46,7 @@ LoopyBP::ScheduleRun LoopyBP::runRandom(const Stopwatch& clock) {
     order = order_.data();
     for (std::uint32_t k = 0; k < n; ++k) {
       if (k + kOwnAhead < n) {
-        const std::uint32_t u = order[k + kOwnAhead], e0 = L_.varEdgeBegin[u], e1 = L_.varEdgeBegin[u + 1];
+        const std::uint32_t u = order[k + kOwnAhead], e0 = L_.varEdgeBegin[u], e1 = L_.varEdgeEnd[u];
         prefetchRange(pair_.data() + e0, pair_.data() + e1);
         prefetchRange(M + L_.msgOff[e0], M + L_.msgOff[e1]);
         __builtin_prefetch(P + L_.psiOff[u]);
@@ -54,7 +54,7 @@ LoopyBP::ScheduleRun LoopyBP::runRandom(const Stopwatch& clock) {
       }
       if (k + kNeighboursAhead < n) {
         const std::uint32_t u = order[k + kNeighboursAhead];
-        for (std::uint32_t e = L_.varEdgeBegin[u]; e < L_.varEdgeBegin[u + 1]; ++e) {
+        for (std::uint32_t e = L_.varEdgeBegin[u]; e < L_.varEdgeEnd[u]; ++e) {
           __builtin_prefetch(M + pair_[e].rev);
           __builtin_prefetch(P + pair_[e].prodJ);
         }

@@ -41,6 +41,7 @@ double LoopyBP::candidate(std::uint32_t e, const double* M, const double* P, dou
 template <bool Log, bool Max>
 LoopyBP::ScheduleRun LoopyBP::runResidual(const Stopwatch& clock) {
   const std::uint32_t ne = static_cast<std::uint32_t>(L_.numEdges());
+  const std::uint32_t slots = static_cast<std::uint32_t>(L_.numSlots());
   const std::uint32_t n = static_cast<std::uint32_t>(L_.numVariables());
   double* M = msg_.data();
   double* P = prod_.data();
@@ -53,12 +54,12 @@ LoopyBP::ScheduleRun LoopyBP::runResidual(const Stopwatch& clock) {
   };
   auto maxResidual = [&](std::uint32_t j) {
     double k = 0.0;
-    for (std::uint32_t e = L_.varEdgeBegin[j]; e < L_.varEdgeBegin[j + 1]; ++e) k = std::max(k, res[e]);
+    for (std::uint32_t e = L_.varEdgeBegin[j]; e < L_.varEdgeEnd[j]; ++e) k = std::max(k, res[e]);
     return k;
   };
   // The candidates fed by v's cavities: from v's factors to their other variables.
   auto refreshFrom = [&](std::uint32_t v) {
-    for (std::uint32_t e = L_.varEdgeBegin[v]; e < L_.varEdgeBegin[v + 1]; ++e) {
+    for (std::uint32_t e = L_.varEdgeBegin[v]; e < L_.varEdgeEnd[v]; ++e) {
       const std::uint32_t b = L_.edgeFactor[e];
       for (std::uint32_t q = L_.factorEdgeBegin[b]; q < L_.factorEdgeBegin[b + 1]; ++q)
         if (const std::uint32_t e3 = L_.factorEdges[q]; e3 != e) {
@@ -67,16 +68,17 @@ LoopyBP::ScheduleRun LoopyBP::runResidual(const Stopwatch& clock) {
         }
     }
   };
-  if (resStart_ && res.size() == ne && cand_.size() == msg_.size() && heap.size() <= n) {
+  if (resStart_ && res.size() == slots && cand_.size() == msg_.size() && heap.size() <= n) {
     // Local warm start: the kept candidates and residuals are exact but for those
     // computed from the changed variables' cavities; variables appended since (extend)
     // join the heap with key 0, their messages' residuals are raised here.
     while (heap.size() < n) heap.push(0.0);
     for (std::uint32_t v : dirty_) refreshFrom(v);
   } else {
-    res.assign(ne, 0.0);
+    res.assign(slots, 0.0);
     cand_.resize(msg_.size());
-    for (std::uint32_t e = 0; e < ne; ++e) res[e] = candidate<Log, Max>(e, M, P, &cand_[L_.msgOff[e]], work_[0]);
+    for (std::uint32_t e = 0; e < slots; ++e)
+      if (L_.live(e)) res[e] = candidate<Log, Max>(e, M, P, &cand_[L_.msgOff[e]], work_[0]);
     std::vector<double> key(n, 0.0);
     for (std::uint32_t v = 0; v < n; ++v) key[v] = maxResidual(v);
     heap = IndexedMaxHeap(key);
@@ -105,7 +107,7 @@ LoopyBP::ScheduleRun LoopyBP::runResidual(const Stopwatch& clock) {
     // Apply v's candidates; a damped update leaves d times its residual.
     const double keep = p_.damping;
     const std::uint32_t c = L_.card[v];
-    for (std::uint32_t e = L_.varEdgeBegin[v]; e < L_.varEdgeBegin[v + 1]; ++e) {
+    for (std::uint32_t e = L_.varEdgeBegin[v]; e < L_.varEdgeEnd[v]; ++e) {
       double* m = M + L_.msgOff[e];
       const double* fresh = &cand_[L_.msgOff[e]];
       for (std::uint32_t x = 0; x < c; ++x) {

@@ -83,7 +83,7 @@ LoopyBP::LoopyBP(const FactorGraph* borrowed, FactorGraph own, const Evidence& e
     : borrowed_(borrowed), own_(std::move(own)), e_(e), p_(p), L_(graph()), rng_(p.seed) {
   e_.validate(graph());
   setParams(p);
-  const std::size_t n = L_.numVariables(), nf = L_.numFactors(), ne = L_.numEdges();
+  const std::size_t n = L_.numVariables(), nf = L_.numFactors(), ne = L_.numSlots();
   work_.resize(1);
   makeWork(work_[0]);
   table_.assign(L_.tableOff[nf], 0.0);
@@ -98,7 +98,7 @@ LoopyBP::LoopyBP(const FactorGraph* borrowed, FactorGraph own, const Evidence& e
   fastVar_.assign(n, 0);
   for (std::uint32_t v = 0; v < n; ++v) {
     bool fast = L_.card[v] == 2;
-    for (std::uint32_t k = L_.varEdgeBegin[v]; k < L_.varEdgeBegin[v + 1]; ++k) fast = fast && fast_[k];
+    for (std::uint32_t k = L_.varEdgeBegin[v]; k < L_.varEdgeEnd[v]; ++k) fast = fast && fast_[k];
     fastVar_[v] = fast;
   }
 }
@@ -251,7 +251,7 @@ void LoopyBP::loadPsi(VarId v) {
 
 void LoopyBP::initMessages() {
   msg_.resize(L_.numMessageEntries());
-  for (std::size_t e = 0; e < L_.numEdges(); ++e) {
+  for (std::uint32_t e = 0; e < L_.numSlots(); ++e) {
     const std::uint32_t c = L_.card[L_.edgeVar[e]];
     const double u = p_.logDomain ? -std::log(static_cast<double>(c)) : 1.0 / c;
     std::fill(&msg_[L_.msgOff[e]], &msg_[L_.msgOff[e]] + c, u);
@@ -263,7 +263,8 @@ void LoopyBP::initMessages() {
 
 void LoopyBP::resetZeroMessages() {
   const double zero = p_.logDomain ? kNegInf : 0.0;
-  for (std::size_t e = 0; e < L_.numEdges(); ++e) {
+  for (std::uint32_t e = 0; e < L_.numSlots(); ++e) {
+    if (!L_.live(e)) continue;  // a free slot's entries are never read
     const std::uint32_t c = L_.card[L_.edgeVar[e]];
     double* m = &msg_[L_.msgOff[e]];
     if (std::find(m, m + c, zero) == m + c) continue;
@@ -280,7 +281,7 @@ void LoopyBP::inconsistent(const std::string& where) const {
 
 std::vector<double> LoopyBP::message(std::size_t a, VarId v) const {
   LOCI_REQUIRE(v < L_.numVariables(), "loopy BP: no variable " + std::to_string(v));
-  for (std::uint32_t e = L_.varEdgeBegin[v]; e < L_.varEdgeBegin[v + 1]; ++e) {
+  for (std::uint32_t e = L_.varEdgeBegin[v]; e < L_.varEdgeEnd[v]; ++e) {
     if (L_.edgeFactor[e] != a) continue;
     const std::uint32_t c = L_.card[v];
     std::vector<double> m(c, 1.0 / c);
@@ -303,7 +304,7 @@ void LoopyBP::setMessage(std::size_t a, VarId v, const std::vector<double>& m) {
     sum += x;
   }
   LOCI_REQUIRE(sum > 0.0, "loopy BP: seeded message is all zero");
-  for (std::uint32_t e = L_.varEdgeBegin[v]; e < L_.varEdgeBegin[v + 1]; ++e) {
+  for (std::uint32_t e = L_.varEdgeBegin[v]; e < L_.varEdgeEnd[v]; ++e) {
     if (L_.edgeFactor[e] != a) continue;
     if (!warm_) initMessages();
     dropLocalState();

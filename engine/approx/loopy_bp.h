@@ -121,9 +121,14 @@
 // as a cold start does.
 //
 // Structural growth (extend): variables and factors are appended in place; every kept
-// message, residual, belief and table keeps its value (the edge arrays are re-laid out,
-// a copy linear in the graph but no message or belief is recomputed), new messages start
-// uniform, and the new factors' variables count as changed. A factor is taken out by
+// message, residual, belief and table keeps its value, new messages start uniform, and
+// the new factors' variables count as changed. The edge arrays grow in place
+// (BPLayout::append: a variable whose spare edge slots ran out moves its edges to the
+// end with twice the room), so an extend costs what it appends, amortised; when the
+// holes left behind pass half the live edges the layout is built afresh and the arrays
+// copied (linear in the graph, no message recomputed). Every schedule visits each
+// variable's edges in factor order, as in a layout built from scratch, so an extended
+// model iterates exactly as a fresh one from the same messages. A factor is taken out by
 // setFactor with a table of ones: its messages become uniform, and its Bethe terms
 // cancel exactly (its belief is the product of its cavities), so beliefs and log Z are
 // those of the graph without it. A variable left with a table of ones and no other
@@ -246,6 +251,10 @@ class LoopyBP {
 
   // borrowed: the graph to run on without a copy (solve()); null: own.
   LoopyBP(const FactorGraph* borrowed, FactorGraph own, const Evidence& e, Params p);
+  // extend()'s two ways to grow the layout and the edge arrays: in place (amortised
+  // O(appended)), or built afresh when the holes of moved edges pass half the live ones.
+  void growInPlace(std::size_t nf0, bool keepRes);
+  void relayout(std::size_t n0, bool keepRes);
   void loadAll();
   void loadFactor(std::size_t a);
   void loadPsi(VarId v);

@@ -5,8 +5,11 @@
 // variables; and a table of ones is the same as no factor, log Z included.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "engine/approx/loopy_bp.h"
 #include "engine/base/error.h"
@@ -145,6 +148,80 @@ TEST(LoopyBPGrowth, AnAppendedHardZeroIsNoUnderflow) {
   EXPECT_EQ(after.marginals[1][1], 0.0);
   EXPECT_EQ(after.marginals[9][0], 0.0);
   EXPECT_TRUE(after.underflow.empty());
+}
+
+// Many successive extends (new variables with unaries, links to old and new variables,
+// ternary factors, unaries on old variables) on a random grid, with runs in between:
+// the edge slots move and get compacted (BPLayout::append), and at every checkpoint a
+// fresh build of the same graph, seeded with the extended model's messages, iterates
+// exactly as the extended model does, on every schedule and on the binary fast path.
+TEST(LoopyBPGrowth, ManyExtendsIterateAsAFreshBuild) {
+  for (const BPSchedule schedule : {BPSchedule::Sequential, BPSchedule::Parallel, BPSchedule::Random,
+                                    BPSchedule::Residual}) {
+    for (std::size_t card : {2u, 3u}) {
+      const std::string where = toString(schedule) + ", card " + std::to_string(card);
+      std::mt19937_64 rng(17 + card);
+      LoopyBPParams p;
+      p.schedule = schedule;
+      p.tolerance = 0.0;  // a fixed number of passes
+      p.maxIterations = 3;
+      p.factorBeliefs = false;
+      LoopyBP bp(grid(4, card, 17 + card), p);
+      bp.run();
+      bool moved = false, compacted = false;
+      std::size_t holes = 0;
+      for (int step = 1; step <= 80; ++step) {
+        const std::size_t n = bp.graph().numVariables();
+        std::vector<Variable> vars;
+        std::vector<Factor> fs;
+        for (std::size_t k = 0; k < static_cast<std::size_t>(step) % 3; ++k) {
+          const VarId v = static_cast<VarId>(n + k);
+          vars.emplace_back("s" + std::to_string(step) + "_" + std::to_string(k), card);
+          fs.emplace_back(std::vector<VarId>{v}, std::vector<std::size_t>{card}, randomTable(card, rng, 0.2, 1.0));
+        }
+        const std::size_t total = n + vars.size();
+        auto pick = [&] { return static_cast<VarId>(rng() % total); };
+        for (int k = 0; k < 1 + step % 3; ++k) {
+          const VarId a = pick(), b = pick();
+          if (a == b) continue;
+          fs.emplace_back(std::vector<VarId>{a, b}, std::vector<std::size_t>{card, card},
+                          randomTable(card * card, rng, 0.5, 1.5));
+        }
+        if (step % 5 == 0) {
+          const VarId a = pick(), b = pick(), c = pick();
+          if (a != b && b != c && a != c)
+            fs.emplace_back(std::vector<VarId>{a, b, c}, std::vector<std::size_t>{card, card, card},
+                            randomTable(card * card * card, rng, 0.5, 1.5));
+        }
+        if (step % 7 == 0)  // a unary on an old variable
+          fs.emplace_back(std::vector<VarId>{static_cast<VarId>(rng() % n)}, std::vector<std::size_t>{card},
+                          randomTable(card, rng, 0.5, 1.0));
+        bp.extend(vars, fs);
+        const BPLayout& L = bp.layout();
+        moved = moved || L.numSlots() > L.numEdges();
+        compacted = compacted || L.numHoles() < holes;
+        holes = L.numHoles();
+        if (step % 10 != 0) {
+          bp.run();
+          continue;
+        }
+        LoopyBP fresh(bp.graph(), p);
+        for (std::size_t a = 0; a < bp.graph().numFactors(); ++a)
+          if (bp.graph().factor(a).arity() >= 2)
+            for (VarId v : bp.graph().factor(a).vars()) fresh.setMessage(a, v, bp.message(a, v));
+        bp.setParams(p);  // the same start: the Random schedule's seed, no kept residuals
+        const InferenceResult got = bp.run(), want = fresh.run();
+        ASSERT_EQ(got.marginals.size(), want.marginals.size()) << where;
+        for (std::size_t v = 0; v < want.marginals.size(); ++v)
+          for (std::size_t s = 0; s < card; ++s)
+            ASSERT_NEAR(got.marginals[v][s], want.marginals[v][s], 1e-12) << where << ", step " << step << ", var " << v;
+        ASSERT_NEAR(*got.logZ, *want.logZ, 1e-12 * std::max(1.0, std::abs(*want.logZ))) << where << ", step " << step;
+        ASSERT_EQ(got.updates, want.updates) << where << ", step " << step;
+      }
+      EXPECT_TRUE(moved) << where;
+      EXPECT_TRUE(compacted) << where;
+    }
+  }
 }
 
 }  // namespace
