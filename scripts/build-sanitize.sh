@@ -30,9 +30,9 @@ fi
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 # RelWithDebInfo: optimised enough that the suite runs in CI's time, with the line
-# numbers sanitizer reports need. The Python module is left out (it would need the
-# sanitizer runtime preloaded into the interpreter).
+# numbers sanitizer reports need. The Python module is built too: its tests preload the
+# ASan runtime into the interpreter (tests/CMakeLists.txt).
 cmake -S . -B "$dir" -G Ninja -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$flags" \
-  -DLOCI_BUILD_FUZZ=ON -DLOCI_BUILD_PYTHON=OFF -DLOCI_BUILD_BENCH=OFF -DLOCI_WERROR=OFF "${launcher[@]}" >/dev/null
+  -DLOCI_BUILD_FUZZ=ON -DLOCI_BUILD_PYTHON=ON -DLOCI_BUILD_BENCH=OFF -DLOCI_WERROR=OFF "${launcher[@]}" >/dev/null
 cmake --build "$dir" -j "$(nproc)" "$@"

@@ -63,24 +63,42 @@ if(LOCI_PYTHON3)
   set_tests_properties(docs.doxygen_filter PROPERTIES LABELS docs)
 endif()
 
-# The Python module, tested with plain Python against its own enumeration.
+# The Python module, tested with plain Python against its own enumeration. In a sanitized
+# build the module needs the ASan runtime, which the (uninstrumented) interpreter gets by
+# LD_PRELOAD (loci_asan_preload); the CLI the tests call links its own and refuses a
+# second, so python_checks.cli_env drops it there. Leak detection is off in the
+# interpreter (loci_python_asan_options), the one place it is off (docs/limits.md): the
+# stripped interpreter's allocations show as one bare frame, so its leaks at exit cannot
+# be told from the module's; the C++ tests check the same library code for leaks.
+set(loci_asan_preload "")
+set(loci_python_asan_options "")
+if(LOCI_SANITIZED AND TARGET loci_python)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libclang_rt.asan-${CMAKE_SYSTEM_PROCESSOR}.so
+                  OUTPUT_VARIABLE loci_asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(NOT EXISTS "${loci_asan_runtime}")
+    message(FATAL_ERROR "no shared ASan runtime for the Python tests: ${loci_asan_runtime}")
+  endif()
+  set(loci_asan_preload "LD_PRELOAD=${loci_asan_runtime}")
+  set(loci_python_asan_options "ASAN_OPTIONS=string_append::detect_leaks=0")
+endif()
+set(loci_python_env "PYTHONPATH=${LOCI_PYTHON_DIR}" ${loci_asan_preload})
 if(TARGET loci_python)
   add_test(NAME python.bindings COMMAND ${LOCI_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bindings/test_python.py)
-  set_tests_properties(python.bindings PROPERTIES ENVIRONMENT "PYTHONPATH=${LOCI_PYTHON_DIR}" LABELS bindings)
+  set_tests_properties(python.bindings PROPERTIES ENVIRONMENT "${loci_python_env}" ENVIRONMENT_MODIFICATION "${loci_python_asan_options}" LABELS bindings)
   add_test(NAME python.map_and_scene
            COMMAND ${LOCI_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bindings/test_python_map_scene.py ${LOCI_ROOT}
                    $<TARGET_FILE:loci>)
-  set_tests_properties(python.map_and_scene PROPERTIES ENVIRONMENT "PYTHONPATH=${LOCI_PYTHON_DIR}" LABELS bindings)
+  set_tests_properties(python.map_and_scene PROPERTIES ENVIRONMENT "${loci_python_env}" ENVIRONMENT_MODIFICATION "${loci_python_asan_options}" LABELS bindings)
   add_test(NAME python.search
            COMMAND ${LOCI_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bindings/test_python_search.py ${LOCI_ROOT}
                    $<TARGET_FILE:loci>)
-  set_tests_properties(python.search PROPERTIES ENVIRONMENT "PYTHONPATH=${LOCI_PYTHON_DIR}" LABELS bindings)
+  set_tests_properties(python.search PROPERTIES ENVIRONMENT "${loci_python_env}" ENVIRONMENT_MODIFICATION "${loci_python_asan_options}" LABELS bindings)
   # pip install . into a fresh venv and a staged system tree, reusing this build (about 10 s
   # of CPU, mostly pip and the venv; 1-3 minutes of wall time on a loaded machine).
   add_test(NAME python.package
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bindings/run_python_package_test.sh ${CMAKE_BINARY_DIR} ${LOCI_ROOT}
                    ${LOCI_PYTHON_EXECUTABLE})
-  set_tests_properties(python.package PROPERTIES LABELS bindings SKIP_RETURN_CODE 77 TIMEOUT 300)
+  set_tests_properties(python.package PROPERTIES ENVIRONMENT "${loci_asan_preload}" ENVIRONMENT_MODIFICATION "${loci_python_asan_options}" LABELS bindings SKIP_RETURN_CODE 77 TIMEOUT 300)
   # pip install from a copy of the source with no build: setup.py's own CMake build of the
   # module (about 10 minutes of CPU cold, 2 with ccache warm), so only with LOCI_TEST_PIP_FULL=1 in the
   # environment; skipped otherwise (docs/python.md).
@@ -100,7 +118,7 @@ if(TARGET loci_python AND LOCI_BUILD_EXAMPLES)
   add_test(NAME examples.python
            COMMAND ${LOCI_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/examples/test_python_examples.py ${LOCI_ROOT}
                    $<TARGET_FILE:loci>)
-  set_tests_properties(examples.python PROPERTIES ENVIRONMENT "PYTHONPATH=${LOCI_PYTHON_DIR}" LABELS "examples;bindings")
+  set_tests_properties(examples.python PROPERTIES ENVIRONMENT "${loci_python_env}" ENVIRONMENT_MODIFICATION "${loci_python_asan_options}" LABELS "examples;bindings")
 endif()
 
 # The installed package from a moved prefix, used by outside C++ and C projects.
